@@ -1,0 +1,69 @@
+// The lighting equations of DESIGN.md, once in C++: each function has a GLSL twin of the same name,
+// in the same order, in shaders/lighting.glsl. Everything is in eye space: the eye is at the origin.
+#pragma once
+
+#include <span>
+
+#include <glm/vec3.hpp>
+
+namespace phonglab {
+
+struct Material {
+    glm::dvec3 ambient{1.0};   // ka
+    glm::dvec3 diffuse{1.0};   // kd
+    glm::dvec3 specular{1.0};  // ks
+    double shininess = 20.0;   // n
+};
+
+struct Attenuation {
+    double constant = 1.0;     // a
+    double linear = 0.05;      // b
+    double quadratic = 0.001;  // c
+};
+
+// One point light as the equations see it: its position in eye space and its three colours.
+struct PointLight {
+    glm::dvec3 position{0.0};
+    glm::dvec3 ambient{0.0};   // Ia
+    glm::dvec3 diffuse{0.0};   // Id
+    glm::dvec3 specular{0.0};  // Is
+    Attenuation attenuation;
+};
+
+enum class LightingModel { phong, fixed_function };
+enum class AttenuationDistance { light, viewer };  // d: point to light (GL), or point to eye (the slide)
+
+struct LightingModelSettings {
+    LightingModel model = LightingModel::phong;
+    AttenuationDistance attenuation_distance = AttenuationDistance::light;
+    glm::dvec3 global_ambient{0.2};  // Ga, used by the fixed-function model only
+};
+
+inline constexpr int kMaxLights = 8;
+inline constexpr double kMaxFixedFunctionShininess = 128.0;  // GL's limit for GL_SHININESS
+
+// v / |v|, or the zero vector for the zero vector (GLSL's normalize is undefined there).
+glm::dvec3 safe_normalize(glm::dvec3 v);
+
+// 1 / (a + b·d + c·d²); 0 where the denominator is 0 (a light with no constant term, at d = 0).
+double attenuation_factor(const Attenuation& attenuation, double d);
+
+// max(x, 0)ⁿ with 0⁰ = 1, never calling pow(0, 0).
+double specular_power(double x, double n);
+
+// One light's share of the seed's Phong equation at a point with unit normal `normal`:
+// ka·Ia + (kd·Id·max(N·L, 0) + s·ks·Is·max(R·V, 0)ⁿ) / (a + b·d + c·d²), not clamped.
+glm::dvec3 phong_light(const Material& material, const PointLight& light, glm::dvec3 position,
+                       glm::dvec3 normal, AttenuationDistance distance);
+
+// One light's share of OpenGL 2.1 §2.14.1 (infinite viewer, no spot, no emission), not clamped:
+// att·[ka·Ia + max(N·L, 0)·kd·Id + f·max(N·H, 0)ⁿ·ks·Is].
+glm::dvec3 fixed_function_light(const Material& material, const PointLight& light, glm::dvec3 position,
+                                glm::dvec3 normal);
+
+// The colour of a point: the sum over the lights (plus ka·Ga for fixed-function), each channel
+// clamped to [0, 1]. `normal` is renormalised here (safe_normalize), as the fragment shader does.
+glm::dvec3 shade(const Material& material, std::span<const PointLight> lights,
+                 const LightingModelSettings& settings, glm::dvec3 position, glm::dvec3 normal);
+
+}  // namespace phonglab

@@ -1,0 +1,56 @@
+#include "phonglab/core/atomic_file.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace phonglab {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& path, const char* what, int error) {
+    throw std::runtime_error(path.string() + ": cannot " + what + ": " + std::strerror(error));
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+    // The temporary file sits beside the target so that rename() stays on one file system.
+    std::string temp = path.string() + ".XXXXXX";
+    int fd = ::mkstemp(temp.data());
+    if (fd < 0) fail(path, "create a temporary file beside it", errno);
+
+    auto abandon = [&](const char* what) {
+        int error = errno;
+        ::close(fd);
+        ::unlink(temp.c_str());
+        fail(path, what, error);
+    };
+    for (std::size_t done = 0; done < bytes.size();) {
+        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            abandon("write");
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (::fchmod(fd, 0644) != 0) abandon("set permissions");  // mkstemp makes 0600
+    if (::fsync(fd) != 0) abandon("flush");
+    if (::close(fd) != 0) {
+        int error = errno;
+        ::unlink(temp.c_str());
+        fail(path, "close", error);
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+        int error = errno;
+        ::unlink(temp.c_str());
+        fail(path, "replace", error);
+    }
+}
+
+}  // namespace phonglab

@@ -1,0 +1,38 @@
+#include "phonglab/core/image.h"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include "phonglab/core/atomic_file.h"
+
+namespace phonglab {
+
+std::string encode_png(const Image& image) {
+    std::string png;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+    };
+    if (image.width <= 0 || image.height <= 0 ||
+        stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4) == 0)
+        throw std::runtime_error("cannot encode a " + std::to_string(image.width) + "x" +
+                                 std::to_string(image.height) + " image as PNG");
+    return png;
+}
+
+void save_png(const std::filesystem::path& path, const Image& image) { write_file_atomically(path, encode_png(image)); }
+
+Image load_png(const std::filesystem::path& path) {
+    int width = 0, height = 0, channels = 0;
+    std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 4),
+                                                   stbi_image_free);
+    if (!data) throw std::runtime_error(path.string() + ": cannot read as PNG: " + stbi_failure_reason());
+    Image image(width, height);
+    std::copy_n(data.get(), image.rgba.size(), image.rgba.begin());
+    return image;
+}
+
+}  // namespace phonglab

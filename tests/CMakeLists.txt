@@ -1,0 +1,16 @@
+include(Catch)
+
+add_executable(phonglab_core_tests
+  core/egg_test.cpp
+  core/egg_mesh_test.cpp
+  core/sphere_test.cpp
+  core/lines_test.cpp
+  core/orbit_test.cpp
+  core/camera_test.cpp
+  core/lighting_test.cpp
+  core/scene_json_test.cpp
+  core/atomic_file_test.cpp
+  core/image_test.cpp)
+target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
+phonglab_target_defaults(phonglab_core_tests)
+catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
