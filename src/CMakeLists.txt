@@ -7,6 +7,7 @@ add_library(phonglab_core STATIC
   core/lines.cpp
   core/orbit.cpp
   core/camera.cpp
+  core/frame.cpp
   core/lighting.cpp
   core/scene.cpp
   core/scene_json.cpp
