@@ -31,7 +31,7 @@ FrameSetup frame_setup(const Scene& scene, int width, int height);
 // The mesh the scene's object needs: the egg at its tessellation and normals mode, or the sphere.
 Mesh build_object_mesh(const ObjectSettings& object);
 
-// True when the two settings need different meshes (a change means a rebuild and a re-upload).
+// True when one mesh serves both settings; false means a rebuild and a re-upload.
 bool same_mesh(const ObjectSettings& a, const ObjectSettings& b);
 
 }  // namespace phonglab
