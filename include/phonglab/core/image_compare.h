@@ -1,0 +1,47 @@
+// Whether two renders of one scene match: DESIGN.md's three checks (coverage, interior, edge band),
+// their figures, and a heat map of the differences.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "phonglab/core/image.h"
+
+namespace phonglab {
+
+struct CompareTolerances {
+    int interior_max = 2;           // per channel, in 1/255 units, where all 8 neighbours are covered in both
+    int edge_max = 5;               // per channel, in 1/255 units, after a shift of at most one pixel
+    double edge_fraction = 0.999;   // share of edge-band pixels that must be within edge_max
+};
+
+struct Comparison {
+    // 1. coverage (alpha > 0): pixels covered in one image only, allowed up to the silhouette length
+    std::size_t coverage_mismatch = 0;
+    std::size_t silhouette_pixels = 0;
+    // 2. interior: all 8 neighbours covered in both images
+    std::size_t interior_pixels = 0;
+    int interior_max_diff = 0;
+    double interior_mean_diff = 0.0;
+    int worst_x = -1, worst_y = -1;  // the interior pixel with the largest difference
+    // 3. edge band: covered in either image and not interior
+    std::size_t edge_pixels = 0;
+    std::size_t edge_within = 0;  // within edge_max after the best shift of at most one pixel
+    // background: covered in neither, must be identical
+    std::size_t background_mismatch = 0;
+
+    bool coverage_ok = false, interior_ok = false, edge_ok = false, background_ok = false;
+    bool matches() const { return coverage_ok && interior_ok && edge_ok && background_ok; }
+};
+
+// Throws std::invalid_argument when the sizes differ.
+Comparison compare_images(const Image& a, const Image& b, const CompareTolerances& tolerances = {});
+
+// The figures, one check a line, as `phonglab compare` prints them.
+std::string describe(const Comparison& comparison, const CompareTolerances& tolerances = {});
+
+// Per pixel the largest channel difference, black (equal) through red to yellow (≥ 16/255); pixels
+// covered in one image only are blue.
+Image difference_heatmap(const Image& a, const Image& b);
+
+}  // namespace phonglab

@@ -1,0 +1,22 @@
+// The CPU reference: draws a scene the way GL does, through the same lighting functions as the
+// shaders, so that a GPU image can be checked pixel by pixel (DESIGN.md "What the GPU image ... means").
+#pragma once
+
+#include <vector>
+
+#include "phonglab/core/image.h"
+#include "phonglab/core/scene.h"
+
+namespace phonglab {
+
+struct ReferenceRender {
+    Image image;               // RGBA, top row first; alpha 255 where covered, 0 where background
+    std::vector<float> depth;  // window-space depth in [0, 1] per pixel, top row first; 1 where background
+};
+
+// GL's rules: pixel centres at (x + ½, y + ½), the top-left fill rule, vertices snapped to the
+// 1/256-pixel grid, perspective-correct interpolation, a depth test (GL_LESS), back faces culled,
+// the shading rate of the scene; markers and normal lines as 1-pixel lines.
+ReferenceRender render_reference(const Scene& scene, int width, int height);
+
+}  // namespace phonglab
