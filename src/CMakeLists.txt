@@ -13,6 +13,9 @@ add_library(phonglab_core STATIC
   core/scene_json.cpp
   core/atomic_file.cpp
   core/image.cpp
+  core/image_compare.cpp
+  core/rasterizer.cpp
+  core/reference_renderer.cpp
   core/stb_impl.cpp)
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})

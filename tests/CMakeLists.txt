@@ -10,7 +10,9 @@ add_executable(phonglab_core_tests
   core/lighting_test.cpp
   core/scene_json_test.cpp
   core/atomic_file_test.cpp
-  core/image_test.cpp)
+  core/image_test.cpp
+  core/rasterizer_test.cpp
+  core/image_compare_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)

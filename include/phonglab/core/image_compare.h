@@ -11,7 +11,7 @@ namespace phonglab {
 
 struct CompareTolerances {
     int interior_max = 2;           // per channel, in 1/255 units, where all 8 neighbours are covered in both
-    int edge_max = 5;               // per channel, in 1/255 units, after a shift of at most one pixel
+    int edge_max = 5;               // per channel (alpha too), in 1/255 units, after a shift of at most one pixel
     double edge_fraction = 0.999;   // share of edge-band pixels that must be within edge_max
 };
 
@@ -23,10 +23,10 @@ struct Comparison {
     std::size_t interior_pixels = 0;
     int interior_max_diff = 0;
     double interior_mean_diff = 0.0;
-    int worst_x = -1, worst_y = -1;  // the interior pixel with the largest difference
+    int worst_x = -1, worst_y = -1;  // the interior pixel with the largest difference (y from the top row)
     // 3. edge band: covered in either image and not interior
     std::size_t edge_pixels = 0;
-    std::size_t edge_within = 0;  // within edge_max after the best shift of at most one pixel
+    std::size_t edge_within = 0;  // both ways: a's pixel found in b's 3×3 around it, and b's in a's
     // background: covered in neither, must be identical
     std::size_t background_mismatch = 0;
 
@@ -40,8 +40,9 @@ Comparison compare_images(const Image& a, const Image& b, const CompareTolerance
 // The figures, one check a line, as `phonglab compare` prints them.
 std::string describe(const Comparison& comparison, const CompareTolerances& tolerances = {});
 
-// Per pixel the largest channel difference, black (equal) through red to yellow (≥ 16/255); pixels
-// covered in one image only are blue.
+// Per pixel the largest RGB difference, black (equal) through red to yellow (≥ 16/255); pixels
+// covered in one image only are blue; alpha 255 everywhere. Throws std::invalid_argument when the
+// sizes differ.
 Image difference_heatmap(const Image& a, const Image& b);
 
 }  // namespace phonglab

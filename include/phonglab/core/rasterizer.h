@@ -1,0 +1,83 @@
+// The GL-rules rasterizer behind the CPU reference: clip-space triangles and lines in, fragments out
+// through a callback, like tinyrenderer's rasterize(triangle, shader, image), following llvmpipe.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+namespace phonglab {
+
+// llvmpipe snaps window coordinates to 1/256 pixel (FIXED_ORDER 8 in lp_setup_tri.c).
+inline constexpr int kSubpixelBits = 8;
+
+// Which horizontal edge owns the pixel centres that lie exactly on it, in GL window coordinates
+// (y up). Left edges always own theirs. Mesa's state tracker gives llvmpipe bottom_edge_rule = 1 on
+// window-system buffers (drawn y-flipped) and 0 on FBOs (drawn unflipped): both come out as the
+// bottom edge (lowest y) in GL's coordinates, i.e. the edge nearest the origin, like left.
+enum class HorizontalEdgeRule { bottom, top };
+inline constexpr HorizontalEdgeRule kLlvmpipeHorizontalEdgeRule = HorizontalEdgeRule::bottom;
+
+// Triangles reaching beyond |x|, |y| ≤ kGuardBand·w are clipped there (and always at the near and
+// far planes); inside the guard band they are rasterized over their screen bounding box, unclipped.
+inline constexpr double kGuardBand = 64.0;
+
+inline constexpr int kMaxVaryings = 8;
+using Varyings = std::array<double, kMaxVaryings>;
+
+struct RasterVertex {
+    glm::dvec4 clip{0.0, 0.0, 0.0, 1.0};  // gl_Position
+    Varyings varyings{};                   // interpolated perspective-correctly (GLSL's `smooth`)
+};
+
+struct Fragment {
+    int x = 0, y = 0;          // GL window coordinates: centre at (x + ½, y + ½), y up from the bottom row
+    double depth = 0.0;        // gl_FragCoord.z: window-space depth, (z_ndc + 1) / 2
+    Varyings varyings{};
+    bool front_facing = true;  // gl_FrontFacing (lines: always true)
+};
+
+enum class CullFace { none, back };  // front faces are counter-clockwise in window space (GL_CCW)
+
+struct RasterState {
+    int width = 0, height = 0;  // the viewport, covering the whole target
+    CullFace cull = CullFace::back;
+    HorizontalEdgeRule horizontal_edges = kLlvmpipeHorizontalEdgeRule;
+    int varying_count = kMaxVaryings;  // only the first varying_count are clipped and interpolated
+};
+
+// Called once per covered pixel centre, in no promised order.
+using FragmentShader = std::function<void(const Fragment&)>;
+
+// One triangle (GL_TRIANGLES): clipped, snapped to the 1/256 grid, culled, filled by the top-left
+// style rule above with pixel centres at (x + ½, y + ½).
+void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const RasterState& state,
+                        const FragmentShader& shader);
+
+// One 1-pixel-wide segment (GL_LINES, width 1) by GL's diamond-exit rule: one pixel per column of
+// an x-major line (per row of a y-major one), the first endpoint's pixel drawn, the last one's not.
+void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state, const FragmentShader& shader);
+
+// A depth buffer with GL_LESS, cleared to 1; (x, y) in GL window coordinates.
+class DepthBuffer {
+public:
+    DepthBuffer(int width, int height) : width_(width), depth_(static_cast<std::size_t>(width) * height, 1.0) {}
+
+    // True, and the depth written, when depth is less than the stored value.
+    bool test_and_write(int x, int y, double depth) {
+        double& stored = depth_[static_cast<std::size_t>(y) * width_ + x];
+        if (!(depth < stored)) return false;
+        stored = depth;
+        return true;
+    }
+    double at(int x, int y) const { return depth_[static_cast<std::size_t>(y) * width_ + x]; }
+
+private:
+    int width_;
+    std::vector<double> depth_;  // bottom row first, as GL counts rows
+};
+
+}  // namespace phonglab

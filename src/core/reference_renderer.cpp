@@ -1,0 +1,135 @@
+// The CPU reference: the scene through frame_setup(), the rasterizer and shade(), drawn as the GL
+// renderer draws it (object, normal lines, light markers) into an 8-bit UNORM colour buffer.
+#include "phonglab/core/reference_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/vec4.hpp>
+
+#include "phonglab/core/frame.h"
+#include "phonglab/core/lines.h"
+#include "phonglab/core/rasterizer.h"
+
+namespace phonglab {
+namespace {
+
+// GL's float → 8-bit UNORM conversion: round to nearest (llvmpipe's magic-number add rounds half to even).
+std::uint8_t unorm8(double c) {
+    return static_cast<std::uint8_t>(std::nearbyint(std::clamp(c, 0.0, 1.0) * 255.0));
+}
+
+// Colour and depth, addressed in GL window coordinates (y up); the Image keeps its top row first.
+class Framebuffer {
+public:
+    Framebuffer(int width, int height, glm::dvec3 clear) : image_(width, height), depth_(width, height) {
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) set(x, y, clear, 0);
+    }
+
+    // GL_LESS with the depth written, then the colour, alpha 255: what a covered pixel gets.
+    void draw(const Fragment& fragment, glm::dvec3 colour) { set(fragment.x, image_.height - 1 - fragment.y, colour, 255); }
+    bool depth_test(const Fragment& fragment) { return depth_.test_and_write(fragment.x, fragment.y, fragment.depth); }
+
+    ReferenceRender finish() && {
+        ReferenceRender render{std::move(image_), {}};
+        int width = render.image.width, height = render.image.height;
+        render.depth.resize(static_cast<std::size_t>(width) * height);
+        for (int row = 0; row < height; ++row)
+            for (int x = 0; x < width; ++x)
+                render.depth[static_cast<std::size_t>(row) * width + x] = static_cast<float>(depth_.at(x, height - 1 - row));
+        return render;
+    }
+
+private:
+    void set(int x, int row, glm::dvec3 colour, std::uint8_t alpha) {
+        std::uint8_t* p = image_.pixel(x, row);
+        p[0] = unorm8(colour.r);
+        p[1] = unorm8(colour.g);
+        p[2] = unorm8(colour.b);
+        p[3] = alpha;
+    }
+
+    Image image_;
+    DepthBuffer depth_;
+};
+
+// The vertex shader: eye-space position and normal (the view is a rotation and a translation, so
+// its upper 3×3 is its own inverse transpose), then either both as varyings or Gouraud's colour.
+std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, const FrameSetup& frame) {
+    glm::dmat3 normal_matrix(frame.view);
+    bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
+    std::vector<RasterVertex> out(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        glm::dvec3 eye_position(frame.view * glm::dvec4(glm::dvec3(mesh.vertices[i].position), 1.0));
+        glm::dvec3 eye_normal = normal_matrix * glm::dvec3(mesh.vertices[i].normal);
+        out[i].clip = frame.projection * glm::dvec4(eye_position, 1.0);
+        glm::dvec3 first = eye_position, second = eye_normal;
+        if (!per_fragment) first = shade(scene.material, frame.lights, scene.lighting.model, eye_position, eye_normal);
+        for (int k = 0; k < 3; ++k) {
+            out[i].varyings[k] = first[k];
+            out[i].varyings[k + 3] = second[k];
+        }
+    }
+    return out;
+}
+
+void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, Framebuffer& framebuffer,
+                 int width, int height) {
+    bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
+    std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
+    RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3};
+    auto fragment_shader = [&](const Fragment& f) {
+        if (!framebuffer.depth_test(f)) return;
+        const Varyings& v = f.varyings;
+        glm::dvec3 colour = per_fragment ? shade(scene.material, frame.lights, scene.lighting.model,
+                                                 {v[0], v[1], v[2]}, {v[3], v[4], v[5]})
+                                         : glm::dvec3(v[0], v[1], v[2]);
+        framebuffer.draw(f, colour);
+    };
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        rasterize_triangle({vertices[mesh.indices[i]], vertices[mesh.indices[i + 1]], vertices[mesh.indices[i + 2]]},
+                           state, fragment_shader);
+}
+
+// GL_LINES, width 1, unlit, depth-tested against what is already drawn.
+void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection, glm::dvec3 colour,
+                Framebuffer& framebuffer, int width, int height) {
+    RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0};
+    auto fragment_shader = [&](const Fragment& f) {
+        if (framebuffer.depth_test(f)) framebuffer.draw(f, colour);
+    };
+    for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
+        RasterVertex a, b;
+        a.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i]), 1.0);
+        b.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i + 1]), 1.0);
+        rasterize_line({a, b}, state, fragment_shader);
+    }
+}
+
+}  // namespace
+
+ReferenceRender render_reference(const Scene& scene, int width, int height) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    FrameSetup frame = frame_setup(scene, width, height);
+    Mesh mesh = build_object_mesh(scene.object);
+    Framebuffer framebuffer(width, height, scene.background);
+    draw_object(mesh, scene, frame, framebuffer, width, height);
+    glm::dmat4 view_projection = frame.projection * frame.view;
+    if (scene.overlays.normals)
+        draw_lines(normal_lines(mesh, static_cast<float>(scene.overlays.normal_length)), view_projection,
+                   kNormalLineColour, framebuffer, width, height);
+    if (scene.overlays.light_markers) {
+        std::vector<glm::vec3> marker = wire_sphere_lines(kMarkerRadius, kMarkerSlices, kMarkerStacks);
+        for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
+            draw_lines(marker, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
+                       frame.marker_colours[i], framebuffer, width, height);
+    }
+    return std::move(framebuffer).finish();
+}
+
+}  // namespace phonglab
