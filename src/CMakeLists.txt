@@ -18,3 +18,34 @@ target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
 phonglab_target_defaults(phonglab_core)
+
+# shaders/ embedded into the binary: one generated header per file, e.g. object_frag_source in shaders/object_frag.h.
+set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag)
+set(EMBEDDED_DIR ${CMAKE_CURRENT_BINARY_DIR}/embedded)
+set(EMBEDDED_HEADERS)
+foreach(shader ${SHADER_FILES})
+  string(REPLACE "." "_" stem ${shader})
+  set(symbol ${stem}_source)
+  set(header ${EMBEDDED_DIR}/shaders/${stem}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/shaders/${shader} -DOUT=${header} -DNAME=${symbol}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/shaders/${shader} ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+    COMMENT "Embedding shaders/${shader}"
+    VERBATIM)
+  list(APPEND EMBEDDED_HEADERS ${header})
+endforeach()
+
+add_library(phonglab_gl STATIC gl/renderer.cpp gl/shader_program.cpp ${EMBEDDED_HEADERS})
+target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
+target_link_libraries(phonglab_gl PUBLIC phonglab_core PRIVATE glad)
+phonglab_target_defaults(phonglab_gl)
+
+add_library(phonglab_headless STATIC headless/headless_renderer.cpp)
+target_link_libraries(phonglab_headless PUBLIC phonglab_gl PRIVATE PkgConfig::OSMesa)
+phonglab_target_defaults(phonglab_headless)
+
+add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp)
+target_link_libraries(phonglab PRIVATE phonglab_headless CLI11::CLI11)
+phonglab_target_defaults(phonglab)

@@ -14,3 +14,14 @@ add_executable(phonglab_core_tests
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
+
+# [gpu]: rendered through OSMesa (llvmpipe) and checked against the CPU reference.
+add_executable(phonglab_gpu_tests
+  gpu/gpu_test_support.cpp
+  gpu/gpu_matches_reference_test.cpp
+  gpu/renderer_test.cpp)
+target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
+target_compile_definitions(phonglab_gpu_tests PRIVATE
+  PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
+phonglab_target_defaults(phonglab_gpu_tests)
+catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: " PROPERTIES LABELS gpu)

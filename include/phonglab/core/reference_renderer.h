@@ -19,4 +19,7 @@ struct ReferenceRender {
 // the shading rate of the scene; markers and normal lines as 1-pixel lines.
 ReferenceRender render_reference(const Scene& scene, int width, int height);
 
+// The same with the object's mesh given (a test flips one normal and shows the image check notices).
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height);
+
 }  // namespace phonglab

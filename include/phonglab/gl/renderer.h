@@ -1,0 +1,53 @@
+// Draws a scene with OpenGL 3.3 core through glad. Needs a context that is already current; never
+// sees the window system (GLFW, OSMesa): whoever made the context hands over its loader.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+
+#include "phonglab/core/image.h"
+#include "phonglab/core/scene.h"
+
+namespace phonglab::gl {
+
+using GlProc = void (*)();
+using GlLoader = GlProc (*)(const char* name);
+
+// A GL failure a user can act on: a missing GL 3.3, a shader's info log, a size beyond the limits.
+class GlError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class Renderer {
+public:
+    // Loads GL through `loader`, checks for 3.3 core, compiles and links every program (a failure
+    // throws GlError with the info log) and uploads the light marker once.
+    explicit Renderer(GlLoader loader);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Draws the scene into the bound framebuffer over (0, 0, width, height). Meshes are uploaded only
+    // when the object or the normal length changed since the last frame.
+    void draw(const Scene& scene, int width, int height);
+
+    // Waits until every command so far has finished (for timing frames).
+    void finish() const;
+
+    // The bound framebuffer's pixels, top row first.
+    Image read_pixels(int width, int height) const;
+
+    // How many times a mesh has been uploaded: a frame that changes nothing uploads nothing.
+    std::size_t mesh_uploads() const;
+
+    // GL_MAX_VIEWPORT_DIMS and GL_MAX_RENDERBUFFER_SIZE, the larger a target may be.
+    int max_target_size() const;
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace phonglab::gl

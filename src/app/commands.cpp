@@ -1,0 +1,91 @@
+#include "commands.h"
+
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+
+#include "phonglab/core/image_compare.h"
+#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/scene_json.h"
+#include "phonglab/headless/headless_renderer.h"
+
+namespace phonglab::app {
+namespace {
+
+Scene scene_of(const std::optional<std::string>& file) { return file ? load_scene(*file) : default_scene(); }
+
+}  // namespace
+
+std::optional<std::pair<int, int>> parse_size(const std::string& text) {
+    auto x = text.find('x');
+    if (x == std::string::npos) return std::nullopt;
+    int width = 0, height = 0;
+    const char* end = text.data() + text.size();
+    auto [w_end, w_error] = std::from_chars(text.data(), text.data() + x, width);
+    auto [h_end, h_error] = std::from_chars(text.data() + x + 1, end, height);
+    if (w_error != std::errc() || h_error != std::errc() || w_end != text.data() + x || h_end != end) return std::nullopt;
+    if (width < 1 || height < 1 || width > 16384 || height > 16384) return std::nullopt;
+    return std::pair{width, height};
+}
+
+int render_command(const RenderOptions& options) {
+    Scene scene;
+    try {
+        scene = scene_of(options.scene_file);
+    } catch (const SceneError& error) {
+        std::cerr << error.what() << "\n";
+        return kExitBadInput;
+    }
+    Image image;
+    try {
+        if (options.backend == "reference") {
+            image = render_reference(scene, options.width, options.height).image;
+        } else {
+            HeadlessRenderer renderer;
+            image = renderer.render(scene, options.width, options.height);
+        }
+        save_png(options.output, image);
+    } catch (const std::exception& error) {
+        std::cerr << "phonglab render: " << error.what() << "\n";
+        return kExitFailure;
+    }
+    std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the " << options.backend
+              << " backend at " << options.width << "x" << options.height << " to " << options.output << "\n";
+    return kExitOk;
+}
+
+int compare_command(const CompareOptions& options) {
+    Image a, b;
+    try {
+        a = load_png(options.a);
+        b = load_png(options.b);
+    } catch (const std::exception& error) {
+        std::cerr << "phonglab compare: " << error.what() << "\n";
+        return kExitBadInput;
+    }
+    if (a.width != b.width || a.height != b.height) {
+        std::cerr << "phonglab compare: " << options.a << " is " << a.width << "x" << a.height << " but " << options.b
+                  << " is " << b.width << "x" << b.height << "\n";
+        return kExitBadInput;
+    }
+    Comparison comparison = compare_images(a, b);
+    std::cout << describe(comparison);
+    if (options.heatmap) {
+        try {
+            save_png(*options.heatmap, difference_heatmap(a, b));
+        } catch (const std::exception& error) {
+            std::cerr << "phonglab compare: " << error.what() << "\n";
+            return kExitBadInput;
+        }
+        std::cout << "heat map: " << *options.heatmap << "\n";
+    }
+    std::cout << (comparison.matches() ? "match" : "differ") << "\n";
+    return comparison.matches() ? kExitOk : kExitFailure;
+}
+
+int print_default_scene_command() {
+    std::cout << scene_to_json(default_scene());
+    return kExitOk;
+}
+
+}  // namespace phonglab::app

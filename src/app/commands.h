@@ -1,0 +1,33 @@
+// phonglab's command-line subcommands; each returns the process exit status (0 ok, 1 failure, 2 bad input).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace phonglab::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+struct RenderOptions {
+    std::optional<std::string> scene_file;  // the default scene when empty
+    std::string backend = "gl";             // gl | reference
+    int width = 800;
+    int height = 800;
+    std::string output = "phonglab.png";
+};
+int render_command(const RenderOptions& options);
+
+struct CompareOptions {
+    std::string a, b;
+    std::optional<std::string> heatmap;
+};
+int compare_command(const CompareOptions& options);
+
+int print_default_scene_command();
+
+// "WxH" → width, height in [1, 16384]; nullopt for anything else.
+std::optional<std::pair<int, int>> parse_size(const std::string& text);
+
+}  // namespace phonglab::app

@@ -1,0 +1,56 @@
+// phonglab: the viewer, and the render / compare / scene subcommands (DESIGN.md "Command line").
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "viewer.h"
+
+int main(int argc, char** argv) {
+    using namespace phonglab::app;
+    CLI::App cli{"phonglab: Phong lighting on the lab's egg, with every GPU image checked against a CPU reference"};
+    cli.require_subcommand(0, 1);
+
+    ViewerOptions viewer;
+    cli.add_option("--scene", viewer.scene_file, "scene file (JSON) for the viewer")->check(CLI::ExistingFile);
+
+    RenderOptions render;
+    std::string size = "800x800";
+    CLI::App* render_cli = cli.add_subcommand("render", "render a scene to a PNG file without a window");
+    render_cli->add_option("--scene", render.scene_file, "scene file (JSON); the default scene when left out");
+    render_cli->add_option("--backend", render.backend, "gl (OSMesa), reference (CPU rasterizer)")
+        ->check(CLI::IsMember({"gl", "reference"}));
+    render_cli->add_option("--size", size, "WxH, e.g. 800x800");
+    render_cli->add_option("-o,--output", render.output, "the PNG to write");
+
+    CompareOptions compare;
+    CLI::App* compare_cli = cli.add_subcommand("compare", "check two renders of one scene against each other");
+    compare_cli->add_option("A", compare.a, "first PNG (e.g. the GPU render)")->required();
+    compare_cli->add_option("B", compare.b, "second PNG (e.g. the reference render)")->required();
+    compare_cli->add_option("--heatmap", compare.heatmap, "write a PNG of the differences");
+
+    bool print_default = false;
+    CLI::App* scene_cli = cli.add_subcommand("scene", "print a scene as JSON");
+    scene_cli->add_flag("--default", print_default, "the default scene")->required();
+
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        int status = cli.exit(error);
+        return status == 0 ? kExitOk : kExitBadInput;
+    }
+
+    if (*render_cli) {
+        auto parsed = parse_size(size);
+        if (!parsed) {
+            std::cerr << "phonglab render: --size " << size << ": expected WxH, each in [1, 16384]\n";
+            return kExitBadInput;
+        }
+        render.width = parsed->first;
+        render.height = parsed->second;
+        return render_command(render);
+    }
+    if (*compare_cli) return compare_command(compare);
+    if (*scene_cli) return print_default_scene_command();
+    return viewer_command(viewer);
+}

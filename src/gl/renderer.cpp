@@ -1,0 +1,275 @@
+#include "phonglab/gl/renderer.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <glad/gl.h>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/ext/matrix_transform.hpp>
+
+#include "phonglab/core/frame.h"
+#include "phonglab/core/lines.h"
+#include "shader_program.h"
+#include "shaders/lighting_glsl.h"
+#include "shaders/line_frag.h"
+#include "shaders/line_vert.h"
+#include "shaders/object_frag.h"
+#include "shaders/object_vert.h"
+
+namespace phonglab::gl {
+namespace {
+
+// Uniform locations of one lit-object program, looked up once after linking.
+struct ObjectUniforms {
+    struct Light {
+        GLint position, ambient, diffuse, specular, constant, linear, quadratic;
+    };
+    GLint model_view, normal_matrix, projection;
+    GLint material_ambient, material_diffuse, material_specular, material_shininess;
+    GLint light_count;
+    Light lights[kMaxLights];
+    GLint model, attenuation_distance, global_ambient;
+
+    explicit ObjectUniforms(GLuint program) {
+        auto at = [program](const std::string& name) { return uniform_location(program, name); };
+        model_view = at("model_view");
+        normal_matrix = at("normal_matrix");
+        projection = at("projection");
+        material_ambient = at("material.ambient");
+        material_diffuse = at("material.diffuse");
+        material_specular = at("material.specular");
+        material_shininess = at("material.shininess");
+        light_count = at("light_count");
+        for (int i = 0; i < kMaxLights; ++i) {
+            std::string light = "lights[" + std::to_string(i) + "].";
+            lights[i] = {at(light + "position"),          at(light + "ambient"),
+                         at(light + "diffuse"),           at(light + "specular"),
+                         at(light + "attenuation.constant"), at(light + "attenuation.linear"),
+                         at(light + "attenuation.quadratic")};
+        }
+        model = at("lighting.model");
+        attenuation_distance = at("lighting.attenuation_distance");
+        global_ambient = at("lighting.global_ambient");
+    }
+};
+
+struct ObjectProgram {
+    GLuint id = 0;
+    ObjectUniforms uniforms;
+    explicit ObjectProgram(GLuint program) : id(program), uniforms(program) {}
+};
+
+GLuint link_object_program(bool per_vertex) {
+    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0")};
+    return link_program(per_vertex ? "object, per vertex" : "object, per fragment",
+                        shader_source(defines, {lighting_glsl_source, object_vert_source}),
+                        shader_source(defines, {lighting_glsl_source, object_frag_source}));
+}
+
+void set_vec3(GLint location, glm::dvec3 v) { glUniform3fv(location, 1, glm::value_ptr(glm::vec3(v))); }
+
+// A vertex array with its buffers; the index buffer is optional (lines have none).
+struct GpuBuffers {
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    GLsizei count = 0;  // indices, or vertices when there is no index buffer
+
+    void create() {
+        glGenVertexArrays(1, &vao);
+        glGenBuffers(1, &vbo);
+        glGenBuffers(1, &ebo);
+    }
+    void destroy() {
+        glDeleteBuffers(1, &ebo);
+        glDeleteBuffers(1, &vbo);
+        glDeleteVertexArrays(1, &vao);
+    }
+};
+
+void upload_mesh(GpuBuffers& buffers, const Mesh& mesh) {
+    glBindVertexArray(buffers.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)), mesh.vertices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(kPositionLocation);
+    glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(kNormalLocation);
+    glVertexAttribPointer(kNormalLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, normal)));
+    buffers.count = static_cast<GLsizei>(mesh.indices.size());
+}
+
+void upload_lines(GpuBuffers& buffers, const std::vector<glm::vec3>& points) {
+    glBindVertexArray(buffers.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(glm::vec3)), points.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(kPositionLocation);
+    glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    buffers.count = static_cast<GLsizei>(points.size());
+}
+
+}  // namespace
+
+struct Renderer::State {
+    ObjectProgram per_fragment;
+    ObjectProgram per_vertex;
+    GLuint line_program = 0;
+    GLint line_mvp = -1, line_colour = -1;
+
+    GpuBuffers object, normal_lines, marker;
+    bool has_mesh = false;
+    ObjectSettings uploaded_object;
+    double uploaded_normal_length = -1.0;
+    Mesh mesh;  // kept for rebuilding the normal lines when only their length changes
+    std::size_t uploads = 0;
+
+    State() : per_fragment(link_object_program(false)), per_vertex(link_object_program(true)) {
+        line_program = link_program("lines", shader_source({}, {line_vert_source}), shader_source({}, {line_frag_source}));
+        line_mvp = uniform_location(line_program, "model_view_projection");
+        line_colour = uniform_location(line_program, "colour");
+        object.create();
+        normal_lines.create();
+        marker.create();
+        upload_lines(marker, wire_sphere_lines(kMarkerRadius, kMarkerSlices, kMarkerStacks));
+    }
+    ~State() {
+        marker.destroy();
+        normal_lines.destroy();
+        object.destroy();
+        glDeleteProgram(line_program);
+        glDeleteProgram(per_vertex.id);
+        glDeleteProgram(per_fragment.id);
+    }
+
+    // Rebuilds and uploads only what the scene changed since the last frame.
+    void update_meshes(const Scene& scene) {
+        bool mesh_changed = !has_mesh || !same_mesh(uploaded_object, scene.object);
+        if (mesh_changed) {
+            mesh = build_object_mesh(scene.object);
+            upload_mesh(object, mesh);
+            uploaded_object = scene.object;
+            has_mesh = true;
+            ++uploads;
+        }
+        if (scene.overlays.normals && (mesh_changed || uploaded_normal_length != scene.overlays.normal_length)) {
+            upload_lines(normal_lines, normal_lines_of(scene));
+            uploaded_normal_length = scene.overlays.normal_length;
+            ++uploads;
+        } else if (mesh_changed) {
+            uploaded_normal_length = -1.0;  // stale: rebuild when the lines are next shown
+        }
+    }
+
+    std::vector<glm::vec3> normal_lines_of(const Scene& scene) const {
+        return phonglab::normal_lines(mesh, static_cast<float>(scene.overlays.normal_length));
+    }
+
+    void draw_object(const Scene& scene, const FrameSetup& frame) {
+        const ObjectProgram& program = scene.lighting.shading == ShadingRate::vertex ? per_vertex : per_fragment;
+        const ObjectUniforms& u = program.uniforms;
+        glUseProgram(program.id);
+        glUniformMatrix4fv(u.model_view, 1, GL_FALSE, glm::value_ptr(glm::mat4(frame.view)));
+        glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(glm::mat3(glm::dmat3(frame.view))));
+        glUniformMatrix4fv(u.projection, 1, GL_FALSE, glm::value_ptr(glm::mat4(frame.projection)));
+        const Material& m = scene.material;
+        set_vec3(u.material_ambient, m.ambient);
+        set_vec3(u.material_diffuse, m.diffuse);
+        set_vec3(u.material_specular, m.specular);
+        glUniform1f(u.material_shininess, static_cast<float>(m.shininess));
+        glUniform1i(u.light_count, static_cast<GLint>(frame.lights.size()));
+        for (std::size_t i = 0; i < frame.lights.size(); ++i) {
+            const PointLight& light = frame.lights[i];
+            const ObjectUniforms::Light& at = u.lights[i];
+            set_vec3(at.position, light.position);
+            set_vec3(at.ambient, light.ambient);
+            set_vec3(at.diffuse, light.diffuse);
+            set_vec3(at.specular, light.specular);
+            glUniform1f(at.constant, static_cast<float>(light.attenuation.constant));
+            glUniform1f(at.linear, static_cast<float>(light.attenuation.linear));
+            glUniform1f(at.quadratic, static_cast<float>(light.attenuation.quadratic));
+        }
+        const LightingModelSettings& settings = scene.lighting.model;
+        glUniform1i(u.model, settings.model == LightingModel::phong ? 0 : 1);
+        glUniform1i(u.attenuation_distance, settings.attenuation_distance == AttenuationDistance::light ? 0 : 1);
+        set_vec3(u.global_ambient, settings.global_ambient);
+
+        glEnable(GL_CULL_FACE);  // the meshes are wound counter-clockwise seen from outside
+        glBindVertexArray(object.vao);
+        glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_CULL_FACE);
+    }
+
+    void draw_lines(const GpuBuffers& lines, const glm::dmat4& model_view_projection, glm::dvec3 colour) {
+        glUniformMatrix4fv(line_mvp, 1, GL_FALSE, glm::value_ptr(glm::mat4(model_view_projection)));
+        set_vec3(line_colour, colour);
+        glBindVertexArray(lines.vao);
+        glDrawArrays(GL_LINES, 0, lines.count);
+    }
+};
+
+Renderer::Renderer(GlLoader loader) {
+    int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
+    if (version == 0) throw GlError("cannot load OpenGL: the context offers no usable GL entry points");
+    if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
+        const char* offered = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+        throw GlError(std::string("OpenGL 3.3 core is required; this context offers ") +
+                      (offered ? offered : "an unknown version"));
+    }
+    state_ = std::make_unique<State>();
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::draw(const Scene& scene, int width, int height) {
+    State& s = *state_;
+    s.update_meshes(scene);
+    FrameSetup frame = frame_setup(scene, width, height);
+
+    glViewport(0, 0, width, height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glm::vec3 background(scene.background);
+    glClearColor(background.x, background.y, background.z, 0.0f);  // alpha 0: not covered
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    s.draw_object(scene, frame);
+
+    glUseProgram(s.line_program);
+    glm::dmat4 view_projection = frame.projection * frame.view;
+    if (scene.overlays.normals) s.draw_lines(s.normal_lines, view_projection, kNormalLineColour);
+    if (scene.overlays.light_markers)
+        for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
+            s.draw_lines(s.marker, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
+                         frame.marker_colours[i]);
+    glBindVertexArray(0);
+}
+
+Image Renderer::read_pixels(int width, int height) const {
+    Image image(width, height);
+    std::vector<std::uint8_t> bottom_up(image.rgba.size());
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+    std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y)  // GL's rows run bottom to top; images run top to bottom
+        std::copy_n(bottom_up.data() + (height - 1 - y) * row, row, image.rgba.data() + y * row);
+    return image;
+}
+
+void Renderer::finish() const { glFinish(); }
+
+std::size_t Renderer::mesh_uploads() const { return state_->uploads; }
+
+int Renderer::max_target_size() const {
+    GLint viewport[2] = {0, 0}, renderbuffer = 0;
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+    return std::min({viewport[0], viewport[1], renderbuffer});
+}
+
+}  // namespace phonglab::gl

@@ -1,0 +1,23 @@
+// Compiling and linking GLSL programs with their info logs; the sources come from shaders/, embedded.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glad/gl.h>
+
+namespace phonglab::gl {
+
+// Attribute locations, named once here and handed to every shader as #defines.
+inline constexpr GLuint kPositionLocation = 0;
+inline constexpr GLuint kNormalLocation = 1;
+
+// "#version 330 core", the attribute locations and `defines`, then each part in order.
+std::string shader_source(const std::vector<std::string>& defines, const std::vector<const char*>& parts);
+
+// Throws GlError with the stage, `name` and the info log when compiling or linking fails.
+GLuint link_program(const char* name, const std::string& vertex_source, const std::string& fragment_source);
+
+GLint uniform_location(GLuint program, const std::string& name);  // -1 when GL optimised it away
+
+}  // namespace phonglab::gl

@@ -1,0 +1,128 @@
+// The GPU image (OSMesa, llvmpipe) against the CPU reference, over DESIGN.md's matrix of scenes,
+// and proof that the check fails when the image is wrong.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "gpu_test_support.h"
+#include "phonglab/core/frame.h"
+#include "phonglab/core/reference_renderer.h"
+
+namespace phonglab {
+namespace {
+
+struct Variant {
+    Shape shape = Shape::egg;
+    LightingModel model = LightingModel::phong;
+    ShadingRate rate = ShadingRate::fragment;
+    NormalMode normals = NormalMode::fixed;
+    bool overlays = false;
+    int lights = 2;
+    int width = 256, height = 256;
+};
+
+std::string name_of(const Variant& v) {
+    return std::string(v.shape == Shape::egg ? "egg" : "sphere") + "-" +
+           (v.model == LightingModel::phong ? "phong" : "fixed-function") + "-" +
+           (v.rate == ShadingRate::fragment ? "fragment" : "vertex") + "-" +
+           (v.shape == Shape::egg ? (v.normals == NormalMode::fixed ? "fixed-" : "raw-") : "") +
+           (v.overlays ? "overlays-" : "plain-") + std::to_string(v.lights) + "lights-" + std::to_string(v.width) + "x" +
+           std::to_string(v.height);
+}
+
+// Eight lights of different colours spread around the egg; together they exceed 1 and clamp.
+std::vector<SceneLight> ring_of_lights(int count) {
+    const glm::dvec3 palette[] = {{1, 0.2, 0.2}, {0.2, 1, 0.2}, {0.2, 0.2, 1}, {1, 1, 0.2},
+                                  {1, 0.2, 1},   {0.2, 1, 1},   {1, 0.6, 0.2}, {0.6, 0.2, 1}};
+    std::vector<SceneLight> lights;
+    for (int i = 0; i < count; ++i) {
+        SceneLight light = default_scene().lights[0];
+        light.ambient = 0.05 * palette[i];
+        light.diffuse = 0.6 * palette[i];
+        light.orbit = {9.0 + i % 3, 20.0 + 45.0 * i, i % 2 ? 35.0 : -25.0};
+        lights.push_back(light);
+    }
+    return lights;
+}
+
+Scene scene_of(const Variant& v) {
+    Scene scene = default_scene();
+    scene.object.shape = v.shape;
+    scene.object.normals = v.normals;
+    scene.lighting.model.model = v.model;
+    scene.lighting.shading = v.rate;
+    scene.overlays.normals = v.overlays;
+    scene.overlays.light_markers = v.overlays;
+    if (v.lights == 1) scene.lights.resize(1);
+    if (v.lights == 8) scene.lights = ring_of_lights(8);
+    return scene;
+}
+
+std::vector<Variant> matrix(Shape shape, LightingModel model) {
+    std::vector<Variant> variants;
+    for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex})
+        for (NormalMode normals : {NormalMode::fixed, NormalMode::raw}) {
+            if (shape == Shape::sphere && normals == NormalMode::raw) continue;  // the sphere has one kind
+            for (bool overlays : {false, true})
+                for (int lights : {1, 2, 8})
+                    for (auto [w, h] : {std::pair{256, 256}, std::pair{301, 199}})
+                        variants.push_back({shape, model, rate, normals, overlays, lights, w, h});
+        }
+    return variants;
+}
+
+void check_matrix(Shape shape, LightingModel model) {
+    for (const Variant& v : matrix(shape, model)) {
+        Scene scene = scene_of(v);
+        Image gpu = test::headless().render(scene, v.width, v.height);
+        Image reference = render_reference(scene, v.width, v.height).image;
+        test::MatchResult result = test::check_against(name_of(v), gpu, reference);
+        INFO(name_of(v) << "\n" << result.report);
+        CHECK(result.comparison.matches());
+    }
+}
+
+}  // namespace
+
+TEST_CASE("GPU matches the reference: egg, phong", "[gpu]") { check_matrix(Shape::egg, LightingModel::phong); }
+TEST_CASE("GPU matches the reference: egg, fixed-function", "[gpu]") {
+    check_matrix(Shape::egg, LightingModel::fixed_function);
+}
+TEST_CASE("GPU matches the reference: sphere, phong", "[gpu]") { check_matrix(Shape::sphere, LightingModel::phong); }
+TEST_CASE("GPU matches the reference: sphere, fixed-function", "[gpu]") {
+    check_matrix(Shape::sphere, LightingModel::fixed_function);
+}
+
+// Each wrong image must be reported as different: otherwise the checks above prove nothing.
+TEST_CASE("the image check fails for a wrong image", "[gpu]") {
+    Scene scene = default_scene();
+    const int w = 256, h = 256;
+    Image reference = render_reference(scene, w, h).image;
+
+    SECTION("a light moved 2 degrees") {
+        Scene moved = scene;
+        moved.lights[0].orbit.theta_deg += 2.0;
+        CHECK_FALSE(test::check_against("wrong-light-moved", test::headless().render(moved, w, h), reference)
+                        .comparison.matches());
+    }
+    SECTION("shininess 20 -> 24") {
+        Scene shinier = scene;
+        shinier.material.shininess = 24.0;
+        CHECK_FALSE(test::check_against("wrong-shininess", test::headless().render(shinier, w, h), reference)
+                        .comparison.matches());
+    }
+    SECTION("one normal flipped") {
+        Mesh mesh = build_object_mesh(scene.object);
+        // The vertex that faces the camera most squarely: certainly visible and lit.
+        std::size_t facing = 0;
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+            if (mesh.vertices[i].normal.z > mesh.vertices[facing].normal.z) facing = i;
+        mesh.vertices[facing].normal = -mesh.vertices[facing].normal;
+        Image flipped_reference = render_reference(scene, mesh, w, h).image;
+        CHECK_FALSE(test::check_against("wrong-normal-flipped", test::headless().render(scene, w, h), flipped_reference)
+                        .comparison.matches());
+    }
+}
+
+}  // namespace phonglab

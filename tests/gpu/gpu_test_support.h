@@ -1,0 +1,26 @@
+// Shared by the [gpu] tests: one OSMesa renderer per process, and the image check that writes
+// both images and the heat map under the build folder when it fails.
+#pragma once
+
+#include <string>
+
+#include "phonglab/core/image_compare.h"
+#include "phonglab/core/scene.h"
+#include "phonglab/headless/headless_renderer.h"
+
+namespace phonglab::test {
+
+HeadlessRenderer& headless();
+
+struct MatchResult {
+    Comparison comparison;
+    std::string report;  // describe() plus, on failure, where the images were written
+};
+
+// Renders `scene` with the GPU and compares it with `reference` (alpha = coverage). On a mismatch
+// writes <name>-gpu.png, <name>-reference.png and <name>-heatmap.png under the failures folder.
+MatchResult check_against(const std::string& name, const Image& gpu, const Image& reference);
+
+std::string failures_dir();
+
+}  // namespace phonglab::test
