@@ -1,1 +1,81 @@
-// placeholder until implemented
+// The two lighting models of DESIGN.md in eye space (eye at the origin); shaders/lighting.glsl is the
+// same code in GLSL, function for function, so that the two can be read side by side.
+#include "phonglab/core/lighting.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace phonglab {
+
+glm::dvec3 safe_normalize(glm::dvec3 v) {
+    // Divide by the largest component first: |v|² would underflow for tiny v and overflow for huge v.
+    double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(largest > 0.0)) return glm::dvec3(0.0);
+    v /= largest;
+    return v / glm::length(v);
+}
+
+double attenuation_factor(const Attenuation& attenuation, double d) {
+    double denominator = attenuation.constant + attenuation.linear * d + attenuation.quadratic * d * d;
+    // Below the smallest normal double, 1 / denominator would overflow to infinity.
+    return std::abs(denominator) >= std::numeric_limits<double>::min() ? 1.0 / denominator : 0.0;
+}
+
+double specular_power(double x, double n) { return n == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : std::pow(x, n)); }
+
+glm::dvec3 phong_light(const Material& material, const PointLight& light, glm::dvec3 position,
+                       glm::dvec3 normal, AttenuationDistance distance_to) {
+    glm::dvec3 light_dir = safe_normalize(light.position - position);  // zero when the light is at the point
+    glm::dvec3 view_dir = safe_normalize(-position);
+    double distance = distance_to == AttenuationDistance::viewer ? glm::length(position)
+                                                                  : glm::length(light.position - position);
+    double attenuation = attenuation_factor(light.attenuation, distance);
+    // ambient
+    glm::dvec3 ambient = material.ambient * light.ambient;
+    // diffuse
+    double n_dot_l = glm::dot(normal, light_dir);
+    glm::dvec3 diffuse = material.diffuse * light.diffuse * std::max(n_dot_l, 0.0);
+    // specular: s = 0 on the unlit side, tested before the power so that shininess 0 (x⁰ = 1) stays dark there
+    glm::dvec3 reflect_dir = 2.0 * n_dot_l * normal - light_dir;
+    double spec = n_dot_l > 0.0 ? specular_power(glm::dot(reflect_dir, view_dir), material.shininess) : 0.0;
+    glm::dvec3 specular = material.specular * light.specular * spec;
+    return ambient + (diffuse + specular) * attenuation;
+}
+
+glm::dvec3 fixed_function_light(const Material& material, const PointLight& light, glm::dvec3 position,
+                                glm::dvec3 normal) {
+    glm::dvec3 light_dir = safe_normalize(light.position - position);
+    glm::dvec3 halfway_dir = safe_normalize(light_dir + glm::dvec3(0.0, 0.0, 1.0));  // infinite viewer
+    double distance = glm::length(light.position - position);
+    double attenuation = attenuation_factor(light.attenuation, distance);
+    // ambient
+    glm::dvec3 ambient = material.ambient * light.ambient;
+    // diffuse
+    double n_dot_l = glm::dot(normal, light_dir);
+    glm::dvec3 diffuse = material.diffuse * light.diffuse * std::max(n_dot_l, 0.0);
+    // specular: f = 0 on the unlit side, and no highlight where L + (0, 0, 1) = 0 leaves H undefined
+    bool has_halfway = halfway_dir != glm::dvec3(0.0);
+    double spec = n_dot_l > 0.0 && has_halfway
+                      ? specular_power(glm::dot(normal, halfway_dir), material.shininess)
+                      : 0.0;
+    glm::dvec3 specular = material.specular * light.specular * spec;
+    return attenuation * (ambient + diffuse + specular);
+}
+
+glm::dvec3 shade(const Material& material, std::span<const PointLight> lights,
+                 const LightingModelSettings& settings, glm::dvec3 position, glm::dvec3 normal) {
+    glm::dvec3 unit_normal = safe_normalize(normal);  // interpolated normals are not unit; zero stays zero
+    bool fixed_function = settings.model == LightingModel::fixed_function;
+    glm::dvec3 color = fixed_function ? material.ambient * settings.global_ambient : glm::dvec3(0.0);
+    for (const PointLight& light : lights)
+        color += fixed_function
+                     ? fixed_function_light(material, light, position, unit_normal)
+                     : phong_light(material, light, position, unit_normal, settings.attenuation_distance);
+    return glm::clamp(color, 0.0, 1.0);
+}
+
+}  // namespace phonglab

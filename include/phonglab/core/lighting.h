@@ -45,7 +45,8 @@ inline constexpr double kMaxFixedFunctionShininess = 128.0;  // GL's limit for G
 // v / |v|, or the zero vector for the zero vector (GLSL's normalize is undefined there).
 glm::dvec3 safe_normalize(glm::dvec3 v);
 
-// 1 / (a + b·d + c·d²); 0 where the denominator is 0 (a light with no constant term, at d = 0).
+// 1 / (a + b·d + c·d²); 0 where the denominator is 0 (a light with no constant term, at d = 0),
+// or so close to 0 that its inverse would overflow.
 double attenuation_factor(const Attenuation& attenuation, double d);
 
 // max(x, 0)ⁿ with 0⁰ = 1, never calling pow(0, 0).

@@ -1,0 +1,80 @@
+// The lighting equations of DESIGN.md in GLSL 330 core: the twin of src/core/lighting.cpp, function for
+// function, in eye space (eye at the origin). No #version line: the renderer prepends it and its defines.
+
+struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };
+struct Attenuation { float constant; float linear; float quadratic; };
+struct PointLight { vec3 position; vec3 ambient; vec3 diffuse; vec3 specular; Attenuation attenuation; };
+
+const int MAX_LIGHTS = 8;
+const int LIGHTING_MODEL_PHONG = 0;
+const int LIGHTING_MODEL_FIXED_FUNCTION = 1;
+const int ATTENUATION_DISTANCE_LIGHT = 0;
+const int ATTENUATION_DISTANCE_VIEWER = 1;
+
+struct LightingModelSettings { int model; int attenuation_distance; vec3 global_ambient; };
+
+vec3 safe_normalize(vec3 v) {
+    // Divide by the largest component first: |v|² would underflow for tiny v and overflow for huge v.
+    float largest = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (!(largest > 0.0)) return vec3(0.0);
+    v /= largest;
+    return v / length(v);
+}
+
+float attenuation_factor(Attenuation attenuation, float d) {
+    float denominator = attenuation.constant + attenuation.linear * d + attenuation.quadratic * d * d;
+    // Below the smallest normal float, 1 / denominator would overflow to infinity.
+    return abs(denominator) >= 1.17549435e-38 ? 1.0 / denominator : 0.0;
+}
+
+// pow(x, y) is undefined for x < 0, and for x = 0 with y <= 0: never call it so.
+float specular_power(float x, float n) { return n == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : pow(x, n)); }
+
+vec3 phong_light(Material material, PointLight light, vec3 position, vec3 normal, int distance_to) {
+    vec3 light_dir = safe_normalize(light.position - position);  // zero when the light is at the point
+    vec3 view_dir = safe_normalize(-position);
+    float distance = distance_to == ATTENUATION_DISTANCE_VIEWER ? length(position)
+                                                                : length(light.position - position);
+    float attenuation = attenuation_factor(light.attenuation, distance);
+    // ambient
+    vec3 ambient = material.ambient * light.ambient;
+    // diffuse
+    float n_dot_l = dot(normal, light_dir);
+    vec3 diffuse = material.diffuse * light.diffuse * max(n_dot_l, 0.0);
+    // specular: s = 0 on the unlit side, tested before the power so that shininess 0 (x⁰ = 1) stays dark there
+    vec3 reflect_dir = 2.0 * n_dot_l * normal - light_dir;
+    float spec = n_dot_l > 0.0 ? specular_power(dot(reflect_dir, view_dir), material.shininess) : 0.0;
+    vec3 specular = material.specular * light.specular * spec;
+    return ambient + (diffuse + specular) * attenuation;
+}
+
+vec3 fixed_function_light(Material material, PointLight light, vec3 position, vec3 normal) {
+    vec3 light_dir = safe_normalize(light.position - position);
+    vec3 halfway_dir = safe_normalize(light_dir + vec3(0.0, 0.0, 1.0));  // infinite viewer
+    float distance = length(light.position - position);
+    float attenuation = attenuation_factor(light.attenuation, distance);
+    // ambient
+    vec3 ambient = material.ambient * light.ambient;
+    // diffuse
+    float n_dot_l = dot(normal, light_dir);
+    vec3 diffuse = material.diffuse * light.diffuse * max(n_dot_l, 0.0);
+    // specular: f = 0 on the unlit side, and no highlight where L + (0, 0, 1) = 0 leaves H undefined
+    bool has_halfway = halfway_dir != vec3(0.0);
+    float spec = n_dot_l > 0.0 && has_halfway
+                     ? specular_power(dot(normal, halfway_dir), material.shininess)
+                     : 0.0;
+    vec3 specular = material.specular * light.specular * spec;
+    return attenuation * (ambient + diffuse + specular);
+}
+
+vec3 shade(Material material, PointLight lights[MAX_LIGHTS], int light_count, LightingModelSettings settings,
+           vec3 position, vec3 normal) {
+    vec3 unit_normal = safe_normalize(normal);  // interpolated normals are not unit; zero stays zero
+    bool fixed_function = settings.model == LIGHTING_MODEL_FIXED_FUNCTION;
+    vec3 color = fixed_function ? material.ambient * settings.global_ambient : vec3(0.0);
+    for (int i = 0; i < min(light_count, MAX_LIGHTS); ++i)  // never index past the array
+        color += fixed_function
+                     ? fixed_function_light(material, lights[i], position, unit_normal)
+                     : phong_light(material, lights[i], position, unit_normal, settings.attenuation_distance);
+    return clamp(color, 0.0, 1.0);
+}
