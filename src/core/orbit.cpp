@@ -6,11 +6,14 @@
 namespace phonglab {
 
 CosSinDeg cos_sin_deg(double degrees) {
-    // Reduce to the nearest multiple of 90° first, so that 90°, 180°, … give exact 0 and ±1.
-    double quarter_turns = std::round(degrees / 90.0);
-    double rest = (degrees - 90.0 * quarter_turns) * (std::numbers::pi / 180.0);
+    // Wrap first (exactly), then reduce to the nearest multiple of 90°: 90°, 180°, … give exact 0 and ±1,
+    // and the remainder, at most 45°, is exact too (Sterbenz).
+    double wrapped = wrap_degrees(degrees);
+    if (std::isnan(wrapped)) return {wrapped, wrapped};  // ±∞ or NaN: casting it to int would be undefined
+    double quarter_turns = std::round(wrapped / 90.0);  // −2 … 2
+    double rest = (wrapped - 90.0 * quarter_turns) * (std::numbers::pi / 180.0);
     double c = std::cos(rest), s = std::sin(rest);
-    switch (static_cast<long long>(std::fmod(quarter_turns, 4.0) + 4.0) % 4) {
+    switch ((static_cast<int>(quarter_turns) + 4) % 4) {
         case 0: return {c, s};
         case 1: return {-s, c};
         case 2: return {-c, -s};
@@ -19,10 +22,12 @@ CosSinDeg cos_sin_deg(double degrees) {
 }
 
 double wrap_degrees(double degrees) {
-    double wrapped = std::fmod(degrees + 180.0, 360.0);  // exact: fmod never rounds
-    if (wrapped < 0.0) wrapped += 360.0;
-    wrapped -= 180.0;
-    return wrapped >= 180.0 ? wrapped - 360.0 : wrapped;
+    if (degrees >= -180.0 && degrees < 180.0) return degrees;  // keep every bit: adding 180 would round
+    double wrapped = std::fmod(degrees, 360.0);  // exact, in (−360, 360); NaN for ±∞ and NaN
+    // Both corrections are exact (Sterbenz: 180 ≤ |wrapped| < 360).
+    if (wrapped < -180.0) return wrapped + 360.0;
+    if (wrapped >= 180.0) return wrapped - 360.0;
+    return wrapped;
 }
 
 glm::dvec3 orbit_offset(const Orbit& orbit) {
