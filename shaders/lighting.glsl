@@ -41,7 +41,7 @@ vec3 phong_light(Material material, PointLight light, vec3 position, vec3 normal
     // diffuse
     float n_dot_l = dot(normal, light_dir);
     vec3 diffuse = material.diffuse * light.diffuse * max(n_dot_l, 0.0);
-    // specular: s = 0 on the unlit side, tested before the power so that shininess 0 (x⁰ = 1) stays dark there
+    // specular: s = 0 on the unlit side, tested before the power: shininess 0 (x⁰ = 1) stays dark there
     vec3 reflect_dir = 2.0 * n_dot_l * normal - light_dir;
     float spec = n_dot_l > 0.0 ? specular_power(dot(reflect_dir, view_dir), material.shininess) : 0.0;
     vec3 specular = material.specular * light.specular * spec;

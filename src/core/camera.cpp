@@ -1,6 +1,8 @@
+// The look-at view, the perspective projection, their degenerate cases, and lab 4's orbit camera.
 #include "phonglab/core/camera.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
@@ -8,7 +10,17 @@
 
 namespace phonglab {
 
-glm::dmat4 view_matrix(const Camera& camera) { return glm::lookAt(camera.eye, camera.target, camera.up); }
+namespace {
+
+bool all_finite(glm::dvec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace
+
+glm::dmat4 view_matrix(const Camera& camera) {
+    return glm::lookAt(camera.eye, camera.target, camera.up);
+}
 
 glm::dmat4 projection_matrix(const Camera& camera, int framebuffer_width, int framebuffer_height) {
     double aspect = framebuffer_width > 0 && framebuffer_height > 0
@@ -20,6 +32,10 @@ glm::dmat4 projection_matrix(const Camera& camera, int framebuffer_width, int fr
 const char* camera_problem(const Camera& camera) {
     glm::dvec3 view = camera.target - camera.eye;
     double view_length = glm::length(view), up_length = glm::length(camera.up);
+    // An infinite far plane or eye would pass the tests below and still give NaN in the matrices.
+    if (!all_finite(camera.eye) || !all_finite(camera.target) || !all_finite(camera.up) ||
+        !std::isfinite(view_length) || !std::isfinite(camera.far))
+        return "eye, target, up and far must be finite";
     if (!(view_length > 0.0)) return "the eye is on the target";
     if (!(up_length > 0.0)) return "up is the zero vector";
     // sin of the angle between up and the view direction; below 1e-9 lookAt loses all precision.
@@ -43,14 +59,16 @@ Camera orbit_camera(const Camera& lens, const Orbit& orbit) {
 }
 
 Orbit camera_orbit(const Camera& camera) {
-    Orbit orbit = orbit_from_offset(camera.eye - camera.target);
-    glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
-    glm::dvec3 true_up = camera.up - glm::dot(camera.up, forward) * forward;
-    if (true_up.y < 0.0) {  // an upside-down camera: the same eye seen from beyond the pole
-        orbit.theta_deg = wrap_degrees(orbit.theta_deg + 180.0);
-        orbit.phi_deg = wrap_degrees(180.0 - orbit.phi_deg);
-    }
-    return orbit;
+    glm::dvec3 offset = camera.eye - camera.target;
+    // forward × up is (sin θ, 0, −cos θ) times a positive factor for an orbit camera at every φ,
+    // the poles included, where the offset alone has lost θ.
+    glm::dvec3 right = glm::cross(-offset, camera.up);
+    double theta = std::atan2(right.x, -right.z);
+    // The offset along (cos θ, 0, sin θ) is R cos φ with its sign: negative beyond the pole.
+    double horizontal = offset.x * std::cos(theta) + offset.z * std::sin(theta);
+    constexpr double kDegrees = 180.0 / std::numbers::pi;
+    return {glm::length(offset), wrap_degrees(theta * kDegrees),
+            wrap_degrees(std::atan2(offset.y, horizontal) * kDegrees)};
 }
 
 }  // namespace phonglab

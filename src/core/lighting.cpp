@@ -25,21 +25,23 @@ double attenuation_factor(const Attenuation& attenuation, double d) {
     return std::abs(denominator) >= std::numeric_limits<double>::min() ? 1.0 / denominator : 0.0;
 }
 
-double specular_power(double x, double n) { return n == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : std::pow(x, n)); }
+double specular_power(double x, double n) {
+    return n == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : std::pow(x, n));
+}
 
 glm::dvec3 phong_light(const Material& material, const PointLight& light, glm::dvec3 position,
                        glm::dvec3 normal, AttenuationDistance distance_to) {
     glm::dvec3 light_dir = safe_normalize(light.position - position);  // zero when the light is at the point
     glm::dvec3 view_dir = safe_normalize(-position);
     double distance = distance_to == AttenuationDistance::viewer ? glm::length(position)
-                                                                  : glm::length(light.position - position);
+                                                                 : glm::length(light.position - position);
     double attenuation = attenuation_factor(light.attenuation, distance);
     // ambient
     glm::dvec3 ambient = material.ambient * light.ambient;
     // diffuse
     double n_dot_l = glm::dot(normal, light_dir);
     glm::dvec3 diffuse = material.diffuse * light.diffuse * std::max(n_dot_l, 0.0);
-    // specular: s = 0 on the unlit side, tested before the power so that shininess 0 (x⁰ = 1) stays dark there
+    // specular: s = 0 on the unlit side, tested before the power: shininess 0 (x⁰ = 1) stays dark there
     glm::dvec3 reflect_dir = 2.0 * n_dot_l * normal - light_dir;
     double spec = n_dot_l > 0.0 ? specular_power(glm::dot(reflect_dir, view_dir), material.shininess) : 0.0;
     glm::dvec3 specular = material.specular * light.specular * spec;

@@ -1,3 +1,4 @@
+// Orbit angles in degrees: exact quarter turns, exact wrapping, and the lab's mouse drag.
 #include "phonglab/core/orbit.h"
 
 #include <cmath>
@@ -10,14 +11,18 @@ CosSinDeg cos_sin_deg(double degrees) {
     // and the remainder, at most 45°, is exact too (Sterbenz).
     double wrapped = wrap_degrees(degrees);
     if (std::isnan(wrapped)) return {wrapped, wrapped};  // ±∞ or NaN: casting it to int would be undefined
-    double quarter_turns = std::round(wrapped / 90.0);  // −2 … 2
+    double quarter_turns = std::round(wrapped / 90.0);   // −2 … 2
     double rest = (wrapped - 90.0 * quarter_turns) * (std::numbers::pi / 180.0);
     double c = std::cos(rest), s = std::sin(rest);
     switch ((static_cast<int>(quarter_turns) + 4) % 4) {
-        case 0: return {c, s};
-        case 1: return {-s, c};
-        case 2: return {-c, -s};
-        default: return {s, -c};
+        case 0:
+            return {c, s};
+        case 1:
+            return {-s, c};
+        case 2:
+            return {-c, -s};
+        default:
+            return {s, -c};
     }
 }
 
@@ -50,6 +55,8 @@ Orbit orbit_dragged(Orbit orbit, double dx_pixels, double dy_pixels, double pix2
     return orbit;
 }
 
-double pix2angle_deg(int window_width) { return window_width > 0 ? 360.0 / window_width : 0.0; }
+double pix2angle_deg(int window_width) {
+    return window_width > 0 ? 360.0 / window_width : 0.0;
+}
 
 }  // namespace phonglab

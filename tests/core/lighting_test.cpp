@@ -21,7 +21,9 @@ bool near(glm::dvec3 a, glm::dvec3 b, double tolerance = kTolerance) {
            std::abs(a.z - b.z) <= tolerance;
 }
 
-bool finite(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::dvec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 bool in_unit_range(glm::dvec3 v) {
     return v.x >= 0.0 && v.x <= 1.0 && v.y >= 0.0 && v.y <= 1.0 && v.z >= 0.0 && v.z <= 1.0;
@@ -128,8 +130,8 @@ TEST_CASE("fixed-function: each term by hand", "[lighting]") {
         CHECK(near(fixed_function_light(m, light, kPoint, kNormal), {0.225, 0.1125, 0.0}));
     }
     SECTION("global ambient ka·Ga plus the light, through shade()") {
-        // ka·Ga = (0.5, 0.25, 1)·0.2 = (0.1, 0.05, 0.2); plus the three terms above:
-        // (0.1 + 0.05 + 0.32 + 0.225, 0.05 + 0.05 + 0.16 + 0.1125, 0.2 + 0.05 + 0.08 + 0) = (0.695, 0.3725, 0.33)
+        // ka·Ga = (0.5, 0.25, 1)·0.2 = (0.1, 0.05, 0.2); plus the three terms above, channel by channel:
+        // 0.1 + 0.05 + 0.32 + 0.225 = 0.695, 0.05 + 0.05 + 0.16 + 0.1125 = 0.3725, 0.2 + 0.05 + 0.08 = 0.33
         Material m = material_of({0.5, 0.25, 1.0}, {1.0, 0.5, 0.25}, {1.0, 0.5, 0.0}, 2.0);
         std::vector<PointLight> lights{light};
         CHECK(near(shade(m, lights, settings_of(LightingModel::fixed_function), kPoint, kNormal),
@@ -157,11 +159,12 @@ TEST_CASE("attenuation distance: viewer uses the distance to the eye", "[lightin
     CHECK(near(phong_light(m, light, point, kNormal, AttenuationDistance::light), glm::dvec3(0.4)));
     CHECK(near(phong_light(m, light, point, kNormal, AttenuationDistance::viewer), glm::dvec3(0.2)));
     std::vector<PointLight> lights{light};
-    CHECK(near(shade(m, lights, settings_of(LightingModel::phong, AttenuationDistance::viewer), point, kNormal),
-               glm::dvec3(0.2)));
+    CHECK(
+        near(shade(m, lights, settings_of(LightingModel::phong, AttenuationDistance::viewer), point, kNormal),
+             glm::dvec3(0.2)));
     // fixed-function always attenuates by the distance to the light, whatever the setting says.
-    CHECK(near(shade(m, lights, settings_of(LightingModel::fixed_function, AttenuationDistance::viewer), point,
-                     kNormal),
+    CHECK(near(shade(m, lights, settings_of(LightingModel::fixed_function, AttenuationDistance::viewer),
+                     point, kNormal),
                glm::dvec3(0.4)));  // ka = 0, so no global ambient
 }
 
@@ -177,7 +180,8 @@ TEST_CASE("no highlight where N·L <= 0, even with shininess 0", "[lighting]") {
         // Phong, N·L < 0 yet R·V > 0: N = (0.6, 0, −0.8), light at the eye (L = V = (0, 0, 1)):
         // N·L = −0.8, R·V = 2(N·L)(N·V) − L·V = 2·0.64 − 1 = 0.28 > 0; s = 0 must remove it.
         PointLight at_eye = light_at(glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(1.0), glm::dvec3(1.0));
-        CHECK(phong_light(m, at_eye, kPoint, {0.6, 0.0, -0.8}, AttenuationDistance::light) == glm::dvec3(0.0));
+        CHECK(phong_light(m, at_eye, kPoint, {0.6, 0.0, -0.8}, AttenuationDistance::light) ==
+              glm::dvec3(0.0));
         // Fixed-function, N·L < 0 yet N·H > 0: L = (1, 0, 0), N = (−0.6, 0, 0.8): N·L = −0.6,
         // H = (1, 0, 1)/√2, N·H = 0.2/√2 > 0; f = 0 must remove it.
         CHECK(fixed_function_light(m, grazing, kPoint, {-0.6, 0.0, 0.8}) == glm::dvec3(0.0));
@@ -192,8 +196,10 @@ TEST_CASE("shininess 0: no NaN, 0⁰ = 1 on the lit side", "[lighting]") {
     CHECK(near(fixed_function_light(m, light, kPoint, kNormal), {0.25, 0.125, 0.0625}));
     // N = (1, 0, 0), light at P + (5, 0, 5): L = (1, 0, 1)/√2, N·L > 0, R = (1, 0, −1)/√2, R·V < 0:
     // max(R·V, 0)⁰ = 0⁰ = 1, with attenuation 1 (a = 1 only).
-    PointLight beside = light_at({5.0, 0.0, 0.0}, glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(1.0), {1.0, 0.0, 0.0});
-    CHECK(near(phong_light(m, beside, kPoint, {1.0, 0.0, 0.0}, AttenuationDistance::light), {1.0, 0.5, 0.25}));
+    PointLight beside =
+        light_at({5.0, 0.0, 0.0}, glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(1.0), {1.0, 0.0, 0.0});
+    CHECK(
+        near(phong_light(m, beside, kPoint, {1.0, 0.0, 0.0}, AttenuationDistance::light), {1.0, 0.5, 0.25}));
 }
 
 TEST_CASE("shininess 128 and 10 000", "[lighting]") {
@@ -213,9 +219,11 @@ TEST_CASE("shininess 128 and 10 000", "[lighting]") {
         CHECK(near(phong_light(m, at_eye, kPoint, kNormal, AttenuationDistance::light), glm::dvec3(0.5)));
         CHECK(near(fixed_function_light(m, at_eye, kPoint, kNormal), glm::dvec3(0.5)));
     }
-    // 0.8¹⁰⁰⁰⁰ ≈ 10⁻⁹⁶⁹ underflows to exactly 0; (N·H)¹⁰⁰⁰⁰ = 0.9⁵⁰⁰⁰ = 1.631350185342827e-229 (python: 0.9**5000) does not.
+    // 0.8¹⁰⁰⁰⁰ ≈ 10⁻⁹⁶⁹ underflows to exactly 0; (N·H)¹⁰⁰⁰⁰ = 0.9⁵⁰⁰⁰ does not:
+    // 1.631350185342827e-229 (python: 0.9**5000).
     CHECK(phong_light(m, oblique, kPoint, kNormal, AttenuationDistance::light) == glm::dvec3(0.0));
-    CHECK(fixed_function_light(m, oblique, kPoint, kNormal).x == Approx(1.631350185342827e-229 / 2).epsilon(1e-9));
+    CHECK(fixed_function_light(m, oblique, kPoint, kNormal).x ==
+          Approx(1.631350185342827e-229 / 2).epsilon(1e-9));
 }
 
 TEST_CASE("light exactly at the point: d = 0, L = 0, no diffuse, no highlight", "[lighting]") {
@@ -230,7 +238,8 @@ TEST_CASE("light exactly at the point: d = 0, L = 0, no diffuse, no highlight", 
             CHECK(near(fixed_function_light(m, light, kPoint, kNormal), {0.1, 0.1, 0.1}));
         }
         SECTION("without a constant term: factor 0, and phong's ambient is not attenuated") {
-            PointLight light = light_at(kPoint, {0.2, 0.4, 0.1}, glm::dvec3(1.0), glm::dvec3(1.0), {0.0, 0.1, 0.02});
+            PointLight light =
+                light_at(kPoint, {0.2, 0.4, 0.1}, glm::dvec3(1.0), glm::dvec3(1.0), {0.0, 0.1, 0.02});
             CHECK(near(phong_light(m, light, kPoint, kNormal, AttenuationDistance::light), {0.1, 0.1, 0.1}));
             CHECK(fixed_function_light(m, light, kPoint, kNormal) == glm::dvec3(0.0));
         }
@@ -241,19 +250,21 @@ TEST_CASE("a light 10⁶ away", "[lighting]") {
     Material m = material_of(glm::dvec3(1.0), glm::dvec3(1.0), glm::dvec3(1.0), 20.0);
     // Straight above the point along N: d = 10⁶, L = R = V = N, so diffuse = specular = 1;
     // the default attenuation at 10⁶ is 1 / 1 000 050 001 (see attenuation_factor).
-    PointLight above = light_at({0.0, 0.0, 1e6 - 5.0}, glm::dvec3(0.1), glm::dvec3(1.0), glm::dvec3(1.0), Attenuation{});
+    PointLight above =
+        light_at({0.0, 0.0, 1e6 - 5.0}, glm::dvec3(0.1), glm::dvec3(1.0), glm::dvec3(1.0), Attenuation{});
     CHECK(phong_light(m, above, kPoint, kNormal, AttenuationDistance::light).x ==
           Approx(0.1 + 2.0 / 1000050001.0).epsilon(1e-15));
     // Diagonal, not attenuated: L = (1, 0, 1)/√2 to full precision, diffuse N·L = √½.
-    PointLight diagonal = light_at({1e6, 0.0, 1e6 - 5.0}, glm::dvec3(0.0), glm::dvec3(1.0), glm::dvec3(0.0),
-                                   {1.0, 0.0, 0.0});
+    PointLight diagonal =
+        light_at({1e6, 0.0, 1e6 - 5.0}, glm::dvec3(0.0), glm::dvec3(1.0), glm::dvec3(0.0), {1.0, 0.0, 0.0});
     CHECK(phong_light(m, diagonal, kPoint, kNormal, AttenuationDistance::light).x ==
           Approx(std::sqrt(0.5)).epsilon(1e-15));
     CHECK(fixed_function_light(m, diagonal, kPoint, kNormal).x == Approx(std::sqrt(0.5)).epsilon(1e-15));
 }
 
 TEST_CASE("L = −V: the light straight behind the point", "[lighting]") {
-    // Light at (0, 0, −10), P at (0, 0, −5): L = (0, 0, −1) = −V, d = 5 (factor 1/2); N = (0, 0, −1), N·L = 1.
+    // Light at (0, 0, −10), P at (0, 0, −5): L = (0, 0, −1) = −V, d = 5 (factor 1/2); N = (0, 0, −1), N·L
+    // = 1.
     glm::dvec3 away{0.0, 0.0, -1.0};
     PointLight behind = light_at({0.0, 0.0, -10.0}, glm::dvec3(0.2), glm::dvec3(0.8), glm::dvec3(1.0));
     Material m = material_of(glm::dvec3(1.0), glm::dvec3(1.0), glm::dvec3(1.0), 20.0);
@@ -268,9 +279,11 @@ TEST_CASE("L = −V: the light straight behind the point", "[lighting]") {
 }
 
 TEST_CASE("several lights summing above 1 clamp per channel", "[lighting]") {
-    // Three lights at the eye with no falloff: N·L = 1 each, diffuse (0.5, 0.3, 0.1) each, sum (1.5, 0.9, 0.3).
+    // Three lights at the eye with no falloff: N·L = 1 each, diffuse (0.5, 0.3, 0.1) each, sum (1.5, 0.9,
+    // 0.3).
     Material m = material_of(glm::dvec3(0.0), glm::dvec3(1.0), glm::dvec3(0.0), 20.0);
-    PointLight light = light_at(glm::dvec3(0.0), glm::dvec3(0.0), {0.5, 0.3, 0.1}, glm::dvec3(0.0), {1.0, 0.0, 0.0});
+    PointLight light =
+        light_at(glm::dvec3(0.0), glm::dvec3(0.0), {0.5, 0.3, 0.1}, glm::dvec3(0.0), {1.0, 0.0, 0.0});
     std::vector<PointLight> lights(3, light);
     CHECK(near(3.0 * phong_light(m, light, kPoint, kNormal, AttenuationDistance::light), {1.5, 0.9, 0.3}));
     for (LightingModel model : {LightingModel::phong, LightingModel::fixed_function}) {
@@ -279,8 +292,9 @@ TEST_CASE("several lights summing above 1 clamp per channel", "[lighting]") {
     }
 }
 
-TEST_CASE("shade renormalises the normal; the zero normal gives the ambient terms only", "[lighting]") {
-    Material m = material_of({0.5, 0.25, 1.0}, glm::dvec3(1.0), glm::dvec3(1.0), 0.0);  // n = 0: 0⁰ must not leak
+TEST_CASE("shade renormalises the normal, and the zero normal gives the ambient terms only", "[lighting]") {
+    Material m =
+        material_of({0.5, 0.25, 1.0}, glm::dvec3(1.0), glm::dvec3(1.0), 0.0);  // n = 0: 0⁰ must not leak
     PointLight light = light_at({3.0, 0.0, -1.0}, {0.2, 0.4, 0.1}, glm::dvec3(0.8), glm::dvec3(1.0));
     std::vector<PointLight> lights{light};
     LightingModelSettings phong = settings_of(LightingModel::phong);
@@ -293,11 +307,13 @@ TEST_CASE("shade renormalises the normal; the zero normal gives the ambient term
     CHECK(near(shade(m, lights, fixed, kPoint, glm::dvec3(0.0)), {0.15, 0.1, 0.25}));
 }
 
-TEST_CASE("every output finite and in [0, 1] over a seeded random sweep", "[lighting]") {
+TEST_CASE("every output finite and within 0 to 1 over a seeded random sweep", "[lighting]") {
     std::mt19937_64 rng(0x5eed1ab);  // fixed seed: a failure names its iteration and reproduces
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     auto one_in = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng) == 0; };
-    auto vec = [&](double lo, double hi) { return glm::dvec3(uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)); };
+    auto vec = [&](double lo, double hi) {
+        return glm::dvec3(uniform(lo, hi), uniform(lo, hi), uniform(lo, hi));
+    };
     constexpr int kIterations = 20000;
     int failures = 0;
     for (int i = 0; i < kIterations && failures < 10; ++i) {

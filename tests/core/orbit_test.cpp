@@ -12,9 +12,13 @@ using namespace phonglab;
 namespace {
 
 // The angular distance between two angles in degrees, through the wrap.
-double angle_between(double a, double b) { return std::abs(wrap_degrees(a - b)); }
+double angle_between(double a, double b) {
+    return std::abs(wrap_degrees(a - b));
+}
 
-bool wrapped(double degrees) { return degrees >= -180.0 && degrees < 180.0; }
+bool wrapped(double degrees) {
+    return degrees >= -180.0 && degrees < 180.0;
+}
 
 }  // namespace
 
@@ -59,7 +63,7 @@ TEST_CASE("cos_sin_deg of a non-finite angle is NaN, not undefined behaviour", "
     }
 }
 
-TEST_CASE("wrap_degrees wraps into [-180, 180) exactly", "[orbit]") {
+TEST_CASE("wrap_degrees wraps exactly, into -180 up to but not including 180", "[orbit]") {
     CHECK(wrap_degrees(0.0) == 0.0);
     CHECK(wrap_degrees(180.0) == -180.0);
     CHECK(wrap_degrees(-180.0) == -180.0);
@@ -172,7 +176,8 @@ TEST_CASE("orbit_dragged moves theta by dx and phi by dy", "[orbit]") {
     CHECK(moved.theta_deg == 135.0);
     CHECK(moved.phi_deg == -9.0);
     CHECK(moved.radius == 5.0);
-    Orbit over = orbit_dragged({5.0, 170.0, 85.0}, 100.0, 20.0, 0.45);  // 215° → −145°, 94° stays: beyond the pole
+    // 215° wraps to −145°; 94° stays, beyond the pole.
+    Orbit over = orbit_dragged({5.0, 170.0, 85.0}, 100.0, 20.0, 0.45);
     CHECK(over.theta_deg == -145.0);
     CHECK(over.phi_deg == 94.0);
     Orbit far = orbit_dragged({5.0, 0.0, 0.0}, 1e12, 0.0, 0.45);

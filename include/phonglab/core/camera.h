@@ -23,8 +23,8 @@ glm::dmat4 view_matrix(const Camera& camera);
 // gluPerspective with the framebuffer's aspect; a zero-sized framebuffer gets aspect 1, never NaN.
 glm::dmat4 projection_matrix(const Camera& camera, int framebuffer_width, int framebuffer_height);
 
-// Why the camera cannot make a view (eye on the target, up parallel to the view direction,
-// near ≤ 0, far ≤ near, fovy outside (0°, 180°)), or nullptr when it can.
+// Why the camera cannot make a view (a non-finite eye, target, up or far, eye on the target,
+// up parallel to the view direction, near ≤ 0, far ≤ near, fovy outside (0°, 180°)), or nullptr.
 const char* camera_problem(const Camera& camera);
 
 // Lab 4's orbit camera: the eye on an orbit around the target, up = (0, ±1, 0) by the sign of cos φ.
@@ -32,8 +32,8 @@ const char* camera_problem(const Camera& camera);
 // is finite at φ = ±90° exactly and continuous through it.
 Camera orbit_camera(const Camera& lens, const Orbit& orbit);
 
-// The orbit of a camera's eye around its target, φ chosen so that orbit_camera() gives back the
-// same view (φ beyond ±90° when the camera's up points down).
+// The orbit of a camera's eye around its target, θ and φ chosen so that orbit_camera() gives back
+// the same view (φ beyond ±90° when the camera's up points down; θ from up at the poles too).
 Orbit camera_orbit(const Camera& camera);
 
 }  // namespace phonglab
