@@ -15,15 +15,15 @@ constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 constexpr std::int64_t kHalfPixel = kSubpixelOne / 2;  // pixel centres sit at k·one + half
 constexpr int kClipPlaneCount = 6;
 
-// Signed distance to a clip plane, ≥ 0 inside: near, far, then the guard band's four sides.
+// Signed distance to a plane of the view volume, ≥ 0 inside: near, far, right, left, top, bottom.
 double plane_distance(int plane, const glm::dvec4& c) {
     switch (plane) {
-        case 0: return c.z + c.w;  // near: z ≥ −w
-        case 1: return c.w - c.z;  // far: z ≤ w
-        case 2: return kGuardBand * c.w - c.x;
-        case 3: return kGuardBand * c.w + c.x;
-        case 4: return kGuardBand * c.w - c.y;
-        default: return kGuardBand * c.w + c.y;
+        case 0: return c.w + c.z;
+        case 1: return c.w - c.z;
+        case 2: return c.w - c.x;
+        case 3: return c.w + c.x;
+        case 4: return c.w - c.y;
+        default: return c.w + c.y;
     }
 }
 
@@ -190,15 +190,15 @@ LineEnd line_end(const RasterVertex& v, const RasterState& state) {
     return {static_cast<double>(w.x) / one, static_cast<double>(w.y) / one, w.z, w.inv_w, &v.varyings};
 }
 
-// GL's line interpolation: t is the pixel centre projected onto the segment.
-Fragment line_fragment(const LineEnd& a, const LineEnd& b, int x, int y, int varying_count) {
-    double dx = b.x - a.x, dy = b.y - a.y;
-    double t = ((x + 0.5 - a.x) * dx + (y + 0.5 - a.y) * dy) / (dx * dx + dy * dy);
-    t = std::clamp(t, 0.0, 1.0);
+// Where a line's fragment sits along it. GL's t projects the pixel centre onto the segment;
+// llvmpipe (the "wide-lines formula" of lp_setup_line.c) takes the major axis alone and does not
+// clamp at the ends, which decides depth ties where a normal line leaves the surface: so this does too.
+Fragment line_fragment(const LineEnd& a, const LineEnd& b, int x, int y, bool x_major, int varying_count) {
+    double t = x_major ? (x + 0.5 - a.x) / (b.x - a.x) : (y + 0.5 - a.y) / (b.y - a.y);
     Fragment f;
     f.x = x;
     f.y = y;
-    f.depth = a.z + t * (b.z - a.z);
+    f.depth = std::clamp(a.z + t * (b.z - a.z), 0.0, 1.0);  // GL clamps to the depth range
     double pa = (1.0 - t) * a.inv_w, pb = t * b.inv_w;
     double inv_sum = 1.0 / (pa + pb);
     for (int k = 0; k < varying_count; ++k)
@@ -229,8 +229,8 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
                                 centre + diamond_exit_backward(e, slope) < major0);
         if (!exits) continue;
         int row = static_cast<int>(row_floor);
-        shader(x_major ? line_fragment(a, b, column, row, state.varying_count)
-                       : line_fragment(a, b, row, column, state.varying_count));
+        shader(x_major ? line_fragment(a, b, column, row, true, state.varying_count)
+                       : line_fragment(a, b, row, column, false, state.varying_count));
     }
 }
 
@@ -249,7 +249,7 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
 
 void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state, const FragmentShader& shader) {
     if (state.width <= 0 || state.height <= 0) return;
-    double t0 = 0.0, t1 = 1.0;  // Liang–Barsky against the same planes as triangles
+    double t0 = 0.0, t1 = 1.0;  // Liang–Barsky against the view volume, like triangles
     for (int plane = 0; plane < kClipPlaneCount; ++plane) {
         double d0 = plane_distance(plane, line[0].clip), d1 = plane_distance(plane, line[1].clip);
         if (d0 < 0.0 && d1 < 0.0) return;

@@ -41,7 +41,7 @@ public:
         render.depth.resize(static_cast<std::size_t>(width) * height);
         for (int row = 0; row < height; ++row)
             for (int x = 0; x < width; ++x)
-                render.depth[static_cast<std::size_t>(row) * width + x] = static_cast<float>(depth_.at(x, height - 1 - row));
+                render.depth[static_cast<std::size_t>(row) * width + x] = depth_.at(x, height - 1 - row);
         return render;
     }
 
@@ -114,9 +114,12 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
 }  // namespace
 
 ReferenceRender render_reference(const Scene& scene, int width, int height) {
+    return render_reference(scene, build_object_mesh(scene.object), width, height);
+}
+
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
     FrameSetup frame = frame_setup(scene, width, height);
-    Mesh mesh = build_object_mesh(scene.object);
     Framebuffer framebuffer(width, height, scene.background);
     draw_object(mesh, scene, frame, framebuffer, width, height);
     glm::dmat4 view_projection = frame.projection * frame.view;

@@ -334,7 +334,7 @@ TEST_CASE("triangles and lines crossing the near plane are clipped there", "[ras
     CHECK(drawn == expected);
 }
 
-TEST_CASE("a triangle far beyond the screen is clipped to the guard band and still exact", "[raster]") {
+TEST_CASE("a triangle far beyond the screen is clipped to the view volume and still exact", "[raster]") {
     constexpr int kWidth = 40, kHeight = 30;
     std::array<RasterVertex, 3> huge = {at_window(-5000, -3000, kWidth, kHeight), at_window(9000, -3000, kWidth, kHeight),
                                         at_window(20, 9000, kWidth, kHeight)};
@@ -377,12 +377,19 @@ TEST_CASE("lines follow the diamond-exit rule", "[raster]") {
         CHECK(std::adjacent_find(both.begin(), both.end()) == both.end());
         CHECK(both == line_pixels({0.5, 0.7}, {8.5, 3.7}, kSize, kSize));
     }
-    SECTION("depth is linear along the line") {
+    SECTION("depth is linear along the major axis, extrapolated past an endpoint as llvmpipe does") {
         std::vector<Fragment> fragments;
-        rasterize_line({at_window(0.5, 4.5, kSize, kSize, -1.0), at_window(8.5, 4.5, kSize, kSize, 1.0)},
+        // Window depth 0.25 at x = 0.9, 0.75 at x = 8.9: pixel 0's centre lies before the start.
+        rasterize_line({at_window(0.9, 4.5, kSize, kSize, -0.5), at_window(8.9, 4.5, kSize, kSize, 0.5)},
                        state_of(kSize, kSize, CullFace::none), [&](const Fragment& f) { fragments.push_back(f); });
         REQUIRE(fragments.size() == 8);
-        for (const Fragment& f : fragments) CHECK(f.depth == Approx(f.x / 8.0).margin(1e-12));
+        for (const Fragment& f : fragments) {
+            CAPTURE(f.x);
+            double snapped_start = std::nearbyint(0.9 * 256.0) / 256.0, snapped_end = std::nearbyint(8.9 * 256.0) / 256.0;
+            double t = (f.x + 0.5 - snapped_start) / (snapped_end - snapped_start);
+            CHECK(f.depth == Approx(0.25 + 0.5 * t).margin(1e-12));
+        }
+        CHECK(fragments.front().depth < 0.25);
     }
 }
 

@@ -21,9 +21,9 @@ inline constexpr int kSubpixelBits = 8;
 enum class HorizontalEdgeRule { bottom, top };
 inline constexpr HorizontalEdgeRule kLlvmpipeHorizontalEdgeRule = HorizontalEdgeRule::bottom;
 
-// Triangles reaching beyond |x|, |y| ≤ kGuardBand·w are clipped there (and always at the near and
-// far planes); inside the guard band they are rasterized over their screen bounding box, unclipped.
-inline constexpr double kGuardBand = 64.0;
+// Primitives are clipped against the whole view volume, |x|, |y|, |z| ≤ w, where llvmpipe's draw
+// module clips them: no guard band. Where it clips matters a little, since the new vertices snap to
+// the grid too: a 64× guard band instead changed 5 pixels in 10⁵ against llvmpipe.
 
 inline constexpr int kMaxVaryings = 8;
 using Varyings = std::array<double, kMaxVaryings>;
@@ -52,8 +52,8 @@ struct RasterState {
 // Called once per covered pixel centre, in no promised order.
 using FragmentShader = std::function<void(const Fragment&)>;
 
-// One triangle (GL_TRIANGLES): clipped, snapped to the 1/256 grid, culled, filled by the top-left
-// style rule above with pixel centres at (x + ½, y + ½).
+// One triangle (GL_TRIANGLES): clipped (a fan of triangles, each set up on its own), snapped to the
+// 1/256 grid, culled, filled by the rule above with pixel centres at (x + ½, y + ½).
 void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const RasterState& state,
                         const FragmentShader& shader);
 
@@ -61,23 +61,25 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
 // an x-major line (per row of a y-major one), the first endpoint's pixel drawn, the last one's not.
 void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state, const FragmentShader& shader);
 
-// A depth buffer with GL_LESS, cleared to 1; (x, y) in GL window coordinates.
+// A depth buffer with GL_LESS, cleared to 1; (x, y) in GL window coordinates. It keeps floats: a
+// finite precision like the GPU's 24-bit buffer, at a third of the memory of doubles.
 class DepthBuffer {
 public:
-    DepthBuffer(int width, int height) : width_(width), depth_(static_cast<std::size_t>(width) * height, 1.0) {}
+    DepthBuffer(int width, int height) : width_(width), depth_(static_cast<std::size_t>(width) * height, 1.0f) {}
 
     // True, and the depth written, when depth is less than the stored value.
     bool test_and_write(int x, int y, double depth) {
-        double& stored = depth_[static_cast<std::size_t>(y) * width_ + x];
-        if (!(depth < stored)) return false;
-        stored = depth;
+        float& stored = depth_[static_cast<std::size_t>(y) * width_ + x];
+        auto incoming = static_cast<float>(depth);
+        if (!(incoming < stored)) return false;
+        stored = incoming;
         return true;
     }
-    double at(int x, int y) const { return depth_[static_cast<std::size_t>(y) * width_ + x]; }
+    float at(int x, int y) const { return depth_[static_cast<std::size_t>(y) * width_ + x]; }
 
 private:
     int width_;
-    std::vector<double> depth_;  // bottom row first, as GL counts rows
+    std::vector<float> depth_;  // bottom row first, as GL counts rows
 };
 
 }  // namespace phonglab

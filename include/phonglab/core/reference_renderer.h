@@ -14,8 +14,8 @@ struct ReferenceRender {
     std::vector<float> depth;  // window-space depth in [0, 1] per pixel, top row first; 1 where background
 };
 
-// GL's rules: pixel centres at (x + ½, y + ½), the top-left fill rule, vertices snapped to the
-// 1/256-pixel grid, perspective-correct interpolation, a depth test (GL_LESS), back faces culled,
+// GL's rules: pixel centres at (x + ½, y + ½), llvmpipe's fill rule (rasterizer.h), vertices snapped to
+// the 1/256-pixel grid, perspective-correct interpolation, a depth test (GL_LESS), back faces culled,
 // the shading rate of the scene; markers and normal lines as 1-pixel lines.
 ReferenceRender render_reference(const Scene& scene, int width, int height);
 
