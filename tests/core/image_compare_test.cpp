@@ -126,6 +126,23 @@ TEST_CASE("the edge band fails when edge pixels differ beyond a one-pixel shift"
     CHECK(compare_images(close, square()).edge_ok);
 }
 
+TEST_CASE("the silhouette includes covered pixels on the image border", "[compare]") {
+    Comparison corner = compare_images(square(), rectangle(0, 10, 0, 10));
+    CHECK(corner.silhouette_pixels == 36);  // the 10×10 block's rim, two sides of it on the border
+    Comparison full = compare_images(square(), rectangle(0, kSize, 0, kSize));
+    CHECK(full.silhouette_pixels == 4 * kSize - 4);  // only the border: no pixel inside lacks a neighbour
+}
+
+TEST_CASE("the edge band compares coverage too: a covered pixel in the background's colour is no match", "[compare]") {
+    Image gpu = square();
+    gpu.pixel(3, 3)[3] = 255;  // far from the square, RGB equal to the background's
+    Comparison c = compare_images(gpu, square());
+    CHECK(c.coverage_mismatch == 1);
+    CHECK(c.coverage_ok);
+    CHECK(c.edge_within == c.edge_pixels - 1);
+    CHECK_FALSE(c.edge_ok);
+}
+
 TEST_CASE("the edge band looks both ways", "[compare]") {
     // A bright rim pixel in one image only: the other image's pixel there is matched by a neighbour
     // (the gradient is 2/255 a pixel), so only the check from the bright side catches it.
