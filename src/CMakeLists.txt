@@ -11,6 +11,8 @@ add_library(phonglab_core STATIC
   core/lighting.cpp
   core/scene.cpp
   core/scene_json.cpp
+  core/scene_check.cpp
+  core/json_document.cpp
   core/atomic_file.cpp
   core/image.cpp
   core/stb_impl.cpp)

@@ -13,4 +13,6 @@ add_executable(phonglab_core_tests
   core/image_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
+# The example scenes the scene tests load.
+target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)

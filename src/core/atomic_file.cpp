@@ -1,3 +1,4 @@
+// Temporary file, fsync, rename: the POSIX way to replace a file all at once.
 #include "phonglab/core/atomic_file.h"
 
 #include <cerrno>
@@ -15,6 +16,13 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const char* what, int error) {
     throw std::runtime_error(path.string() + ": cannot " + what + ": " + std::strerror(error));
+}
+
+// A replaced file keeps its permissions (a private 0600 file stays private); a new one gets 0644.
+mode_t mode_for(const std::filesystem::path& path) {
+    struct stat old {};
+    if (::stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode)) return old.st_mode & 07777;
+    return 0644;
 }
 
 }  // namespace
@@ -39,7 +47,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
         }
         done += static_cast<std::size_t>(n);
     }
-    if (::fchmod(fd, 0644) != 0) abandon("set permissions");  // mkstemp makes 0600
+    if (::fchmod(fd, mode_for(path)) != 0) abandon("set permissions");  // mkstemp makes 0600
     if (::fsync(fd) != 0) abandon("flush");
     if (::close(fd) != 0) {
         int error = errno;

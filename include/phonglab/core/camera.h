@@ -15,6 +15,8 @@ struct Camera {
     double fovy_deg = 70.0;
     double near = 0.1;
     double far = 300.0;
+
+    bool operator==(const Camera&) const = default;
 };
 
 // gluLookAt(eye, target, up). Requires a camera that passes camera_problem().

@@ -13,12 +13,16 @@ struct Material {
     glm::dvec3 diffuse{1.0};   // kd
     glm::dvec3 specular{1.0};  // ks
     double shininess = 20.0;   // n
+
+    bool operator==(const Material&) const = default;
 };
 
 struct Attenuation {
     double constant = 1.0;     // a
     double linear = 0.05;      // b
     double quadratic = 0.001;  // c
+
+    bool operator==(const Attenuation&) const = default;
 };
 
 // One point light as the equations see it: its position in eye space and its three colours.
@@ -37,6 +41,8 @@ struct LightingModelSettings {
     LightingModel model = LightingModel::phong;
     AttenuationDistance attenuation_distance = AttenuationDistance::light;
     glm::dvec3 global_ambient{0.2};  // Ga, used by the fixed-function model only
+
+    bool operator==(const LightingModelSettings&) const = default;
 };
 
 inline constexpr int kMaxLights = 8;

@@ -10,6 +10,8 @@ struct Orbit {
     double radius = 10.0;
     double theta_deg = 90.0;  // azimuth
     double phi_deg = 0.0;     // elevation
+
+    bool operator==(const Orbit&) const = default;
 };
 
 // cos and sin of an angle in degrees, exact at every multiple of 90°.

@@ -23,6 +23,8 @@ struct ObjectSettings {
     double radius = 3.0;                   // sphere, gluSphere's parameters
     int slices = 10;
     int stacks = 10;
+
+    bool operator==(const ObjectSettings&) const = default;
 };
 
 // A light as the user sets it: its colours, where it sits on its orbit around the origin (world
@@ -33,17 +35,23 @@ struct SceneLight {
     glm::dvec3 specular{0.0};
     Orbit orbit;
     Attenuation attenuation;
+
+    bool operator==(const SceneLight&) const = default;
 };
 
 struct LightingSettings {
     LightingModelSettings model;
     ShadingRate shading = ShadingRate::fragment;
+
+    bool operator==(const LightingSettings&) const = default;
 };
 
 struct Overlays {
     bool normals = false;
     double normal_length = 1.0;
     bool light_markers = true;
+
+    bool operator==(const Overlays&) const = default;
 };
 
 struct Scene {
@@ -54,6 +62,8 @@ struct Scene {
     LightingSettings lighting;
     std::vector<SceneLight> lights;  // at most kMaxLights
     Overlays overlays;
+
+    bool operator==(const Scene&) const = default;
 };
 
 // Lab 5 finished: the egg with fixed normals under the seed's yellow light and a second, blue light

@@ -23,7 +23,8 @@ inline constexpr std::size_t kMaxSceneFileBytes = 1 << 20;
 // type or a value outside its range throws SceneError naming `source` and the JSON pointer.
 Scene parse_scene(std::string_view json_text, std::string_view source);
 
-// Every key, pretty-printed; parse_scene(scene_to_json(s)) == s.
+// Every key, pretty-printed; parse_scene(scene_to_json(s)) == s. A scene with a scene_problem()
+// throws SceneError: its file could not be loaded back.
 std::string scene_to_json(const Scene& scene);
 
 // Reads and parses a file (at most kMaxSceneFileBytes); a missing file, a directory or an
@@ -31,7 +32,7 @@ std::string scene_to_json(const Scene& scene);
 Scene load_scene(const std::filesystem::path& path);
 
 // Writes the scene atomically (temporary file, then rename): on failure the old file is intact
-// and std::runtime_error says why.
+// and std::runtime_error says why (SceneError, naming the path, for a scene with a scene_problem()).
 void save_scene(const std::filesystem::path& path, const Scene& scene);
 
 // The first problem with a scene built in code (the same checks parse_scene makes), with its JSON
