@@ -39,6 +39,7 @@ target_include_directories(glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(src)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,1 +1,136 @@
-// placeholder until implemented
+// The egg as an indexed triangle mesh: an (n+1)² grid in (u, v), evaluated once per row and column.
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "phonglab/core/egg.h"
+#include "phonglab/core/mesh.h"
+
+namespace phonglab {
+namespace {
+
+// Everything a grid row needs, in float: position = (f·cos, g, f·sin), normal = (radial·cos, up, radial·sin).
+struct RowCoefficients {
+    float f;
+    float g;
+    float radial;
+    float up;
+};
+
+// Row N − i is row i mirrored (f and g′ are odd about u = ½, f′ and g even); building it that way,
+// rather than from the rounded 1 − u, makes the seam X(u, 1) = X(1 − u, 0) hold bit for bit.
+EggProfile row_profile(int i, int n) {
+    if (2 * i <= n) return egg_profile(static_cast<double>(i) / n);
+    EggProfile mirror = egg_profile(static_cast<double>(n - i) / n);
+    return {-mirror.f, mirror.df, mirror.g, -mirror.dg};
+}
+
+RowCoefficients row_coefficients(const EggProfile& p, NormalMode normals) {
+    double inverse_length = 1.0 / std::hypot(p.dg, p.df);  // |(g′cos, −f′, g′sin)| depends on u only
+    double radial = -p.dg * inverse_length, up = p.df * inverse_length;  // egg_normal_fixed
+    if (normals == NormalMode::raw) {
+        // normalize(π·f·(g′cos, −f′, g′sin)) = sign(f)·(g′cos, −f′, g′sin)/length, zero on the poles.
+        double sign = p.f > 0.0 ? 1.0 : p.f < 0.0 ? -1.0 : 0.0;
+        radial *= -sign;
+        up *= -sign;
+    }
+    return {static_cast<float>(p.f), static_cast<float>(p.g), static_cast<float>(radial),
+            static_cast<float>(up)};
+}
+
+void write_vertices(int n, NormalMode normals, Vertex* out) {
+    std::vector<float> cos_v(n + 1), sin_v(n + 1);
+    for (int j = 0; j <= n; ++j) {
+        CosSinPi a = cos_sin_pi(static_cast<double>(j) / n);
+        cos_v[j] = static_cast<float>(a.cos);
+        sin_v[j] = static_cast<float>(a.sin);
+    }
+    for (int i = 0; i <= n; ++i) {
+        RowCoefficients r = row_coefficients(row_profile(i, n), normals);
+        for (int j = 0; j <= n; ++j, ++out) {
+            float c = cos_v[j], s = sin_v[j];
+            *out = {{r.f * c, r.g, r.f * s}, {r.radial * c, r.up, r.radial * s}};
+        }
+    }
+}
+
+// 2n² − 4n for even n: four pole row pairs (u = 0, ½ from both sides, 1) keep one triangle per quad.
+// 2n² − 2n − 2 for odd n: two pole row pairs, and the bridge row pair is a flat 2n-gon of 2n − 2.
+std::size_t triangle_count(int n) {
+    std::size_t nn = static_cast<std::size_t>(n);
+    return n % 2 == 0 ? 2 * nn * nn - 4 * nn : 2 * nn * nn - 2 * nn - 2;
+}
+
+struct IndexWriter {
+    std::uint32_t* out;
+    void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        out[0] = a;
+        out[1] = b;
+        out[2] = c;
+        out += 3;
+    }
+};
+
+// Quad a = (i, j), b = (i+1, j), c = (i+1, j+1), d = (i, j+1). X_u × X_v points outward below u = ½
+// and inward above it, so the two halves take opposite vertex orders; a triangle with two vertices
+// on a pole row (all one point) is left out.
+void write_row_pair(int i, int n, IndexWriter& w) {
+    const std::uint32_t row = static_cast<std::uint32_t>(n + 1);
+    const bool lower = 2 * (i + 1) <= n;
+    const bool starts_on_pole = i == 0 || 2 * i == n;
+    const bool ends_on_pole = i + 1 == n || 2 * (i + 1) == n;
+    for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(n); ++j) {
+        std::uint32_t a = i * row + j, b = a + row, c = b + 1, d = a + 1;
+        if (lower) {
+            if (!ends_on_pole) w.triangle(a, b, c);
+            if (!starts_on_pole) w.triangle(a, c, d);
+        } else {
+            if (!ends_on_pole) w.triangle(a, c, b);
+            if (!starts_on_pole) w.triangle(a, d, c);
+        }
+    }
+}
+
+// Odd n: rows i and i+1 straddle u = ½ at the same height, on opposite sides of the axis (f has
+// opposite signs), so their grid quads would be bowties through the axis. Instead fill the flat cap:
+// P_j = (i, j) and Q_j = (i+1, n−j) are mirror images across z = 0, and the strips P_j P_{j+1} Q_{j+1}
+// Q_j tile the regular 2n-gon, counter-clockwise seen from above. P_0 = Q_0 and P_n = Q_n (the seam).
+void write_bridge(int i, int n, IndexWriter& w) {
+    const std::uint32_t row = static_cast<std::uint32_t>(n + 1), last = static_cast<std::uint32_t>(n);
+    auto p = [&](std::uint32_t j) { return i * row + j; };
+    auto q = [&](std::uint32_t j) { return (i + 1) * row + (last - j); };
+    for (std::uint32_t j = 0; j < last; ++j) {
+        if (j != 0) w.triangle(p(j), q(j), q(j + 1));
+        if (j + 1 != last) w.triangle(p(j), q(j + 1), p(j + 1));
+    }
+}
+
+void write_indices(int n, std::uint32_t* out) {
+    IndexWriter w{out};
+    for (int i = 0; i < n; ++i) {
+        if (2 * i + 1 == n)
+            write_bridge(i, n, w);
+        else
+            write_row_pair(i, n, w);
+    }
+    assert(w.out == out + 3 * triangle_count(n));
+}
+
+}  // namespace
+
+Mesh build_egg_mesh(int n, NormalMode normals) {
+    if (n < kMinTessellation || n > kMaxTessellation)
+        throw std::invalid_argument("egg tessellation " + std::to_string(n) + " is outside [" +
+                                    std::to_string(kMinTessellation) + ", " +
+                                    std::to_string(kMaxTessellation) + "]");
+    Mesh mesh;
+    std::size_t side = static_cast<std::size_t>(n) + 1;
+    mesh.vertices.resize(side * side);
+    mesh.indices.resize(3 * triangle_count(n));
+    write_vertices(n, normals, mesh.vertices.data());
+    write_indices(n, mesh.indices.data());
+    return mesh;
+}
+
+}  // namespace phonglab

@@ -17,7 +17,7 @@ inline constexpr int kMarkerSlices = 6;
 inline constexpr int kMarkerStacks = 5;
 
 // gluSphere(radius, slices, stacks) drawn with GLU_LINE around the origin: the circles of latitude,
-// then the meridians, each strip split into GL_LINES segment pairs.
+// then the meridians, each strip split into GL_LINES segment pairs. Arguments as build_sphere_mesh.
 std::vector<glm::vec3> wire_sphere_lines(double radius, int slices, int stacks);
 
 }  // namespace phonglab
