@@ -15,6 +15,9 @@ add_library(phonglab_core STATIC
   core/json_document.cpp
   core/atomic_file.cpp
   core/image.cpp
+  core/image_compare.cpp
+  core/rasterizer.cpp
+  core/reference_renderer.cpp
   core/stb_impl.cpp)
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
