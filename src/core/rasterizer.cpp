@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <utility>
+
+#include <glm/vec2.hpp>
 
 namespace phonglab {
 namespace {
@@ -59,11 +60,13 @@ ClipPolygon clip_against_plane(const ClipPolygon& in, int plane, int varying_cou
     return out;
 }
 
-// A vertex in window space: x, y on the 1/256-pixel grid, as llvmpipe's setup sees it.
+// A vertex in window space. Coverage uses x, y on the 1/256-pixel grid; interpolation uses the
+// unsnapped position, as llvmpipe's setup computes its attribute planes from the float vertices.
 struct WindowVertex {
     std::int64_t x = 0, y = 0;
-    double z = 0.0;      // window-space depth
-    double inv_w = 1.0;  // 1 / w_clip, for perspective-correct interpolation
+    glm::dvec2 position{0.0};  // unsnapped
+    double z = 0.0;            // window-space depth
+    double inv_w = 1.0;        // 1 / w_clip, for perspective-correct interpolation
     const Varyings* varyings = nullptr;
 };
 
@@ -74,8 +77,9 @@ std::int64_t snap(double window_coordinate) {
 WindowVertex to_window(const RasterVertex& v, const RasterState& state) {
     double inv_w = 1.0 / v.clip.w;
     WindowVertex w;
-    w.x = snap((v.clip.x * inv_w + 1.0) * 0.5 * state.width);
-    w.y = snap((v.clip.y * inv_w + 1.0) * 0.5 * state.height);
+    w.position = {(v.clip.x * inv_w + 1.0) * 0.5 * state.width, (v.clip.y * inv_w + 1.0) * 0.5 * state.height};
+    w.x = snap(w.position.x);
+    w.y = snap(w.position.y);
     w.z = (v.clip.z * inv_w + 1.0) * 0.5;
     w.inv_w = inv_w;
     w.varyings = &v.varyings;
@@ -123,8 +127,55 @@ Fragment interpolate(const std::array<WindowVertex, 3>& v, const std::array<doub
     return f;
 }
 
+// The signed area (doubled, subpixel units²): positive for counter-clockwise in window space.
+std::int64_t doubled_area(const std::array<WindowVertex, 3>& v) {
+    return (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+}
+
+// Calls visit(x, y, e) for each pixel centre of a counter-clockwise triangle, e its three edge
+// functions there (e[i] / area is vertex i's barycentric).
+template <class Visit>
+void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& state, Visit&& visit) {
+    std::array<EdgeFunction, 3> edges = {EdgeFunction(v[1], v[2], state.horizontal_edges),
+                                         EdgeFunction(v[2], v[0], state.horizontal_edges),
+                                         EdgeFunction(v[0], v[1], state.horizontal_edges)};
+    auto [x0, x1] = pixel_span(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), state.width);
+    auto [y0, y1] = pixel_span(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}), state.height);
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t py = y * kSubpixelOne + kHalfPixel;
+        for (int x = x0; x <= x1; ++x) {
+            std::int64_t px = x * kSubpixelOne + kHalfPixel;
+            std::array<std::int64_t, 3> e = {edges[0].at(px, py), edges[1].at(px, py), edges[2].at(px, py)};
+            if (e[0] + edges[0].bias < 0 || e[1] + edges[1].bias < 0 || e[2] + edges[2].bias < 0) continue;
+            visit(x, y, e);
+        }
+    }
+}
+
+// Screen-space barycentrics from the unsnapped vertices. A sliver whose unsnapped area has
+// vanished (or flipped) falls back on the snapped edge functions.
+class BarycentricPlane {
+public:
+    BarycentricPlane(const std::array<WindowVertex, 3>& v, std::int64_t snapped_area)
+        : origin_(v[0].position), a_(v[1].position - v[0].position), b_(v[2].position - v[0].position),
+          area_(a_.x * b_.y - b_.x * a_.y), inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {}
+
+    std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
+        if (!(area_ > 0.0))
+            return {static_cast<double>(edges[0]) * inv_snapped_area_, static_cast<double>(edges[1]) * inv_snapped_area_,
+                    static_cast<double>(edges[2]) * inv_snapped_area_};
+        glm::dvec2 r{x - origin_.x, y - origin_.y};
+        double b1 = (r.x * b_.y - b_.x * r.y) / area_, b2 = (a_.x * r.y - r.x * a_.y) / area_;
+        return {1.0 - b1 - b2, b1, b2};
+    }
+
+private:
+    glm::dvec2 origin_, a_, b_;
+    double area_, inv_snapped_area_;
+};
+
 void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state, const FragmentShader& shader) {
-    std::int64_t area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    std::int64_t area = doubled_area(v);
     if (area == 0) return;  // degenerate once snapped: GL draws nothing
     bool front = area > 0;
     if (!front && state.cull == CullFace::back) return;
@@ -132,27 +183,14 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         std::swap(v[1], v[2]);
         area = -area;
     }
-    std::array<EdgeFunction, 3> edges = {EdgeFunction(v[1], v[2], state.horizontal_edges),
-                                         EdgeFunction(v[2], v[0], state.horizontal_edges),
-                                         EdgeFunction(v[0], v[1], state.horizontal_edges)};
-    auto [x0, x1] = pixel_span(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), state.width);
-    auto [y0, y1] = pixel_span(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}), state.height);
-    double inv_area = 1.0 / static_cast<double>(area);
-    for (int y = y0; y <= y1; ++y) {
-        std::int64_t py = y * kSubpixelOne + kHalfPixel;
-        for (int x = x0; x <= x1; ++x) {
-            std::int64_t px = x * kSubpixelOne + kHalfPixel;
-            std::array<std::int64_t, 3> e = {edges[0].at(px, py), edges[1].at(px, py), edges[2].at(px, py)};
-            if (e[0] + edges[0].bias < 0 || e[1] + edges[1].bias < 0 || e[2] + edges[2].bias < 0) continue;
-            std::array<double, 3> b = {static_cast<double>(e[0]) * inv_area, static_cast<double>(e[1]) * inv_area,
-                                       static_cast<double>(e[2]) * inv_area};
-            Fragment f = interpolate(v, b, state.varying_count);
-            f.x = x;
-            f.y = y;
-            f.front_facing = front;
-            shader(f);
-        }
-    }
+    BarycentricPlane plane(v, area);
+    scan_ccw_triangle(v, state, [&](int x, int y, const std::array<std::int64_t, 3>& e) {
+        Fragment f = interpolate(v, plane.at(x + 0.5, y + 0.5, e), state.varying_count);
+        f.x = x;
+        f.y = y;
+        f.front_facing = front;
+        shader(f);
+    });
 }
 
 // The clipped polygon as a fan around its first vertex, each triangle set up on its own as
@@ -166,28 +204,15 @@ void fill_polygon(const ClipPolygon& polygon, const RasterState& state, const Fr
                              state, shader);
 }
 
-// Where, along the major axis from a pixel centre, the line leaves that pixel's diamond
-// |Δmajor| + |Δminor| < ½, going forward (+) or backward (−); e is the line's minor offset from
-// the centre there and m its slope (|m| ≤ 1).
-double ratio_or_infinity(double numerator, double denominator) {
-    return denominator > 0.0 ? numerator / denominator : std::numeric_limits<double>::infinity();
-}
-double diamond_exit_forward(double e, double m) {
-    return std::min(ratio_or_infinity(0.5 - e, 1.0 + m), ratio_or_infinity(0.5 + e, 1.0 - m));
-}
-double diamond_exit_backward(double e, double m) {
-    return -std::min(ratio_or_infinity(0.5 - e, 1.0 - m), ratio_or_infinity(0.5 + e, 1.0 + m));
-}
-
 struct LineEnd {
-    double x = 0.0, y = 0.0, z = 0.0, inv_w = 1.0;
+    double x = 0.0, y = 0.0, z = 0.0, inv_w = 1.0;  // window space, unsnapped
     const Varyings* varyings = nullptr;
 };
 
 LineEnd line_end(const RasterVertex& v, const RasterState& state) {
-    WindowVertex w = to_window(v, state);
-    double one = static_cast<double>(kSubpixelOne);
-    return {static_cast<double>(w.x) / one, static_cast<double>(w.y) / one, w.z, w.inv_w, &v.varyings};
+    double inv_w = 1.0 / v.clip.w;
+    return {(v.clip.x * inv_w + 1.0) * 0.5 * state.width, (v.clip.y * inv_w + 1.0) * 0.5 * state.height,
+            (v.clip.z * inv_w + 1.0) * 0.5, inv_w, &v.varyings};
 }
 
 // Where a line's fragment sits along it. GL's t projects the pixel centre onto the segment;
@@ -206,31 +231,118 @@ Fragment line_fragment(const LineEnd& a, const LineEnd& b, int x, int y, bool x_
     return f;
 }
 
+// llvmpipe's approximation of GL's diamond-exit rule (lp_setup_line.c, width 1, not
+// rectangular): a parallelogram one pixel across the minor axis, each end first moved by half a
+// pixel along the line where a diamond test says that endpoint's pixel should (not) be drawn.
+// It works in the driver's window coordinates, y down on a window-system framebuffer such as
+// OSMesa's, so that is where this computes too; `bottom_edge_rule` is gallium's flag of that name.
+struct LineCorners {
+    std::array<std::int64_t, 4> x{}, y{};  // subpixel units, y down
+};
+
+double from_centre(double v) { return v - std::floor(v) - 0.5; }  // in [−½, ½)
+double fraction(double v) { return v - std::floor(v); }
+bool non_negative(double v) { return v >= 0.0; }  // llvmpipe's sign()
+
+// Whether the segment leaves the diamond around its first endpoint (start) or its second (end):
+// d the endpoint's offsets from its pixel centre, (dx, dy) = first − second endpoint. Kept as
+// llvmpipe writes them, the x-major and y-major tests differ in their ties.
+bool x_major_draws_start(glm::dvec2 d, double y, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return true;
+    if (non_negative(d.x) == non_negative(-dx)) return false;
+    if (non_negative(-d.y) != non_negative(dy)) return true;
+    double intersect = fraction(y) + d.x * dy / dx;
+    return intersect < 1.0 && intersect > 0.0;
+}
+bool x_major_draws_end(glm::dvec2 d, double y, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return false;
+    if (non_negative(d.x) != non_negative(-dx)) return false;
+    if (non_negative(-d.y) == non_negative(dy)) return true;
+    double intersect = fraction(y) + d.x * dy / dx;
+    return intersect < 1.0 && intersect > 0.0;
+}
+bool y_major_draws_start(glm::dvec2 d, double x, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return true;
+    if (non_negative(-d.y) == non_negative(dy)) return false;
+    if (non_negative(d.x) != non_negative(-dx)) return true;
+    double intersect = fraction(x) + d.y * dx / dy;
+    return intersect < 1.0 && intersect > 0.0;
+}
+bool y_major_draws_end(glm::dvec2 d, double x, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return false;
+    if (non_negative(-d.y) != non_negative(dy)) return false;
+    if (non_negative(d.x) == non_negative(-dx)) return true;
+    double intersect = fraction(x) + d.y * dx / dy;
+    return intersect < 1.0 && intersect >= 0.0;
+}
+
+std::int64_t snap_subpixel(double v) { return static_cast<std::int64_t>(std::nearbyint(v * kSubpixelOne)); }
+
+LineCorners x_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dvec2 d2) {
+    double dx = p1.x - p2.x, dy = p1.y - p2.y, slope = dy / dx;
+    if (d2.y == -0.5 && dy < 0.0) d2.y = 0.5;
+    bool start = x_major_draws_start(d1, p1.y, dx, dy), end = x_major_draws_end(d2, p2.y, dx, dy);
+    glm::dvec2 move1{0.0}, move2{0.0};  // of the left-to-right ordered first and second end
+    if (dx < 0.0) {  // p1 left of p2: order them right to left, as llvmpipe does
+        std::swap(p1, p2);
+        if ((d1.x <= 0.0) != start) move2.x = -d1.x - 0.5;
+        if ((d2.x > 0.0) != end) move1.x = -d2.x - 0.5;
+    } else {
+        if ((d1.x > 0.0) != start) move1.x = -d1.x + 0.5;
+        if ((d2.x <= 0.0) != end) move2.x = -d2.x + 0.5;
+    }
+    move1.y = move1.x * slope;
+    move2.y = move2.x * slope;
+    glm::dvec2 a = p1 + move1, b = p2 + move2;
+    std::int64_t ax = snap_subpixel(a.x), bx = snap_subpixel(b.x), ay = snap_subpixel(a.y), by = snap_subpixel(b.y);
+    return {{ax, bx, bx, ax}, {ay - kHalfPixel, by - kHalfPixel, by + kHalfPixel, ay + kHalfPixel}};
+}
+
+LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dvec2 d2, bool bottom_edge_rule) {
+    double dx = p1.x - p2.x, dy = p1.y - p2.y, slope = dx / dy;
+    if (d2.x == -0.5 && dx < 0.0) d2.x = 0.5;
+    bool start = y_major_draws_start(d1, p1.x, dx, dy), end = y_major_draws_end(d2, p2.x, dx, dy);
+    glm::dvec2 move1{0.0}, move2{0.0};
+    if (dy > 0.0) {  // p1 below p2 (y down): order them bottom to top
+        std::swap(p1, p2);
+        bool will_start = bottom_edge_rule ? d1.y >= 0.0 : d1.y > 0.0;
+        bool will_end = bottom_edge_rule ? d2.y < 0.0 : d2.y <= 0.0;
+        if (will_start != start) move2.y = -d1.y + 0.5;
+        if (will_end != end) move1.y = -d2.y + 0.5;
+    } else {
+        bool will_start = bottom_edge_rule ? d1.y < 0.0 : d1.y <= 0.0;
+        bool will_end = bottom_edge_rule ? d2.y >= 0.0 : d2.y > 0.0;
+        if (will_start != start) move1.y = -d1.y - 0.5;
+        if (will_end != end) move2.y = -d2.y - 0.5;
+    }
+    move1.x = move1.y * slope;
+    move2.x = move2.y * slope;
+    glm::dvec2 a = p1 + move1, b = p2 + move2;
+    std::int64_t ax = snap_subpixel(a.x), bx = snap_subpixel(b.x), ay = snap_subpixel(a.y), by = snap_subpixel(b.y);
+    return {{ax - kHalfPixel, bx - kHalfPixel, bx + kHalfPixel, ax + kHalfPixel}, {ay, by, by, ay}};
+}
+
 void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state, const FragmentShader& shader) {
-    double dx = b.x - a.x, dy = b.y - a.y;
-    if (dx == 0.0 && dy == 0.0) return;  // a zero-length segment leaves no diamond
-    bool x_major = std::abs(dx) >= std::abs(dy);
-    double major0 = x_major ? a.x : a.y, minor0 = x_major ? a.y : a.x;
-    double major1 = x_major ? b.x : b.y;
-    double slope = x_major ? dy / dx : dx / dy;
-    int major_size = x_major ? state.width : state.height, minor_size = x_major ? state.height : state.width;
-    bool forward = major1 > major0;
-    int first = std::max(static_cast<int>(std::floor(std::min(major0, major1))) - 1, 0);
-    int last = std::min(static_cast<int>(std::floor(std::max(major0, major1))) + 1, major_size - 1);
-    for (int column = first; column <= last; ++column) {
-        double centre = column + 0.5;
-        double minor = minor0 + slope * (centre - major0);
-        double row_floor = std::floor(minor);
-        if (row_floor < 0.0 || row_floor >= minor_size) continue;
-        double e = minor - (row_floor + 0.5);  // |e| ≤ ½: the only diamond of this column it crosses
-        bool exits = forward ? (major0 < centre + diamond_exit_forward(e, slope) &&
-                                centre + diamond_exit_forward(e, slope) <= major1)
-                             : (major1 <= centre + diamond_exit_backward(e, slope) &&
-                                centre + diamond_exit_backward(e, slope) < major0);
-        if (!exits) continue;
-        int row = static_cast<int>(row_floor);
-        shader(x_major ? line_fragment(a, b, column, row, true, state.varying_count)
-                       : line_fragment(a, b, row, column, false, state.varying_count));
+    // Into the driver's y-down coordinates, and the corners back: rows are mirrored, columns not.
+    glm::dvec2 p1{a.x, state.height - a.y}, p2{b.x, state.height - b.y};
+    if (p1 == p2) return;  // a zero-length segment leaves no diamond
+    glm::dvec2 d1{from_centre(p1.x), from_centre(p1.y)}, d2{from_centre(p2.x), from_centre(p2.y)};
+    bool x_major = std::abs(p1.x - p2.x) >= std::abs(p1.y - p2.y);
+    LineCorners c = x_major ? x_major_corners(p1, p2, d1, d2)
+                            : y_major_corners(p1, p2, d1, d2, state.horizontal_edges == HorizontalEdgeRule::bottom);
+    std::array<WindowVertex, 4> corner;
+    for (int i = 0; i < 4; ++i) {
+        corner[i].x = c.x[i];
+        corner[i].y = static_cast<std::int64_t>(state.height) * kSubpixelOne - c.y[i];
+    }
+    for (std::array<WindowVertex, 3> half : {std::array{corner[0], corner[1], corner[2]},
+                                             std::array{corner[0], corner[2], corner[3]}}) {
+        std::int64_t area = doubled_area(half);
+        if (area == 0) continue;
+        if (area < 0) std::swap(half[1], half[2]);
+        scan_ccw_triangle(half, state, [&](int x, int y, const std::array<std::int64_t, 3>&) {
+            shader(line_fragment(a, b, x, y, x_major, state.varying_count));
+        });
     }
 }
 

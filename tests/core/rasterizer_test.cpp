@@ -175,7 +175,7 @@ TEST_CASE("a grid-aligned rectangle covers exactly the pixels inside it", "[rast
     }
 }
 
-TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes nothing, a larger one does", "[raster]") {
+TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes no coverage, a larger one does", "[raster]") {
     constexpr int kSize = 8;
     // The right edge x = 4.5 runs through pixel centres and does not own them.
     auto triangle = [&](double right_shift) {
@@ -189,10 +189,12 @@ TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes nothing, a l
     REQUIRE(nudged.size() == exact.size());
     for (std::size_t i = 0; i < exact.size(); ++i) {
         CAPTURE(i, exact[i].x, exact[i].y);
-        CHECK(nudged[i].x == exact[i].x);
+        CHECK(nudged[i].x == exact[i].x);  // coverage: the snapped vertex is the same
         CHECK(nudged[i].y == exact[i].y);
-        CHECK(nudged[i].depth == exact[i].depth);
-        CHECK(nudged[i].varyings[0] == exact[i].varyings[0]);  // bit for bit: the snapped vertex is the same
+        // Interpolation follows the unsnapped vertex, as llvmpipe's attribute planes do: the varying
+        // (gradient under 1/4 per px here) moves by less than 1/600 px worth.
+        CHECK(nudged[i].varyings[0] == Approx(exact[i].varyings[0]).margin(0.25 / 600.0));
+        CHECK(nudged[i].depth == Approx(exact[i].depth).margin(1e-12));
     }
     auto in_column_4 = [](const std::vector<Fragment>& fs) {
         return std::count_if(fs.begin(), fs.end(), [](const Fragment& f) { return f.x == 4; });
@@ -343,8 +345,8 @@ TEST_CASE("a triangle far beyond the screen is clipped to the view volume and st
     Coverage coverage(kWidth, kHeight);
     rasterize_triangle(huge, state_of(kWidth, kHeight), [&](const Fragment& f) {
         coverage.shader()(f);
-        // The clipped vertices move by up to 1/512 px when snapped; the gradient is √5 per px.
-        CHECK(f.varyings[0] == Approx((f.x + 0.5) + 2.0 * (f.y + 0.5)).margin(0.01));
+        // Interpolation uses the unsnapped clipped vertices: exact up to rounding.
+        CHECK(f.varyings[0] == Approx((f.x + 0.5) + 2.0 * (f.y + 0.5)).margin(1e-6));
     });
     CHECK(coverage.pixels() == block(0, kWidth - 1, 0, kHeight - 1));
     CHECK(coverage.most() == 1);
@@ -385,8 +387,7 @@ TEST_CASE("lines follow the diamond-exit rule", "[raster]") {
         REQUIRE(fragments.size() == 8);
         for (const Fragment& f : fragments) {
             CAPTURE(f.x);
-            double snapped_start = std::nearbyint(0.9 * 256.0) / 256.0, snapped_end = std::nearbyint(8.9 * 256.0) / 256.0;
-            double t = (f.x + 0.5 - snapped_start) / (snapped_end - snapped_start);
+            double t = (f.x + 0.5 - 0.9) / 8.0;  // from the unsnapped endpoints, as llvmpipe's attribute planes
             CHECK(f.depth == Approx(0.25 + 0.5 * t).margin(1e-12));
         }
         CHECK(fragments.front().depth < 0.25);
