@@ -237,12 +237,13 @@ TEST_CASE("interpolation is perspective-correct, depth screen-linear", "[raster]
 
 TEST_CASE("with w = 1 a varying is the affine function of the pixel centre", "[raster]") {
     constexpr int kWidth = 32, kHeight = 24;
+    // Corners off the 1/256 grid: interpolation uses them unsnapped (as llvmpipe's planes do), so the
+    // affine function comes back exactly; snapped ones would miss it by up to 5/512.
     std::array<glm::dvec2, 3> corners = {glm::dvec2{1.3, 2.1}, glm::dvec2{30.7, 5.9}, glm::dvec2{12.2, 22.8}};
     std::array<RasterVertex, 3> t;
     for (std::size_t i = 0; i < 3; ++i) {
-        glm::dvec2 snapped = glm::round(corners[i] * 256.0) / 256.0;
-        t[i] = at_window(snapped.x, snapped.y, kWidth, kHeight);
-        t[i].varyings[0] = 3.0 * snapped.x - 2.0 * snapped.y + 1.0;
+        t[i] = at_window(corners[i].x, corners[i].y, kWidth, kHeight);
+        t[i].varyings[0] = 3.0 * corners[i].x - 2.0 * corners[i].y + 1.0;
     }
     std::vector<Fragment> fragments = fragments_of(t, state_of(kWidth, kHeight));
     REQUIRE(fragments.size() > 100);
@@ -352,7 +353,7 @@ TEST_CASE("a triangle far beyond the screen is clipped to the view volume and st
     CHECK(coverage.most() == 1);
 }
 
-TEST_CASE("lines follow the diamond-exit rule", "[raster]") {
+TEST_CASE("lines follow the diamond-exit rule as llvmpipe approximates it", "[raster]") {
     constexpr int kSize = 16;
     using P = std::vector<Pixel>;
     SECTION("horizontal: the first endpoint's pixel is drawn, the last one's not") {
@@ -370,6 +371,33 @@ TEST_CASE("lines follow the diamond-exit rule", "[raster]") {
     SECTION("y-major: one pixel a row") {
         P expected = {{0, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 4}, {2, 5}, {2, 6}, {3, 7}};
         CHECK(line_pixels({0.7, 0.5}, {3.7, 8.5}, kSize, kSize) == expected);
+    }
+    SECTION("ties: a line exactly between two rows or columns, as Mesa 22.3's llvmpipe draws it") {
+        // Measured on llvmpipe (OSMesa's buffer): the lower row, the left column; and its end tests
+        // at such ties keep the first pixel only going +x (or −y).
+        CHECK(line_pixels({2.5, 5.0}, {10.5, 5.0}, kSize, kSize) ==
+              P{{2, 4}, {3, 4}, {4, 4}, {5, 4}, {6, 4}, {7, 4}, {8, 4}, {9, 4}});
+        CHECK(line_pixels({10.5, 5.0}, {2.5, 5.0}, kSize, kSize) ==
+              P{{3, 4}, {4, 4}, {5, 4}, {6, 4}, {7, 4}, {8, 4}, {9, 4}});
+        CHECK(line_pixels({5.0, 2.5}, {5.0, 10.5}, kSize, kSize) ==
+              P{{4, 2}, {4, 3}, {4, 4}, {4, 5}, {4, 6}, {4, 7}, {4, 8}, {4, 9}});
+        CHECK(line_pixels({5.0, 10.5}, {5.0, 2.5}, kSize, kSize) ==
+              P{{4, 3}, {4, 4}, {4, 5}, {4, 6}, {4, 7}, {4, 8}, {4, 9}, {4, 10}});
+        // Slope ½ through the corners of every other column: the lower row there.
+        CHECK(line_pixels({0.5, 1.0}, {8.5, 5.0}, kSize, kSize) ==
+              P{{0, 1}, {1, 1}, {2, 2}, {3, 2}, {4, 3}, {5, 3}, {6, 4}, {7, 4}});
+        CHECK(line_pixels({1.0, 0.5}, {5.0, 8.5}, kSize, kSize) ==
+              P{{0, 0}, {1, 1}, {1, 2}, {2, 3}, {2, 4}, {3, 5}, {3, 6}, {4, 7}});
+    }
+    SECTION("ties: an endpoint exactly on a row or column boundary, as llvmpipe draws it") {
+        CHECK(line_pixels({0.5, 6.3}, {8.5, 3.0}, kSize, kSize) ==
+              P{{0, 6}, {1, 5}, {2, 5}, {3, 5}, {4, 4}, {5, 4}, {6, 3}, {7, 3}});
+        CHECK(line_pixels({8.5, 6.3}, {0.5, 3.0}, kSize, kSize) ==
+              P{{1, 3}, {2, 3}, {3, 4}, {4, 4}, {5, 5}, {6, 5}, {7, 5}, {8, 6}});
+        CHECK(line_pixels({6.3, 8.5}, {3.0, 0.5}, kSize, kSize) ==
+              P{{3, 1}, {3, 2}, {4, 3}, {4, 4}, {5, 5}, {5, 6}, {5, 7}, {6, 8}});
+        CHECK(line_pixels({6.3, 0.5}, {3.0, 8.5}, kSize, kSize) ==
+              P{{3, 6}, {3, 7}, {4, 4}, {4, 5}, {5, 1}, {5, 2}, {5, 3}, {6, 0}});
     }
     SECTION("two segments of a strip draw their shared endpoint's pixel once") {
         P first = line_pixels({0.5, 0.7}, {4.5, 2.2}, kSize, kSize), second = line_pixels({4.5, 2.2}, {8.5, 3.7}, kSize, kSize);

@@ -17,7 +17,8 @@ inline constexpr int kSubpixelBits = 8;
 // Which horizontal edge owns the pixel centres that lie exactly on it, in GL window coordinates
 // (y up). Left edges always own theirs. Mesa's state tracker gives llvmpipe bottom_edge_rule = 1 on
 // window-system buffers (drawn y-flipped) and 0 on FBOs (drawn unflipped): both come out as the
-// bottom edge (lowest y) in GL's coordinates, i.e. the edge nearest the origin, like left.
+// bottom edge (lowest y) in GL's coordinates, i.e. the edge nearest the origin, like left. Measured
+// on Mesa 22.3.6's llvmpipe through OSMesa, both its own buffer and an FBO: bottom.
 enum class HorizontalEdgeRule { bottom, top };
 inline constexpr HorizontalEdgeRule kLlvmpipeHorizontalEdgeRule = HorizontalEdgeRule::bottom;
 
@@ -53,12 +54,15 @@ struct RasterState {
 using FragmentShader = std::function<void(const Fragment&)>;
 
 // One triangle (GL_TRIANGLES): clipped (a fan of triangles, each set up on its own), snapped to the
-// 1/256 grid, culled, filled by the rule above with pixel centres at (x + ½, y + ½).
+// 1/256 grid, culled, filled by the rule above with pixel centres at (x + ½, y + ½). Coverage uses
+// the snapped vertices, interpolation the unsnapped ones, as llvmpipe does.
 void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const RasterState& state,
                         const FragmentShader& shader);
 
-// One 1-pixel-wide segment (GL_LINES, width 1) by GL's diamond-exit rule: one pixel per column of
-// an x-major line (per row of a y-major one), the first endpoint's pixel drawn, the last one's not.
+// One 1-pixel-wide segment (GL_LINES, width 1) as llvmpipe approximates GL's diamond-exit rule: one
+// pixel per column of an x-major line (per row of a y-major one), a parallelogram one pixel across
+// whose ends a diamond test moves; in general the first endpoint's pixel is drawn, the last one's
+// not. Depth and varyings vary along the major axis only (llvmpipe's wide-line formula).
 void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state, const FragmentShader& shader);
 
 // A depth buffer with GL_LESS, cleared to 1; (x, y) in GL window coordinates. It keeps floats: a
