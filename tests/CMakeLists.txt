@@ -12,7 +12,8 @@ add_executable(phonglab_core_tests
   core/atomic_file_test.cpp
   core/image_test.cpp
   core/rasterizer_test.cpp
-  core/image_compare_test.cpp)
+  core/image_compare_test.cpp
+  core/reference_renderer_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load.
