@@ -3,6 +3,7 @@
 #include "phonglab/core/image_compare.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -14,20 +15,26 @@ namespace {
 
 void require_same_size(const Image& a, const Image& b, const char* who) {
     if (a.width == b.width && a.height == b.height) return;
-    throw std::invalid_argument(std::string(who) + ": the images differ in size (" + std::to_string(a.width) + "x" +
-                                std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
+    throw std::invalid_argument(std::string(who) + ": the images differ in size (" + std::to_string(a.width) +
+                                "x" + std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
                                 std::to_string(b.height) + ")");
 }
 
-bool inside(const Image& image, int x, int y) { return x >= 0 && y >= 0 && x < image.width && y < image.height; }
-bool covered(const Image& image, int x, int y) { return image.pixel(x, y)[3] > 0; }
+bool inside(const Image& image, int x, int y) {
+    return x >= 0 && y >= 0 && x < image.width && y < image.height;
+}
+bool covered(const Image& image, int x, int y) {
+    return image.pixel(x, y)[3] > 0;
+}
 
 int channel_difference(const std::uint8_t* p, const std::uint8_t* q, int channels) {
     int largest = 0;
     for (int c = 0; c < channels; ++c) largest = std::max(largest, std::abs(int{p[c]} - int{q[c]}));
     return largest;
 }
-int rgb_difference(const std::uint8_t* p, const std::uint8_t* q) { return channel_difference(p, q, 3); }
+int rgb_difference(const std::uint8_t* p, const std::uint8_t* q) {
+    return channel_difference(p, q, 3);
+}
 
 // The pixel and all 8 neighbours covered (a pixel on the image border has no full neighbourhood).
 bool covered_neighbourhood(const Image& image, int x, int y) {
@@ -50,7 +57,8 @@ bool on_silhouette(const Image& image, int x, int y) {
 bool matched_nearby(const std::uint8_t* p, const Image& other, int x, int y, int tolerance) {
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
-            if (inside(other, x + dx, y + dy) && channel_difference(p, other.pixel(x + dx, y + dy), 4) <= tolerance)
+            if (inside(other, x + dx, y + dy) &&
+                channel_difference(p, other.pixel(x + dx, y + dy), 4) <= tolerance)
                 return true;
     return false;
 }
@@ -59,17 +67,20 @@ void judge(Comparison& c, double interior_total, const CompareTolerances& tolera
     if (c.interior_pixels > 0) c.interior_mean_diff = interior_total / static_cast<double>(c.interior_pixels);
     c.coverage_ok = c.coverage_mismatch <= c.silhouette_pixels;
     c.interior_ok = c.interior_max_diff <= tolerances.interior_max;
-    c.edge_ok = static_cast<double>(c.edge_within) >= tolerances.edge_fraction * static_cast<double>(c.edge_pixels);
+    c.edge_ok =
+        static_cast<double>(c.edge_within) >= tolerances.edge_fraction * static_cast<double>(c.edge_pixels);
     c.background_ok = c.background_mismatch == 0;
 }
 
-const char* verdict(bool ok) { return ok ? "PASS" : "FAIL"; }
+const char* verdict(bool ok) {
+    return ok ? "PASS" : "FAIL";
+}
 
 // The heat map's ramp: black at 0, red at 8/255, yellow from 16/255 on.
 void heat_colour(int difference, std::uint8_t* out) {
     double t = std::min(difference, 16) / 16.0;
-    out[0] = static_cast<std::uint8_t>(std::min(t * 2.0, 1.0) * 255.0 + 0.5);
-    out[1] = static_cast<std::uint8_t>(std::max(t * 2.0 - 1.0, 0.0) * 255.0 + 0.5);
+    out[0] = static_cast<std::uint8_t>(std::lround(std::min(t * 2.0, 1.0) * 255.0));
+    out[1] = static_cast<std::uint8_t>(std::lround(std::max(t * 2.0 - 1.0, 0.0) * 255.0));
     out[2] = 0;
     out[3] = 255;
 }
@@ -100,7 +111,8 @@ Comparison compare_images(const Image& a, const Image& b, const CompareTolerance
             } else {
                 // Both ways: each image's pixel must be found in the other within a one-pixel shift.
                 ++c.edge_pixels;
-                if (matched_nearby(pa, b, x, y, tolerances.edge_max) && matched_nearby(pb, a, x, y, tolerances.edge_max))
+                if (matched_nearby(pa, b, x, y, tolerances.edge_max) &&
+                    matched_nearby(pb, a, x, y, tolerances.edge_max))
                     ++c.edge_within;
             }
         }
@@ -111,7 +123,8 @@ Comparison compare_images(const Image& a, const Image& b, const CompareTolerance
 
 std::string describe(const Comparison& c, const CompareTolerances& tolerances) {
     char line[4][256];
-    std::snprintf(line[0], sizeof line[0], "coverage:   %zu pixels covered in one image only, allowed %zu (silhouette): %s",
+    std::snprintf(line[0], sizeof line[0],
+                  "coverage:   %zu pixels covered in one image only, allowed %zu (silhouette): %s",
                   c.coverage_mismatch, c.silhouette_pixels, verdict(c.coverage_ok));
     if (c.interior_pixels > 0)
         std::snprintf(line[1], sizeof line[1],
@@ -120,14 +133,16 @@ std::string describe(const Comparison& c, const CompareTolerances& tolerances) {
                       tolerances.interior_max, verdict(c.interior_ok));
     else
         std::snprintf(line[1], sizeof line[1], "interior:   no pixels: %s", verdict(c.interior_ok));
-    double share = c.edge_pixels > 0 ? 100.0 * static_cast<double>(c.edge_within) / static_cast<double>(c.edge_pixels)
-                                     : 100.0;
+    double share = c.edge_pixels > 0
+                       ? 100.0 * static_cast<double>(c.edge_within) / static_cast<double>(c.edge_pixels)
+                       : 100.0;
     std::snprintf(line[2], sizeof line[2],
-                  "edge band:  %zu of %zu pixels within %d/255 after a shift of at most one pixel (%.2f %%, need %.2f %%): %s",
+                  "edge band:  %zu of %zu pixels within %d/255 after a shift of at most one pixel (%.2f %%, "
+                  "need %.2f %%): %s",
                   c.edge_within, c.edge_pixels, tolerances.edge_max, share, 100.0 * tolerances.edge_fraction,
                   verdict(c.edge_ok));
-    std::snprintf(line[3], sizeof line[3], "background: %zu pixels differ, allowed 0: %s", c.background_mismatch,
-                  verdict(c.background_ok));
+    std::snprintf(line[3], sizeof line[3], "background: %zu pixels differ, allowed 0: %s",
+                  c.background_mismatch, verdict(c.background_ok));
     return std::string(line[0]) + "\n" + line[1] + "\n" + line[2] + "\n" + line[3] + "\n";
 }
 

@@ -1,5 +1,5 @@
 // The GL-rules rasterizer: homogeneous clipping, 1/256-pixel snapping, integer edge functions with
-// llvmpipe's fill convention, perspective-correct barycentrics, and diamond-exit lines.
+// llvmpipe's fill convention, perspective-correct barycentrics, and lines set up as llvmpipe does.
 #include "phonglab/core/rasterizer.h"
 
 #include <algorithm>
@@ -19,12 +19,18 @@ constexpr int kClipPlaneCount = 6;
 // Signed distance to a plane of the view volume, ≥ 0 inside: near, far, right, left, top, bottom.
 double plane_distance(int plane, const glm::dvec4& c) {
     switch (plane) {
-        case 0: return c.w + c.z;
-        case 1: return c.w - c.z;
-        case 2: return c.w - c.x;
-        case 3: return c.w + c.x;
-        case 4: return c.w - c.y;
-        default: return c.w + c.y;
+        case 0:
+            return c.w + c.z;
+        case 1:
+            return c.w - c.z;
+        case 2:
+            return c.w - c.x;
+        case 3:
+            return c.w + c.x;
+        case 4:
+            return c.w - c.y;
+        default:
+            return c.w + c.y;
     }
 }
 
@@ -32,7 +38,8 @@ double plane_distance(int plane, const glm::dvec4& c) {
 RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, double t, int varying_count) {
     RasterVertex v;
     v.clip = a.clip + t * (b.clip - a.clip);
-    for (int k = 0; k < varying_count; ++k) v.varyings[k] = a.varyings[k] + t * (b.varyings[k] - a.varyings[k]);
+    for (int k = 0; k < varying_count; ++k)
+        v.varyings[k] = a.varyings[k] + t * (b.varyings[k] - a.varyings[k]);
     return v;
 }
 
@@ -77,7 +84,8 @@ std::int64_t snap(double window_coordinate) {
 WindowVertex to_window(const RasterVertex& v, const RasterState& state) {
     double inv_w = 1.0 / v.clip.w;
     WindowVertex w;
-    w.position = {(v.clip.x * inv_w + 1.0) * 0.5 * state.width, (v.clip.y * inv_w + 1.0) * 0.5 * state.height};
+    w.position = {(v.clip.x * inv_w + 1.0) * 0.5 * state.width,
+                  (v.clip.y * inv_w + 1.0) * 0.5 * state.height};
     w.x = snap(w.position.x);
     w.y = snap(w.position.y);
     w.z = (v.clip.z * inv_w + 1.0) * 0.5;
@@ -116,7 +124,8 @@ std::pair<int, int> pixel_span(std::int64_t lo, std::int64_t hi, int size) {
 }
 
 // Depth linear in screen space, varyings perspective-correct, from screen-space barycentrics.
-Fragment interpolate(const std::array<WindowVertex, 3>& v, const std::array<double, 3>& b, int varying_count) {
+Fragment interpolate(const std::array<WindowVertex, 3>& v, const std::array<double, 3>& b,
+                     int varying_count) {
     Fragment f;
     f.depth = b[0] * v[0].z + b[1] * v[1].z + b[2] * v[2].z;
     std::array<double, 3> p = {b[0] * v[0].inv_w, b[1] * v[1].inv_w, b[2] * v[2].inv_w};
@@ -139,8 +148,10 @@ void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& 
     std::array<EdgeFunction, 3> edges = {EdgeFunction(v[1], v[2], state.horizontal_edges),
                                          EdgeFunction(v[2], v[0], state.horizontal_edges),
                                          EdgeFunction(v[0], v[1], state.horizontal_edges)};
-    auto [x0, x1] = pixel_span(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), state.width);
-    auto [y0, y1] = pixel_span(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}), state.height);
+    auto [x0, x1] =
+        pixel_span(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), state.width);
+    auto [y0, y1] =
+        pixel_span(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}), state.height);
     for (int y = y0; y <= y1; ++y) {
         std::int64_t py = y * kSubpixelOne + kHalfPixel;
         for (int x = x0; x <= x1; ++x) {
@@ -157,12 +168,16 @@ void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& 
 class BarycentricPlane {
 public:
     BarycentricPlane(const std::array<WindowVertex, 3>& v, std::int64_t snapped_area)
-        : origin_(v[0].position), a_(v[1].position - v[0].position), b_(v[2].position - v[0].position),
-          area_(a_.x * b_.y - b_.x * a_.y), inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {}
+        : origin_(v[0].position),
+          a_(v[1].position - v[0].position),
+          b_(v[2].position - v[0].position),
+          area_(a_.x * b_.y - b_.x * a_.y),
+          inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {}
 
     std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
         if (!(area_ > 0.0))
-            return {static_cast<double>(edges[0]) * inv_snapped_area_, static_cast<double>(edges[1]) * inv_snapped_area_,
+            return {static_cast<double>(edges[0]) * inv_snapped_area_,
+                    static_cast<double>(edges[1]) * inv_snapped_area_,
                     static_cast<double>(edges[2]) * inv_snapped_area_};
         glm::dvec2 r{x - origin_.x, y - origin_.y};
         double b1 = (r.x * b_.y - b_.x * r.y) / area_, b2 = (a_.x * r.y - r.x * a_.y) / area_;
@@ -174,7 +189,8 @@ private:
     double area_, inv_snapped_area_;
 };
 
-void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state, const FragmentShader& shader) {
+void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state,
+                          const FragmentShader& shader) {
     std::int64_t area = doubled_area(v);
     if (area == 0) return;  // degenerate once snapped: GL draws nothing
     bool front = area > 0;
@@ -200,8 +216,9 @@ void fill_polygon(const ClipPolygon& polygon, const RasterState& state, const Fr
         if (!(polygon.vertices[i].clip.w > 0.0)) return;  // only a degenerate polygon gets here
     WindowVertex first = to_window(polygon.vertices[0], state);
     for (int i = 1; i + 1 < polygon.count; ++i)
-        fill_window_triangle({first, to_window(polygon.vertices[i], state), to_window(polygon.vertices[i + 1], state)},
-                             state, shader);
+        fill_window_triangle(
+            {first, to_window(polygon.vertices[i], state), to_window(polygon.vertices[i + 1], state)}, state,
+            shader);
 }
 
 struct LineEnd {
@@ -240,9 +257,15 @@ struct LineCorners {
     std::array<std::int64_t, 4> x{}, y{};  // subpixel units, y down
 };
 
-double from_centre(double v) { return v - std::floor(v) - 0.5; }  // in [−½, ½)
-double fraction(double v) { return v - std::floor(v); }
-bool non_negative(double v) { return v >= 0.0; }  // llvmpipe's sign()
+double from_centre(double v) {
+    return v - std::floor(v) - 0.5;
+}  // in [−½, ½)
+double fraction(double v) {
+    return v - std::floor(v);
+}
+bool non_negative(double v) {
+    return v >= 0.0;
+}  // llvmpipe's sign()
 
 // Whether the segment leaves the diamond around its first endpoint (start) or its second (end):
 // d the endpoint's offsets from its pixel centre, (dx, dy) = first − second endpoint. Kept as
@@ -276,14 +299,12 @@ bool y_major_draws_end(glm::dvec2 d, double x, double dx, double dy) {
     return intersect < 1.0 && intersect >= 0.0;
 }
 
-std::int64_t snap_subpixel(double v) { return static_cast<std::int64_t>(std::nearbyint(v * kSubpixelOne)); }
-
 LineCorners x_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dvec2 d2) {
     double dx = p1.x - p2.x, dy = p1.y - p2.y, slope = dy / dx;
     if (d2.y == -0.5 && dy < 0.0) d2.y = 0.5;
     bool start = x_major_draws_start(d1, p1.y, dx, dy), end = x_major_draws_end(d2, p2.y, dx, dy);
-    glm::dvec2 move1{0.0}, move2{0.0};  // of the left-to-right ordered first and second end
-    if (dx < 0.0) {  // p1 left of p2: order them right to left, as llvmpipe does
+    glm::dvec2 move1{0.0}, move2{0.0};  // of the first and second end, once ordered as llvmpipe does
+    if (dx < 0.0) {                     // p1 left of p2: order them right to left, as llvmpipe does
         std::swap(p1, p2);
         if ((d1.x <= 0.0) != start) move2.x = -d1.x - 0.5;
         if ((d2.x > 0.0) != end) move1.x = -d2.x - 0.5;
@@ -294,11 +315,12 @@ LineCorners x_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dv
     move1.y = move1.x * slope;
     move2.y = move2.x * slope;
     glm::dvec2 a = p1 + move1, b = p2 + move2;
-    std::int64_t ax = snap_subpixel(a.x), bx = snap_subpixel(b.x), ay = snap_subpixel(a.y), by = snap_subpixel(b.y);
+    std::int64_t ax = snap(a.x), bx = snap(b.x), ay = snap(a.y), by = snap(b.y);
     return {{ax, bx, bx, ax}, {ay - kHalfPixel, by - kHalfPixel, by + kHalfPixel, ay + kHalfPixel}};
 }
 
-LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dvec2 d2, bool bottom_edge_rule) {
+LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dvec2 d2,
+                            bool bottom_edge_rule) {
     double dx = p1.x - p2.x, dy = p1.y - p2.y, slope = dx / dy;
     if (d2.x == -0.5 && dx < 0.0) d2.x = 0.5;
     bool start = y_major_draws_start(d1, p1.x, dx, dy), end = y_major_draws_end(d2, p2.x, dx, dy);
@@ -318,25 +340,27 @@ LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dv
     move1.x = move1.y * slope;
     move2.x = move2.y * slope;
     glm::dvec2 a = p1 + move1, b = p2 + move2;
-    std::int64_t ax = snap_subpixel(a.x), bx = snap_subpixel(b.x), ay = snap_subpixel(a.y), by = snap_subpixel(b.y);
+    std::int64_t ax = snap(a.x), bx = snap(b.x), ay = snap(a.y), by = snap(b.y);
     return {{ax - kHalfPixel, bx - kHalfPixel, bx + kHalfPixel, ax + kHalfPixel}, {ay, by, by, ay}};
 }
 
-void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state, const FragmentShader& shader) {
+void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state,
+                      const FragmentShader& shader) {
     // Into the driver's y-down coordinates, and the corners back: rows are mirrored, columns not.
     glm::dvec2 p1{a.x, state.height - a.y}, p2{b.x, state.height - b.y};
     if (p1 == p2) return;  // a zero-length segment leaves no diamond
     glm::dvec2 d1{from_centre(p1.x), from_centre(p1.y)}, d2{from_centre(p2.x), from_centre(p2.y)};
     bool x_major = std::abs(p1.x - p2.x) >= std::abs(p1.y - p2.y);
-    LineCorners c = x_major ? x_major_corners(p1, p2, d1, d2)
-                            : y_major_corners(p1, p2, d1, d2, state.horizontal_edges == HorizontalEdgeRule::bottom);
+    LineCorners c =
+        x_major ? x_major_corners(p1, p2, d1, d2)
+                : y_major_corners(p1, p2, d1, d2, state.horizontal_edges == HorizontalEdgeRule::bottom);
     std::array<WindowVertex, 4> corner;
     for (int i = 0; i < 4; ++i) {
         corner[i].x = c.x[i];
         corner[i].y = static_cast<std::int64_t>(state.height) * kSubpixelOne - c.y[i];
     }
-    for (std::array<WindowVertex, 3> half : {std::array{corner[0], corner[1], corner[2]},
-                                             std::array{corner[0], corner[2], corner[3]}}) {
+    for (std::array<WindowVertex, 3> half :
+         {std::array{corner[0], corner[1], corner[2]}, std::array{corner[0], corner[2], corner[3]}}) {
         std::int64_t area = doubled_area(half);
         if (area == 0) continue;
         if (area < 0) std::swap(half[1], half[2]);
@@ -359,7 +383,8 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
     if (polygon.count >= 3) fill_polygon(polygon, state, shader);
 }
 
-void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state, const FragmentShader& shader) {
+void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state,
+                    const FragmentShader& shader) {
     if (state.width <= 0 || state.height <= 0) return;
     double t0 = 0.0, t1 = 1.0;  // Liang–Barsky against the view volume, like triangles
     for (int plane = 0; plane < kClipPlaneCount; ++plane) {

@@ -32,8 +32,12 @@ public:
     }
 
     // GL_LESS with the depth written, then the colour, alpha 255: what a covered pixel gets.
-    void draw(const Fragment& fragment, glm::dvec3 colour) { set(fragment.x, image_.height - 1 - fragment.y, colour, 255); }
-    bool depth_test(const Fragment& fragment) { return depth_.test_and_write(fragment.x, fragment.y, fragment.depth); }
+    void draw(const Fragment& fragment, glm::dvec3 colour) {
+        set(fragment.x, image_.height - 1 - fragment.y, colour, 255);
+    }
+    bool depth_test(const Fragment& fragment) {
+        return depth_.test_and_write(fragment.x, fragment.y, fragment.depth);
+    }
 
     ReferenceRender finish() && {
         ReferenceRender render{std::move(image_), {}};
@@ -69,7 +73,8 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
         glm::dvec3 eye_normal = normal_matrix * glm::dvec3(mesh.vertices[i].normal);
         out[i].clip = frame.projection * glm::dvec4(eye_position, 1.0);
         glm::dvec3 first = eye_position, second = eye_normal;
-        if (!per_fragment) first = shade(scene.material, frame.lights, scene.lighting.model, eye_position, eye_normal);
+        if (!per_fragment)
+            first = shade(scene.material, frame.lights, scene.lighting.model, eye_position, eye_normal);
         for (int k = 0; k < 3; ++k) {
             out[i].varyings[k] = first[k];
             out[i].varyings[k + 3] = second[k];
@@ -92,13 +97,14 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
         framebuffer.draw(f, colour);
     };
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
-        rasterize_triangle({vertices[mesh.indices[i]], vertices[mesh.indices[i + 1]], vertices[mesh.indices[i + 2]]},
-                           state, fragment_shader);
+        rasterize_triangle(
+            {vertices[mesh.indices[i]], vertices[mesh.indices[i + 1]], vertices[mesh.indices[i + 2]]}, state,
+            fragment_shader);
 }
 
 // GL_LINES, width 1, unlit, depth-tested against what is already drawn.
-void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection, glm::dvec3 colour,
-                Framebuffer& framebuffer, int width, int height) {
+void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection,
+                glm::dvec3 colour, Framebuffer& framebuffer, int width, int height) {
     RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0};
     auto fragment_shader = [&](const Fragment& f) {
         if (framebuffer.depth_test(f)) framebuffer.draw(f, colour);

@@ -33,7 +33,9 @@ Image rectangle(int x0, int x1, int y0, int y1) {
     return image;
 }
 
-Image square() { return rectangle(10, 30, 10, 30); }
+Image square() {
+    return rectangle(10, 30, 10, 30);
+}
 
 void add(Image& image, int x, int y, int channel, int amount) {
     image.pixel(x, y)[channel] = static_cast<std::uint8_t>(image.pixel(x, y)[channel] + amount);
@@ -45,9 +47,9 @@ TEST_CASE("identical images match with zero figures", "[compare]") {
     Comparison c = compare_images(square(), square());
     CHECK(c.matches());
     CHECK(c.coverage_mismatch == 0);
-    CHECK(c.silhouette_pixels == 76);      // the 20×20 square's rim: 4·20 − 4
-    CHECK(c.interior_pixels == 18 * 18);   // all 8 neighbours covered
-    CHECK(c.edge_pixels == 76);            // the rest of the covered pixels
+    CHECK(c.silhouette_pixels == 76);     // the 20×20 square's rim: 4·20 − 4
+    CHECK(c.interior_pixels == 18 * 18);  // all 8 neighbours covered
+    CHECK(c.edge_pixels == 76);           // the rest of the covered pixels
     CHECK(c.edge_within == 76);
     CHECK(c.interior_max_diff == 0);
     CHECK(c.interior_mean_diff == 0.0);
@@ -133,7 +135,8 @@ TEST_CASE("the silhouette includes covered pixels on the image border", "[compar
     CHECK(full.silhouette_pixels == 4 * kSize - 4);  // only the border: no pixel inside lacks a neighbour
 }
 
-TEST_CASE("the edge band compares coverage too: a covered pixel in the background's colour is no match", "[compare]") {
+TEST_CASE("the edge band compares coverage too: a covered pixel in the background's colour is no match",
+          "[compare]") {
     Image gpu = square();
     gpu.pixel(3, 3)[3] = 255;  // far from the square, RGB equal to the background's
     Comparison c = compare_images(gpu, square());
@@ -181,14 +184,16 @@ TEST_CASE("describe prints one line a check with its verdict", "[compare]") {
     std::string text = describe(compare_images(gpu, square()));
     INFO(text);
     CHECK(std::count(text.begin(), text.end(), '\n') == 4);
-    CHECK(text.find("coverage:   0 pixels covered in one image only, allowed 76 (silhouette): PASS") != std::string::npos);
+    CHECK(text.find("coverage:   0 pixels covered in one image only, allowed 76 (silhouette): PASS") !=
+          std::string::npos);
     CHECK(text.find("interior:   324 pixels, max 3/255 at (20, 15)") != std::string::npos);
     CHECK(text.find("allowed 2/255: FAIL") != std::string::npos);
     CHECK(text.find("edge band:  76 of 76 pixels within 5/255") != std::string::npos);
     CHECK(text.find("background: 0 pixels differ, allowed 0: PASS") != std::string::npos);
 }
 
-TEST_CASE("the heat map: black where equal, red to yellow with the difference, blue for coverage", "[compare]") {
+TEST_CASE("the heat map: black where equal, red to yellow with the difference, blue for coverage",
+          "[compare]") {
     Image reference = square(), gpu = square();
     add(gpu, 12, 12, 0, 4);
     add(gpu, 13, 12, 1, 8);

@@ -74,7 +74,9 @@ std::vector<Fragment> fragments_of(const std::array<RasterVertex, 3>& triangle, 
 std::vector<Pixel> line_pixels(glm::dvec2 a, glm::dvec2 b, int width, int height) {
     std::vector<Pixel> out;
     rasterize_line({at_window(a.x, a.y, width, height), at_window(b.x, b.y, width, height)},
-                   state_of(width, height, CullFace::none), [&](const Fragment& f) { out.push_back({f.x, f.y}); });
+                   state_of(width, height, CullFace::none), [&](const Fragment& f) {
+                       out.push_back({f.x, f.y});
+                   });
     std::sort(out.begin(), out.end());
     return out;
 }
@@ -109,15 +111,16 @@ TEST_CASE("a quad split along either diagonal draws each pixel once, by the fill
 TEST_CASE("a fan around a vertex on a pixel centre draws each pixel once", "[raster]") {
     constexpr int kSize = 20;
     glm::dvec2 centre{8.5, 8.5};
-    std::vector<glm::dvec2> ring = {{14.5, 8.5}, {12.5, 12.5}, {8.5, 14.5}, {4.5, 12.5},
-                                    {2.5, 8.5},  {4.5, 4.5},   {8.5, 2.5},  {12.5, 4.5}};  // counter-clockwise
+    std::vector<glm::dvec2> ring = {{14.5, 8.5}, {12.5, 12.5}, {8.5, 14.5}, {4.5, 12.5}, {2.5, 8.5},
+                                    {4.5, 4.5},  {8.5, 2.5},   {12.5, 4.5}};  // counter-clockwise
     auto v = [&](glm::dvec2 p) { return at_window(p.x, p.y, kSize, kSize); };
     Coverage around_centre(kSize, kSize), around_corner(kSize, kSize);
     for (std::size_t i = 0; i < ring.size(); ++i)
         rasterize_triangle({v(centre), v(ring[i]), v(ring[(i + 1) % ring.size()])}, state_of(kSize, kSize),
                            around_centre.shader());
     for (std::size_t i = 1; i + 1 < ring.size(); ++i)
-        rasterize_triangle({v(ring[0]), v(ring[i]), v(ring[i + 1])}, state_of(kSize, kSize), around_corner.shader());
+        rasterize_triangle({v(ring[0]), v(ring[i]), v(ring[i + 1])}, state_of(kSize, kSize),
+                           around_corner.shader());
     CHECK(around_centre.most() == 1);
     CHECK(around_centre.at(8, 8) == 1);  // the shared vertex's own pixel: one triangle of eight owns it
     CHECK(around_corner.most() == 1);
@@ -153,8 +156,10 @@ TEST_CASE("a jittered grid mesh is watertight: every pixel inside drawn exactly 
         Coverage coverage(kSize, kSize);
         for (int j = 0; j < kCells; ++j) {
             for (int i = 0; i < kCells; ++i) {
-                rasterize_triangle({v(i, j), v(i + 1, j), v(i + 1, j + 1)}, state_of(kSize, kSize), coverage.shader());
-                rasterize_triangle({v(i, j), v(i + 1, j + 1), v(i, j + 1)}, state_of(kSize, kSize), coverage.shader());
+                rasterize_triangle({v(i, j), v(i + 1, j), v(i + 1, j + 1)}, state_of(kSize, kSize),
+                                   coverage.shader());
+                rasterize_triangle({v(i, j), v(i + 1, j + 1), v(i, j + 1)}, state_of(kSize, kSize),
+                                   coverage.shader());
             }
         }
         CHECK(coverage.most() == 1);
@@ -175,16 +180,19 @@ TEST_CASE("a grid-aligned rectangle covers exactly the pixels inside it", "[rast
     }
 }
 
-TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes no coverage, a larger one does", "[raster]") {
+TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes no coverage, a larger one does",
+          "[raster]") {
     constexpr int kSize = 8;
     // The right edge x = 4.5 runs through pixel centres and does not own them.
     auto triangle = [&](double right_shift) {
-        std::array<RasterVertex, 3> t = {at_window(0.5, 0.5, kSize, kSize), at_window(4.5 + right_shift, 0.5, kSize, kSize),
+        std::array<RasterVertex, 3> t = {at_window(0.5, 0.5, kSize, kSize),
+                                         at_window(4.5 + right_shift, 0.5, kSize, kSize),
                                          at_window(4.5 + right_shift, 6.5, kSize, kSize)};
         for (std::size_t i = 0; i < t.size(); ++i) t[i].varyings[0] = static_cast<double>(i);
         return fragments_of(t, state_of(kSize, kSize));
     };
-    std::vector<Fragment> exact = triangle(0.0), nudged = triangle(1.0 / 600.0), moved = triangle(1.0 / 200.0);
+    std::vector<Fragment> exact = triangle(0.0), nudged = triangle(1.0 / 600.0),
+                          moved = triangle(1.0 / 200.0);
     REQUIRE(!exact.empty());
     REQUIRE(nudged.size() == exact.size());
     for (std::size_t i = 0; i < exact.size(); ++i) {
@@ -211,12 +219,15 @@ TEST_CASE("interpolation is perspective-correct, depth screen-linear", "[raster]
     auto vertex = [&](double x, double distance) {
         RasterVertex v;
         double z_eye = -distance;
-        v.clip = {x, -1.0, (kFar + kNear) / (kNear - kFar) * z_eye + 2.0 * kFar * kNear / (kNear - kFar), distance};
+        v.clip = {x, -1.0, (kFar + kNear) / (kNear - kFar) * z_eye + 2.0 * kFar * kNear / (kNear - kFar),
+                  distance};
         v.varyings[0] = distance;  // affine in eye space, so its exact value along each ray is known
         return v;
     };
-    auto near_left = vertex(-1, 1), near_right = vertex(1, 1), far_right = vertex(1, 4), far_left = vertex(-1, 4);
-    std::vector<Fragment> fragments = fragments_of({near_left, near_right, far_right}, state_of(kSize, kSize));
+    auto near_left = vertex(-1, 1), near_right = vertex(1, 1), far_right = vertex(1, 4),
+         far_left = vertex(-1, 4);
+    std::vector<Fragment> fragments =
+        fragments_of({near_left, near_right, far_right}, state_of(kSize, kSize));
     std::vector<Fragment> second = fragments_of({near_left, far_right, far_left}, state_of(kSize, kSize));
     fragments.insert(fragments.end(), second.begin(), second.end());
     REQUIRE(fragments.size() > 500);
@@ -226,11 +237,14 @@ TEST_CASE("interpolation is perspective-correct, depth screen-linear", "[raster]
         // The ray through the pixel centre, (X, Y, −1)·t in eye space, meets y = −1 at t = −1/Y.
         double ndc_y = (f.y + 0.5) / (kSize / 2.0) - 1.0;
         double distance = -1.0 / ndc_y;
-        double z_ndc = ((kFar + kNear) / (kNear - kFar) * -distance + 2.0 * kFar * kNear / (kNear - kFar)) / distance;
+        double z_ndc =
+            ((kFar + kNear) / (kNear - kFar) * -distance + 2.0 * kFar * kNear / (kNear - kFar)) / distance;
         CHECK(f.varyings[0] == Approx(distance).margin(1e-6));
         CHECK(f.depth == Approx((z_ndc + 1.0) / 2.0).margin(1e-9));
-        double screen_linear = 1.0 + 3.0 * (f.y + 0.5) / 24.0;  // what interpolating in window space would give
-        largest_screen_linear_gap = std::max(largest_screen_linear_gap, std::abs(screen_linear - f.varyings[0]));
+        double screen_linear =
+            1.0 + 3.0 * (f.y + 0.5) / 24.0;  // what interpolating in window space would give
+        largest_screen_linear_gap =
+            std::max(largest_screen_linear_gap, std::abs(screen_linear - f.varyings[0]));
     }
     CHECK(largest_screen_linear_gap > 0.5);
 }
@@ -255,7 +269,8 @@ TEST_CASE("with w = 1 a varying is the affine function of the pixel centre", "[r
 
 TEST_CASE("back faces are culled; front_facing follows the window-space winding", "[raster]") {
     constexpr int kSize = 8;
-    auto a = at_window(1, 1, kSize, kSize), b = at_window(7, 1, kSize, kSize), c = at_window(4, 7, kSize, kSize);
+    auto a = at_window(1, 1, kSize, kSize), b = at_window(7, 1, kSize, kSize),
+         c = at_window(4, 7, kSize, kSize);
     std::vector<Fragment> ccw = fragments_of({a, b, c}, state_of(kSize, kSize));
     REQUIRE(!ccw.empty());
     CHECK(std::all_of(ccw.begin(), ccw.end(), [](const Fragment& f) { return f.front_facing; }));
@@ -270,14 +285,16 @@ TEST_CASE("the depth test makes the image independent of draw order", "[raster]"
     // Two triangles that pierce each other: A's depth rises across x, B's is flat; no centre ties.
     std::array<RasterVertex, 3> a = {at_window(2, 2, kSize, kSize, -0.6), at_window(30, 2, kSize, kSize, 0.6),
                                      at_window(16, 30, kSize, kSize, 0.0)};
-    std::array<RasterVertex, 3> b = {at_window(4, 28, kSize, kSize, 0.05), at_window(16, 1, kSize, kSize, 0.05),
+    std::array<RasterVertex, 3> b = {at_window(4, 28, kSize, kSize, 0.05),
+                                     at_window(16, 1, kSize, kSize, 0.05),
                                      at_window(31, 28, kSize, kSize, 0.05)};
     auto draw = [&](const std::vector<std::pair<int, std::array<RasterVertex, 3>>>& order) {
         DepthBuffer depth(kSize, kSize);
         std::vector<int> ids(kSize * kSize, 0);
         for (const auto& [id, triangle] : order) {
             rasterize_triangle(triangle, state_of(kSize, kSize, CullFace::none), [&](const Fragment& f) {
-                if (depth.test_and_write(f.x, f.y, f.depth)) ids[static_cast<std::size_t>(f.y) * kSize + f.x] = id;
+                if (depth.test_and_write(f.x, f.y, f.depth))
+                    ids[static_cast<std::size_t>(f.y) * kSize + f.x] = id;
             });
         }
         return ids;
@@ -326,8 +343,8 @@ TEST_CASE("triangles and lines crossing the near plane are clipped there", "[ras
     // The same for a line that keeps window y = 32.3: it starts behind the eye.
     double c = 0.3 / 32.0;  // y = −c·z keeps y/w = c
     std::vector<Pixel> drawn;
-    rasterize_line({eye_vertex(0.05, -c, 1), eye_vertex(0.05, 50 * c, -50)}, state_of(kSize, kSize, CullFace::none),
-                   [&](const Fragment& f) {
+    rasterize_line({eye_vertex(0.05, -c, 1), eye_vertex(0.05, 50 * c, -50)},
+                   state_of(kSize, kSize, CullFace::none), [&](const Fragment& f) {
                        drawn.push_back({f.x, f.y});
                        CHECK(f.depth >= 0.0);
                    });
@@ -339,9 +356,11 @@ TEST_CASE("triangles and lines crossing the near plane are clipped there", "[ras
 
 TEST_CASE("a triangle far beyond the screen is clipped to the view volume and still exact", "[raster]") {
     constexpr int kWidth = 40, kHeight = 30;
-    std::array<RasterVertex, 3> huge = {at_window(-5000, -3000, kWidth, kHeight), at_window(9000, -3000, kWidth, kHeight),
+    std::array<RasterVertex, 3> huge = {at_window(-5000, -3000, kWidth, kHeight),
+                                        at_window(9000, -3000, kWidth, kHeight),
                                         at_window(20, 9000, kWidth, kHeight)};
-    std::array<glm::dvec2, 3> window = {glm::dvec2{-5000, -3000}, glm::dvec2{9000, -3000}, glm::dvec2{20, 9000}};
+    std::array<glm::dvec2, 3> window = {glm::dvec2{-5000, -3000}, glm::dvec2{9000, -3000},
+                                        glm::dvec2{20, 9000}};
     for (std::size_t i = 0; i < 3; ++i) huge[i].varyings[0] = window[i].x + 2.0 * window[i].y;
     Coverage coverage(kWidth, kHeight);
     rasterize_triangle(huge, state_of(kWidth, kHeight), [&](const Fragment& f) {
@@ -360,7 +379,8 @@ TEST_CASE("lines follow the diamond-exit rule as llvmpipe approximates it", "[ra
         CHECK(line_pixels({1.5, 2.5}, {6.5, 2.5}, kSize, kSize) == P{{1, 2}, {2, 2}, {3, 2}, {4, 2}, {5, 2}});
         CHECK(line_pixels({6.5, 2.5}, {1.5, 2.5}, kSize, kSize) == P{{2, 2}, {3, 2}, {4, 2}, {5, 2}, {6, 2}});
         // Endpoints inside a diamond but off centre: 0.95 lies in pixel 0's diamond, 5.2 in pixel 5's.
-        CHECK(line_pixels({0.95, 0.5}, {5.2, 0.5}, kSize, kSize) == P{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}});
+        CHECK(line_pixels({0.95, 0.5}, {5.2, 0.5}, kSize, kSize) ==
+              P{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}});
     }
     SECTION("x-major: one pixel a column, the row under the line at the column's centre") {
         P expected = {{0, 0}, {1, 1}, {2, 1}, {3, 1}, {4, 2}, {5, 2}, {6, 2}, {7, 3}};
@@ -400,7 +420,8 @@ TEST_CASE("lines follow the diamond-exit rule as llvmpipe approximates it", "[ra
               P{{3, 6}, {3, 7}, {4, 4}, {4, 5}, {5, 1}, {5, 2}, {5, 3}, {6, 0}});
     }
     SECTION("two segments of a strip draw their shared endpoint's pixel once") {
-        P first = line_pixels({0.5, 0.7}, {4.5, 2.2}, kSize, kSize), second = line_pixels({4.5, 2.2}, {8.5, 3.7}, kSize, kSize);
+        P first = line_pixels({0.5, 0.7}, {4.5, 2.2}, kSize, kSize),
+          second = line_pixels({4.5, 2.2}, {8.5, 3.7}, kSize, kSize);
         P both = first;
         both.insert(both.end(), second.begin(), second.end());
         std::sort(both.begin(), both.end());
@@ -411,11 +432,13 @@ TEST_CASE("lines follow the diamond-exit rule as llvmpipe approximates it", "[ra
         std::vector<Fragment> fragments;
         // Window depth 0.25 at x = 0.9, 0.75 at x = 8.9: pixel 0's centre lies before the start.
         rasterize_line({at_window(0.9, 4.5, kSize, kSize, -0.5), at_window(8.9, 4.5, kSize, kSize, 0.5)},
-                       state_of(kSize, kSize, CullFace::none), [&](const Fragment& f) { fragments.push_back(f); });
+                       state_of(kSize, kSize, CullFace::none),
+                       [&](const Fragment& f) { fragments.push_back(f); });
         REQUIRE(fragments.size() == 8);
         for (const Fragment& f : fragments) {
             CAPTURE(f.x);
-            double t = (f.x + 0.5 - 0.9) / 8.0;  // from the unsnapped endpoints, as llvmpipe's attribute planes
+            double t =
+                (f.x + 0.5 - 0.9) / 8.0;  // from the unsnapped endpoints, as llvmpipe's attribute planes
             CHECK(f.depth == Approx(0.25 + 0.5 * t).margin(1e-12));
         }
         CHECK(fragments.front().depth < 0.25);
@@ -425,7 +448,8 @@ TEST_CASE("lines follow the diamond-exit rule as llvmpipe approximates it", "[ra
 TEST_CASE("1x1 and 4096x64 targets", "[raster]") {
     SECTION("1x1: a covering quad draws the one pixel once, a triangle missing its centre nothing") {
         Coverage coverage(1, 1);
-        auto a = at_window(0, 0, 1, 1), b = at_window(1, 0, 1, 1), c = at_window(1, 1, 1, 1), d = at_window(0, 1, 1, 1);
+        auto a = at_window(0, 0, 1, 1), b = at_window(1, 0, 1, 1), c = at_window(1, 1, 1, 1),
+             d = at_window(0, 1, 1, 1);
         rasterize_triangle({a, b, c}, state_of(1, 1), coverage.shader());
         rasterize_triangle({a, c, d}, state_of(1, 1), coverage.shader());
         CHECK(coverage.at(0, 0) == 1);

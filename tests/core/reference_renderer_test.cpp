@@ -51,7 +51,9 @@ Scene quad_scene() {
     return scene;
 }
 
-int alpha(const Image& image, int x, int row) { return image.pixel(x, row)[3]; }
+int alpha(const Image& image, int x, int row) {
+    return image.pixel(x, row)[3];
+}
 
 // Where the ray through pixel (x, row) meets the plane z = 0, in eye space.
 glm::dvec3 eye_hit(const FrameSetup& frame, int x, int row) {
@@ -83,7 +85,8 @@ TEST_CASE("each covered pixel is shade() at the point its ray hits, quantised to
                 shade(scene.material, frame.lights, scene.lighting.model, eye_hit(frame, x, row), normal);
             for (int c = 0; c < 3; ++c) {
                 CAPTURE(x, row, c, expected[c]);
-                int difference = std::abs(render.image.pixel(x, row)[c] - static_cast<int>(std::lround(expected[c] * 255.0)));
+                int difference = std::abs(render.image.pixel(x, row)[c] -
+                                          static_cast<int>(std::lround(expected[c] * 255.0)));
                 largest = std::max(largest, difference);
                 CHECK(difference <= 1);  // 1: only where the value sits at a rounding boundary
             }
@@ -114,13 +117,14 @@ TEST_CASE("Gouraud shading interpolates the vertex colours", "[reference]") {
         for (int x = 0; x < kWidth; ++x) {
             if (alpha(gouraud.image, x, row) == 0) continue;
             glm::dvec3 eye = eye_hit(frame, x, row);
-            glm::dvec2 p{eye.x, eye.y};  // world x, y: the view only moves along z here
+            glm::dvec2 p{eye.x, eye.y};       // world x, y: the view only moves along z here
             if (p.y >= p.x - 0.05) continue;  // keep clear of the diagonal
             double b1 = (p.x + 2.0) / 4.0 - (p.y + 2.0) / 4.0, b2 = (p.y + 2.0) / 4.0, b0 = 1.0 - b1 - b2;
             glm::dvec3 expected = b0 * colours[0] + b1 * colours[1] + b2 * colours[2];
             for (int c = 0; c < 3; ++c) {
                 CAPTURE(x, row, c);
-                CHECK(std::abs(gouraud.image.pixel(x, row)[c] - static_cast<int>(std::lround(expected[c] * 255.0))) <= 1);
+                CHECK(std::abs(gouraud.image.pixel(x, row)[c] -
+                               static_cast<int>(std::lround(expected[c] * 255.0))) <= 1);
             }
             ++checked;
         }
@@ -162,7 +166,8 @@ TEST_CASE("depth is the window-space depth of the plane, rows run top first", "[
         for (int x = 0; x < kWidth; ++x) {
             if (alpha(render.image, x, row) == 0) continue;
             (row < kHeight / 2 ? top_half : bottom_half)++;
-            CHECK(render.depth[static_cast<std::size_t>(row) * kWidth + x] == Approx((z_ndc + 1.0) / 2.0).epsilon(1e-6));
+            CHECK(render.depth[static_cast<std::size_t>(row) * kWidth + x] ==
+                  Approx((z_ndc + 1.0) / 2.0).epsilon(1e-6));
         }
     }
     CHECK(top_half >= 20 * 20);  // y from 1 to 5 above the eye: the upper rows
@@ -176,7 +181,8 @@ TEST_CASE("normal lines and light markers are drawn unlit and depth-tested", "[r
             for (int x = 0; x < image.width; ++x) {
                 const std::uint8_t* p = image.pixel(x, row);
                 bool same = p[3] == 255;
-                for (int c = 0; c < 3; ++c) same = same && p[c] == static_cast<int>(std::lround(colour[c] * 255.0));
+                for (int c = 0; c < 3; ++c)
+                    same = same && p[c] == static_cast<int>(std::lround(colour[c] * 255.0));
                 n += same;
             }
         return n;

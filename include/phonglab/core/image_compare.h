@@ -10,9 +10,9 @@
 namespace phonglab {
 
 struct CompareTolerances {
-    int interior_max = 2;           // per channel, in 1/255 units, where all 8 neighbours are covered in both
-    int edge_max = 5;               // per channel (alpha too), in 1/255 units, after a shift of at most one pixel
-    double edge_fraction = 0.999;   // share of edge-band pixels that must be within edge_max
+    int interior_max = 2;  // per channel, in 1/255 units, where all 8 neighbours are covered in both
+    int edge_max = 5;      // per channel (alpha too), in 1/255 units, after a shift of at most one pixel
+    double edge_fraction = 0.999;  // share of edge-band pixels that must be within edge_max
 };
 
 struct Comparison {

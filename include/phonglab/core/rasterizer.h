@@ -31,12 +31,12 @@ using Varyings = std::array<double, kMaxVaryings>;
 
 struct RasterVertex {
     glm::dvec4 clip{0.0, 0.0, 0.0, 1.0};  // gl_Position
-    Varyings varyings{};                   // interpolated perspective-correctly (GLSL's `smooth`)
+    Varyings varyings{};                  // interpolated perspective-correctly (GLSL's `smooth`)
 };
 
 struct Fragment {
-    int x = 0, y = 0;          // GL window coordinates: centre at (x + ½, y + ½), y up from the bottom row
-    double depth = 0.0;        // gl_FragCoord.z: window-space depth, (z_ndc + 1) / 2
+    int x = 0, y = 0;    // GL window coordinates: centre at (x + ½, y + ½), y up from the bottom row
+    double depth = 0.0;  // gl_FragCoord.z: window-space depth, (z_ndc + 1) / 2
     Varyings varyings{};
     bool front_facing = true;  // gl_FrontFacing (lines: always true)
 };
@@ -63,13 +63,15 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
 // pixel per column of an x-major line (per row of a y-major one), a parallelogram one pixel across
 // whose ends a diamond test moves; in general the first endpoint's pixel is drawn, the last one's
 // not. Depth and varyings vary along the major axis only (llvmpipe's wide-line formula).
-void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state, const FragmentShader& shader);
+void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state,
+                    const FragmentShader& shader);
 
 // A depth buffer with GL_LESS, cleared to 1; (x, y) in GL window coordinates. It keeps floats: a
 // finite precision like the GPU's 24-bit buffer, at a third of the memory of doubles.
 class DepthBuffer {
 public:
-    DepthBuffer(int width, int height) : width_(width), depth_(static_cast<std::size_t>(width) * height, 1.0f) {}
+    DepthBuffer(int width, int height)
+        : width_(width), depth_(static_cast<std::size_t>(width) * height, 1.0f) {}
 
     // True, and the depth written, when depth is less than the stored value.
     bool test_and_write(int x, int y, double depth) {
