@@ -29,7 +29,9 @@ SceneLight blue_light() {
 
 Scene default_scene() {
     Scene scene;
-    scene.camera = Camera{{0.0, 0.0, 10.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 70.0, 0.1, 300.0};
+    // Twice the seed's viewer distance: from (0, 0, 10) both lights, on their radius-10 orbits, would be
+    // outside the 70° view, and so would their markers.
+    scene.camera = Camera{{0.0, 0.0, 20.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 70.0, 0.1, 300.0};
     scene.background = {0.0, 0.0, 0.0};
     scene.object = ObjectSettings{Shape::egg, 64, NormalMode::fixed, 3.0, 10, 10};
     scene.material = Material{{1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, 20.0};

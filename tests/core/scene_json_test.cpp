@@ -408,7 +408,7 @@ TEST_CASE("scene_problem gives the same pointer and message as the file would", 
     const Case cases[] = {
         {[](Scene& s) { s.lights[1].diffuse.z = 1.5; }, R"({"lights": [{}, {"diffuse": [0.2, 0.4, 1.5]}]})"},
         {[](Scene& s) { s.object.tessellation = 1; }, R"({"object": {"tessellation": 1}})"},
-        {[](Scene& s) { s.camera.target = s.camera.eye; }, R"({"camera": {"target": [0, 0, 10]}})"},
+        {[](Scene& s) { s.camera.target = s.camera.eye; }, R"({"camera": {"target": [0, 0, 20]}})"},
         {[](Scene& s) {
              s.material.shininess = 200;
              s.lighting.model.model = LightingModel::fixed_function;

@@ -85,12 +85,12 @@ void check_matrix(Shape shape, LightingModel model) {
 
 }  // namespace
 
-TEST_CASE("GPU matches the reference: egg, phong", "[gpu]") { check_matrix(Shape::egg, LightingModel::phong); }
-TEST_CASE("GPU matches the reference: egg, fixed-function", "[gpu]") {
+TEST_CASE("GPU matches the reference: egg with phong", "[gpu]") { check_matrix(Shape::egg, LightingModel::phong); }
+TEST_CASE("GPU matches the reference: egg with fixed-function", "[gpu]") {
     check_matrix(Shape::egg, LightingModel::fixed_function);
 }
-TEST_CASE("GPU matches the reference: sphere, phong", "[gpu]") { check_matrix(Shape::sphere, LightingModel::phong); }
-TEST_CASE("GPU matches the reference: sphere, fixed-function", "[gpu]") {
+TEST_CASE("GPU matches the reference: sphere with phong", "[gpu]") { check_matrix(Shape::sphere, LightingModel::phong); }
+TEST_CASE("GPU matches the reference: sphere with fixed-function", "[gpu]") {
     check_matrix(Shape::sphere, LightingModel::fixed_function);
 }
 
