@@ -175,7 +175,7 @@ TEST_CASE("a grid-aligned rectangle covers exactly the pixels inside it", "[rast
     }
 }
 
-TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes nothing, a larger one does", "[raster]") {
+TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes no coverage, a larger one does", "[raster]") {
     constexpr int kSize = 8;
     // The right edge x = 4.5 runs through pixel centres and does not own them.
     auto triangle = [&](double right_shift) {
@@ -189,10 +189,12 @@ TEST_CASE("vertices snap to 1/256 pixel: a move under 1/512 changes nothing, a l
     REQUIRE(nudged.size() == exact.size());
     for (std::size_t i = 0; i < exact.size(); ++i) {
         CAPTURE(i, exact[i].x, exact[i].y);
-        CHECK(nudged[i].x == exact[i].x);
+        CHECK(nudged[i].x == exact[i].x);  // coverage: the snapped vertex is the same
         CHECK(nudged[i].y == exact[i].y);
-        CHECK(nudged[i].depth == exact[i].depth);
-        CHECK(nudged[i].varyings[0] == exact[i].varyings[0]);  // bit for bit: the snapped vertex is the same
+        // Interpolation follows the unsnapped vertex, as llvmpipe's attribute planes do: the varying
+        // (gradient under 1/4 per px here) moves by less than 1/600 px worth.
+        CHECK(nudged[i].varyings[0] == Approx(exact[i].varyings[0]).margin(0.25 / 600.0));
+        CHECK(nudged[i].depth == Approx(exact[i].depth).margin(1e-12));
     }
     auto in_column_4 = [](const std::vector<Fragment>& fs) {
         return std::count_if(fs.begin(), fs.end(), [](const Fragment& f) { return f.x == 4; });
@@ -235,12 +237,13 @@ TEST_CASE("interpolation is perspective-correct, depth screen-linear", "[raster]
 
 TEST_CASE("with w = 1 a varying is the affine function of the pixel centre", "[raster]") {
     constexpr int kWidth = 32, kHeight = 24;
+    // Corners off the 1/256 grid: interpolation uses them unsnapped (as llvmpipe's planes do), so the
+    // affine function comes back exactly; snapped ones would miss it by up to 5/512.
     std::array<glm::dvec2, 3> corners = {glm::dvec2{1.3, 2.1}, glm::dvec2{30.7, 5.9}, glm::dvec2{12.2, 22.8}};
     std::array<RasterVertex, 3> t;
     for (std::size_t i = 0; i < 3; ++i) {
-        glm::dvec2 snapped = glm::round(corners[i] * 256.0) / 256.0;
-        t[i] = at_window(snapped.x, snapped.y, kWidth, kHeight);
-        t[i].varyings[0] = 3.0 * snapped.x - 2.0 * snapped.y + 1.0;
+        t[i] = at_window(corners[i].x, corners[i].y, kWidth, kHeight);
+        t[i].varyings[0] = 3.0 * corners[i].x - 2.0 * corners[i].y + 1.0;
     }
     std::vector<Fragment> fragments = fragments_of(t, state_of(kWidth, kHeight));
     REQUIRE(fragments.size() > 100);
@@ -343,14 +346,14 @@ TEST_CASE("a triangle far beyond the screen is clipped to the view volume and st
     Coverage coverage(kWidth, kHeight);
     rasterize_triangle(huge, state_of(kWidth, kHeight), [&](const Fragment& f) {
         coverage.shader()(f);
-        // The clipped vertices move by up to 1/512 px when snapped; the gradient is √5 per px.
-        CHECK(f.varyings[0] == Approx((f.x + 0.5) + 2.0 * (f.y + 0.5)).margin(0.01));
+        // Interpolation uses the unsnapped clipped vertices: exact up to rounding.
+        CHECK(f.varyings[0] == Approx((f.x + 0.5) + 2.0 * (f.y + 0.5)).margin(1e-6));
     });
     CHECK(coverage.pixels() == block(0, kWidth - 1, 0, kHeight - 1));
     CHECK(coverage.most() == 1);
 }
 
-TEST_CASE("lines follow the diamond-exit rule", "[raster]") {
+TEST_CASE("lines follow the diamond-exit rule as llvmpipe approximates it", "[raster]") {
     constexpr int kSize = 16;
     using P = std::vector<Pixel>;
     SECTION("horizontal: the first endpoint's pixel is drawn, the last one's not") {
@@ -369,6 +372,33 @@ TEST_CASE("lines follow the diamond-exit rule", "[raster]") {
         P expected = {{0, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 4}, {2, 5}, {2, 6}, {3, 7}};
         CHECK(line_pixels({0.7, 0.5}, {3.7, 8.5}, kSize, kSize) == expected);
     }
+    SECTION("ties: a line exactly between two rows or columns, as Mesa 22.3's llvmpipe draws it") {
+        // Measured on llvmpipe (OSMesa's buffer): the lower row, the left column; and its end tests
+        // at such ties keep the first pixel only going +x (or −y).
+        CHECK(line_pixels({2.5, 5.0}, {10.5, 5.0}, kSize, kSize) ==
+              P{{2, 4}, {3, 4}, {4, 4}, {5, 4}, {6, 4}, {7, 4}, {8, 4}, {9, 4}});
+        CHECK(line_pixels({10.5, 5.0}, {2.5, 5.0}, kSize, kSize) ==
+              P{{3, 4}, {4, 4}, {5, 4}, {6, 4}, {7, 4}, {8, 4}, {9, 4}});
+        CHECK(line_pixels({5.0, 2.5}, {5.0, 10.5}, kSize, kSize) ==
+              P{{4, 2}, {4, 3}, {4, 4}, {4, 5}, {4, 6}, {4, 7}, {4, 8}, {4, 9}});
+        CHECK(line_pixels({5.0, 10.5}, {5.0, 2.5}, kSize, kSize) ==
+              P{{4, 3}, {4, 4}, {4, 5}, {4, 6}, {4, 7}, {4, 8}, {4, 9}, {4, 10}});
+        // Slope ½ through the corners of every other column: the lower row there.
+        CHECK(line_pixels({0.5, 1.0}, {8.5, 5.0}, kSize, kSize) ==
+              P{{0, 1}, {1, 1}, {2, 2}, {3, 2}, {4, 3}, {5, 3}, {6, 4}, {7, 4}});
+        CHECK(line_pixels({1.0, 0.5}, {5.0, 8.5}, kSize, kSize) ==
+              P{{0, 0}, {1, 1}, {1, 2}, {2, 3}, {2, 4}, {3, 5}, {3, 6}, {4, 7}});
+    }
+    SECTION("ties: an endpoint exactly on a row or column boundary, as llvmpipe draws it") {
+        CHECK(line_pixels({0.5, 6.3}, {8.5, 3.0}, kSize, kSize) ==
+              P{{0, 6}, {1, 5}, {2, 5}, {3, 5}, {4, 4}, {5, 4}, {6, 3}, {7, 3}});
+        CHECK(line_pixels({8.5, 6.3}, {0.5, 3.0}, kSize, kSize) ==
+              P{{1, 3}, {2, 3}, {3, 4}, {4, 4}, {5, 5}, {6, 5}, {7, 5}, {8, 6}});
+        CHECK(line_pixels({6.3, 8.5}, {3.0, 0.5}, kSize, kSize) ==
+              P{{3, 1}, {3, 2}, {4, 3}, {4, 4}, {5, 5}, {5, 6}, {5, 7}, {6, 8}});
+        CHECK(line_pixels({6.3, 0.5}, {3.0, 8.5}, kSize, kSize) ==
+              P{{3, 6}, {3, 7}, {4, 4}, {4, 5}, {5, 1}, {5, 2}, {5, 3}, {6, 0}});
+    }
     SECTION("two segments of a strip draw their shared endpoint's pixel once") {
         P first = line_pixels({0.5, 0.7}, {4.5, 2.2}, kSize, kSize), second = line_pixels({4.5, 2.2}, {8.5, 3.7}, kSize, kSize);
         P both = first;
@@ -385,8 +415,7 @@ TEST_CASE("lines follow the diamond-exit rule", "[raster]") {
         REQUIRE(fragments.size() == 8);
         for (const Fragment& f : fragments) {
             CAPTURE(f.x);
-            double snapped_start = std::nearbyint(0.9 * 256.0) / 256.0, snapped_end = std::nearbyint(8.9 * 256.0) / 256.0;
-            double t = (f.x + 0.5 - snapped_start) / (snapped_end - snapped_start);
+            double t = (f.x + 0.5 - 0.9) / 8.0;  // from the unsnapped endpoints, as llvmpipe's attribute planes
             CHECK(f.depth == Approx(0.25 + 0.5 * t).margin(1e-12));
         }
         CHECK(fragments.front().depth < 0.25);
