@@ -6,6 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(PHONGLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PHONGLAB_FUZZ "Build the libFuzzer targets (clang only); implies ASan and UBSan" OFF)
+if(PHONGLAB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PHONGLAB_FUZZ needs clang (libFuzzer): use the fuzz preset")
+endif()
 
 find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
@@ -20,10 +24,13 @@ find_program(GLAD_EXECUTABLE glad REQUIRED)
 # Warnings and sanitizers for phonglab's own targets only; no global flags.
 function(phonglab_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
-  if(PHONGLAB_SANITIZE)
+  if(PHONGLAB_SANITIZE OR PHONGLAB_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+  if(PHONGLAB_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)  # coverage for libFuzzer
   endif()
 endfunction()
 
@@ -40,6 +47,9 @@ set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(src)
 add_subdirectory(bench)
+if(PHONGLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

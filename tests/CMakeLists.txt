@@ -1,4 +1,6 @@
 include(Catch)
+# A ctest test whose filter matches no Catch test (a ';' in its name splits it) would pass silently.
+set(PHONGLAB_NO_TEST_RAN "No tests ran|No test cases matched")
 
 add_executable(phonglab_core_tests
   core/egg_test.cpp
@@ -13,12 +15,16 @@ add_executable(phonglab_core_tests
   core/image_test.cpp
   core/rasterizer_test.cpp
   core/image_compare_test.cpp
-  core/reference_renderer_test.cpp)
+  core/reference_renderer_test.cpp
+  fuzz/scene_round_trip.cpp
+  fuzz/scene_corpus_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
-# The example scenes the scene tests load.
-target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
+# The example scenes the scene tests load, and the fuzzer's corpus they replay.
+target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+                                                       PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
+                     PROPERTIES LABELS core FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 
 # [gpu]: rendered through OSMesa (llvmpipe) and checked against the CPU reference.
 add_executable(phonglab_gpu_tests
@@ -29,4 +35,5 @@ target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
-catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: " PROPERTIES LABELS gpu)
+catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
+                     PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")

@@ -112,8 +112,10 @@ private:
 // from 1, columns in UTF-8 characters.
 std::string line_and_column(std::string_view text, std::size_t bytes_read) {
     std::size_t offset = std::min(bytes_read > 0 ? bytes_read - 1 : 0, text.size());
-    std::size_t line_start = text.rfind('\n', offset == 0 ? std::string_view::npos : offset - 1);
-    line_start = line_start == std::string_view::npos ? 0 : line_start + 1;
+    // The newline before the offset, if any: at offset 0 there is none (rfind(c, npos) would search
+    // the whole text and find one after it).
+    std::size_t newline = offset == 0 ? std::string_view::npos : text.rfind('\n', offset - 1);
+    std::size_t line_start = newline == std::string_view::npos ? 0 : newline + 1;
     auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(line_start), '\n');
     auto column = 1 + std::count_if(text.begin() + static_cast<std::ptrdiff_t>(line_start),
                                     text.begin() + static_cast<std::ptrdiff_t>(offset),
@@ -142,7 +144,7 @@ json parse_json_document(std::string_view text, std::string_view source) {
     if (builder.syntax_error_byte)
         throw SceneError(std::string(source) + ": syntax error at " +
                          line_and_column(text, *builder.syntax_error_byte) + ": " +
-                         syntax_reason(builder.syntax_error_reason));
+                         scene_check::printable(syntax_reason(builder.syntax_error_reason)));
     throw SceneError(std::string(source) + ": cannot be read as JSON");  // a handler refused; none does
 }
 

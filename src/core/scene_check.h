@@ -23,12 +23,17 @@ private:
     std::string path_;
 };
 
+// `text` with its control characters (C0, DEL, C1) written as JSON escapes, "\u001b": a key or a
+// string from a file may hold any of them, and a message must stay on one line and must not drive
+// the terminal it is printed on.
+std::string printable(std::string_view text);
+
 // The first thing wrong with a scene: thrown by the checks, caught where the public API begins.
 struct Problem {
     std::string pointer;
     std::string message;
 
-    std::string shown() const { return pointer + ": " + message; }
+    std::string shown() const { return printable(pointer + ": " + message); }
 };
 
 [[noreturn]] void fail(const Pointer& at, std::string message);

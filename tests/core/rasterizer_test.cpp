@@ -267,7 +267,7 @@ TEST_CASE("with w = 1 a varying is the affine function of the pixel centre", "[r
     }
 }
 
-TEST_CASE("back faces are culled; front_facing follows the window-space winding", "[raster]") {
+TEST_CASE("back faces are culled, and front_facing follows the window-space winding", "[raster]") {
     constexpr int kSize = 8;
     auto a = at_window(1, 1, kSize, kSize), b = at_window(7, 1, kSize, kSize),
          c = at_window(4, 7, kSize, kSize);

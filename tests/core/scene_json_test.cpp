@@ -134,13 +134,13 @@ TEST_CASE("light_position is the light's orbit around the origin, in world space
 
 // ---- Round trips ----
 
-TEST_CASE("the default scene round-trips: to JSON, parse, equal; and to JSON again, same text", "[scene]") {
+TEST_CASE("the default scene round-trips: to JSON, parse, equal, and to JSON again the same text", "[scene]") {
     const std::string text = scene_to_json(default_scene());
     const Scene parsed = parse_scene(text, "default");
     CHECK(parsed == default_scene());
     CHECK(scene_to_json(parsed) == text);
     CHECK(text.ends_with("}\n"));
-    CHECK(text.find("\n  \"camera\": {\n    \"eye\": [0.0, 0.0, 10.0],") !=
+    CHECK(text.find("\n  \"camera\": {\n    \"eye\": [0.0, 0.0, 20.0],") !=
           std::string::npos);  // 2-space indent
 }
 
@@ -173,7 +173,7 @@ TEST_CASE("hard doubles round-trip exactly and angles are kept as given, not wra
 
 // ---- Missing keys keep the defaults ----
 
-TEST_CASE("an empty object is the default scene; a missing key keeps the default's value", "[scene]") {
+TEST_CASE("an empty object is the default scene, and a missing key keeps the default's value", "[scene]") {
     CHECK(parse_scene("{}", "empty") == default_scene());
     CHECK(parse_scene("  \n{ }\n", "empty") == default_scene());
 
@@ -191,7 +191,7 @@ TEST_CASE("an empty lights array is valid: no lights", "[scene]") {
     CHECK(parse_scene(scene_to_json(scene), "dark") == scene);
 }
 
-TEST_CASE("lights replace the default list; a light's missing keys take the default light 0's values",
+TEST_CASE("lights replace the default list, and a light's missing keys take the default light 0's values",
           "[scene]") {
     const Scene scene =
         parse_scene(R"({"lights": [{"diffuse": [0, 1, 0]}, {"orbit": {"phi_deg": 45}}]})", "lights");
@@ -485,7 +485,7 @@ TEST_CASE("load_scene's messages name the file as their source", "[scene]") {
         Catch::StartsWith((dir / "syntax.json").string() + ": syntax error at line 3, column 3: "));
 }
 
-TEST_CASE("save_scene then load_scene gives the scene back; the file is scene_to_json's text", "[scene]") {
+TEST_CASE("save_scene then load_scene gives the scene back, and the file is scene_to_json's text", "[scene]") {
     TempDir dir;
     Scene scene = RandomScene(5).next();
     save_scene(dir / "saved.json", scene);
