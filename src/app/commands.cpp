@@ -44,10 +44,16 @@ int render_command(const RenderOptions& options) {
             HeadlessRenderer renderer;
             image = renderer.render(scene, options.width, options.height);
         }
-        save_png(options.output, image);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitFailure;
+    }
+    // An output that cannot be written is bad input (the path is the user's), and the old file is intact.
+    try {
+        save_png(options.output, image);
+    } catch (const std::exception& error) {
+        std::cerr << "phonglab render: not saved: " << error.what() << "\n";
+        return kExitBadInput;
     }
     std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the " << options.backend
               << " backend at " << options.width << "x" << options.height << " to " << options.output << "\n";

@@ -54,7 +54,8 @@ inline constexpr Range kShininessRange{0.0, 10000.0};
 inline constexpr Range kFixedFunctionShininessRange{0.0, kMaxFixedFunctionShininess, false,
                                                     "GL's limit, and the lighting model is fixed-function"};
 inline constexpr Range kOrbitRadiusRange{0.0, 1e6, true};
-inline constexpr Range kTessellationRange{kMinTessellation, kMaxTessellation};
+inline constexpr Range kTessellationRange{kMinTessellation, kMaxTessellation, false,
+                                          "the memory cap: the mesh is about 200 MB at 2048"};
 inline constexpr Range kSphereRadiusRange{0.0, 1e3, true};
 inline constexpr Range kSlicesRange{3.0, 1024.0};
 inline constexpr Range kStacksRange{2.0, 1024.0};

@@ -1,12 +1,40 @@
 #include "phonglab/headless/headless_renderer.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include <GL/osmesa.h>
 
 namespace phonglab {
+namespace {
+
+std::string environment_value(const char* name) {
+    const char* value = std::getenv(name);
+    return value ? value : "";
+}
+
+// Settings on which Debian's libOSMesa 22.3 crashes inside OSMesaCreateContextAttribs instead of
+// failing (any other GALLIUM_DRIVER, a GLSL override of 1.30 or below): refused before it is called.
+std::string environment_problem() {
+    std::string driver = environment_value("GALLIUM_DRIVER");
+    if (!driver.empty() && driver != "llvmpipe" && driver != "softpipe")
+        return "GALLIUM_DRIVER=" + driver + ": OSMesa renders only with llvmpipe or softpipe; unset it";
+    std::string glsl = environment_value("MESA_GLSL_VERSION_OVERRIDE");
+    if (!glsl.empty() && std::atoi(glsl.c_str()) < 330)
+        return "MESA_GLSL_VERSION_OVERRIDE=" + glsl + ": phonglab's shaders need GLSL 3.30; unset it";
+    return {};
+}
+
+std::string context_failure() {
+    std::string message = "cannot create an OSMesa OpenGL 3.3 core context";
+    if (std::string version = environment_value("MESA_GL_VERSION_OVERRIDE"); !version.empty())
+        return message + " (MESA_GL_VERSION_OVERRIDE=" + version + " is set; unset it)";
+    return message + " (is libosmesa6 installed, and is its driver llvmpipe?)";
+}
+
+}  // namespace
 
 struct HeadlessRenderer::Context {
     OSMesaContext context = nullptr;
@@ -21,10 +49,10 @@ struct HeadlessRenderer::Context {
                                   OSMESA_CONTEXT_MAJOR_VERSION, 3,
                                   OSMESA_CONTEXT_MINOR_VERSION, 3,
                                   0};
+        if (std::string problem = environment_problem(); !problem.empty())
+            throw gl::GlError("cannot create an OSMesa context: " + problem);
         context = OSMesaCreateContextAttribs(attributes, nullptr);
-        if (!context)
-            throw gl::GlError("cannot create an OSMesa OpenGL 3.3 core context (is libosmesa6 installed, "
-                              "and is its driver llvmpipe?)");
+        if (!context) throw gl::GlError(context_failure());
         make_current(1, 1);  // a context must be current before GL can be loaded
     }
     ~Context() { OSMesaDestroyContext(context); }

@@ -360,15 +360,24 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
         // Lights: at most 8.
         {R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}]})", "scene.json: /lights: 9 lights, at most 8"},
         // The object.
-        {R"({"object": {"tessellation": 0}})", "scene.json: /object/tessellation: 0 is outside [2, 2048]"},
-        {R"({"object": {"tessellation": 1}})", "scene.json: /object/tessellation: 1 is outside [2, 2048]"},
+        {R"({"object": {"tessellation": 0}})",
+         "scene.json: /object/tessellation: 0 is outside [2, 2048] (the memory cap: the mesh is about 200 MB "
+         "at 2048)"},
+        {R"({"object": {"tessellation": 1}})",
+         "scene.json: /object/tessellation: 1 is outside [2, 2048] (the memory cap: the mesh is about 200 MB "
+         "at 2048)"},
         {R"({"object": {"tessellation": 100000}})",
-         "scene.json: /object/tessellation: 100000 is outside [2, 2048]"},
-        {R"({"object": {"tessellation": -1}})", "scene.json: /object/tessellation: -1 is outside [2, 2048]"},
+         "scene.json: /object/tessellation: 100000 is outside [2, 2048] (the memory cap: the mesh is about "
+         "200 MB at 2048)"},
+        {R"({"object": {"tessellation": -1}})",
+         "scene.json: /object/tessellation: -1 is outside [2, 2048] (the memory cap: the mesh is about 200 "
+         "MB at 2048)"},
         {R"({"object": {"tessellation": 1e10}})",  // beyond an int: still reported against its range
-         "scene.json: /object/tessellation: 10000000000.0 is outside [2, 2048]"},
+         "scene.json: /object/tessellation: 10000000000.0 is outside [2, 2048] (the memory cap: the mesh is "
+         "about 200 MB at 2048)"},
         {R"({"object": {"tessellation": 18446744073709551615}})",
-         "scene.json: /object/tessellation: 18446744073709551615 is outside [2, 2048]"},
+         "scene.json: /object/tessellation: 18446744073709551615 is outside [2, 2048] (the memory cap: the "
+         "mesh is about 200 MB at 2048)"},
         {R"({"object": {"slices": 2}})", "scene.json: /object/slices: 2 is outside [3, 1024]"},
         {R"({"object": {"stacks": 1}})", "scene.json: /object/stacks: 1 is outside [2, 1024]"},
         {R"({"object": {"radius": 0}})", "scene.json: /object/radius: 0 is outside (0, 1000]"},

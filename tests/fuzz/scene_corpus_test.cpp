@@ -51,19 +51,25 @@ TEST_CASE("the property holds for scenes that load and fails for a message that 
     CHECK(fuzz::message_problem("fuzz.json: /a: fine") == "");
     CHECK(fuzz::message_problem("fuzz.json: /a\nb: two lines") ==
           "the message holds the control character U+000A (shown as ?): fuzz.json: /a?b: two lines");
-    CHECK(fuzz::message_problem("fuzz.json: \x1b[2J").starts_with("the message holds the control character U+001B"));
-    CHECK(fuzz::message_problem("fuzz.json: \xc2\x9b").starts_with("the message holds the control character U+009B"));
-    CHECK(fuzz::message_problem("/a: no source") == "the message does not start with the source: /a: no source");
+    CHECK(fuzz::message_problem("fuzz.json: \x1b[2J")
+              .starts_with("the message holds the control character U+001B"));
+    CHECK(fuzz::message_problem("fuzz.json: \xc2\x9b")
+              .starts_with("the message holds the control character U+009B"));
+    CHECK(fuzz::message_problem("/a: no source") ==
+          "the message does not start with the source: /a: no source");
 }
 
 // Finding 1 (finding-del-in-key.json): JSON lets a string hold DEL (0x7f) as it is, and an unknown
 // key went into the message unchanged; a \u001b from the file would have reached the terminal as ESC.
 TEST_CASE("fuzz finding: control characters in a key or a value are escaped in the message", "[fuzz]") {
-    CHECK(error_of("{\"lights\": [{\"a\x7f" "b\": 1}]}") ==
-          "scene.json: /lights/0/a\\u007fb: unknown key (allowed: ambient, diffuse, specular, orbit, attenuation)");
-    CHECK(error_of(R"({"\u001b[31mred": 1})") ==
-          "scene.json: /\\u001b[31mred: unknown key (allowed: camera, background, object, material, lighting, "
-          "lights, overlays)");
+    CHECK(error_of("{\"lights\": [{\"a\x7f"
+                   "b\": 1}]}") ==
+          "scene.json: /lights/0/a\\u007fb: unknown key (allowed: ambient, diffuse, specular, orbit, "
+          "attenuation)");
+    CHECK(
+        error_of(R"({"\u001b[31mred": 1})") ==
+        "scene.json: /\\u001b[31mred: unknown key (allowed: camera, background, object, material, lighting, "
+        "lights, overlays)");
     CHECK(error_of(R"({"lighting": {"model": "\u0085"}})") ==  // NEL, a C1 control, in UTF-8
           "scene.json: /lighting/model: \"\\u0085\" is not one of \"phong\", \"fixed-function\"");
     CHECK(error_of("{\"lighting\": {\"model\": \"\x7f\"}}") ==
@@ -77,7 +83,8 @@ TEST_CASE("fuzz finding: control characters in a key or a value are escaped in t
 TEST_CASE("fuzz finding: a syntax error at the first byte, with lines after it, is at line 1, column 1",
           "[fuzz]") {
     CHECK(error_of("x\n") ==
-          "scene.json: syntax error at line 1, column 1: while parsing value - invalid literal; last read: 'x'");
+          "scene.json: syntax error at line 1, column 1: while parsing value - invalid literal; last read: "
+          "'x'");
     CHECK(error_of("e\"e\n{}\n").starts_with("scene.json: syntax error at line 1, column 1: "));
     CHECK(error_of("\n\nx\n").starts_with("scene.json: syntax error at line 3, column 1: "));
 }

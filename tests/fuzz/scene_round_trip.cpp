@@ -11,7 +11,9 @@
 namespace phonglab::fuzz {
 namespace {
 
-bool is_control(unsigned char byte) { return byte < 0x20 || byte == 0x7f; }
+bool is_control(unsigned char byte) {
+    return byte < 0x20 || byte == 0x7f;
+}
 
 // Where the first C0, DEL or C1 control character (U+0080..U+009F, two bytes in UTF-8) starts.
 std::size_t first_control(const std::string& text) {
