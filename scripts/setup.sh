@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev catch2 libstb-dev libosmesa6-dev python3-glad
   nlohmann-json3-dev libcli11-dev
+  clang libclang-rt-14-dev llvm
   xvfb xauth xdotool
 )
 

@@ -30,10 +30,18 @@ catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
 add_executable(phonglab_gpu_tests
   gpu/gpu_test_support.cpp
   gpu/gpu_matches_reference_test.cpp
-  gpu/renderer_test.cpp)
+  gpu/renderer_test.cpp
+  gpu/no_lights_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
 catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
                      PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+
+# The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
+foreach(section bad-input gl-faults saving no-lights)
+  add_test(NAME "cli: ${section}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section})
+  set_tests_properties("cli: ${section}" PROPERTIES LABELS cli)
+endforeach()

@@ -1,0 +1,262 @@
+#!/usr/bin/env bash
+# The phonglab binary under bad input and faults, run as a user runs it: each case's exit status, the
+# first line of its message on stderr, and the files around it. A refused command must leave every
+# file as it was: out.png is created beforehand with known bytes and must keep them, and no file may
+# appear (no new output, no temporary file); each refusal with -o out.png is also tried with -o
+# new.png, which must not appear.
+# Usage: faults_test.sh PHONGLAB SECTION, SECTION one of bad-input, gl-faults, saving, no-lights.
+set -uo pipefail
+
+phonglab="$(realpath "$1")"
+section="$2"
+work="$(mktemp -d "${TMPDIR:-/tmp}/phonglab-faults.XXXXXX")"
+trap 'rm -rf "$work"' EXIT
+failures=0
+cases=0
+printf 'known bytes, not a PNG' >"$work/known"
+
+fail() {
+  echo "FAILED: $case_name: $*"
+  failures=$((failures + 1))
+}
+
+# A fresh directory for the case, made the current one, with out.png holding the known bytes.
+new_case() {
+  case_name="$1"
+  cases=$((cases + 1))
+  case_dir="$work/case-$cases"
+  mkdir -p "$case_dir"
+  cd "$case_dir" || exit 1
+  cp "$work/known" out.png
+}
+
+# Every file under the case directory with its checksum: what a refused command must not change.
+snapshot() { (cd "$case_dir" && find . -mindepth 1 | LC_ALL=C sort | while read -r f; do
+  if [ -f "$f" ]; then echo "$f $(md5sum <"$f")"; else echo "$f/"; fi
+done); }
+
+# run STATUS COMMAND...: runs it in the case directory; sets status, out, err.
+run() {
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  status=$?
+  out="$(cat "$work/stdout")"
+  err="$(cat "$work/stderr")"
+}
+
+# refused STATUS "FIRST LINE OF STDERR" COMMAND...: the command fails with STATUS, says so, and
+# changes no file. A command writing -o out.png is tried again with -o new.png.
+refused() {
+  local want_status="$1" want_line="$2"
+  shift 2
+  local before
+  before="$(snapshot)"
+  run "$@"
+  [ "$status" -eq "$want_status" ] || fail "exit status $status, want $want_status; stderr: $err"
+  [ "$(head -n 1 <<<"$err")" = "$want_line" ] || fail "stderr's first line is '$(head -n 1 <<<"$err")', want '$want_line'"
+  case "$err" in *Sanitizer* | *"runtime error"*) fail "a sanitizer report: $err" ;; esac
+  case "$out" in *rendered*) fail "stdout says it rendered: $out" ;; esac
+  [ "$(snapshot)" = "$before" ] || fail "files changed: before
+$before
+after
+$(snapshot)"
+  cmp -s out.png "$work/known" || fail "out.png lost its bytes"
+
+  local args=() has_out=0
+  for a in "$@"; do
+    if [ "$a" = out.png ]; then args+=(new.png) has_out=1; else args+=("$a"); fi
+  done
+  if [ "$has_out" -eq 1 ]; then
+    run "${args[@]}"
+    [ "$status" -eq "$want_status" ] || fail "with -o new.png: exit status $status, want $want_status"
+    [ ! -e new.png ] || fail "with -o new.png: new.png appeared"
+    [ "$(snapshot)" = "$before" ] || fail "with -o new.png: files changed"
+  fi
+}
+
+# bad_scene NAME JSON "MESSAGE": render refuses the scene file with exit status 2 and the message.
+bad_scene() {
+  new_case "$1"
+  printf '%s' "$2" >scene.json
+  refused 2 "$3" "$phonglab" render --scene scene.json -o out.png
+}
+
+bad_input() {
+  bad_scene "syntax error" '{"camera": {"eye": [0, 0, 10]' \
+    "scene.json: syntax error at line 1, column 30: while parsing object - unexpected end of input; expected '}'"
+  bad_scene "syntax error on a later line" $'{\n  "object": {"shape": "egg",}\n}' \
+    "scene.json: syntax error at line 2, column 29: while parsing object key - unexpected '}'; expected string literal"
+  bad_scene "NaN is not JSON" '{"material": {"shininess": NaN}}' \
+    "scene.json: syntax error at line 1, column 28: while parsing value - invalid literal; last read: '\"shininess\": N'"
+  bad_scene "wrong type: a string for a number" '{"material": {"shininess": "20"}}' \
+    'scene.json: /material/shininess: "20" is not a number'
+  bad_scene "wrong type: two numbers for a point" '{"camera": {"eye": [0, 0]}}' \
+    'scene.json: /camera/eye: [0,0] is not an array of 3 numbers'
+  bad_scene "wrong type: a number for a boolean" '{"overlays": {"normals": 1}}' \
+    'scene.json: /overlays/normals: 1 is not a boolean'
+  bad_scene "unknown key" '{"lights": [{}, {"colour": [1, 0, 0]}]}' \
+    'scene.json: /lights/1/colour: unknown key (allowed: ambient, diffuse, specular, orbit, attenuation)'
+  bad_scene "misspelt key" '{"object": {"tesselation": 64}}' \
+    'scene.json: /object/tesselation: unknown key (allowed: shape, tessellation, normals, radius, slices, stacks)'
+  bad_scene "an escape sequence in a key stays out of the terminal" '{"\u001b[2J": 1}' \
+    'scene.json: /\u001b[2J: unknown key (allowed: camera, background, object, material, lighting, lights, overlays)'
+  bad_scene "1e999" '{"lights": [{}, {"orbit": {"radius": 1e999}}]}' \
+    'scene.json: /lights/1/orbit/radius: 1e999 is not a finite number'
+  bad_scene "-1e999" '{"background": [0, -1e999, 0]}' \
+    'scene.json: /background/1: -1e999 is not a finite number'
+  bad_scene "colour above 1" '{"lights": [{}, {"diffuse": [0, 1, 1.5]}]}' \
+    'scene.json: /lights/1/diffuse/2: 1.5 is outside [0, 1]'
+  bad_scene "colour below 0" '{"background": [-0.1, 0, 0]}' \
+    'scene.json: /background/0: -0.1 is outside [0, 1]'
+  bad_scene "shininess below 0" '{"material": {"shininess": -1}}' \
+    'scene.json: /material/shininess: -1 is outside [0, 10000]'
+  bad_scene "shininess above 10000" '{"material": {"shininess": 10000.5}}' \
+    'scene.json: /material/shininess: 10000.5 is outside [0, 10000]'
+  bad_scene "shininess above GL's 128, fixed-function" \
+    '{"material": {"shininess": 128.5}, "lighting": {"model": "fixed-function"}}' \
+    "scene.json: /material/shininess: 128.5 is outside [0, 128] (GL's limit, and the lighting model is fixed-function)"
+  bad_scene "zero attenuation" '{"lights": [{"attenuation": {"constant": 0, "linear": 0, "quadratic": 0}}]}' \
+    'scene.json: /lights/0/attenuation: constant, linear and quadratic are all 0: the light would be infinitely bright'
+  bad_scene "negative attenuation" '{"lights": [{}, {"attenuation": {"linear": -0.5}}]}' \
+    'scene.json: /lights/1/attenuation/linear: -0.5 is negative'
+  bad_scene "degenerate camera: the eye on the target" '{"camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}}' \
+    'scene.json: /camera: the eye is on the target'
+  bad_scene "degenerate camera: up along the view" '{"camera": {"up": [0, 0, -2]}}' \
+    'scene.json: /camera: up is parallel to the view direction'
+  bad_scene "degenerate camera: near 0" '{"camera": {"near": 0}}' 'scene.json: /camera: near must be > 0'
+  bad_scene "degenerate camera: fovy 180" '{"camera": {"fovy_deg": 180}}' \
+    'scene.json: /camera: fovy_deg must be in (0, 180)'
+  bad_scene "9 lights" '{"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}]}' 'scene.json: /lights: 9 lights, at most 8'
+  local cap="(the memory cap: the mesh is about 200 MB at 2048)"
+  bad_scene "tessellation 0" '{"object": {"tessellation": 0}}' \
+    "scene.json: /object/tessellation: 0 is outside [2, 2048] $cap"
+  bad_scene "tessellation 1" '{"object": {"tessellation": 1}}' \
+    "scene.json: /object/tessellation: 1 is outside [2, 2048] $cap"
+  bad_scene "tessellation 100000" '{"object": {"tessellation": 100000}}' \
+    "scene.json: /object/tessellation: 100000 is outside [2, 2048] $cap"
+
+  new_case "a huge file"
+  { head -c 1048576 /dev/zero | tr '\0' ' '; echo '{}'; } >scene.json
+  refused 2 "scene.json: larger than 1048576 bytes, too large for a scene file" \
+    "$phonglab" render --scene scene.json -o out.png
+  new_case "a directory instead of a scene file"
+  mkdir adir
+  refused 2 "adir: is a directory, not a scene file" "$phonglab" render --scene adir -o out.png
+  new_case "a missing scene file"
+  refused 2 "missing.json: cannot open: No such file or directory" \
+    "$phonglab" render --scene missing.json -o out.png
+  new_case "the viewer: a missing scene file"
+  refused 2 "--scene: File does not exist: missing.json" env -u DISPLAY "$phonglab" --scene missing.json
+  new_case "the viewer: a directory instead of a scene file"
+  mkdir adir
+  refused 2 "--scene: File is actually a directory: adir" env -u DISPLAY "$phonglab" --scene adir
+  new_case "the viewer: a bad scene"
+  printf '%s' '{"lights": [{}, {"diffuse": [0, 1, 1.5]}]}' >scene.json
+  refused 2 "scene.json: /lights/1/diffuse/2: 1.5 is outside [0, 1]" env -u DISPLAY "$phonglab" --scene scene.json
+
+  new_case "a size of 0"
+  refused 2 "phonglab render: --size 0x10: expected WxH, each in [1, 16384]" \
+    "$phonglab" render --size 0x10 -o out.png
+  new_case "a size beyond 16384, the context's limit"
+  refused 2 "phonglab render: --size 16385x16: expected WxH, each in [1, 16384]" \
+    "$phonglab" render --size 16385x16 -o out.png
+  new_case "a size that is not WxH"
+  refused 2 "phonglab render: --size 10: expected WxH, each in [1, 16384]" "$phonglab" render --size 10 -o out.png
+  new_case "an unknown backend"
+  refused 2 "--backend: vulkan not in {gl,reference}" "$phonglab" render --backend vulkan -o out.png
+  new_case "compare: a missing image"
+  refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
+    "$phonglab" compare missing.png missing.png
+}
+
+gl_faults() {
+  new_case "no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
+  refused 1 "phonglab render: cannot create an OSMesa OpenGL 3.3 core context (MESA_GL_VERSION_OVERRIDE=3.2 is set; unset it)" \
+    env MESA_GL_VERSION_OVERRIDE=3.2 "$phonglab" render --size 64x64 -o out.png
+  new_case "no context: a driver OSMesa does not have (Mesa would crash)"
+  refused 1 "phonglab render: cannot create an OSMesa context: GALLIUM_DRIVER=bogus: OSMesa renders only with llvmpipe or softpipe; unset it" \
+    env GALLIUM_DRIVER=bogus "$phonglab" render --size 64x64 -o out.png
+  new_case "no context: GLSL 1.30 (Mesa would crash)"
+  refused 1 "phonglab render: cannot create an OSMesa context: MESA_GLSL_VERSION_OVERRIDE=130: phonglab's shaders need GLSL 3.30; unset it" \
+    env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --size 64x64 -o out.png
+
+  # Mesa dumps each shader it compiles under the SHA-1 of its source, and reads a replacement of the
+  # same name from MESA_SHADER_READ_PATH: the vertex shaders replaced by a broken one.
+  new_case "a shader that fails to compile"
+  local shaders="$work/shaders"
+  mkdir -p "$shaders"
+  MESA_SHADER_DUMP_PATH="$shaders" "$phonglab" render --size 8x8 -o "$work/dumped.png" >/dev/null 2>&1
+  local dumped=("$shaders"/VS_*.glsl)
+  if [ ! -e "${dumped[0]}" ]; then
+    fail "Mesa dumped no vertex shader into MESA_SHADER_DUMP_PATH"
+  else
+    for f in "${dumped[@]}"; do printf '#version 330 core\nvoid main() { gl_Position = undefined_thing; }\n' >"$f"; done
+    refused 1 "phonglab render: cannot compile the vertex shader of 'object, per fragment':" \
+      env MESA_SHADER_READ_PATH="$shaders" "$phonglab" render --size 64x64 -o out.png
+    case "$err" in *"undefined_thing' undeclared"*) ;; *) fail "the compiler's log is not printed: $err" ;; esac
+  fi
+}
+
+saving() {
+  new_case "-o into a directory that does not exist"
+  refused 2 "phonglab render: not saved: nodir/out.png: cannot create a temporary file beside it: No such file or directory" \
+    "$phonglab" render --size 64x64 -o nodir/out.png
+  new_case "-o a directory with files in it: the rename fails"
+  mkdir adir
+  printf 'kept' >adir/inside
+  refused 2 "phonglab render: not saved: adir: cannot replace: Is a directory" \
+    "$phonglab" render --size 64x64 -o adir
+  new_case "-o under a regular file"
+  printf 'plain' >afile
+  refused 2 "phonglab render: not saved: afile/out.png: cannot create a temporary file beside it: Not a directory" \
+    "$phonglab" render --size 64x64 -o afile/out.png
+  # A file size limit makes write() fail (EFBIG) even for root; SIGXFSZ ignored, as the shell passes on.
+  new_case "the write fails midway"
+  refused 2 "phonglab render: not saved: out.png: cannot write: File too large" \
+    bash -c 'trap "" XFSZ; ulimit -f 1; exec "$0" render --size 256x256 -o out.png' "$phonglab"
+  new_case "compare: a heat map into a directory that does not exist"
+  "$phonglab" render --backend reference --size 32x32 -o a.png >/dev/null
+  refused 2 "phonglab compare: nodir/heat.png: cannot create a temporary file beside it: No such file or directory" \
+    "$phonglab" compare a.png a.png --heatmap nodir/heat.png
+
+  new_case "a save replaces the old file, with no temporary file left"
+  run "$phonglab" render --size 64x64 -o out.png
+  [ "$status" -eq 0 ] || fail "exit status $status: $err"
+  [ "$(head -c 8 out.png | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "out.png is not a PNG"
+  [ "$(ls -A)" = "out.png" ] || fail "files beside it: $(ls -A)"
+
+  # A kill in the middle of the write: past the file size limit SIGXFSZ, left at its default, ends
+  # the process inside write(). The torn bytes are in the temporary file, the old file is whole.
+  new_case "killed in the middle of the write"
+  run bash -c 'ulimit -f 1; "$0" render --size 256x256 -o out.png; exit $?' "$phonglab"
+  [ "$status" -eq $((128 + 25)) ] || fail "exit status $status, want 153 (SIGXFSZ); stderr: $err"
+  cmp -s out.png "$work/known" || fail "out.png lost its bytes"
+  local left=(out.png.??????)
+  [ "${#left[@]}" -eq 1 ] && [ -e "${left[0]}" ] || fail "want one temporary file beside out.png: $(ls -A)"
+  [ "$(stat -c %s "${left[0]}")" -eq 1024 ] || fail "the temporary file holds $(stat -c %s "${left[0]}") bytes, want 1024"
+}
+
+no_lights() {
+  local scene
+  for model in phong fixed-function; do
+    new_case "no lights, $model"
+    scene="{\"lights\": [], \"lighting\": {\"model\": \"$model\"}, \"background\": [0, 0, 0.5]}"
+    printf '%s' "$scene" >scene.json
+    for backend in gl reference; do
+      run "$phonglab" render --scene scene.json --backend "$backend" --size 96x64 -o "$backend.png"
+      [ "$status" -eq 0 ] || fail "$backend: exit status $status: $err"
+      [ -s "$backend.png" ] || fail "$backend: no image"
+    done
+    run "$phonglab" compare gl.png reference.png
+    [ "$status" -eq 0 ] || fail "the two backends differ: $out"
+  done
+}
+
+case "$section" in
+  bad-input) bad_input ;;
+  gl-faults) gl_faults ;;
+  saving) saving ;;
+  no-lights) no_lights ;;
+  *) echo "unknown section $section" && exit 2 ;;
+esac
+echo "$section: $cases cases, $failures failures"
+[ "$failures" -eq 0 ]
