@@ -46,6 +46,11 @@ add_library(phonglab_headless STATIC headless/headless_renderer.cpp)
 target_link_libraries(phonglab_headless PUBLIC phonglab_gl PRIVATE PkgConfig::OSMesa)
 phonglab_target_defaults(phonglab_headless)
 
+# The viewer's input handling, GL-free so that its tests need no window.
+add_library(phonglab_controller STATIC app/controller.cpp)
+target_link_libraries(phonglab_controller PUBLIC phonglab_core)
+phonglab_target_defaults(phonglab_controller)
+
 add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp)
-target_link_libraries(phonglab PRIVATE phonglab_headless CLI11::CLI11)
+target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_headless CLI11::CLI11)
 phonglab_target_defaults(phonglab)

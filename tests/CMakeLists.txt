@@ -25,3 +25,9 @@ target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
 catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: " PROPERTIES LABELS gpu)
+
+# [controller]: the viewer's input handling, without a window.
+add_executable(phonglab_app_tests app/controller_test.cpp)
+target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)
+phonglab_target_defaults(phonglab_app_tests)
+catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: " PROPERTIES LABELS app)

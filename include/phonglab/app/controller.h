@@ -1,0 +1,91 @@
+// The viewer's input handling as a plain function (state, event) → (state, console lines, effects),
+// so every key and drag can be tested without a window. The window system only translates its events.
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "phonglab/core/orbit.h"
+#include "phonglab/core/scene.h"
+
+namespace phonglab::app {
+
+// The keys the viewer binds, independent of any window library.
+enum class Key {
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, p, s, r, h, escape, q
+};
+enum class MouseButton { left, right };
+
+struct KeyEvent {
+    Key key;
+    bool repeat = false;  // the window system's auto-repeat of a held key
+};
+struct ButtonEvent {
+    MouseButton button;
+    bool pressed;       // false: released
+    glm::dvec2 cursor;  // window coordinates (pixels, y down) at the moment of the click
+};
+struct CursorEvent {
+    glm::dvec2 cursor;
+};
+struct ScrollEvent {
+    double dy;  // notches; positive = away from the user = closer to the object
+};
+struct ResizeEvent {
+    int width, height;  // window size in the cursor's coordinates (pix2angle uses the width)
+};
+using Event = std::variant<KeyEvent, ButtonEvent, CursorEvent, ScrollEvent, ResizeEvent>;
+
+// What the controller asks the viewer to do; the viewer prints what came of it.
+enum class Effect { save_scene, save_screenshot, quit };
+
+enum class Drag { none, light, camera };
+
+inline constexpr int kComponentCount = 9;  // ambient R, G, B, diffuse R, G, B, specular R, G, B
+inline constexpr double kMinCameraDistance = 1.0;
+inline constexpr double kMaxCameraDistance = 100.0;
+inline constexpr double kScrollFactor = 0.9;  // distance × 0.9 per notch towards the object
+
+struct ViewerState {
+    Scene scene;
+    Scene start_scene;  // what R goes back to
+    Orbit camera;       // scene.camera's eye on its orbit, kept so that dragging never drifts
+    int light = 0;      // selected light
+    int component = 0;  // selected colour component, 0 … kComponentCount − 1
+    Drag drag = Drag::none;
+    glm::dvec2 cursor{0.0};  // where the drag last was
+    bool help = false;
+    int window_width = 800;
+};
+
+struct Update {
+    ViewerState state;
+    std::vector<std::string> lines;  // console lines, without the newline
+    std::vector<Effect> effects;
+};
+
+// Light 0 and its ambient R selected, no drag, help off.
+ViewerState initial_state(const Scene& scene, int window_width);
+
+Update handle_event(ViewerState state, const Event& event);
+
+// "ambient.R", "diffuse.G", …
+std::string component_name(int component);
+
+// light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.70 0.00  specular 1.00 1.00 1.00  [diffuse.G]
+std::string colour_line(const ViewerState& state);
+
+// "phonglab — light 0 diffuse.G — 2.3 ms"
+std::string window_title(const ViewerState& state, double frame_ms);
+
+// The H overlay: the selected light's values, the scene's switches and the key list.
+std::string help_text(const ViewerState& state);
+
+// One grid step of a colour value: the next multiple of 0.1 above (steps = +1) or below (−1),
+// clamped to [0, 1]; the result is always k/10.0 exactly, so a value on the grid stays on it.
+double step_tenths(double value, int steps);
+
+}  // namespace phonglab::app

@@ -1,0 +1,270 @@
+#include "phonglab/app/controller.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "phonglab/core/camera.h"
+
+namespace phonglab::app {
+namespace {
+
+using Action = void (*)(Update&);
+
+void say(Update& u, std::string line) { u.lines.push_back(std::move(line)); }
+
+std::string fixed2(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return text;
+}
+
+std::string fixed1(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", v);
+    return text;
+}
+
+SceneLight* selected_light(ViewerState& s) {
+    return s.light < static_cast<int>(s.scene.lights.size()) ? &s.scene.lights[s.light] : nullptr;
+}
+
+double& component_value(SceneLight& light, int component) {
+    glm::dvec3* colours[] = {&light.ambient, &light.diffuse, &light.specular};
+    return (*colours[component / 3])[component % 3];
+}
+
+void step_colour(Update& u, int steps) {
+    SceneLight* light = selected_light(u.state);
+    if (!light) return say(u, "no lights in the scene: nothing to change");
+    double& value = component_value(*light, u.state.component);
+    value = step_tenths(value, steps);
+    say(u, colour_line(u.state));
+}
+
+void next_light(Update& u) {
+    int count = static_cast<int>(u.state.scene.lights.size());
+    if (count == 0) return say(u, "no lights to select: the scene has none");
+    u.state.light = (u.state.light + 1) % count;
+    say(u, "selected light " + std::to_string(u.state.light) + (count == 1 ? " (the only light)" : ""));
+}
+
+void next_component(Update& u) {
+    u.state.component = (u.state.component + 1) % kComponentCount;
+    if (selected_light(u.state)) return say(u, colour_line(u.state));
+    say(u, "selected " + component_name(u.state.component) + " (the scene has no lights)");
+}
+
+void toggle_normals(Update& u) {
+    bool& shown = u.state.scene.overlays.normals;
+    shown = !shown;
+    say(u, shown ? "normals: shown" : "normals: hidden");
+}
+
+void toggle_normal_mode(Update& u) {
+    NormalMode& mode = u.state.scene.object.normals;
+    mode = mode == NormalMode::fixed ? NormalMode::raw : NormalMode::fixed;
+    say(u, mode == NormalMode::fixed ? "normals: fixed" : "normals: raw");
+}
+
+void toggle_shading(Update& u) {
+    ShadingRate& rate = u.state.scene.lighting.shading;
+    rate = rate == ShadingRate::fragment ? ShadingRate::vertex : ShadingRate::fragment;
+    say(u, rate == ShadingRate::fragment ? "shading: fragment" : "shading: vertex");
+}
+
+void toggle_model(Update& u) {
+    LightingModel& model = u.state.scene.lighting.model.model;
+    double shininess = u.state.scene.material.shininess;
+    if (model == LightingModel::phong && shininess > kMaxFixedFunctionShininess)
+        return say(u, "model: stays phong: shininess " + fixed1(shininess) + " is above fixed-function's limit of " +
+                          fixed1(kMaxFixedFunctionShininess));
+    model = model == LightingModel::phong ? LightingModel::fixed_function : LightingModel::phong;
+    say(u, model == LightingModel::phong ? "model: phong" : "model: fixed-function");
+}
+
+void toggle_shape(Update& u) {
+    Shape& shape = u.state.scene.object.shape;
+    shape = shape == Shape::egg ? Shape::sphere : Shape::egg;
+    say(u, shape == Shape::egg ? "object: egg" : "object: sphere");
+}
+
+// The egg's grid, or the sphere's slices and stacks, scaled by `factor` (½ or 2) within the limits.
+void scale_tessellation(Update& u, double factor) {
+    ObjectSettings& object = u.state.scene.object;
+    auto scaled = [factor](int n, int low) {
+        return std::clamp(static_cast<int>(n * factor), low, kMaxTessellation);
+    };
+    if (object.shape == Shape::egg) {
+        object.tessellation = scaled(object.tessellation, kMinTessellation);
+        return say(u, "tessellation: " + std::to_string(object.tessellation));
+    }
+    object.slices = scaled(object.slices, 3);  // gluSphere's least: 3 slices, 2 stacks
+    object.stacks = scaled(object.stacks, 2);
+    say(u, "tessellation: sphere " + std::to_string(object.slices) + " slices, " + std::to_string(object.stacks) +
+               " stacks");
+}
+
+void toggle_markers(Update& u) {
+    bool& shown = u.state.scene.overlays.light_markers;
+    shown = !shown;
+    say(u, shown ? "markers: shown" : "markers: hidden");
+}
+
+void toggle_help(Update& u) {
+    u.state.help = !u.state.help;
+    say(u, u.state.help ? "help: shown" : "help: hidden");
+}
+
+void reset(Update& u) {
+    ViewerState& s = u.state;
+    s.scene = s.start_scene;
+    s.camera = camera_orbit(s.scene.camera);
+    s.drag = Drag::none;
+    say(u, "reset");
+}
+
+struct Binding {
+    std::array<Key, 2> keys;  // the second repeats the first where one key suffices
+    const char* label;
+    const char* what;
+    bool repeats;  // acts on the window system's auto-repeat too
+    Action act;
+};
+
+// clang-format off
+const Binding kBindings[] = {
+    {{Key::tab, Key::tab},                     "Tab",   "next light",                    false, next_light},
+    {{Key::c, Key::c},                         "C",     "next colour component",         false, next_component},
+    {{Key::up, Key::equal},                    "Up =",  "component + 0.1",               true,  [](Update& u) { step_colour(u, +1); }},
+    {{Key::down, Key::minus},                  "Down -", "component - 0.1",              true,  [](Update& u) { step_colour(u, -1); }},
+    {{Key::n, Key::n},                         "N",     "normal lines on/off",           false, toggle_normals},
+    {{Key::f, Key::f},                         "F",     "normals fixed/raw",             false, toggle_normal_mode},
+    {{Key::g, Key::g},                         "G",     "shading per fragment/vertex",   false, toggle_shading},
+    {{Key::m, Key::m},                         "M",     "model phong/fixed-function",    false, toggle_model},
+    {{Key::o, Key::o},                         "O",     "object egg/sphere",             false, toggle_shape},
+    {{Key::left_bracket, Key::left_bracket},   "[",     "tessellation halved",           false, [](Update& u) { scale_tessellation(u, 0.5); }},
+    {{Key::right_bracket, Key::right_bracket}, "]",     "tessellation doubled",          false, [](Update& u) { scale_tessellation(u, 2.0); }},
+    {{Key::l, Key::l},                         "L",     "light markers on/off",          false, toggle_markers},
+    {{Key::p, Key::p},                         "P",     "save a screenshot",             false, [](Update& u) { u.effects.push_back(Effect::save_screenshot); }},
+    {{Key::s, Key::s},                         "S",     "save the scene",                false, [](Update& u) { u.effects.push_back(Effect::save_scene); }},
+    {{Key::r, Key::r},                         "R",     "reset the scene",               false, reset},
+    {{Key::h, Key::h},                         "H",     "this help on/off",              false, toggle_help},
+    {{Key::escape, Key::q},                    "Esc Q", "quit",                          false, [](Update& u) { u.effects.push_back(Effect::quit); }},
+};
+// clang-format on
+
+void on_key(Update& u, const KeyEvent& e) {
+    for (const Binding& b : kBindings)
+        if ((b.keys[0] == e.key || b.keys[1] == e.key) && (b.repeats || !e.repeat)) return b.act(u);
+}
+
+void on_button(Update& u, const ButtonEvent& e) {
+    ViewerState& s = u.state;
+    Drag drag = e.button == MouseButton::left ? Drag::light : Drag::camera;
+    if (e.pressed) {
+        if (s.drag != Drag::none) return;  // one drag at a time: the first button keeps it
+        s.drag = drag;
+        s.cursor = e.cursor;
+        return;
+    }
+    if (s.drag != drag) return;
+    s.drag = Drag::none;
+    if (drag == Drag::camera)
+        return say(u, "camera at theta " + fixed1(s.camera.theta_deg) + " phi " + fixed1(s.camera.phi_deg) +
+                          " distance " + fixed2(s.camera.radius));
+    if (const SceneLight* light = selected_light(s))
+        say(u, "light " + std::to_string(s.light) + " at theta " + fixed1(light->orbit.theta_deg) + " phi " +
+                   fixed1(light->orbit.phi_deg));
+}
+
+void on_cursor(Update& u, const CursorEvent& e) {
+    ViewerState& s = u.state;
+    glm::dvec2 delta = e.cursor - s.cursor;
+    s.cursor = e.cursor;
+    double pix2angle = pix2angle_deg(s.window_width);
+    if (s.drag == Drag::light) {
+        if (SceneLight* light = selected_light(s)) light->orbit = orbit_dragged(light->orbit, delta.x, delta.y, pix2angle);
+    } else if (s.drag == Drag::camera) {
+        s.camera = orbit_dragged(s.camera, delta.x, delta.y, pix2angle);
+        s.scene.camera = orbit_camera(s.scene.camera, s.camera);
+    }
+}
+
+void on_scroll(Update& u, const ScrollEvent& e) {
+    ViewerState& s = u.state;
+    s.camera.radius = std::clamp(s.camera.radius * std::pow(kScrollFactor, e.dy), kMinCameraDistance, kMaxCameraDistance);
+    s.scene.camera = orbit_camera(s.scene.camera, s.camera);
+    say(u, "camera distance " + fixed2(s.camera.radius));
+}
+
+}  // namespace
+
+double step_tenths(double value, int steps) {
+    // The slack absorbs the rounding of value·10 (0.3·10 need not be exactly 3).
+    constexpr double kSlack = 1e-6;
+    double tenths = steps > 0 ? std::floor(value * 10.0 + kSlack) + 1.0 : std::ceil(value * 10.0 - kSlack) - 1.0;
+    return std::clamp(tenths, 0.0, 10.0) / 10.0;
+}
+
+ViewerState initial_state(const Scene& scene, int window_width) {
+    ViewerState s;
+    s.scene = scene;
+    s.start_scene = scene;
+    s.camera = camera_orbit(scene.camera);
+    s.window_width = window_width;
+    return s;
+}
+
+Update handle_event(ViewerState state, const Event& event) {
+    Update u{std::move(state), {}, {}};
+    std::visit(
+        [&u](const auto& e) {
+            using E = std::decay_t<decltype(e)>;
+            if constexpr (std::is_same_v<E, KeyEvent>) on_key(u, e);
+            if constexpr (std::is_same_v<E, ButtonEvent>) on_button(u, e);
+            if constexpr (std::is_same_v<E, CursorEvent>) on_cursor(u, e);
+            if constexpr (std::is_same_v<E, ScrollEvent>) on_scroll(u, e);
+            if constexpr (std::is_same_v<E, ResizeEvent>) u.state.window_width = e.width;
+        },
+        event);
+    return u;
+}
+
+std::string component_name(int component) {
+    static const char* const kColours[] = {"ambient", "diffuse", "specular"};
+    static const char kChannels[] = {'R', 'G', 'B'};
+    return std::string(kColours[component / 3]) + "." + kChannels[component % 3];
+}
+
+std::string colour_line(const ViewerState& s) {
+    const SceneLight& light = s.scene.lights.at(s.light);
+    auto group = [](const char* name, glm::dvec3 c) {
+        return std::string(name) + " " + fixed2(c.r) + " " + fixed2(c.g) + " " + fixed2(c.b) + "  ";
+    };
+    return "light " + std::to_string(s.light) + "  " + group("ambient", light.ambient) +
+           group("diffuse", light.diffuse) + group("specular", light.specular) + "[" + component_name(s.component) +
+           "]";
+}
+
+std::string window_title(const ViewerState& s, double frame_ms) {
+    std::string selection = s.scene.lights.empty() ? "no lights"
+                                                   : "light " + std::to_string(s.light) + " " +
+                                                         component_name(s.component);
+    return "phonglab — " + selection + " — " + fixed1(frame_ms) + " ms";
+}
+
+std::string help_text(const ViewerState& s) {
+    std::string text = s.scene.lights.empty() ? "no lights\n" : colour_line(s) + "\n";
+    const Scene& scene = s.scene;
+    text += std::string("object ") + (scene.object.shape == Shape::egg ? "egg" : "sphere") + "  tessellation " +
+            std::to_string(scene.object.tessellation) + "  normals " +
+            (scene.object.normals == NormalMode::fixed ? "fixed" : "raw") + "  shading " +
+            (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") + "  model " +
+            (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") + "\n\n";
+    for (const Binding& b : kBindings) text += std::string(b.label) + "  " + b.what + "\n";
+    return text + "left drag  move the light\nright drag  orbit the camera\nscroll  camera distance\n";
+}
+
+}  // namespace phonglab::app

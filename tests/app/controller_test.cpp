@@ -1,0 +1,441 @@
+// The viewer's controller without a window: every binding, the 0.1 grid, drags and the console lines.
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "phonglab/app/controller.h"
+#include "phonglab/core/camera.h"
+
+namespace phonglab::app {
+namespace {
+
+SceneLight light_with(glm::dvec3 ambient, glm::dvec3 diffuse, glm::dvec3 specular, double theta_deg) {
+    SceneLight light;
+    light.ambient = ambient;
+    light.diffuse = diffuse;
+    light.specular = specular;
+    light.orbit = {10.0, theta_deg, 0.0};
+    return light;
+}
+
+// The lab's two lights: the seed's yellow one in front, a blue one behind.
+Scene two_lights() {
+    Scene scene;
+    scene.lights = {light_with({0.1, 0.1, 0.0}, {0.8, 0.8, 0.0}, {1.0, 1.0, 1.0}, 90.0),
+                    light_with({0.0, 0.0, 0.1}, {0.0, 0.3, 0.8}, {1.0, 1.0, 1.0}, -90.0)};
+    return scene;
+}
+
+Scene lights(int count) {
+    Scene scene;
+    for (int i = 0; i < count; ++i)
+        scene.lights.push_back(light_with(glm::dvec3(0.0), glm::dvec3(0.5), glm::dvec3(1.0), 45.0 * i));
+    return scene;
+}
+
+bool same_light(const SceneLight& a, const SceneLight& b) {
+    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
+           a.orbit.radius == b.orbit.radius && a.orbit.theta_deg == b.orbit.theta_deg &&
+           a.orbit.phi_deg == b.orbit.phi_deg;
+}
+
+bool same_lights(const std::vector<SceneLight>& a, const std::vector<SceneLight>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), same_light);
+}
+
+Update press(const ViewerState& s, Key key, bool repeat = false) { return handle_event(s, KeyEvent{key, repeat}); }
+
+ViewerState pressed(ViewerState s, Key key, int times = 1) {
+    for (int i = 0; i < times; ++i) s = press(s, key).state;
+    return s;
+}
+
+std::string only_line(const Update& u) {
+    REQUIRE(u.lines.size() == 1);
+    return u.lines[0];
+}
+
+double& selected_value(ViewerState& s) {
+    SceneLight& light = s.scene.lights.at(s.light);
+    glm::dvec3* colours[] = {&light.ambient, &light.diffuse, &light.specular};
+    return (*colours[s.component / 3])[s.component % 3];
+}
+
+}  // namespace
+
+TEST_CASE("the viewer starts on light 0, ambient R, no drag, help off", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    CHECK(s.light == 0);
+    CHECK(s.component == 0);
+    CHECK(component_name(s.component) == "ambient.R");
+    CHECK(s.drag == Drag::none);
+    CHECK_FALSE(s.help);
+    CHECK(s.window_width == 800);
+    CHECK(same_lights(s.scene.lights, two_lights().lights));
+}
+
+TEST_CASE("the colour line has exactly the documented form", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    s.scene.lights[0].diffuse = {0.8, 0.7, 0.0};
+    s.component = 4;
+    CHECK(colour_line(s) ==
+          "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.70 0.00  specular 1.00 1.00 1.00  [diffuse.G]");
+    s.light = 1;
+    s.component = 8;
+    CHECK(colour_line(s) ==
+          "light 1  ambient 0.00 0.00 0.10  diffuse 0.00 0.30 0.80  specular 1.00 1.00 1.00  [specular.B]");
+}
+
+TEST_CASE("Down on diffuse G prints the colour line the issue shows", "[controller]") {
+    ViewerState s = pressed(initial_state(two_lights(), 800), Key::c, 4);
+    Update u = press(s, Key::down);
+    CHECK(only_line(u) ==
+          "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.70 0.00  specular 1.00 1.00 1.00  [diffuse.G]");
+    CHECK(u.state.scene.lights[0].diffuse.g == 0.7);
+    CHECK(u.effects.empty());
+}
+
+TEST_CASE("C cycles the nine components in order and wraps", "[controller]") {
+    const char* expected[] = {"ambient.R", "ambient.G",  "ambient.B",  "diffuse.R", "diffuse.G",
+                              "diffuse.B", "specular.R", "specular.G", "specular.B"};
+    ViewerState s = initial_state(two_lights(), 800);
+    for (int i = 1; i <= 10; ++i) {
+        Update u = press(s, Key::c);
+        s = u.state;
+        INFO("press " << i);
+        CHECK(component_name(s.component) == expected[i % 9]);
+        std::string tag = std::string(expected[i % 9]) + "]";  // "[" + … trips GCC 12's -Wrestrict (PR 105329)
+        CHECK(only_line(u).ends_with(tag));
+    }
+    CHECK(s.component == 1);  // ten presses: once around and one more
+}
+
+TEST_CASE("Up and = raise, Down and - lower the selected component only", "[controller]") {
+    for (Key up : {Key::up, Key::equal}) {
+        ViewerState s = press(initial_state(two_lights(), 800), up).state;
+        CHECK(s.scene.lights[0].ambient == glm::dvec3(0.2, 0.1, 0.0));
+        CHECK(same_light(s.scene.lights[1], two_lights().lights[1]));
+    }
+    for (Key down : {Key::down, Key::minus}) {
+        ViewerState s = press(initial_state(two_lights(), 800), down).state;
+        CHECK(s.scene.lights[0].ambient == glm::dvec3(0.0, 0.1, 0.0));
+    }
+}
+
+TEST_CASE("ten presses from 0.0 give exactly 1.0, every step exactly on the grid", "[controller]") {
+    ViewerState s = pressed(initial_state(two_lights(), 800), Key::c, 2);  // ambient B: 0.0
+    REQUIRE(selected_value(s) == 0.0);
+    for (int k = 1; k <= 10; ++k) {
+        s = press(s, Key::up).state;
+        INFO("after " << k << " presses");
+        CHECK(selected_value(s) == k / 10.0);  // exact: no accumulated 0.1 + 0.1 + …
+    }
+    CHECK(selected_value(s) == 1.0);
+}
+
+TEST_CASE("a thousand up and down presses end exactly where they started", "[controller]") {
+    ViewerState start = pressed(initial_state(two_lights(), 800), Key::c, 4);  // diffuse G: 0.8
+    SECTION("alternating") {
+        ViewerState s = start;
+        for (int i = 0; i < 1000; ++i) s = press(s, i % 2 ? Key::up : Key::down).state;
+        CHECK(selected_value(s) == 0.8);
+    }
+    SECTION("a seeded random walk matches an integer count of tenths") {
+        std::mt19937 random(20261212);
+        ViewerState s = start;
+        int tenths = 8;
+        for (int i = 0; i < 1000; ++i) {
+            bool up = random() % 2;
+            s = press(s, up ? Key::up : Key::down).state;
+            tenths = std::clamp(tenths + (up ? 1 : -1), 0, 10);
+            INFO("press " << i);
+            REQUIRE(selected_value(s) == tenths / 10.0);
+        }
+    }
+    SECTION("five hundred up, then five hundred down") {
+        ViewerState s = start;
+        s.scene.lights[0].diffuse.g = 0.0;
+        for (int i = 0; i < 500; ++i) s = press(s, Key::up).state;
+        CHECK(selected_value(s) == 1.0);
+        for (int i = 0; i < 500; ++i) s = press(s, Key::down).state;
+        CHECK(selected_value(s) == 0.0);
+    }
+}
+
+TEST_CASE("colour values are clamped to [0, 1] and the line still prints", "[controller]") {
+    ViewerState s = pressed(initial_state(two_lights(), 800), Key::c, 6);  // specular R: 1.0
+    Update u = press(s, Key::up);
+    CHECK(u.state.scene.lights[0].specular.r == 1.0);
+    CHECK(only_line(u).find("specular 1.00 1.00 1.00") != std::string::npos);
+    s = pressed(initial_state(two_lights(), 800), Key::c, 2);  // ambient B: 0.0
+    CHECK(press(s, Key::down).state.scene.lights[0].ambient.b == 0.0);
+}
+
+TEST_CASE("a value off the grid steps to the next grid value in the pressed direction", "[controller]") {
+    CHECK(step_tenths(0.15, +1) == 0.2);
+    CHECK(step_tenths(0.15, -1) == 0.1);
+    CHECK(step_tenths(0.3, +1) == 0.4);
+    CHECK(step_tenths(0.3, -1) == 0.2);
+    CHECK(step_tenths(0.1 + 0.2, +1) == 0.4);  // 0.30000000000000004 counts as 0.3
+    CHECK(step_tenths(0.99, +1) == 1.0);
+    CHECK(step_tenths(0.01, -1) == 0.0);
+}
+
+TEST_CASE("a held key repeats the ± steps only", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    CHECK(press(s, Key::up, true).state.scene.lights[0].ambient.r == 0.2);
+    CHECK(press(s, Key::minus, true).state.scene.lights[0].ambient.r == 0.0);
+    for (Key key : {Key::tab, Key::c, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket, Key::right_bracket,
+                    Key::l, Key::p, Key::s, Key::r, Key::h, Key::escape, Key::q}) {
+        Update u = press(s, key, true);
+        INFO("key " << static_cast<int>(key));
+        CHECK(u.lines.empty());
+        CHECK(u.effects.empty());
+        CHECK(u.state.scene.object.tessellation == s.scene.object.tessellation);
+        CHECK(u.state.component == s.component);
+        CHECK(u.state.light == s.light);
+        CHECK(u.state.help == s.help);
+    }
+}
+
+TEST_CASE("Tab with one light stays on it, with eight cycles through all, with none says so", "[controller]") {
+    SECTION("one light") {
+        Update u = press(initial_state(lights(1), 800), Key::tab);
+        CHECK(u.state.light == 0);
+        CHECK(only_line(u) == "selected light 0 (the only light)");
+    }
+    SECTION("eight lights") {
+        ViewerState s = initial_state(lights(8), 800);
+        for (int i = 1; i <= 8; ++i) {
+            Update u = press(s, Key::tab);
+            s = u.state;
+            CHECK(s.light == i % 8);
+            CHECK(only_line(u) == "selected light " + std::to_string(i % 8));
+        }
+    }
+    SECTION("no lights") {
+        ViewerState s = initial_state(lights(0), 800);
+        CHECK(only_line(press(s, Key::tab)) == "no lights to select: the scene has none");
+        CHECK(only_line(press(s, Key::up)) == "no lights in the scene: nothing to change");
+        CHECK(only_line(press(s, Key::c)) == "selected ambient.G (the scene has no lights)");
+        CHECK(window_title(s, 1.0) == "phonglab — no lights — 1.0 ms");
+    }
+}
+
+TEST_CASE("± change the selected light, not light 0", "[controller]") {
+    ViewerState s = pressed(initial_state(two_lights(), 800), Key::tab);
+    s = pressed(s, Key::c, 5);  // diffuse B: 0.8
+    Update u = press(s, Key::down);
+    CHECK(u.state.scene.lights[1].diffuse == glm::dvec3(0.0, 0.3, 0.7));
+    CHECK(same_light(u.state.scene.lights[0], two_lights().lights[0]));
+    CHECK(only_line(u).starts_with("light 1  "));
+}
+
+TEST_CASE("the switches N F G O L H flip and say so", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    struct Case {
+        Key key;
+        const char* first;
+        const char* second;
+    };
+    for (Case c : {Case{Key::n, "normals: shown", "normals: hidden"}, Case{Key::f, "normals: raw", "normals: fixed"},
+                   Case{Key::g, "shading: vertex", "shading: fragment"}, Case{Key::o, "object: sphere", "object: egg"},
+                   Case{Key::l, "markers: hidden", "markers: shown"}, Case{Key::h, "help: shown", "help: hidden"}}) {
+        Update once = press(s, c.key);
+        Update twice = press(once.state, c.key);
+        INFO(c.first);
+        CHECK(only_line(once) == c.first);
+        CHECK(only_line(twice) == c.second);
+        CHECK(twice.state.scene.overlays.normals == s.scene.overlays.normals);
+    }
+    CHECK(press(s, Key::n).state.scene.overlays.normals);
+    CHECK(press(s, Key::f).state.scene.object.normals == NormalMode::raw);
+    CHECK(press(s, Key::g).state.scene.lighting.shading == ShadingRate::vertex);
+    CHECK(press(s, Key::o).state.scene.object.shape == Shape::sphere);
+    CHECK_FALSE(press(s, Key::l).state.scene.overlays.light_markers);
+    CHECK(press(s, Key::h).state.help);
+}
+
+TEST_CASE("M switches the lighting model, and refuses fixed-function above shininess 128", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    Update u = press(s, Key::m);
+    CHECK(only_line(u) == "model: fixed-function");
+    CHECK(u.state.scene.lighting.model.model == LightingModel::fixed_function);
+    CHECK(only_line(press(u.state, Key::m)) == "model: phong");
+
+    s.scene.material.shininess = 128.0;  // GL's limit itself is allowed
+    CHECK(press(s, Key::m).state.scene.lighting.model.model == LightingModel::fixed_function);
+    s.scene.material.shininess = 200.0;
+    u = press(s, Key::m);
+    CHECK(u.state.scene.lighting.model.model == LightingModel::phong);
+    CHECK(only_line(u) == "model: stays phong: shininess 200.0 is above fixed-function's limit of 128.0");
+}
+
+TEST_CASE("[ and ] halve and double the tessellation within its limits", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    Update u = press(s, Key::left_bracket);
+    CHECK(u.state.scene.object.tessellation == 32);
+    CHECK(only_line(u) == "tessellation: 32");
+    CHECK(press(s, Key::right_bracket).state.scene.object.tessellation == 128);
+
+    ViewerState low = pressed(s, Key::left_bracket, 20);
+    CHECK(low.scene.object.tessellation == kMinTessellation);
+    s.scene.object.tessellation = 3;
+    CHECK(press(s, Key::left_bracket).state.scene.object.tessellation == kMinTessellation);
+    ViewerState high = pressed(s, Key::right_bracket, 20);
+    CHECK(high.scene.object.tessellation == kMaxTessellation);
+
+    SECTION("the sphere halves and doubles its slices and stacks") {
+        ViewerState sphere = press(s, Key::o).state;
+        u = press(sphere, Key::right_bracket);
+        CHECK(u.state.scene.object.slices == 20);
+        CHECK(u.state.scene.object.stacks == 20);
+        CHECK(only_line(u) == "tessellation: sphere 20 slices, 20 stacks");
+        ViewerState coarse = pressed(sphere, Key::left_bracket, 10);
+        CHECK(coarse.scene.object.slices == 3);
+        CHECK(coarse.scene.object.stacks == 2);
+        CHECK(coarse.scene.object.tessellation == 3);  // the egg's grid is kept for switching back
+    }
+}
+
+TEST_CASE("P, S, Esc and Q ask the viewer for their effect", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    CHECK(press(s, Key::p).effects == std::vector{Effect::save_screenshot});
+    CHECK(press(s, Key::s).effects == std::vector{Effect::save_scene});
+    CHECK(press(s, Key::escape).effects == std::vector{Effect::quit});
+    CHECK(press(s, Key::q).effects == std::vector{Effect::quit});
+    CHECK(press(s, Key::p).lines.empty());  // the viewer says what it saved, once it has
+}
+
+TEST_CASE("R goes back to the scene the viewer started with", "[controller]") {
+    ViewerState start = initial_state(two_lights(), 800);
+    ViewerState s = start;
+    for (Key key : {Key::up, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket, Key::l}) s = press(s, key).state;
+    s = handle_event(s, ButtonEvent{MouseButton::right, true, {0.0, 0.0}}).state;
+    s = handle_event(s, CursorEvent{{100.0, 30.0}}).state;
+    s = handle_event(s, ButtonEvent{MouseButton::right, false, {100.0, 30.0}}).state;
+    s = handle_event(s, ScrollEvent{3.0}).state;
+    REQUIRE_FALSE(s.scene.camera.eye == start.scene.camera.eye);
+
+    Update u = press(s, Key::r);
+    CHECK(only_line(u) == "reset");
+    CHECK(same_lights(u.state.scene.lights, start.scene.lights));
+    CHECK(u.state.scene.object.tessellation == start.scene.object.tessellation);
+    CHECK(u.state.scene.object.shape == start.scene.object.shape);
+    CHECK(u.state.scene.overlays.normals == start.scene.overlays.normals);
+    CHECK(u.state.scene.lighting.model.model == start.scene.lighting.model.model);
+    CHECK(u.state.scene.camera.eye == start.scene.camera.eye);
+    CHECK(u.state.camera.theta_deg == start.camera.theta_deg);
+    CHECK(u.state.camera.radius == start.camera.radius);
+}
+
+TEST_CASE("a left drag moves the selected light by pix2angle per pixel", "[controller]") {
+    // 360 px wide: pix2angle is 1° per pixel, so the angles can be checked exactly.
+    ViewerState s = pressed(initial_state(two_lights(), 360), Key::tab);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, {100.0, 100.0}}).state;
+    CHECK(s.drag == Drag::light);
+    s = handle_event(s, CursorEvent{{130.0, 90.0}}).state;
+    s = handle_event(s, CursorEvent{{150.0, 80.0}}).state;
+    const Orbit& moved = s.scene.lights[1].orbit;
+    CHECK(moved.theta_deg == -40.0);  // −90 + 50
+    CHECK(moved.phi_deg == -20.0);    // dy = −20: the lab's φ += dy·pix2angle
+    CHECK(moved.radius == 10.0);
+    CHECK(same_light(s.scene.lights[0], two_lights().lights[0]));
+    CHECK(s.scene.camera.eye == two_lights().camera.eye);
+
+    Update released = handle_event(s, ButtonEvent{MouseButton::left, false, {150.0, 80.0}});
+    CHECK(only_line(released) == "light 1 at theta -40.0 phi -20.0");
+    CHECK(released.state.drag == Drag::none);
+    s = handle_event(released.state, CursorEvent{{300.0, 300.0}}).state;
+    CHECK(s.scene.lights[1].orbit.theta_deg == -40.0);  // no button: the cursor moves nothing
+}
+
+TEST_CASE("pix2angle follows the window width", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 360);
+    s = handle_event(s, ResizeEvent{720, 500}).state;
+    CHECK(s.window_width == 720);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
+    s = handle_event(s, CursorEvent{{90.0, 0.0}}).state;
+    CHECK(s.scene.lights[0].orbit.theta_deg == 135.0);  // 90 + 90 px · 0.5°
+
+    s = handle_event(s, ResizeEvent{0, 0}).state;  // minimised: pix2angle 0, the light stays
+    s = handle_event(s, CursorEvent{{500.0, 500.0}}).state;
+    CHECK(s.scene.lights[0].orbit.theta_deg == 135.0);
+}
+
+TEST_CASE("dragging wraps the angles, so the light keeps going round", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 360);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
+    s = handle_event(s, CursorEvent{{200.0, 0.0}}).state;
+    CHECK(s.scene.lights[0].orbit.theta_deg == -70.0);  // 290 wrapped into [−180, 180)
+}
+
+TEST_CASE("a right drag orbits the camera; the lights stay put in the world", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 360);
+    CHECK(s.camera.theta_deg == 90.0);  // the default eye (0, 0, 10)
+    s = handle_event(s, ButtonEvent{MouseButton::right, true, {10.0, 10.0}}).state;
+    CHECK(s.drag == Drag::camera);
+    s = handle_event(s, CursorEvent{{100.0, 40.0}}).state;
+    CHECK(s.camera.theta_deg == -180.0);  // 90 + 90, wrapped into [−180, 180)
+    CHECK(s.camera.phi_deg == 30.0);
+    Camera expected = orbit_camera(two_lights().camera, {10.0, -180.0, 30.0});
+    CHECK(s.scene.camera.eye == expected.eye);
+    CHECK(s.scene.camera.up == expected.up);
+    CHECK(same_lights(s.scene.lights, two_lights().lights));
+
+    Update released = handle_event(s, ButtonEvent{MouseButton::right, false, {100.0, 40.0}});
+    CHECK(only_line(released) == "camera at theta -180.0 phi 30.0 distance 10.00");
+}
+
+TEST_CASE("over the pole the camera's up turns over with the sign of cos φ", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 360);
+    s = handle_event(s, ButtonEvent{MouseButton::right, true, {0.0, 0.0}}).state;
+    s = handle_event(s, CursorEvent{{0.0, 120.0}}).state;  // φ = 120°
+    CHECK(s.camera.phi_deg == 120.0);
+    CHECK(s.scene.camera.up.y < 0.0);
+    CHECK(camera_problem(s.scene.camera) == nullptr);
+    s = handle_event(s, CursorEvent{{0.0, 90.0}}).state;  // φ = 90° exactly: still a valid view
+    CHECK(camera_problem(s.scene.camera) == nullptr);
+}
+
+TEST_CASE("one drag at a time: the second button neither steals nor ends it", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 360);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
+    s = handle_event(s, ButtonEvent{MouseButton::right, true, {0.0, 0.0}}).state;
+    CHECK(s.drag == Drag::light);
+    Update u = handle_event(s, ButtonEvent{MouseButton::right, false, {0.0, 0.0}});
+    CHECK(u.state.drag == Drag::light);
+    CHECK(u.lines.empty());
+}
+
+TEST_CASE("scroll changes the camera distance within its limits", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    Update u = handle_event(s, ScrollEvent{1.0});
+    CHECK(u.state.camera.radius == Approx(9.0).epsilon(1e-12));
+    CHECK(glm::length(u.state.scene.camera.eye) == Approx(9.0).epsilon(1e-12));
+    CHECK(only_line(u) == "camera distance 9.00");
+    CHECK(handle_event(s, ScrollEvent{-1.0}).state.camera.radius == Approx(10.0 / 0.9).epsilon(1e-12));
+
+    ViewerState near = s, far = s;
+    for (int i = 0; i < 100; ++i) {
+        near = handle_event(near, ScrollEvent{1.0}).state;
+        far = handle_event(far, ScrollEvent{-1.0}).state;
+    }
+    CHECK(near.camera.radius == kMinCameraDistance);
+    CHECK(far.camera.radius == kMaxCameraDistance);
+    CHECK(camera_problem(near.scene.camera) == nullptr);
+}
+
+TEST_CASE("the title and the help show the selection and the values", "[controller]") {
+    ViewerState s = pressed(pressed(initial_state(two_lights(), 800), Key::tab), Key::c, 4);
+    CHECK(window_title(s, 2.345) == "phonglab — light 1 diffuse.G — 2.3 ms");
+    std::string help = help_text(s);
+    CHECK(help.starts_with(colour_line(s) + "\n"));
+    for (const char* key : {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ", "M ", "O ", "[ ", "] ", "L ", "P ", "S ",
+                            "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
+        INFO(key);
+        CHECK(help.find(key) != std::string::npos);
+    }
+}
+
+}  // namespace phonglab::app
