@@ -20,7 +20,7 @@ target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohm
 phonglab_target_defaults(phonglab_core)
 
 # shaders/ embedded into the binary: one generated header per file, e.g. object_frag_source in shaders/object_frag.h.
-set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag)
+set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag text.vert text.frag)
 set(EMBEDDED_DIR ${CMAKE_CURRENT_BINARY_DIR}/embedded)
 set(EMBEDDED_HEADERS)
 foreach(shader ${SHADER_FILES})
@@ -37,8 +37,9 @@ foreach(shader ${SHADER_FILES})
   list(APPEND EMBEDDED_HEADERS ${header})
 endforeach()
 
-add_library(phonglab_gl STATIC gl/renderer.cpp gl/shader_program.cpp ${EMBEDDED_HEADERS})
+add_library(phonglab_gl STATIC gl/renderer.cpp gl/shader_program.cpp gl/text_overlay.cpp ${EMBEDDED_HEADERS})
 target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
+target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PRIVATE glad)
 phonglab_target_defaults(phonglab_gl)
 
@@ -51,6 +52,6 @@ add_library(phonglab_controller STATIC app/controller.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp)
-target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_headless CLI11::CLI11)
+add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp app/glfw_window.cpp)
+target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_headless glfw CLI11::CLI11)
 phonglab_target_defaults(phonglab)

@@ -31,3 +31,7 @@ add_executable(phonglab_app_tests app/controller_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: " PROPERTIES LABELS app)
+
+# The real viewer under Xvfb, driven by xdotool (exit 77: a tool is missing, reported as skipped).
+add_test(NAME "e2e: viewer under Xvfb" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_e2e.sh $<TARGET_FILE:phonglab>)
+set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 300)

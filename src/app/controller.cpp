@@ -90,20 +90,15 @@ void toggle_shape(Update& u) {
     say(u, shape == Shape::egg ? "object: egg" : "object: sphere");
 }
 
-// The egg's grid, or the sphere's slices and stacks, scaled by `factor` (½ or 2) within the limits.
+// The egg's grid scaled by `factor` (½ or 2) within the mesh limits. The sphere keeps the
+// slices and stacks of its scene: they are gluSphere's parameters, which the lab's sample fixes.
 void scale_tessellation(Update& u, double factor) {
     ObjectSettings& object = u.state.scene.object;
-    auto scaled = [factor](int n, int low) {
-        return std::clamp(static_cast<int>(n * factor), low, kMaxTessellation);
-    };
-    if (object.shape == Shape::egg) {
-        object.tessellation = scaled(object.tessellation, kMinTessellation);
-        return say(u, "tessellation: " + std::to_string(object.tessellation));
-    }
-    object.slices = scaled(object.slices, 3);  // gluSphere's least: 3 slices, 2 stacks
-    object.stacks = scaled(object.stacks, 2);
-    say(u, "tessellation: sphere " + std::to_string(object.slices) + " slices, " + std::to_string(object.stacks) +
-               " stacks");
+    if (object.shape == Shape::sphere)
+        return say(u, "tessellation: the sphere keeps its " + std::to_string(object.slices) + " slices and " +
+                          std::to_string(object.stacks) + " stacks; [ and ] change the egg");
+    object.tessellation = std::clamp(static_cast<int>(object.tessellation * factor), kMinTessellation, kMaxTessellation);
+    say(u, "tessellation: " + std::to_string(object.tessellation));
 }
 
 void toggle_markers(Update& u) {
@@ -255,12 +250,30 @@ std::string window_title(const ViewerState& s, double frame_ms) {
     return "phonglab — " + selection + " — " + fixed1(frame_ms) + " ms";
 }
 
+// The selected light's colours, one per line, the selected value in brackets.
+std::string light_table(const ViewerState& s) {
+    if (s.scene.lights.empty()) return "no lights\n";
+    SceneLight light = s.scene.lights[s.light];
+    std::string text = "light " + std::to_string(s.light) + " of " + std::to_string(s.scene.lights.size()) + "\n";
+    const char* names[] = {"ambient ", "diffuse ", "specular"};
+    for (int colour = 0; colour < 3; ++colour) {
+        text += names[colour];
+        for (int channel = 0; channel < 3; ++channel) {
+            bool selected = s.component == colour * 3 + channel;
+            std::string value = fixed2(component_value(light, colour * 3 + channel));
+            text += selected ? " [" + value + "]" : "  " + value + " ";
+        }
+        text += "\n";
+    }
+    return text;
+}
+
 std::string help_text(const ViewerState& s) {
-    std::string text = s.scene.lights.empty() ? "no lights\n" : colour_line(s) + "\n";
     const Scene& scene = s.scene;
+    std::string text = light_table(s);
     text += std::string("object ") + (scene.object.shape == Shape::egg ? "egg" : "sphere") + "  tessellation " +
             std::to_string(scene.object.tessellation) + "  normals " +
-            (scene.object.normals == NormalMode::fixed ? "fixed" : "raw") + "  shading " +
+            (scene.object.normals == NormalMode::fixed ? "fixed" : "raw") + "\nshading " +
             (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") + "  model " +
             (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") + "\n\n";
     for (const Binding& b : kBindings) text += std::string(b.label) + "  " + b.what + "\n";

@@ -1,16 +1,165 @@
 #include "viewer.h"
 
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
+#include "glfw_window.h"
+#include "phonglab/app/controller.h"
+#include "phonglab/core/scene_json.h"
+#include "phonglab/gl/renderer.h"
+#include "phonglab/gl/text_overlay.h"
+#include "phonglab/headless/headless_renderer.h"
 
 namespace phonglab::app {
+namespace {
+
+constexpr int kWindowSize = 800;
+constexpr float kHelpScale = 2.0f;  // stb_easy_font's glyphs are 7 px high: too small unscaled
+const char* const kDefaultSceneFile = "phonglab-scene.json";
+const char* const kHeadlessImage = "phonglab.png";
+
+void print_line(const std::string& line) { std::cout << line << std::endl; }  // endl: a pipe sees it at once
+
+// phonglab-YYYYMMDD-HHMMSS.png, with -2, -3, … when several are taken within one second.
+std::filesystem::path screenshot_path() {
+    std::time_t now = std::time(nullptr);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "phonglab-%Y%m%d-%H%M%S", std::localtime(&now));
+    std::filesystem::path path = std::string(stamp) + ".png";
+    for (int n = 2; std::filesystem::exists(path); ++n) path = std::string(stamp) + "-" + std::to_string(n) + ".png";
+    return path;
+}
+
+int render_headlessly(const Scene& scene, const std::string& why) {
+    try {
+        HeadlessRenderer renderer;
+        save_png(kHeadlessImage, renderer.render(scene, kWindowSize, kWindowSize));
+    } catch (const std::exception& error) {
+        std::cerr << "phonglab: no display (" << why << "), and rendering without one failed too: " << error.what()
+                  << "\n";
+        return kExitFailure;
+    }
+    print_line(std::string("no display (") + why + "): rendered the scene to " + kHeadlessImage +
+               "; run phonglab on a desktop (or under xvfb-run) for the interactive viewer");
+    return kExitOk;
+}
+
+class Viewer {
+public:
+    Viewer(GlfwWindow& window, const Scene& scene, const ViewerOptions& options)
+        : window_(window),
+          renderer_(GlfwWindow::loader()),
+          overlay_(GlfwWindow::loader()),
+          state_(initial_state(scene, window.window_size().x)),
+          scene_file_(options.scene_file.value_or(kDefaultSceneFile)) {}
+
+    void run() {
+        print_line("phonglab viewer: H shows the keys, Esc or Q quits");
+        print_line(state_.scene.lights.empty() ? "no lights in the scene" : colour_line(state_));
+        while (!window_.should_close()) {
+            std::vector<Effect> effects;
+            bool changed = apply(window_.wait_events(), effects);
+            auto screenshots = std::ranges::count(effects, Effect::save_screenshot);
+            bool drawn = (window_.needs_repaint() || changed || screenshots > 0) && draw_frame(screenshots);
+            for (Effect effect : effects) perform(effect, drawn);
+        }
+    }
+
+private:
+    // Hands the events to the controller; true when the picture may have changed.
+    bool apply(const std::vector<Event>& events, std::vector<Effect>& effects) {
+        bool changed = false;
+        for (const Event& event : events) {
+            Update update = handle_event(std::move(state_), event);
+            state_ = std::move(update.state);
+            for (const std::string& line : update.lines) print_line(line);
+            effects.insert(effects.end(), update.effects.begin(), update.effects.end());
+            changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
+        }
+        return changed;
+    }
+
+    // Draws, takes the screenshots asked for (from the back buffer, before the swap) and shows the
+    // frame; false when minimised, with nothing to draw into.
+    bool draw_frame(std::ptrdiff_t screenshots) {
+        glm::ivec2 size = window_.framebuffer_size();
+        if (size.x <= 0 || size.y <= 0) return false;
+        auto start = std::chrono::steady_clock::now();
+        renderer_.draw(state_.scene, size.x, size.y);
+        if (state_.help) {
+            float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
+            overlay_.draw(help_text(state_), size.x, size.y, kHelpScale * pixels_per_point);
+        }
+        renderer_.finish();
+        frame_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
+        window_.swap_buffers();
+        window_.set_title(window_title(state_, frame_ms_));
+        return true;
+    }
+
+    void save_screenshot(glm::ivec2 size) {
+        std::filesystem::path path = screenshot_path();
+        try {
+            save_png(path, renderer_.read_pixels(size.x, size.y));
+            print_line("saved screenshot " + path.string());
+        } catch (const std::exception& error) {
+            print_line(std::string("cannot save the screenshot: ") + error.what());
+        }
+    }
+
+    void perform(Effect effect, bool drawn) {
+        switch (effect) {
+            case Effect::save_scene:
+                try {
+                    save_scene(scene_file_, state_.scene);
+                    print_line("saved scene " + scene_file_);
+                } catch (const std::exception& error) {
+                    print_line(std::string("cannot save the scene: ") + error.what());
+                }
+                break;
+            case Effect::save_screenshot:  // taken by draw_frame, unless there was no frame
+                if (!drawn) print_line("cannot save a screenshot of a minimised window");
+                break;
+            case Effect::quit: window_.close(); break;
+        }
+    }
+
+    GlfwWindow& window_;
+    gl::Renderer renderer_;
+    gl::TextOverlay overlay_;
+    ViewerState state_;
+    std::string scene_file_;
+    double frame_ms_ = 0.0;
+};
+
+}  // namespace
 
 int viewer_command(const ViewerOptions& options) {
-    RenderOptions render;
-    render.scene_file = options.scene_file;
-    std::cout << "phonglab: the window viewer is not built yet; rendering headlessly instead\n";
-    return render_command(render);
+    Scene scene;
+    try {
+        scene = options.scene_file ? load_scene(*options.scene_file) : default_scene();
+    } catch (const SceneError& error) {
+        std::cerr << error.what() << "\n";
+        return kExitBadInput;
+    }
+    try {
+        GlfwWindow window("phonglab", kWindowSize, kWindowSize);
+        Viewer(window, scene, options).run();
+        return kExitOk;
+    } catch (const WindowError& error) {
+        if (error.kind == WindowError::Kind::no_display) return render_headlessly(scene, error.what());
+        std::cerr << "phonglab: the viewer needs OpenGL 3.3 core, which this display does not offer: " << error.what()
+                  << "\n";
+        return kExitFailure;
+    } catch (const gl::GlError& error) {
+        std::cerr << "phonglab: " << error.what() << "\n";
+        return kExitFailure;
+    }
 }
 
 }  // namespace phonglab::app

@@ -285,16 +285,13 @@ TEST_CASE("[ and ] halve and double the tessellation within its limits", "[contr
     ViewerState high = pressed(s, Key::right_bracket, 20);
     CHECK(high.scene.object.tessellation == kMaxTessellation);
 
-    SECTION("the sphere halves and doubles its slices and stacks") {
+    SECTION("the sphere keeps gluSphere's slices and stacks, and says so") {
         ViewerState sphere = press(s, Key::o).state;
         u = press(sphere, Key::right_bracket);
-        CHECK(u.state.scene.object.slices == 20);
-        CHECK(u.state.scene.object.stacks == 20);
-        CHECK(only_line(u) == "tessellation: sphere 20 slices, 20 stacks");
-        ViewerState coarse = pressed(sphere, Key::left_bracket, 10);
-        CHECK(coarse.scene.object.slices == 3);
-        CHECK(coarse.scene.object.stacks == 2);
-        CHECK(coarse.scene.object.tessellation == 3);  // the egg's grid is kept for switching back
+        CHECK(u.state.scene.object.slices == 10);
+        CHECK(u.state.scene.object.stacks == 10);
+        CHECK(u.state.scene.object.tessellation == 3);
+        CHECK(only_line(u) == "tessellation: the sphere keeps its 10 slices and 10 stacks; [ and ] change the egg");
     }
 }
 
@@ -430,7 +427,10 @@ TEST_CASE("the title and the help show the selection and the values", "[controll
     ViewerState s = pressed(pressed(initial_state(two_lights(), 800), Key::tab), Key::c, 4);
     CHECK(window_title(s, 2.345) == "phonglab — light 1 diffuse.G — 2.3 ms");
     std::string help = help_text(s);
-    CHECK(help.starts_with(colour_line(s) + "\n"));
+    CHECK(help.starts_with("light 1 of 2\n"
+                           "ambient   0.00   0.00   0.10 \n"
+                           "diffuse   0.00  [0.30]  0.80 \n"
+                           "specular  1.00   1.00   1.00 \n"));
     for (const char* key : {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ", "M ", "O ", "[ ", "] ", "L ", "P ", "S ",
                             "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
         INFO(key);

@@ -1,0 +1,134 @@
+#include "glfw_window.h"
+
+#include <optional>
+#include <utility>
+
+#define GLFW_INCLUDE_NONE  // glad, inside the renderer, brings GL; GLFW must not
+#include <GLFW/glfw3.h>
+
+namespace phonglab::app {
+
+struct GlfwWindow::Input {
+    std::vector<Event> events;
+    bool repaint = true;
+};
+
+namespace {
+
+// GLFW reports errors through a callback; the last one explains a failed init or window.
+int g_last_error = GLFW_NO_ERROR;
+std::string g_last_description;
+
+void on_error(int code, const char* description) {
+    g_last_error = code;
+    g_last_description = description ? description : "unknown error";
+}
+
+GlfwWindow::Input& input_of(GLFWwindow* window) {
+    return *static_cast<GlfwWindow::Input*>(glfwGetWindowUserPointer(window));
+}
+
+std::optional<Key> key_of(int glfw_key) {
+    static const std::pair<int, Key> kKeys[] = {
+        {GLFW_KEY_TAB, Key::tab},           {GLFW_KEY_C, Key::c},
+        {GLFW_KEY_UP, Key::up},             {GLFW_KEY_EQUAL, Key::equal},
+        {GLFW_KEY_KP_ADD, Key::equal},      {GLFW_KEY_DOWN, Key::down},
+        {GLFW_KEY_MINUS, Key::minus},       {GLFW_KEY_KP_SUBTRACT, Key::minus},
+        {GLFW_KEY_N, Key::n},               {GLFW_KEY_F, Key::f},
+        {GLFW_KEY_G, Key::g},               {GLFW_KEY_M, Key::m},
+        {GLFW_KEY_O, Key::o},               {GLFW_KEY_LEFT_BRACKET, Key::left_bracket},
+        {GLFW_KEY_RIGHT_BRACKET, Key::right_bracket}, {GLFW_KEY_L, Key::l},
+        {GLFW_KEY_P, Key::p},               {GLFW_KEY_S, Key::s},
+        {GLFW_KEY_R, Key::r},               {GLFW_KEY_H, Key::h},
+        {GLFW_KEY_ESCAPE, Key::escape},     {GLFW_KEY_Q, Key::q},
+    };
+    for (auto [glfw, key] : kKeys)
+        if (glfw == glfw_key) return key;
+    return std::nullopt;
+}
+
+void on_key(GLFWwindow* window, int glfw_key, int /*scancode*/, int action, int /*mods*/) {
+    std::optional<Key> key = key_of(glfw_key);
+    if (key && action != GLFW_RELEASE) input_of(window).events.push_back(KeyEvent{*key, action == GLFW_REPEAT});
+}
+
+void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
+    glm::dvec2 cursor;
+    glfwGetCursorPos(window, &cursor.x, &cursor.y);
+    input_of(window).events.push_back(ButtonEvent{
+        button == GLFW_MOUSE_BUTTON_LEFT ? MouseButton::left : MouseButton::right, action == GLFW_PRESS, cursor});
+}
+
+void on_cursor(GLFWwindow* window, double x, double y) { input_of(window).events.push_back(CursorEvent{{x, y}}); }
+
+void on_scroll(GLFWwindow* window, double /*dx*/, double dy) { input_of(window).events.push_back(ScrollEvent{dy}); }
+
+void on_window_size(GLFWwindow* window, int width, int height) {
+    input_of(window).events.push_back(ResizeEvent{width, height});
+}
+
+void on_framebuffer_size(GLFWwindow* window, int, int) { input_of(window).repaint = true; }
+void on_refresh(GLFWwindow* window) { input_of(window).repaint = true; }
+
+}  // namespace
+
+GlfwWindow::GlfwWindow(const char* title, int width, int height) : input_(std::make_unique<Input>()) {
+    glfwSetErrorCallback(on_error);
+    if (!glfwInit()) throw WindowError(WindowError::Kind::no_display, g_last_description);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
+    if (!window_) {
+        std::string why = g_last_description;
+        bool no_gl33 = g_last_error == GLFW_VERSION_UNAVAILABLE;
+        glfwTerminate();
+        throw WindowError(no_gl33 ? WindowError::Kind::no_gl33 : WindowError::Kind::no_display, why);
+    }
+    glfwSetWindowUserPointer(window_, input_.get());
+    glfwSetKeyCallback(window_, on_key);
+    glfwSetMouseButtonCallback(window_, on_mouse_button);
+    glfwSetCursorPosCallback(window_, on_cursor);
+    glfwSetScrollCallback(window_, on_scroll);
+    glfwSetWindowSizeCallback(window_, on_window_size);
+    glfwSetFramebufferSizeCallback(window_, on_framebuffer_size);
+    glfwSetWindowRefreshCallback(window_, on_refresh);
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(1);
+}
+
+GlfwWindow::~GlfwWindow() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+gl::GlLoader GlfwWindow::loader() { return glfwGetProcAddress; }
+
+std::vector<Event> GlfwWindow::wait_events() {
+    glfwWaitEvents();
+    return std::exchange(input_->events, {});
+}
+
+bool GlfwWindow::needs_repaint() { return std::exchange(input_->repaint, false); }
+
+bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_); }
+void GlfwWindow::close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+
+glm::ivec2 GlfwWindow::framebuffer_size() const {
+    glm::ivec2 size;
+    glfwGetFramebufferSize(window_, &size.x, &size.y);
+    return size;
+}
+
+glm::ivec2 GlfwWindow::window_size() const {
+    glm::ivec2 size;
+    glfwGetWindowSize(window_, &size.x, &size.y);
+    return size;
+}
+
+void GlfwWindow::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
+
+}  // namespace phonglab::app

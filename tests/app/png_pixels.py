@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Pixel statistics of an 8-bit RGBA PNG (as phonglab writes them), with nothing but the standard library.
+
+usage: png_pixels.py FILE [R G B]
+prints: covered=<alpha 255 pixels> mean_r=… mean_g=… mean_b=… (over the covered pixels) [matching=<pixels of R G B>]
+"""
+import struct
+import sys
+import zlib
+
+
+def paeth(a, b, c):
+    p = a + b - c
+    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+    if pa <= pb and pa <= pc:
+        return a
+    return b if pb <= pc else c
+
+
+def read_rgba(path):
+    data = open(path, "rb").read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        sys.exit(f"{path}: not a PNG")
+    pos, idat, width, height = 8, b"", 0, 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            if (depth, colour, interlace) != (8, 6, 0):
+                sys.exit(f"{path}: expected 8-bit RGBA, not interlaced")
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride, bpp = zlib.decompress(idat), width * 4, 4
+    rows, previous = [], bytearray(stride)
+    for y in range(height):
+        start = y * (stride + 1)
+        kind, row = raw[start], bytearray(raw[start + 1:start + 1 + stride])
+        # The PNG filters (RFC 2083 §6): each byte was stored relative to its left, upper or both neighbours.
+        if kind == 1:
+            for i in range(bpp, stride):
+                row[i] = (row[i] + row[i - bpp]) & 255
+        elif kind == 2:
+            row = bytearray((r + p) & 255 for r, p in zip(row, previous))
+        elif kind == 3:
+            for i in range(stride):
+                left = row[i - bpp] if i >= bpp else 0
+                row[i] = (row[i] + (left + previous[i]) // 2) & 255
+        elif kind == 4:
+            for i in range(stride):
+                left = row[i - bpp] if i >= bpp else 0
+                upper_left = previous[i - bpp] if i >= bpp else 0
+                row[i] = (row[i] + paeth(left, previous[i], upper_left)) & 255
+        rows.append(row)
+        previous = row
+    return b"".join(rows)
+
+
+def main():
+    pixels = read_rgba(sys.argv[1])
+    target = tuple(int(v) for v in sys.argv[2:5]) if len(sys.argv) >= 5 else None
+    covered, sums, matching = 0, [0, 0, 0], 0
+    for i in range(0, len(pixels), 4):
+        r, g, b, a = pixels[i:i + 4]
+        if a == 255:
+            covered += 1
+            sums[0] += r
+            sums[1] += g
+            sums[2] += b
+        if target and (r, g, b) == target:
+            matching += 1
+    means = [s / covered if covered else 0.0 for s in sums]
+    line = f"covered={covered} mean_r={means[0]:.3f} mean_g={means[1]:.3f} mean_b={means[2]:.3f}"
+    print(line + (f" matching={matching}" if target else ""))
+
+
+if __name__ == "__main__":
+    main()

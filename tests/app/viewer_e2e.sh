@@ -1,0 +1,205 @@
+#!/usr/bin/env bash
+# End-to-end test of the viewer: the real phonglab binary in a private Xvfb, driven with xdotool the
+# way the lab's student would (two lights, one recoloured, both dragged, normals shown raw then fixed),
+# checked through its console lines, the scene file it saves and its screenshots.
+# usage: viewer_e2e.sh PHONGLAB_BINARY    (exit 77 = skipped: Xvfb, xdotool or python3 missing)
+set -euo pipefail
+
+phonglab=$(realpath "$1")
+here=$(dirname "$(realpath "$0")")
+pixels="$here/png_pixels.py"
+# Under the asan preset: Mesa's and X11's own leaks are theirs; phonglab's are still reported.
+export LSAN_OPTIONS="suppressions=$here/lsan_system_gl.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+for tool in Xvfb xdotool python3; do
+    command -v "$tool" >/dev/null || { echo "skipped: $tool is not installed (scripts/setup.sh installs it)"; exit 77; }
+done
+
+work=$(mktemp -d)
+xvfb_pid="" app_pid="" passed=0
+cleanup() {
+    [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
+    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+    if [ "$passed" = 1 ]; then rm -rf "$work"; else echo "kept the files of the failed run in $work"; fi
+}
+trap cleanup EXIT
+fail() {
+    echo "FAIL: $*"
+    echo "--- console:"; cat "$work/console.txt" 2>/dev/null || true
+    echo "--- stderr:"; cat "$work/stderr.txt" 2>/dev/null || true
+    exit 1
+}
+cd "$work"
+
+# Two lights at known places, so that every angle a drag gives can be computed by hand.
+cat > scene.json <<'EOF'
+{
+  "lights": [
+    {"ambient": [0.1, 0.1, 0.0], "diffuse": [0.8, 0.8, 0.0], "specular": [1, 1, 1],
+     "orbit": {"radius": 10, "theta_deg": 90, "phi_deg": 0}},
+    {"ambient": [0.0, 0.0, 0.1], "diffuse": [0.2, 0.4, 0.9], "specular": [1, 1, 1],
+     "orbit": {"radius": 10, "theta_deg": 30, "phi_deg": 20}}
+  ]
+}
+EOF
+
+# 1. Without a display the viewer renders headlessly and says how to get the window.
+env -u DISPLAY -u WAYLAND_DISPLAY "$phonglab" --scene scene.json > headless.txt 2>&1 || fail "headless fallback exited $?"
+grep -q "^no display .*rendered the scene to phonglab.png; run phonglab on a desktop (or under xvfb-run)" headless.txt ||
+    fail "headless fallback said: $(cat headless.txt)"
+[ -s phonglab.png ] || fail "headless fallback wrote no phonglab.png"
+
+# 2. A private X server on a free display: Xvfb picks the number and writes it to fd 3.
+exec 3> display.txt
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp > xvfb.txt 2>&1 &
+xvfb_pid=$!
+exec 3>&-
+for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
+[ -s display.txt ] || fail "Xvfb did not start: $(cat xvfb.txt)"
+export DISPLAY=":$(head -1 display.txt)"
+
+# Under ASan the window run checks memory errors but not leaks: Mesa's DRI driver is unloaded at exit,
+# so LSan cannot name (or suppress) the few bytes it leaves. The headless run above and the
+# controller's unit tests still check phonglab's own leaks.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$phonglab" --scene scene.json > console.txt 2> stderr.txt &
+app_pid=$!
+window=$(timeout 30 xdotool search --sync --onlyvisible --name '^phonglab' | head -1) || fail "no viewer window appeared"
+xdotool windowfocus --sync "$window"
+sleep 0.5
+
+seen=0
+# Waits for the next console line (20 s at most) and leaves it in $line.
+next_line() {
+    local deadline=$((SECONDS + 20))
+    while [ "$(wc -l < console.txt)" -le "$seen" ]; do
+        kill -0 "$app_pid" 2>/dev/null || fail "the viewer exited early"
+        [ "$SECONDS" -lt "$deadline" ] || fail "no console line after: ${line:-the start}"
+        sleep 0.05
+    done
+    seen=$((seen + 1))
+    line=$(sed -n "${seen}p" console.txt)
+}
+expect() {  # the next console line must be exactly $1
+    next_line
+    [ "$line" = "$1" ] || fail "expected the line '$1', got '$line'"
+}
+press() {  # presses each key in turn (the caller expects its lines)
+    local key
+    for key in "$@"; do xdotool key "$key"; sleep 0.1; done
+}
+shoot() {  # P, then copies the screenshot to $1.png
+    press p
+    next_line
+    [[ "$line" =~ ^saved\ screenshot\ (phonglab-[0-9]{8}-[0-9]{6}(-[0-9]+)?\.png)$ ]] || fail "P printed '$line'"
+    cp "${BASH_REMATCH[1]}" "$1.png"
+}
+drag() {  # drags with button $1 from ($2, $3) by ($4, $5) pixels in five steps
+    xdotool mousemove --window "$window" "$2" "$3"
+    sleep 0.2
+    xdotool mousedown "$1"
+    local i
+    for i in 1 2 3 4 5; do
+        xdotool mousemove --window "$window" $(($2 + $4 * i / 5)) $(($3 + $5 * i / 5))
+        sleep 0.05
+    done
+    xdotool mouseup "$1"
+}
+differ() {  # phonglab compare exits 1 when two renders differ
+    local status=0
+    "$phonglab" compare "$1.png" "$2.png" > "compare-$1-$2.txt" || status=$?
+    [ "$status" = 1 ] || fail "$1.png and $2.png should differ (compare exited $status): $(cat "compare-$1-$2.txt")"
+}
+same() {
+    "$phonglab" compare "$1.png" "$2.png" > "compare-$1-$2.txt" || fail "$1.png and $2.png should match: $(cat "compare-$1-$2.txt")"
+}
+stat() { python3 "$pixels" "$1.png" 51 255 102 | sed -n "s/.*$2=\([0-9.]*\).*/\1/p"; }
+
+expect "phonglab viewer: H shows the keys, Esc or Q quits"
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.R]"
+shoot start
+
+# 3. Recolour light 0 from the keyboard: diffuse G from 0.8 down to 0.5.
+press c c c c
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.G]"
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.B]"
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [diffuse.R]"
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [diffuse.G]"
+press Down minus Down
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.70 0.00  specular 1.00 1.00 1.00  [diffuse.G]"
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.60 0.00  specular 1.00 1.00 1.00  [diffuse.G]"
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.50 0.00  specular 1.00 1.00 1.00  [diffuse.G]"
+shoot recoloured
+differ start recoloured
+python3 -c "import sys; sys.exit(not float(sys.argv[1]) < float(sys.argv[2]))" "$(stat recoloured mean_g)" "$(stat start mean_g)" ||
+    fail "less green light, yet the mean green did not drop: $(stat start mean_g) -> $(stat recoloured mean_g)"
+
+# 4. Move both lights with the left button. 800 px wide: pix2angle = 0.45°, so θ += 0.45·dx, φ += 0.45·dy.
+drag 1 400 400 80 40
+expect "light 0 at theta 126.0 phi 18.0"
+shoot light0_moved
+differ recoloured light0_moved
+press Tab
+expect "selected light 1"
+drag 1 300 500 -60 -20
+expect "light 1 at theta 3.0 phi 11.0"
+shoot light1_moved
+differ light0_moved light1_moved
+
+# 5. Normals: shown (more pixels in the normal-line colour), raw (lab 4.5), fixed again (lab 5.0).
+press n
+expect "normals: shown"
+shoot normals_fixed
+normal_pixels_before=$(stat light1_moved matching)
+normal_pixels_after=$(stat normals_fixed matching)
+[ "$normal_pixels_after" -gt $((normal_pixels_before + 1000)) ] ||
+    fail "N showed no normal lines: $normal_pixels_before -> $normal_pixels_after pixels of (51, 255, 102)"
+press f
+expect "normals: raw"
+shoot normals_raw
+differ normals_fixed normals_raw
+press f
+expect "normals: fixed"
+shoot normals_fixed_again
+same normals_fixed normals_fixed_again
+
+# 6. Resizing: the frame follows the framebuffer and pix2angle the width (400 px: 0.9° per pixel);
+# a 1×1 window draws too.
+png_size() { python3 -c 'import struct, sys; print("%dx%d" % struct.unpack(">II", open(sys.argv[1], "rb").read(24)[16:]))' "$1.png"; }
+xdotool windowsize "$window" 400 300
+sleep 0.5
+shoot small
+[ "$(png_size small)" = 400x300 ] || fail "after resizing to 400x300 the screenshot is $(png_size small)"
+drag 1 200 150 10 0
+expect "light 1 at theta 12.0 phi 11.0"
+xdotool windowsize "$window" 1 1
+sleep 0.5
+shoot tiny
+[ "$(png_size tiny)" = 1x1 ] || fail "after resizing to 1x1 the screenshot is $(png_size tiny)"
+xdotool windowsize "$window" 800 800
+sleep 0.5
+
+# 7. Save the scene to the --scene file and read it back.
+press s
+expect "saved scene scene.json"
+python3 - scene.json <<'EOF' || fail "the saved scene is not what the viewer showed: $(cat scene.json)"
+import json, sys
+scene = json.load(open(sys.argv[1]))
+lights = scene["lights"]
+def near(a, b): return abs(a - b) < 1e-9
+assert lights[0]["diffuse"] == [0.8, 0.5, 0.0], lights[0]["diffuse"]
+assert near(lights[0]["orbit"]["theta_deg"], 126.0) and near(lights[0]["orbit"]["phi_deg"], 18.0), lights[0]["orbit"]
+assert near(lights[1]["orbit"]["theta_deg"], 12.0) and near(lights[1]["orbit"]["phi_deg"], 11.0), lights[1]["orbit"]
+assert lights[1]["diffuse"] == [0.2, 0.4, 0.9], lights[1]["diffuse"]
+assert scene["overlays"]["normals"] is True and scene["object"]["normals"] == "fixed"
+EOF
+
+# 8. Esc quits with status 0.
+press Escape
+for _ in $(seq 100); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$app_pid" 2>/dev/null && fail "Esc did not quit the viewer"
+status=0
+wait "$app_pid" || status=$?
+app_pid=""
+[ "$status" = 0 ] || fail "the viewer exited with status $status"
+
+passed=1
+echo "viewer end to end: all checks passed"
