@@ -13,12 +13,16 @@ struct Material {
     glm::dvec3 diffuse{1.0};   // kd
     glm::dvec3 specular{1.0};  // ks
     double shininess = 20.0;   // n
+
+    bool operator==(const Material&) const = default;
 };
 
 struct Attenuation {
     double constant = 1.0;     // a
     double linear = 0.05;      // b
     double quadratic = 0.001;  // c
+
+    bool operator==(const Attenuation&) const = default;
 };
 
 // One point light as the equations see it: its position in eye space and its three colours.
@@ -37,6 +41,8 @@ struct LightingModelSettings {
     LightingModel model = LightingModel::phong;
     AttenuationDistance attenuation_distance = AttenuationDistance::light;
     glm::dvec3 global_ambient{0.2};  // Ga, used by the fixed-function model only
+
+    bool operator==(const LightingModelSettings&) const = default;
 };
 
 inline constexpr int kMaxLights = 8;
@@ -45,7 +51,8 @@ inline constexpr double kMaxFixedFunctionShininess = 128.0;  // GL's limit for G
 // v / |v|, or the zero vector for the zero vector (GLSL's normalize is undefined there).
 glm::dvec3 safe_normalize(glm::dvec3 v);
 
-// 1 / (a + b·d + c·d²); 0 where the denominator is 0 (a light with no constant term, at d = 0).
+// 1 / (a + b·d + c·d²); 0 where the denominator is 0 (a light with no constant term, at d = 0),
+// or so close to 0 that its inverse would overflow.
 double attenuation_factor(const Attenuation& attenuation, double d);
 
 // max(x, 0)ⁿ with 0⁰ = 1, never calling pow(0, 0).

@@ -1,0 +1,403 @@
+// The GL-rules rasterizer: homogeneous clipping, 1/256-pixel snapping, integer edge functions with
+// llvmpipe's fill convention, perspective-correct barycentrics, and lines set up as llvmpipe does.
+#include "phonglab/core/rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include <glm/vec2.hpp>
+
+namespace phonglab {
+namespace {
+
+constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
+constexpr std::int64_t kHalfPixel = kSubpixelOne / 2;  // pixel centres sit at k·one + half
+constexpr int kClipPlaneCount = 6;
+
+// Signed distance to a plane of the view volume, ≥ 0 inside: near, far, right, left, top, bottom.
+double plane_distance(int plane, const glm::dvec4& c) {
+    switch (plane) {
+        case 0:
+            return c.w + c.z;
+        case 1:
+            return c.w - c.z;
+        case 2:
+            return c.w - c.x;
+        case 3:
+            return c.w + c.x;
+        case 4:
+            return c.w - c.y;
+        default:
+            return c.w + c.y;
+    }
+}
+
+// Clip-space interpolation is exact for attributes that GL interpolates perspective-correctly.
+RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, double t, int varying_count) {
+    RasterVertex v;
+    v.clip = a.clip + t * (b.clip - a.clip);
+    for (int k = 0; k < varying_count; ++k)
+        v.varyings[k] = a.varyings[k] + t * (b.varyings[k] - a.varyings[k]);
+    return v;
+}
+
+// A convex polygon during Sutherland–Hodgman clipping: each plane adds at most one vertex.
+struct ClipPolygon {
+    std::array<RasterVertex, 3 + kClipPlaneCount> vertices;
+    int count = 0;
+};
+
+bool inside_all_planes(const RasterVertex& v) {
+    for (int plane = 0; plane < kClipPlaneCount; ++plane)
+        if (plane_distance(plane, v.clip) < 0.0) return false;
+    return true;
+}
+
+ClipPolygon clip_against_plane(const ClipPolygon& in, int plane, int varying_count) {
+    ClipPolygon out;
+    for (int i = 0; i < in.count; ++i) {
+        const RasterVertex& a = in.vertices[i];
+        const RasterVertex& b = in.vertices[(i + 1) % in.count];
+        double da = plane_distance(plane, a.clip), db = plane_distance(plane, b.clip);
+        if (da >= 0.0) out.vertices[out.count++] = a;
+        if ((da >= 0.0) != (db >= 0.0)) out.vertices[out.count++] = lerp(a, b, da / (da - db), varying_count);
+    }
+    return out;
+}
+
+// A vertex in window space. Coverage uses x, y on the 1/256-pixel grid; interpolation uses the
+// unsnapped position, as llvmpipe's setup computes its attribute planes from the float vertices.
+struct WindowVertex {
+    std::int64_t x = 0, y = 0;
+    glm::dvec2 position{0.0};  // unsnapped
+    double z = 0.0;            // window-space depth
+    double inv_w = 1.0;        // 1 / w_clip, for perspective-correct interpolation
+    const Varyings* varyings = nullptr;
+};
+
+std::int64_t snap(double window_coordinate) {
+    return static_cast<std::int64_t>(std::nearbyint(window_coordinate * static_cast<double>(kSubpixelOne)));
+}
+
+WindowVertex to_window(const RasterVertex& v, const RasterState& state) {
+    double inv_w = 1.0 / v.clip.w;
+    WindowVertex w;
+    w.position = {(v.clip.x * inv_w + 1.0) * 0.5 * state.width,
+                  (v.clip.y * inv_w + 1.0) * 0.5 * state.height};
+    w.x = snap(w.position.x);
+    w.y = snap(w.position.y);
+    w.z = (v.clip.z * inv_w + 1.0) * 0.5;
+    w.inv_w = inv_w;
+    w.varyings = &v.varyings;
+    return w;
+}
+
+// E(P) = dx·(Py − y0) − dy·(Px − x0): positive left of the directed edge, inside a CCW triangle.
+struct EdgeFunction {
+    std::int64_t step_x = 0, step_y = 0;  // ∂E/∂Px, ∂E/∂Py in subpixel units
+    std::int64_t at_origin = 0;           // E at subpixel (0, 0)
+    std::int64_t bias = 0;                // 0 where the edge owns centres on it, −1 where it does not
+
+    EdgeFunction(const WindowVertex& from, const WindowVertex& to, HorizontalEdgeRule rule) {
+        std::int64_t dx = to.x - from.x, dy = to.y - from.y;
+        step_x = -dy;
+        step_y = dx;
+        at_origin = dy * from.x - dx * from.y;
+        // A CCW triangle (y up) lies to the right of an edge going down (a left edge), above an edge
+        // going +x (a bottom edge) and below one going −x (a top edge).
+        bool left = dy < 0;
+        bool owned_horizontal = dy == 0 && (rule == HorizontalEdgeRule::bottom ? dx > 0 : dx < 0);
+        bias = left || owned_horizontal ? 0 : -1;
+    }
+    std::int64_t at(std::int64_t px, std::int64_t py) const { return at_origin + step_x * px + step_y * py; }
+};
+
+// The pixels whose centres k·one + half lie in [lo, hi] (subpixel units), clamped to [0, size).
+std::pair<int, int> pixel_span(std::int64_t lo, std::int64_t hi, int size) {
+    auto floor_div = [](std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+    std::int64_t first = -floor_div(-(lo - kHalfPixel), kSubpixelOne);  // ceil
+    std::int64_t last = floor_div(hi - kHalfPixel, kSubpixelOne);
+    return {static_cast<int>(std::max<std::int64_t>(first, 0)),
+            static_cast<int>(std::min<std::int64_t>(last, size - 1))};
+}
+
+// Depth linear in screen space, varyings perspective-correct, from screen-space barycentrics.
+Fragment interpolate(const std::array<WindowVertex, 3>& v, const std::array<double, 3>& b,
+                     int varying_count) {
+    Fragment f;
+    f.depth = b[0] * v[0].z + b[1] * v[1].z + b[2] * v[2].z;
+    std::array<double, 3> p = {b[0] * v[0].inv_w, b[1] * v[1].inv_w, b[2] * v[2].inv_w};
+    double inv_sum = 1.0 / (p[0] + p[1] + p[2]);
+    for (double& weight : p) weight *= inv_sum;
+    for (int k = 0; k < varying_count; ++k)
+        f.varyings[k] = p[0] * (*v[0].varyings)[k] + p[1] * (*v[1].varyings)[k] + p[2] * (*v[2].varyings)[k];
+    return f;
+}
+
+// The signed area (doubled, subpixel units²): positive for counter-clockwise in window space.
+std::int64_t doubled_area(const std::array<WindowVertex, 3>& v) {
+    return (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+}
+
+// Calls visit(x, y, e) for each pixel centre of a counter-clockwise triangle, e its three edge
+// functions there (e[i] / area is vertex i's barycentric).
+template <class Visit>
+void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& state, Visit&& visit) {
+    std::array<EdgeFunction, 3> edges = {EdgeFunction(v[1], v[2], state.horizontal_edges),
+                                         EdgeFunction(v[2], v[0], state.horizontal_edges),
+                                         EdgeFunction(v[0], v[1], state.horizontal_edges)};
+    auto [x0, x1] =
+        pixel_span(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), state.width);
+    auto [y0, y1] =
+        pixel_span(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}), state.height);
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t py = y * kSubpixelOne + kHalfPixel;
+        for (int x = x0; x <= x1; ++x) {
+            std::int64_t px = x * kSubpixelOne + kHalfPixel;
+            std::array<std::int64_t, 3> e = {edges[0].at(px, py), edges[1].at(px, py), edges[2].at(px, py)};
+            if (e[0] + edges[0].bias < 0 || e[1] + edges[1].bias < 0 || e[2] + edges[2].bias < 0) continue;
+            visit(x, y, e);
+        }
+    }
+}
+
+// Screen-space barycentrics from the unsnapped vertices. A sliver whose unsnapped area has
+// vanished (or flipped) falls back on the snapped edge functions.
+class BarycentricPlane {
+public:
+    BarycentricPlane(const std::array<WindowVertex, 3>& v, std::int64_t snapped_area)
+        : origin_(v[0].position),
+          a_(v[1].position - v[0].position),
+          b_(v[2].position - v[0].position),
+          area_(a_.x * b_.y - b_.x * a_.y),
+          inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {}
+
+    std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
+        if (!(area_ > 0.0))
+            return {static_cast<double>(edges[0]) * inv_snapped_area_,
+                    static_cast<double>(edges[1]) * inv_snapped_area_,
+                    static_cast<double>(edges[2]) * inv_snapped_area_};
+        glm::dvec2 r{x - origin_.x, y - origin_.y};
+        double b1 = (r.x * b_.y - b_.x * r.y) / area_, b2 = (a_.x * r.y - r.x * a_.y) / area_;
+        return {1.0 - b1 - b2, b1, b2};
+    }
+
+private:
+    glm::dvec2 origin_, a_, b_;
+    double area_, inv_snapped_area_;
+};
+
+void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state,
+                          const FragmentShader& shader) {
+    std::int64_t area = doubled_area(v);
+    if (area == 0) return;  // degenerate once snapped: GL draws nothing
+    bool front = area > 0;
+    if (!front && state.cull == CullFace::back) return;
+    if (!front) {  // make it CCW; the barycentrics follow the swapped vertices
+        std::swap(v[1], v[2]);
+        area = -area;
+    }
+    BarycentricPlane plane(v, area);
+    scan_ccw_triangle(v, state, [&](int x, int y, const std::array<std::int64_t, 3>& e) {
+        Fragment f = interpolate(v, plane.at(x + 0.5, y + 0.5, e), state.varying_count);
+        f.x = x;
+        f.y = y;
+        f.front_facing = front;
+        shader(f);
+    });
+}
+
+// The clipped polygon as a fan around its first vertex, each triangle set up on its own as
+// llvmpipe receives them from the draw module.
+void fill_polygon(const ClipPolygon& polygon, const RasterState& state, const FragmentShader& shader) {
+    for (int i = 0; i < polygon.count; ++i)
+        if (!(polygon.vertices[i].clip.w > 0.0)) return;  // only a degenerate polygon gets here
+    WindowVertex first = to_window(polygon.vertices[0], state);
+    for (int i = 1; i + 1 < polygon.count; ++i)
+        fill_window_triangle(
+            {first, to_window(polygon.vertices[i], state), to_window(polygon.vertices[i + 1], state)}, state,
+            shader);
+}
+
+struct LineEnd {
+    double x = 0.0, y = 0.0, z = 0.0, inv_w = 1.0;  // window space, unsnapped
+    const Varyings* varyings = nullptr;
+};
+
+LineEnd line_end(const RasterVertex& v, const RasterState& state) {
+    double inv_w = 1.0 / v.clip.w;
+    return {(v.clip.x * inv_w + 1.0) * 0.5 * state.width, (v.clip.y * inv_w + 1.0) * 0.5 * state.height,
+            (v.clip.z * inv_w + 1.0) * 0.5, inv_w, &v.varyings};
+}
+
+// Where a line's fragment sits along it. GL's t projects the pixel centre onto the segment;
+// llvmpipe (the "wide-lines formula" of lp_setup_line.c) takes the major axis alone and does not
+// clamp at the ends, which decides depth ties where a normal line leaves the surface: so this does too.
+Fragment line_fragment(const LineEnd& a, const LineEnd& b, int x, int y, bool x_major, int varying_count) {
+    double t = x_major ? (x + 0.5 - a.x) / (b.x - a.x) : (y + 0.5 - a.y) / (b.y - a.y);
+    Fragment f;
+    f.x = x;
+    f.y = y;
+    f.depth = std::clamp(a.z + t * (b.z - a.z), 0.0, 1.0);  // GL clamps to the depth range
+    double pa = (1.0 - t) * a.inv_w, pb = t * b.inv_w;
+    double inv_sum = 1.0 / (pa + pb);
+    for (int k = 0; k < varying_count; ++k)
+        f.varyings[k] = (pa * (*a.varyings)[k] + pb * (*b.varyings)[k]) * inv_sum;
+    return f;
+}
+
+// llvmpipe's approximation of GL's diamond-exit rule (lp_setup_line.c, width 1, not
+// rectangular): a parallelogram one pixel across the minor axis, each end first moved by half a
+// pixel along the line where a diamond test says that endpoint's pixel should (not) be drawn.
+// It works in the driver's window coordinates, y down on a window-system framebuffer such as
+// OSMesa's, so that is where this computes too; `bottom_edge_rule` is gallium's flag of that name.
+struct LineCorners {
+    std::array<std::int64_t, 4> x{}, y{};  // subpixel units, y down
+};
+
+double from_centre(double v) {
+    return v - std::floor(v) - 0.5;
+}  // in [−½, ½)
+double fraction(double v) {
+    return v - std::floor(v);
+}
+bool non_negative(double v) {
+    return v >= 0.0;
+}  // llvmpipe's sign()
+
+// Whether the segment leaves the diamond around its first endpoint (start) or its second (end):
+// d the endpoint's offsets from its pixel centre, (dx, dy) = first − second endpoint. Kept as
+// llvmpipe writes them, the x-major and y-major tests differ in their ties.
+bool x_major_draws_start(glm::dvec2 d, double y, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return true;
+    if (non_negative(d.x) == non_negative(-dx)) return false;
+    if (non_negative(-d.y) != non_negative(dy)) return true;
+    double intersect = fraction(y) + d.x * dy / dx;
+    return intersect < 1.0 && intersect > 0.0;
+}
+bool x_major_draws_end(glm::dvec2 d, double y, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return false;
+    if (non_negative(d.x) != non_negative(-dx)) return false;
+    if (non_negative(-d.y) == non_negative(dy)) return true;
+    double intersect = fraction(y) + d.x * dy / dx;
+    return intersect < 1.0 && intersect > 0.0;
+}
+bool y_major_draws_start(glm::dvec2 d, double x, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return true;
+    if (non_negative(-d.y) == non_negative(dy)) return false;
+    if (non_negative(d.x) != non_negative(-dx)) return true;
+    double intersect = fraction(x) + d.y * dx / dy;
+    return intersect < 1.0 && intersect > 0.0;
+}
+bool y_major_draws_end(glm::dvec2 d, double x, double dx, double dy) {
+    if (std::abs(d.x) + std::abs(d.y) < 0.5) return false;
+    if (non_negative(-d.y) != non_negative(dy)) return false;
+    if (non_negative(d.x) == non_negative(-dx)) return true;
+    double intersect = fraction(x) + d.y * dx / dy;
+    return intersect < 1.0 && intersect >= 0.0;
+}
+
+LineCorners x_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dvec2 d2) {
+    double dx = p1.x - p2.x, dy = p1.y - p2.y, slope = dy / dx;
+    if (d2.y == -0.5 && dy < 0.0) d2.y = 0.5;
+    bool start = x_major_draws_start(d1, p1.y, dx, dy), end = x_major_draws_end(d2, p2.y, dx, dy);
+    glm::dvec2 move1{0.0}, move2{0.0};  // of the first and second end, once ordered as llvmpipe does
+    if (dx < 0.0) {                     // p1 left of p2: order them right to left, as llvmpipe does
+        std::swap(p1, p2);
+        if ((d1.x <= 0.0) != start) move2.x = -d1.x - 0.5;
+        if ((d2.x > 0.0) != end) move1.x = -d2.x - 0.5;
+    } else {
+        if ((d1.x > 0.0) != start) move1.x = -d1.x + 0.5;
+        if ((d2.x <= 0.0) != end) move2.x = -d2.x + 0.5;
+    }
+    move1.y = move1.x * slope;
+    move2.y = move2.x * slope;
+    glm::dvec2 a = p1 + move1, b = p2 + move2;
+    std::int64_t ax = snap(a.x), bx = snap(b.x), ay = snap(a.y), by = snap(b.y);
+    return {{ax, bx, bx, ax}, {ay - kHalfPixel, by - kHalfPixel, by + kHalfPixel, ay + kHalfPixel}};
+}
+
+LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dvec2 d2,
+                            bool bottom_edge_rule) {
+    double dx = p1.x - p2.x, dy = p1.y - p2.y, slope = dx / dy;
+    if (d2.x == -0.5 && dx < 0.0) d2.x = 0.5;
+    bool start = y_major_draws_start(d1, p1.x, dx, dy), end = y_major_draws_end(d2, p2.x, dx, dy);
+    glm::dvec2 move1{0.0}, move2{0.0};
+    if (dy > 0.0) {  // p1 below p2 (y down): order them bottom to top
+        std::swap(p1, p2);
+        bool will_start = bottom_edge_rule ? d1.y >= 0.0 : d1.y > 0.0;
+        bool will_end = bottom_edge_rule ? d2.y < 0.0 : d2.y <= 0.0;
+        if (will_start != start) move2.y = -d1.y + 0.5;
+        if (will_end != end) move1.y = -d2.y + 0.5;
+    } else {
+        bool will_start = bottom_edge_rule ? d1.y < 0.0 : d1.y <= 0.0;
+        bool will_end = bottom_edge_rule ? d2.y >= 0.0 : d2.y > 0.0;
+        if (will_start != start) move1.y = -d1.y - 0.5;
+        if (will_end != end) move2.y = -d2.y - 0.5;
+    }
+    move1.x = move1.y * slope;
+    move2.x = move2.y * slope;
+    glm::dvec2 a = p1 + move1, b = p2 + move2;
+    std::int64_t ax = snap(a.x), bx = snap(b.x), ay = snap(a.y), by = snap(b.y);
+    return {{ax - kHalfPixel, bx - kHalfPixel, bx + kHalfPixel, ax + kHalfPixel}, {ay, by, by, ay}};
+}
+
+void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state,
+                      const FragmentShader& shader) {
+    // Into the driver's y-down coordinates, and the corners back: rows are mirrored, columns not.
+    glm::dvec2 p1{a.x, state.height - a.y}, p2{b.x, state.height - b.y};
+    if (p1 == p2) return;  // a zero-length segment leaves no diamond
+    glm::dvec2 d1{from_centre(p1.x), from_centre(p1.y)}, d2{from_centre(p2.x), from_centre(p2.y)};
+    bool x_major = std::abs(p1.x - p2.x) >= std::abs(p1.y - p2.y);
+    LineCorners c =
+        x_major ? x_major_corners(p1, p2, d1, d2)
+                : y_major_corners(p1, p2, d1, d2, state.horizontal_edges == HorizontalEdgeRule::bottom);
+    std::array<WindowVertex, 4> corner;
+    for (int i = 0; i < 4; ++i) {
+        corner[i].x = c.x[i];
+        corner[i].y = static_cast<std::int64_t>(state.height) * kSubpixelOne - c.y[i];
+    }
+    for (std::array<WindowVertex, 3> half :
+         {std::array{corner[0], corner[1], corner[2]}, std::array{corner[0], corner[2], corner[3]}}) {
+        std::int64_t area = doubled_area(half);
+        if (area == 0) continue;
+        if (area < 0) std::swap(half[1], half[2]);
+        scan_ccw_triangle(half, state, [&](int x, int y, const std::array<std::int64_t, 3>&) {
+            shader(line_fragment(a, b, x, y, x_major, state.varying_count));
+        });
+    }
+}
+
+}  // namespace
+
+void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const RasterState& state,
+                        const FragmentShader& shader) {
+    if (state.width <= 0 || state.height <= 0) return;
+    ClipPolygon polygon;
+    for (const RasterVertex& v : triangle) polygon.vertices[polygon.count++] = v;
+    if (!std::all_of(triangle.begin(), triangle.end(), inside_all_planes))
+        for (int plane = 0; plane < kClipPlaneCount && polygon.count >= 3; ++plane)
+            polygon = clip_against_plane(polygon, plane, state.varying_count);
+    if (polygon.count >= 3) fill_polygon(polygon, state, shader);
+}
+
+void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state,
+                    const FragmentShader& shader) {
+    if (state.width <= 0 || state.height <= 0) return;
+    double t0 = 0.0, t1 = 1.0;  // Liang–Barsky against the view volume, like triangles
+    for (int plane = 0; plane < kClipPlaneCount; ++plane) {
+        double d0 = plane_distance(plane, line[0].clip), d1 = plane_distance(plane, line[1].clip);
+        if (d0 < 0.0 && d1 < 0.0) return;
+        if (d0 < 0.0) t0 = std::max(t0, d0 / (d0 - d1));
+        if (d1 < 0.0) t1 = std::min(t1, d0 / (d0 - d1));
+    }
+    if (t0 >= t1) return;
+    RasterVertex a = t0 > 0.0 ? lerp(line[0], line[1], t0, state.varying_count) : line[0];
+    RasterVertex b = t1 < 1.0 ? lerp(line[0], line[1], t1, state.varying_count) : line[1];
+    if (!(a.clip.w > 0.0 && b.clip.w > 0.0)) return;
+    draw_window_line(line_end(a, state), line_end(b, state), state, shader);
+}
+
+}  // namespace phonglab
