@@ -151,8 +151,15 @@ const Binding kBindings[] = {
 // clang-format on
 
 void on_key(Update& u, const KeyEvent& e) {
-    for (const Binding& b : kBindings)
-        if ((b.keys[0] == e.key || b.keys[1] == e.key) && (b.repeats || !e.repeat)) return b.act(u);
+    for (const Binding& b : kBindings) {
+        if (b.keys[0] != e.key && b.keys[1] != e.key) continue;
+        if (e.repeat && !b.repeats) return;
+        std::vector<SceneLight> before = u.state.scene.lights;
+        b.act(u);
+        // A key held at the end of the range: its first press said so, the repeats stay quiet.
+        if (e.repeat && u.state.scene.lights == before) u.lines.clear();
+        return;
+    }
 }
 
 void on_button(Update& u, const ButtonEvent& e) {

@@ -33,16 +33,6 @@ Scene lights(int count) {
     return scene;
 }
 
-bool same_light(const SceneLight& a, const SceneLight& b) {
-    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
-           a.orbit.radius == b.orbit.radius && a.orbit.theta_deg == b.orbit.theta_deg &&
-           a.orbit.phi_deg == b.orbit.phi_deg;
-}
-
-bool same_lights(const std::vector<SceneLight>& a, const std::vector<SceneLight>& b) {
-    return std::equal(a.begin(), a.end(), b.begin(), b.end(), same_light);
-}
-
 Update press(const ViewerState& s, Key key, bool repeat = false) { return handle_event(s, KeyEvent{key, repeat}); }
 
 ViewerState pressed(ViewerState s, Key key, int times = 1) {
@@ -71,7 +61,7 @@ TEST_CASE("the viewer starts on light 0, ambient R, no drag, help off", "[contro
     CHECK(s.drag == Drag::none);
     CHECK_FALSE(s.help);
     CHECK(s.window_width == 800);
-    CHECK(same_lights(s.scene.lights, two_lights().lights));
+    CHECK(s.scene.lights == two_lights().lights);
 }
 
 TEST_CASE("the colour line has exactly the documented form", "[controller]") {
@@ -114,7 +104,7 @@ TEST_CASE("Up and = raise, Down and - lower the selected component only", "[cont
     for (Key up : {Key::up, Key::equal}) {
         ViewerState s = press(initial_state(two_lights(), 800), up).state;
         CHECK(s.scene.lights[0].ambient == glm::dvec3(0.2, 0.1, 0.0));
-        CHECK(same_light(s.scene.lights[1], two_lights().lights[1]));
+        CHECK(s.scene.lights[1] == two_lights().lights[1]);
     }
     for (Key down : {Key::down, Key::minus}) {
         ViewerState s = press(initial_state(two_lights(), 800), down).state;
@@ -169,6 +159,8 @@ TEST_CASE("colour values are clamped to [0, 1] and the line still prints", "[con
     CHECK(only_line(u).find("specular 1.00 1.00 1.00") != std::string::npos);
     s = pressed(initial_state(two_lights(), 800), Key::c, 2);  // ambient B: 0.0
     CHECK(press(s, Key::down).state.scene.lights[0].ambient.b == 0.0);
+    CHECK(press(s, Key::down, true).lines.empty());  // held at the limit: no line per repeat
+    CHECK(press(s, Key::up, true).lines.size() == 1);
 }
 
 TEST_CASE("a value off the grid steps to the next grid value in the pressed direction", "[controller]") {
@@ -227,7 +219,7 @@ TEST_CASE("± change the selected light, not light 0", "[controller]") {
     s = pressed(s, Key::c, 5);  // diffuse B: 0.8
     Update u = press(s, Key::down);
     CHECK(u.state.scene.lights[1].diffuse == glm::dvec3(0.0, 0.3, 0.7));
-    CHECK(same_light(u.state.scene.lights[0], two_lights().lights[0]));
+    CHECK(u.state.scene.lights[0] == two_lights().lights[0]);
     CHECK(only_line(u).starts_with("light 1  "));
 }
 
@@ -316,14 +308,8 @@ TEST_CASE("R goes back to the scene the viewer started with", "[controller]") {
 
     Update u = press(s, Key::r);
     CHECK(only_line(u) == "reset");
-    CHECK(same_lights(u.state.scene.lights, start.scene.lights));
-    CHECK(u.state.scene.object.tessellation == start.scene.object.tessellation);
-    CHECK(u.state.scene.object.shape == start.scene.object.shape);
-    CHECK(u.state.scene.overlays.normals == start.scene.overlays.normals);
-    CHECK(u.state.scene.lighting.model.model == start.scene.lighting.model.model);
-    CHECK(u.state.scene.camera.eye == start.scene.camera.eye);
-    CHECK(u.state.camera.theta_deg == start.camera.theta_deg);
-    CHECK(u.state.camera.radius == start.camera.radius);
+    CHECK(u.state.scene == start.scene);
+    CHECK(u.state.camera == start.camera);
 }
 
 TEST_CASE("a left drag moves the selected light by pix2angle per pixel", "[controller]") {
@@ -337,7 +323,7 @@ TEST_CASE("a left drag moves the selected light by pix2angle per pixel", "[contr
     CHECK(moved.theta_deg == -40.0);  // −90 + 50
     CHECK(moved.phi_deg == -20.0);    // dy = −20: the lab's φ += dy·pix2angle
     CHECK(moved.radius == 10.0);
-    CHECK(same_light(s.scene.lights[0], two_lights().lights[0]));
+    CHECK(s.scene.lights[0] == two_lights().lights[0]);
     CHECK(s.scene.camera.eye == two_lights().camera.eye);
 
     Update released = handle_event(s, ButtonEvent{MouseButton::left, false, {150.0, 80.0}});
@@ -378,7 +364,7 @@ TEST_CASE("a right drag orbits the camera; the lights stay put in the world", "[
     Camera expected = orbit_camera(two_lights().camera, {10.0, -180.0, 30.0});
     CHECK(s.scene.camera.eye == expected.eye);
     CHECK(s.scene.camera.up == expected.up);
-    CHECK(same_lights(s.scene.lights, two_lights().lights));
+    CHECK(s.scene.lights == two_lights().lights);
 
     Update released = handle_event(s, ButtonEvent{MouseButton::right, false, {100.0, 40.0}});
     CHECK(only_line(released) == "camera at theta -180.0 phi 30.0 distance 10.00");

@@ -48,6 +48,12 @@ grep -q "^no display .*rendered the scene to phonglab.png; run phonglab on a des
     fail "headless fallback said: $(cat headless.txt)"
 [ -s phonglab.png ] || fail "headless fallback wrote no phonglab.png"
 
+# A bad scene file is refused with its JSON pointer, exit status 2, before any window.
+echo '{"lights": [{"diffuse": [0.5, 0.5, 1.5]}]}' > bad.json
+status=0
+"$phonglab" --scene bad.json > bad.txt 2>&1 || status=$?
+[ "$status" = 2 ] && grep -q "/lights/0/diffuse/2" bad.txt || fail "a bad scene gave status $status: $(cat bad.txt)"
+
 # 2. A private X server on a free display: Xvfb picks the number and writes it to fd 3.
 exec 3> display.txt
 Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp > xvfb.txt 2>&1 &
@@ -57,10 +63,17 @@ for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
 [ -s display.txt ] || fail "Xvfb did not start: $(cat xvfb.txt)"
 export DISPLAY=":$(head -1 display.txt)"
 
-# Under ASan the window run checks memory errors but not leaks: Mesa's DRI driver is unloaded at exit,
-# so LSan cannot name (or suppress) the few bytes it leaves. The headless run above and the
+# Under ASan the window runs check memory errors but not leaks: Mesa's DRI driver is unloaded at
+# exit, so LSan cannot name (or suppress) the few bytes it leaves. The headless runs above and the
 # controller's unit tests still check phonglab's own leaks.
-ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$phonglab" --scene scene.json > console.txt 2> stderr.txt &
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+
+# A display without OpenGL 3.3 core (Mesa told to offer 3.1): said so, exit status 1.
+status=0
+MESA_GL_VERSION_OVERRIDE=3.1 timeout 30 "$phonglab" --scene scene.json > old_gl.txt 2>&1 || status=$?
+[ "$status" = 1 ] && grep -q "needs OpenGL 3.3 core" old_gl.txt || fail "GL 3.1 gave status $status: $(cat old_gl.txt)"
+
+"$phonglab" --scene scene.json > console.txt 2> stderr.txt &
 app_pid=$!
 window=$(timeout 30 xdotool search --sync --onlyvisible --name '^phonglab' | head -1) || fail "no viewer window appeared"
 xdotool windowfocus --sync "$window"
