@@ -12,7 +12,9 @@ namespace {
 
 using Action = void (*)(Update&);
 
-void say(Update& u, std::string line) { u.lines.push_back(std::move(line)); }
+void say(Update& u, std::string line) {
+    u.lines.push_back(std::move(line));
+}
 
 std::string fixed2(double v) {
     char text[32];
@@ -62,7 +64,7 @@ void toggle_normals(Update& u) {
     say(u, shown ? "normals: shown" : "normals: hidden");
 }
 
-void toggle_normal_mode(Update& u) {
+void toggle_fixed(Update& u) {
     NormalMode& mode = u.state.scene.object.normals;
     mode = mode == NormalMode::fixed ? NormalMode::raw : NormalMode::fixed;
     say(u, mode == NormalMode::fixed ? "normals: fixed" : "normals: raw");
@@ -78,8 +80,8 @@ void toggle_model(Update& u) {
     LightingModel& model = u.state.scene.lighting.model.model;
     double shininess = u.state.scene.material.shininess;
     if (model == LightingModel::phong && shininess > kMaxFixedFunctionShininess)
-        return say(u, "model: stays phong: shininess " + fixed1(shininess) + " is above fixed-function's limit of " +
-                          fixed1(kMaxFixedFunctionShininess));
+        return say(u, "model: stays phong: shininess " + fixed1(shininess) +
+                          " is above fixed-function's limit of " + fixed1(kMaxFixedFunctionShininess));
     model = model == LightingModel::phong ? LightingModel::fixed_function : LightingModel::phong;
     say(u, model == LightingModel::phong ? "model: phong" : "model: fixed-function");
 }
@@ -97,7 +99,8 @@ void scale_tessellation(Update& u, double factor) {
     if (object.shape == Shape::sphere)
         return say(u, "tessellation: the sphere keeps its " + std::to_string(object.slices) + " slices and " +
                           std::to_string(object.stacks) + " stacks; [ and ] change the egg");
-    object.tessellation = std::clamp(static_cast<int>(object.tessellation * factor), kMinTessellation, kMaxTessellation);
+    object.tessellation =
+        std::clamp(static_cast<int>(object.tessellation * factor), kMinTessellation, kMaxTessellation);
     say(u, "tessellation: " + std::to_string(object.tessellation));
 }
 
@@ -129,24 +132,32 @@ struct Binding {
 };
 
 // clang-format off
+void raise(Update& u) { step_colour(u, +1); }
+void lower(Update& u) { step_colour(u, -1); }
+void coarser(Update& u) { scale_tessellation(u, 0.5); }
+void finer(Update& u) { scale_tessellation(u, 2.0); }
+void ask_screenshot(Update& u) { u.effects.push_back(Effect::save_screenshot); }
+void ask_save_scene(Update& u) { u.effects.push_back(Effect::save_scene); }
+void ask_quit(Update& u) { u.effects.push_back(Effect::quit); }
+
 const Binding kBindings[] = {
-    {{Key::tab, Key::tab},                     "Tab",   "next light",                    false, next_light},
-    {{Key::c, Key::c},                         "C",     "next colour component",         false, next_component},
-    {{Key::up, Key::equal},                    "Up =",  "component + 0.1",               true,  [](Update& u) { step_colour(u, +1); }},
-    {{Key::down, Key::minus},                  "Down -", "component - 0.1",              true,  [](Update& u) { step_colour(u, -1); }},
-    {{Key::n, Key::n},                         "N",     "normal lines on/off",           false, toggle_normals},
-    {{Key::f, Key::f},                         "F",     "normals fixed/raw",             false, toggle_normal_mode},
-    {{Key::g, Key::g},                         "G",     "shading per fragment/vertex",   false, toggle_shading},
-    {{Key::m, Key::m},                         "M",     "model phong/fixed-function",    false, toggle_model},
-    {{Key::o, Key::o},                         "O",     "object egg/sphere",             false, toggle_shape},
-    {{Key::left_bracket, Key::left_bracket},   "[",     "tessellation halved",           false, [](Update& u) { scale_tessellation(u, 0.5); }},
-    {{Key::right_bracket, Key::right_bracket}, "]",     "tessellation doubled",          false, [](Update& u) { scale_tessellation(u, 2.0); }},
-    {{Key::l, Key::l},                         "L",     "light markers on/off",          false, toggle_markers},
-    {{Key::p, Key::p},                         "P",     "save a screenshot",             false, [](Update& u) { u.effects.push_back(Effect::save_screenshot); }},
-    {{Key::s, Key::s},                         "S",     "save the scene",                false, [](Update& u) { u.effects.push_back(Effect::save_scene); }},
-    {{Key::r, Key::r},                         "R",     "reset the scene",               false, reset},
-    {{Key::h, Key::h},                         "H",     "this help on/off",              false, toggle_help},
-    {{Key::escape, Key::q},                    "Esc Q", "quit",                          false, [](Update& u) { u.effects.push_back(Effect::quit); }},
+    {{Key::tab, Key::tab},                     "Tab",    "next light",                 false, next_light},
+    {{Key::c, Key::c},                         "C",      "next colour component",      false, next_component},
+    {{Key::up, Key::equal},                    "Up =",   "component + 0.1",            true,  raise},
+    {{Key::down, Key::minus},                  "Down -", "component - 0.1",            true,  lower},
+    {{Key::n, Key::n},                         "N",      "normal lines on/off",        false, toggle_normals},
+    {{Key::f, Key::f},                         "F",      "normals fixed/raw",          false, toggle_fixed},
+    {{Key::g, Key::g},                         "G",      "shading fragment/vertex",    false, toggle_shading},
+    {{Key::m, Key::m},                         "M",      "model phong/fixed-function", false, toggle_model},
+    {{Key::o, Key::o},                         "O",      "object egg/sphere",          false, toggle_shape},
+    {{Key::left_bracket, Key::left_bracket},   "[",      "tessellation halved",        false, coarser},
+    {{Key::right_bracket, Key::right_bracket}, "]",      "tessellation doubled",       false, finer},
+    {{Key::l, Key::l},                         "L",      "light markers on/off",       false, toggle_markers},
+    {{Key::p, Key::p},                         "P",      "save a screenshot",          false, ask_screenshot},
+    {{Key::s, Key::s},                         "S",      "save the scene",             false, ask_save_scene},
+    {{Key::r, Key::r},                         "R",      "reset the scene",            false, reset},
+    {{Key::h, Key::h},                         "H",      "this help on/off",           false, toggle_help},
+    {{Key::escape, Key::q},                    "Esc Q",  "quit",                       false, ask_quit},
 };
 // clang-format on
 
@@ -187,7 +198,8 @@ void on_cursor(Update& u, const CursorEvent& e) {
     s.cursor = e.cursor;
     double pix2angle = pix2angle_deg(s.window_width);
     if (s.drag == Drag::light) {
-        if (SceneLight* light = selected_light(s)) light->orbit = orbit_dragged(light->orbit, delta.x, delta.y, pix2angle);
+        if (SceneLight* light = selected_light(s))
+            light->orbit = orbit_dragged(light->orbit, delta.x, delta.y, pix2angle);
     } else if (s.drag == Drag::camera) {
         s.camera = orbit_dragged(s.camera, delta.x, delta.y, pix2angle);
         s.scene.camera = orbit_camera(s.scene.camera, s.camera);
@@ -196,7 +208,8 @@ void on_cursor(Update& u, const CursorEvent& e) {
 
 void on_scroll(Update& u, const ScrollEvent& e) {
     ViewerState& s = u.state;
-    s.camera.radius = std::clamp(s.camera.radius * std::pow(kScrollFactor, e.dy), kMinCameraDistance, kMaxCameraDistance);
+    s.camera.radius =
+        std::clamp(s.camera.radius * std::pow(kScrollFactor, e.dy), kMinCameraDistance, kMaxCameraDistance);
     s.scene.camera = orbit_camera(s.scene.camera, s.camera);
     say(u, "camera distance " + fixed2(s.camera.radius));
 }
@@ -206,7 +219,8 @@ void on_scroll(Update& u, const ScrollEvent& e) {
 double step_tenths(double value, int steps) {
     // The slack absorbs the rounding of value·10 (0.3·10 need not be exactly 3).
     constexpr double kSlack = 1e-6;
-    double tenths = steps > 0 ? std::floor(value * 10.0 + kSlack) + 1.0 : std::ceil(value * 10.0 - kSlack) - 1.0;
+    double tenths =
+        steps > 0 ? std::floor(value * 10.0 + kSlack) + 1.0 : std::ceil(value * 10.0 - kSlack) - 1.0;
     return std::clamp(tenths, 0.0, 10.0) / 10.0;
 }
 
@@ -246,14 +260,14 @@ std::string colour_line(const ViewerState& s) {
         return std::string(name) + " " + fixed2(c.r) + " " + fixed2(c.g) + " " + fixed2(c.b) + "  ";
     };
     return "light " + std::to_string(s.light) + "  " + group("ambient", light.ambient) +
-           group("diffuse", light.diffuse) + group("specular", light.specular) + "[" + component_name(s.component) +
-           "]";
+           group("diffuse", light.diffuse) + group("specular", light.specular) + "[" +
+           component_name(s.component) + "]";
 }
 
 std::string window_title(const ViewerState& s, double frame_ms) {
-    std::string selection = s.scene.lights.empty() ? "no lights"
-                                                   : "light " + std::to_string(s.light) + " " +
-                                                         component_name(s.component);
+    std::string selection = s.scene.lights.empty()
+                                ? "no lights"
+                                : "light " + std::to_string(s.light) + " " + component_name(s.component);
     return "phonglab — " + selection + " — " + fixed1(frame_ms) + " ms";
 }
 
@@ -261,7 +275,8 @@ std::string window_title(const ViewerState& s, double frame_ms) {
 std::string light_table(const ViewerState& s) {
     if (s.scene.lights.empty()) return "no lights\n";
     SceneLight light = s.scene.lights[s.light];
-    std::string text = "light " + std::to_string(s.light) + " of " + std::to_string(s.scene.lights.size()) + "\n";
+    std::string text =
+        "light " + std::to_string(s.light) + " of " + std::to_string(s.scene.lights.size()) + "\n";
     const char* names[] = {"ambient ", "diffuse ", "specular"};
     for (int colour = 0; colour < 3; ++colour) {
         text += names[colour];
@@ -278,8 +293,8 @@ std::string light_table(const ViewerState& s) {
 std::string help_text(const ViewerState& s) {
     const Scene& scene = s.scene;
     std::string text = light_table(s);
-    text += std::string("object ") + (scene.object.shape == Shape::egg ? "egg" : "sphere") + "  tessellation " +
-            std::to_string(scene.object.tessellation) + "  normals " +
+    text += std::string("object ") + (scene.object.shape == Shape::egg ? "egg" : "sphere") +
+            "  tessellation " + std::to_string(scene.object.tessellation) + "  normals " +
             (scene.object.normals == NormalMode::fixed ? "fixed" : "raw") + "\nshading " +
             (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") + "  model " +
             (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") + "\n\n";

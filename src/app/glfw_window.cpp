@@ -30,17 +30,28 @@ GlfwWindow::Input& input_of(GLFWwindow* window) {
 
 std::optional<Key> key_of(int glfw_key) {
     static const std::pair<int, Key> kKeys[] = {
-        {GLFW_KEY_TAB, Key::tab},           {GLFW_KEY_C, Key::c},
-        {GLFW_KEY_UP, Key::up},             {GLFW_KEY_EQUAL, Key::equal},
-        {GLFW_KEY_KP_ADD, Key::equal},      {GLFW_KEY_DOWN, Key::down},
-        {GLFW_KEY_MINUS, Key::minus},       {GLFW_KEY_KP_SUBTRACT, Key::minus},
-        {GLFW_KEY_N, Key::n},               {GLFW_KEY_F, Key::f},
-        {GLFW_KEY_G, Key::g},               {GLFW_KEY_M, Key::m},
-        {GLFW_KEY_O, Key::o},               {GLFW_KEY_LEFT_BRACKET, Key::left_bracket},
-        {GLFW_KEY_RIGHT_BRACKET, Key::right_bracket}, {GLFW_KEY_L, Key::l},
-        {GLFW_KEY_P, Key::p},               {GLFW_KEY_S, Key::s},
-        {GLFW_KEY_R, Key::r},               {GLFW_KEY_H, Key::h},
-        {GLFW_KEY_ESCAPE, Key::escape},     {GLFW_KEY_Q, Key::q},
+        {GLFW_KEY_TAB, Key::tab},
+        {GLFW_KEY_C, Key::c},
+        {GLFW_KEY_UP, Key::up},
+        {GLFW_KEY_EQUAL, Key::equal},
+        {GLFW_KEY_KP_ADD, Key::equal},
+        {GLFW_KEY_DOWN, Key::down},
+        {GLFW_KEY_MINUS, Key::minus},
+        {GLFW_KEY_KP_SUBTRACT, Key::minus},
+        {GLFW_KEY_N, Key::n},
+        {GLFW_KEY_F, Key::f},
+        {GLFW_KEY_G, Key::g},
+        {GLFW_KEY_M, Key::m},
+        {GLFW_KEY_O, Key::o},
+        {GLFW_KEY_LEFT_BRACKET, Key::left_bracket},
+        {GLFW_KEY_RIGHT_BRACKET, Key::right_bracket},
+        {GLFW_KEY_L, Key::l},
+        {GLFW_KEY_P, Key::p},
+        {GLFW_KEY_S, Key::s},
+        {GLFW_KEY_R, Key::r},
+        {GLFW_KEY_H, Key::h},
+        {GLFW_KEY_ESCAPE, Key::escape},
+        {GLFW_KEY_Q, Key::q},
     };
     for (auto [glfw, key] : kKeys)
         if (glfw == glfw_key) return key;
@@ -49,27 +60,37 @@ std::optional<Key> key_of(int glfw_key) {
 
 void on_key(GLFWwindow* window, int glfw_key, int /*scancode*/, int action, int /*mods*/) {
     std::optional<Key> key = key_of(glfw_key);
-    if (key && action != GLFW_RELEASE) input_of(window).events.push_back(KeyEvent{*key, action == GLFW_REPEAT});
+    if (key && action != GLFW_RELEASE)
+        input_of(window).events.push_back(KeyEvent{*key, action == GLFW_REPEAT});
 }
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {
     if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
     glm::dvec2 cursor;
     glfwGetCursorPos(window, &cursor.x, &cursor.y);
-    input_of(window).events.push_back(ButtonEvent{
-        button == GLFW_MOUSE_BUTTON_LEFT ? MouseButton::left : MouseButton::right, action == GLFW_PRESS, cursor});
+    input_of(window).events.push_back(
+        ButtonEvent{button == GLFW_MOUSE_BUTTON_LEFT ? MouseButton::left : MouseButton::right,
+                    action == GLFW_PRESS, cursor});
 }
 
-void on_cursor(GLFWwindow* window, double x, double y) { input_of(window).events.push_back(CursorEvent{{x, y}}); }
+void on_cursor(GLFWwindow* window, double x, double y) {
+    input_of(window).events.push_back(CursorEvent{{x, y}});
+}
 
-void on_scroll(GLFWwindow* window, double /*dx*/, double dy) { input_of(window).events.push_back(ScrollEvent{dy}); }
+void on_scroll(GLFWwindow* window, double /*dx*/, double dy) {
+    input_of(window).events.push_back(ScrollEvent{dy});
+}
 
 void on_window_size(GLFWwindow* window, int width, int height) {
     input_of(window).events.push_back(ResizeEvent{width, height});
 }
 
-void on_framebuffer_size(GLFWwindow* window, int, int) { input_of(window).repaint = true; }
-void on_refresh(GLFWwindow* window) { input_of(window).repaint = true; }
+void on_framebuffer_size(GLFWwindow* window, int, int) {
+    input_of(window).repaint = true;
+}
+void on_refresh(GLFWwindow* window) {
+    input_of(window).repaint = true;
+}
 
 }  // namespace
 
@@ -104,17 +125,25 @@ GlfwWindow::~GlfwWindow() {
     glfwTerminate();
 }
 
-gl::GlLoader GlfwWindow::loader() { return glfwGetProcAddress; }
+gl::GlLoader GlfwWindow::loader() {
+    return glfwGetProcAddress;
+}
 
 std::vector<Event> GlfwWindow::wait_events() {
     glfwWaitEvents();
     return std::exchange(input_->events, {});
 }
 
-bool GlfwWindow::needs_repaint() { return std::exchange(input_->repaint, false); }
+bool GlfwWindow::needs_repaint() {
+    return std::exchange(input_->repaint, false);
+}
 
-bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_); }
-void GlfwWindow::close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+bool GlfwWindow::should_close() const {
+    return glfwWindowShouldClose(window_);
+}
+void GlfwWindow::close() {
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
 
 glm::ivec2 GlfwWindow::framebuffer_size() const {
     glm::ivec2 size;
@@ -128,7 +157,11 @@ glm::ivec2 GlfwWindow::window_size() const {
     return size;
 }
 
-void GlfwWindow::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
-void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
+void GlfwWindow::set_title(const std::string& title) {
+    glfwSetWindowTitle(window_, title.c_str());
+}
+void GlfwWindow::swap_buffers() {
+    glfwSwapBuffers(window_);
+}
 
 }  // namespace phonglab::app

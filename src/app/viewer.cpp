@@ -22,7 +22,9 @@ constexpr float kHelpScale = 2.0f;  // stb_easy_font's glyphs are 7 px high: too
 const char* const kDefaultSceneFile = "phonglab-scene.json";
 const char* const kHeadlessImage = "phonglab.png";
 
-void print_line(const std::string& line) { std::cout << line << std::endl; }  // endl: a pipe sees it at once
+void print_line(const std::string& line) {
+    std::cout << line << std::endl;
+}  // endl: a pipe sees it at once
 
 // phonglab-YYYYMMDD-HHMMSS.png, with -2, -3, … when several are taken within one second.
 std::filesystem::path screenshot_path() {
@@ -30,7 +32,8 @@ std::filesystem::path screenshot_path() {
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "phonglab-%Y%m%d-%H%M%S", std::localtime(&now));
     std::filesystem::path path = std::string(stamp) + ".png";
-    for (int n = 2; std::filesystem::exists(path); ++n) path = std::string(stamp) + "-" + std::to_string(n) + ".png";
+    for (int n = 2; std::filesystem::exists(path); ++n)
+        path = std::string(stamp) + "-" + std::to_string(n) + ".png";
     return path;
 }
 
@@ -39,8 +42,8 @@ int render_headlessly(const Scene& scene, const std::string& why) {
         HeadlessRenderer renderer;
         save_png(kHeadlessImage, renderer.render(scene, kWindowSize, kWindowSize));
     } catch (const std::exception& error) {
-        std::cerr << "phonglab: no display (" << why << "), and rendering without one failed too: " << error.what()
-                  << "\n";
+        std::cerr << "phonglab: no display (" << why
+                  << "), and rendering without one failed too: " << error.what() << "\n";
         return kExitFailure;
     }
     print_line(std::string("no display (") + why + "): rendered the scene to " + kHeadlessImage +
@@ -95,7 +98,8 @@ private:
             overlay_.draw(help_text(state_), size.x, size.y, kHelpScale * pixels_per_point);
         }
         renderer_.finish();
-        frame_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        frame_ms_ =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
@@ -125,7 +129,9 @@ private:
             case Effect::save_screenshot:  // taken by draw_frame, unless there was no frame
                 if (!drawn) print_line("cannot save a screenshot of a minimised window");
                 break;
-            case Effect::quit: window_.close(); break;
+            case Effect::quit:
+                window_.close();
+                break;
         }
     }
 
@@ -153,8 +159,8 @@ int viewer_command(const ViewerOptions& options) {
         return kExitOk;
     } catch (const WindowError& error) {
         if (error.kind == WindowError::Kind::no_display) return render_headlessly(scene, error.what());
-        std::cerr << "phonglab: the viewer needs OpenGL 3.3 core, which this display does not offer: " << error.what()
-                  << "\n";
+        std::cerr << "phonglab: the viewer needs OpenGL 3.3 core, which this display does not offer: "
+                  << error.what() << "\n";
         return kExitFailure;
     } catch (const gl::GlError& error) {
         std::cerr << "phonglab: " << error.what() << "\n";

@@ -3,8 +3,8 @@
 #include <vector>
 
 #include <glad/gl.h>
-#include <glm/vec2.hpp>
 #include <stb_easy_font.h>
+#include <glm/vec2.hpp>
 
 #include "shader_program.h"
 #include "shaders/text_frag.h"
@@ -23,7 +23,8 @@ constexpr std::size_t kFontBytesPerChar = 1024;
 constexpr float kMargin = 8.0f;  // pixels between the box's edge and the text
 
 void append_rect(std::vector<glm::vec2>& triangles, glm::vec2 a, glm::vec2 b) {
-    for (glm::vec2 corner : {a, glm::vec2(b.x, a.y), b, a, b, glm::vec2(a.x, b.y)}) triangles.push_back(corner);
+    for (glm::vec2 corner : {a, glm::vec2(b.x, a.y), b, a, b, glm::vec2(a.x, b.y)})
+        triangles.push_back(corner);
 }
 
 // The text's quads as triangles, scaled and placed at `origin` (framebuffer pixels, y down).
@@ -35,7 +36,8 @@ std::vector<glm::vec2> text_triangles(std::string text, glm::vec2 origin, float 
     triangles.reserve(static_cast<std::size_t>(quad_count) * 6);
     for (int q = 0; q < quad_count; ++q) {
         const FontVertex* v = &quads[static_cast<std::size_t>(q) * 4];
-        append_rect(triangles, origin + scale * glm::vec2(v[0].x, v[0].y), origin + scale * glm::vec2(v[2].x, v[2].y));
+        append_rect(triangles, origin + scale * glm::vec2(v[0].x, v[0].y),
+                    origin + scale * glm::vec2(v[2].x, v[2].y));
     }
     return triangles;
 }
@@ -52,8 +54,10 @@ std::string printable(std::string text) {
 
 TextOverlay::TextOverlay(GlLoader loader) {
     if (gladLoadGL(reinterpret_cast<GLADloadfunc>(loader)) == 0)
-        throw GlError("cannot load OpenGL for the text overlay: the context offers no usable GL entry points");
-    program_ = link_program("text", shader_source({}, {text_vert_source}), shader_source({}, {text_frag_source}));
+        throw GlError(
+            "cannot load OpenGL for the text overlay: the context offers no usable GL entry points");
+    program_ =
+        link_program("text", shader_source({}, {text_vert_source}), shader_source({}, {text_frag_source}));
     framebuffer_size_ = uniform_location(program_, "framebuffer_size");
     colour_ = uniform_location(program_, "colour");
     glGenVertexArrays(1, &vao_);
@@ -89,8 +93,8 @@ void TextOverlay::draw(const std::string& text, int width, int height, float sca
     glBindVertexArray(vao_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     auto draw_triangles = [](const std::vector<glm::vec2>& triangles) {
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::vec2)), triangles.data(),
-                     GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::vec2)),
+                     triangles.data(), GL_STREAM_DRAW);
         glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
     };
     glUniform4f(colour_, 0.0f, 0.0f, 0.0f, 0.6f);

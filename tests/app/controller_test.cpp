@@ -33,7 +33,9 @@ Scene lights(int count) {
     return scene;
 }
 
-Update press(const ViewerState& s, Key key, bool repeat = false) { return handle_event(s, KeyEvent{key, repeat}); }
+Update press(const ViewerState& s, Key key, bool repeat = false) {
+    return handle_event(s, KeyEvent{key, repeat});
+}
 
 ViewerState pressed(ViewerState s, Key key, int times = 1) {
     for (int i = 0; i < times; ++i) s = press(s, key).state;
@@ -94,7 +96,8 @@ TEST_CASE("C cycles the nine components in order and wraps", "[controller]") {
         s = u.state;
         INFO("press " << i);
         CHECK(component_name(s.component) == expected[i % 9]);
-        std::string tag = std::string(expected[i % 9]) + "]";  // "[" + … trips GCC 12's -Wrestrict (PR 105329)
+        std::string tag =
+            std::string(expected[i % 9]) + "]";  // "[" + … trips GCC 12's -Wrestrict (PR 105329)
         CHECK(only_line(u).ends_with(tag));
     }
     CHECK(s.component == 1);  // ten presses: once around and one more
@@ -177,8 +180,8 @@ TEST_CASE("a held key repeats the ± steps only", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
     CHECK(press(s, Key::up, true).state.scene.lights[0].ambient.r == 0.2);
     CHECK(press(s, Key::minus, true).state.scene.lights[0].ambient.r == 0.0);
-    for (Key key : {Key::tab, Key::c, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket, Key::right_bracket,
-                    Key::l, Key::p, Key::s, Key::r, Key::h, Key::escape, Key::q}) {
+    for (Key key : {Key::tab, Key::c, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket,
+                    Key::right_bracket, Key::l, Key::p, Key::s, Key::r, Key::h, Key::escape, Key::q}) {
         Update u = press(s, key, true);
         INFO("key " << static_cast<int>(key));
         CHECK(u.lines.empty());
@@ -190,7 +193,8 @@ TEST_CASE("a held key repeats the ± steps only", "[controller]") {
     }
 }
 
-TEST_CASE("Tab with one light stays on it, with eight cycles through all, with none says so", "[controller]") {
+TEST_CASE("Tab with one light stays on it, with eight cycles through all, with none says so",
+          "[controller]") {
     SECTION("one light") {
         Update u = press(initial_state(lights(1), 800), Key::tab);
         CHECK(u.state.light == 0);
@@ -230,9 +234,10 @@ TEST_CASE("the switches N F G O L H flip and say so", "[controller]") {
         const char* first;
         const char* second;
     };
-    for (Case c : {Case{Key::n, "normals: shown", "normals: hidden"}, Case{Key::f, "normals: raw", "normals: fixed"},
-                   Case{Key::g, "shading: vertex", "shading: fragment"}, Case{Key::o, "object: sphere", "object: egg"},
-                   Case{Key::l, "markers: hidden", "markers: shown"}, Case{Key::h, "help: shown", "help: hidden"}}) {
+    for (Case c :
+         {Case{Key::n, "normals: shown", "normals: hidden"}, Case{Key::f, "normals: raw", "normals: fixed"},
+          Case{Key::g, "shading: vertex", "shading: fragment"}, Case{Key::o, "object: sphere", "object: egg"},
+          Case{Key::l, "markers: hidden", "markers: shown"}, Case{Key::h, "help: shown", "help: hidden"}}) {
         Update once = press(s, c.key);
         Update twice = press(once.state, c.key);
         INFO(c.first);
@@ -283,7 +288,8 @@ TEST_CASE("[ and ] halve and double the tessellation within its limits", "[contr
         CHECK(u.state.scene.object.slices == 10);
         CHECK(u.state.scene.object.stacks == 10);
         CHECK(u.state.scene.object.tessellation == 3);
-        CHECK(only_line(u) == "tessellation: the sphere keeps its 10 slices and 10 stacks; [ and ] change the egg");
+        CHECK(only_line(u) ==
+              "tessellation: the sphere keeps its 10 slices and 10 stacks; [ and ] change the egg");
     }
 }
 
@@ -299,7 +305,8 @@ TEST_CASE("P, S, Esc and Q ask the viewer for their effect", "[controller]") {
 TEST_CASE("R goes back to the scene the viewer started with", "[controller]") {
     ViewerState start = initial_state(two_lights(), 800);
     ViewerState s = start;
-    for (Key key : {Key::up, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket, Key::l}) s = press(s, key).state;
+    for (Key key : {Key::up, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket, Key::l})
+        s = press(s, key).state;
     s = handle_event(s, ButtonEvent{MouseButton::right, true, {0.0, 0.0}}).state;
     s = handle_event(s, CursorEvent{{100.0, 30.0}}).state;
     s = handle_event(s, ButtonEvent{MouseButton::right, false, {100.0, 30.0}}).state;
@@ -413,12 +420,14 @@ TEST_CASE("the title and the help show the selection and the values", "[controll
     ViewerState s = pressed(pressed(initial_state(two_lights(), 800), Key::tab), Key::c, 4);
     CHECK(window_title(s, 2.345) == "phonglab — light 1 diffuse.G — 2.3 ms");
     std::string help = help_text(s);
-    CHECK(help.starts_with("light 1 of 2\n"
-                           "ambient   0.00   0.00   0.10 \n"
-                           "diffuse   0.00  [0.30]  0.80 \n"
-                           "specular  1.00   1.00   1.00 \n"));
-    for (const char* key : {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ", "M ", "O ", "[ ", "] ", "L ", "P ", "S ",
-                            "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
+    CHECK(
+        help.starts_with("light 1 of 2\n"
+                         "ambient   0.00   0.00   0.10 \n"
+                         "diffuse   0.00  [0.30]  0.80 \n"
+                         "specular  1.00   1.00   1.00 \n"));
+    for (const char* key :
+         {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ",    "M ",        "O ",         "[ ",
+          "] ",  "L ", "P ",   "S ",     "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
         INFO(key);
         CHECK(help.find(key) != std::string::npos);
     }

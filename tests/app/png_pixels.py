@@ -2,7 +2,7 @@
 """Pixel statistics of an 8-bit RGBA PNG (as phonglab writes them), with nothing but the standard library.
 
 usage: png_pixels.py FILE [R G B]
-prints: covered=<alpha 255 pixels> mean_r=… mean_g=… mean_b=… (over the covered pixels) [matching=<pixels of R G B>]
+prints: size=<W>x<H> covered=<alpha 255 pixels> mean_r=… mean_g=… mean_b=… (over the covered pixels) [matching=<pixels of R G B>]
 """
 import struct
 import sys
@@ -54,11 +54,11 @@ def read_rgba(path):
                 row[i] = (row[i] + paeth(left, previous[i], upper_left)) & 255
         rows.append(row)
         previous = row
-    return b"".join(rows)
+    return width, height, b"".join(rows)
 
 
 def main():
-    pixels = read_rgba(sys.argv[1])
+    width, height, pixels = read_rgba(sys.argv[1])
     target = tuple(int(v) for v in sys.argv[2:5]) if len(sys.argv) >= 5 else None
     covered, sums, matching = 0, [0, 0, 0], 0
     for i in range(0, len(pixels), 4):
@@ -71,7 +71,7 @@ def main():
         if target and (r, g, b) == target:
             matching += 1
     means = [s / covered if covered else 0.0 for s in sums]
-    line = f"covered={covered} mean_r={means[0]:.3f} mean_g={means[1]:.3f} mean_b={means[2]:.3f}"
+    line = f"size={width}x{height} covered={covered} mean_r={means[0]:.3f} mean_g={means[1]:.3f} mean_b={means[2]:.3f}"
     print(line + (f" matching={matching}" if target else ""))
 
 

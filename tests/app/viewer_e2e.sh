@@ -119,12 +119,17 @@ drag() {  # drags with button $1 from ($2, $3) by ($4, $5) pixels in five steps
 differ() {  # phonglab compare exits 1 when two renders differ
     local status=0
     "$phonglab" compare "$1.png" "$2.png" > "compare-$1-$2.txt" || status=$?
-    [ "$status" = 1 ] || fail "$1.png and $2.png should differ (compare exited $status): $(cat "compare-$1-$2.txt")"
+    [ "$status" = 1 ] ||
+        fail "$1.png and $2.png should differ (compare exited $status): $(cat "compare-$1-$2.txt")"
 }
 same() {
-    "$phonglab" compare "$1.png" "$2.png" > "compare-$1-$2.txt" || fail "$1.png and $2.png should match: $(cat "compare-$1-$2.txt")"
+    "$phonglab" compare "$1.png" "$2.png" > "compare-$1-$2.txt" ||
+        fail "$1.png and $2.png should match: $(cat "compare-$1-$2.txt")"
 }
-stat() { python3 "$pixels" "$1.png" 51 255 102 | sed -n "s/.*$2=\([0-9.]*\).*/\1/p"; }
+figure() {  # one figure of png_pixels.py, e.g. figure start mean_g (matching: pixels in the normal-line colour)
+    python3 "$pixels" "$1.png" 51 255 102 | sed -n "s/.*$2=\([0-9.x]*\).*/\1/p"
+}
+less_than() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
 
 expect "phonglab viewer: H shows the keys, Esc or Q quits"
 expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.R]"
@@ -142,8 +147,8 @@ expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.60 0.00  specular 1.00 1
 expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.50 0.00  specular 1.00 1.00 1.00  [diffuse.G]"
 shoot recoloured
 differ start recoloured
-python3 -c "import sys; sys.exit(not float(sys.argv[1]) < float(sys.argv[2]))" "$(stat recoloured mean_g)" "$(stat start mean_g)" ||
-    fail "less green light, yet the mean green did not drop: $(stat start mean_g) -> $(stat recoloured mean_g)"
+less_than "$(figure recoloured mean_g)" "$(figure start mean_g)" ||
+    fail "less green light, yet the mean green did not drop: $(figure start mean_g) -> $(figure recoloured mean_g)"
 
 # 4. Move both lights with the left button. 800 px wide: pix2angle = 0.45°, so θ += 0.45·dx, φ += 0.45·dy.
 drag 1 400 400 80 40
@@ -161,8 +166,8 @@ differ light0_moved light1_moved
 press n
 expect "normals: shown"
 shoot normals_fixed
-normal_pixels_before=$(stat light1_moved matching)
-normal_pixels_after=$(stat normals_fixed matching)
+normal_pixels_before=$(figure light1_moved matching)
+normal_pixels_after=$(figure normals_fixed matching)
 [ "$normal_pixels_after" -gt $((normal_pixels_before + 1000)) ] ||
     fail "N showed no normal lines: $normal_pixels_before -> $normal_pixels_after pixels of (51, 255, 102)"
 press f
@@ -176,17 +181,16 @@ same normals_fixed normals_fixed_again
 
 # 6. Resizing: the frame follows the framebuffer and pix2angle the width (400 px: 0.9° per pixel);
 # a 1×1 window draws too.
-png_size() { python3 -c 'import struct, sys; print("%dx%d" % struct.unpack(">II", open(sys.argv[1], "rb").read(24)[16:]))' "$1.png"; }
 xdotool windowsize "$window" 400 300
 sleep 0.5
 shoot small
-[ "$(png_size small)" = 400x300 ] || fail "after resizing to 400x300 the screenshot is $(png_size small)"
+[ "$(figure small size)" = 400x300 ] || fail "after resizing to 400x300 the screenshot is $(figure small size)"
 drag 1 200 150 10 0
 expect "light 1 at theta 12.0 phi 11.0"
 xdotool windowsize "$window" 1 1
 sleep 0.5
 shoot tiny
-[ "$(png_size tiny)" = 1x1 ] || fail "after resizing to 1x1 the screenshot is $(png_size tiny)"
+[ "$(figure tiny size)" = 1x1 ] || fail "after resizing to 1x1 the screenshot is $(figure tiny size)"
 xdotool windowsize "$window" 800 800
 sleep 0.5
 

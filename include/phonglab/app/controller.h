@@ -14,9 +14,11 @@
 namespace phonglab::app {
 
 // The keys the viewer binds, independent of any window library.
+// clang-format off
 enum class Key {
     tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, p, s, r, h, escape, q
 };
+// clang-format on
 enum class MouseButton { left, right };
 
 struct KeyEvent {
