@@ -109,7 +109,10 @@ private:
     void save_screenshot(glm::ivec2 size) {
         std::filesystem::path path = screenshot_path();
         try {
-            save_png(path, renderer_.read_pixels(size.x, size.y));
+            Image shot = renderer_.read_pixels(size.x, size.y);
+            // What the window shows: opaque. (Alpha as coverage is for render output, which compare reads.)
+            for (std::size_t i = 3; i < shot.rgba.size(); i += 4) shot.rgba[i] = 255;
+            save_png(path, shot);
             print_line("saved screenshot " + path.string());
         } catch (const std::exception& error) {
             print_line(std::string("cannot save the screenshot: ") + error.what());
