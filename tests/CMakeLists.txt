@@ -45,3 +45,14 @@ foreach(section bad-input gl-faults saving no-lights)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section})
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli)
 endforeach()
+
+# [controller]: the viewer's input handling, without a window.
+add_executable(phonglab_app_tests app/controller_test.cpp)
+target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)
+phonglab_target_defaults(phonglab_app_tests)
+catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
+                     PROPERTIES LABELS app FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+
+# The real viewer under Xvfb, driven by xdotool (exit 77: a tool is missing, reported as skipped).
+add_test(NAME "e2e: viewer under Xvfb" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_e2e.sh $<TARGET_FILE:phonglab>)
+set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 300)
