@@ -268,7 +268,7 @@ TEST_CASE("M switches the lighting model, and refuses fixed-function above shini
     CHECK(only_line(u) == "model: stays phong: shininess 200.0 is above fixed-function's limit of 128.0");
 }
 
-TEST_CASE("[ and ] halve and double the tessellation within its limits", "[controller]") {
+TEST_CASE("the bracket keys halve and double the tessellation within its limits", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
     Update u = press(s, Key::left_bracket);
     CHECK(u.state.scene.object.tessellation == 32);
@@ -360,7 +360,7 @@ TEST_CASE("dragging wraps the angles, so the light keeps going round", "[control
     CHECK(s.scene.lights[0].orbit.theta_deg == -70.0);  // 290 wrapped into [−180, 180)
 }
 
-TEST_CASE("a right drag orbits the camera; the lights stay put in the world", "[controller]") {
+TEST_CASE("a right drag orbits the camera, and the lights stay put in the world", "[controller]") {
     ViewerState s = initial_state(two_lights(), 360);
     CHECK(s.camera.theta_deg == 90.0);  // the default eye (0, 0, 10)
     s = handle_event(s, ButtonEvent{MouseButton::right, true, {10.0, 10.0}}).state;
