@@ -179,6 +179,13 @@ gl_faults() {
   refused 1 "phonglab render: cannot create an OSMesa context: MESA_GLSL_VERSION_OVERRIDE=130: phonglab's shaders need GLSL 3.30; unset it" \
     env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --size 64x64 -o out.png
 
+  # OSMesa's limit (OSMESA_MAX_WIDTH, GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE) is 16384, the
+  # same as --size's: 16385 is refused as bad input above, 16384 itself renders.
+  new_case "a size at the context's limit renders"
+  run "$phonglab" render --size 16384x16 -o out.png
+  [ "$status" -eq 0 ] || fail "exit status $status: $err"
+  cmp -s out.png "$work/known" && fail "out.png was not replaced"
+
   # Mesa dumps each shader it compiles under the SHA-1 of its source, and reads a replacement of the
   # same name from MESA_SHADER_READ_PATH: the vertex shaders replaced by a broken one.
   new_case "a shader that fails to compile"
