@@ -43,7 +43,8 @@ TEST_CASE("no lights: black under phong, the global ambient alone under fixed-fu
     const std::array<int, 3> blue{0, 0, 255};
     for (LightingModel model : {LightingModel::phong, LightingModel::fixed_function}) {
         scene.lighting.model.model = model;
-        const std::array<int, 3> object = model == LightingModel::phong ? std::array<int, 3>{0, 0, 0} : ambient;
+        const std::array<int, 3> object =
+            model == LightingModel::phong ? std::array<int, 3>{0, 0, 0} : ambient;
         const Image gpu = test::headless().render(scene, 160, 160);
         const Image reference = render_reference(scene, 160, 160).image;
         for (const Image* image : {&gpu, &reference}) {
