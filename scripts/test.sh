@@ -29,5 +29,5 @@ sanitized() { cmake --preset asan && cmake --build --preset asan && ctest --pres
 stage "release build and tests" release "$@"
 stage "ASan + UBSan build and tests (GPU tests included)" sanitized "$@"
 stage "60 s of fuzzing the scene loader" scripts/fuzz.sh 60
-echo "stages: $passed passed, $failed failed"
+echo "test stages: $passed of $((passed + failed)) passed"
 [ "$failed" -eq 0 ]
