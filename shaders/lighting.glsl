@@ -70,9 +70,18 @@ vec3 fixed_function_light(Material material, PointLight light, vec3 position, ve
 vec3 shade(Material material, PointLight lights[MAX_LIGHTS], int light_count, LightingModelSettings settings,
            vec3 position, vec3 normal) {
     vec3 unit_normal = safe_normalize(normal);  // interpolated normals are not unit; zero stays zero
+#ifdef ONLY_LIGHTING_MODEL  // a program for one model: a constant, so the other model compiles away
+    const bool fixed_function = ONLY_LIGHTING_MODEL == LIGHTING_MODEL_FIXED_FUNCTION;
+#else
     bool fixed_function = settings.model == LIGHTING_MODEL_FIXED_FUNCTION;
+#endif
     vec3 color = fixed_function ? material.ambient * settings.global_ambient : vec3(0.0);
-    for (int i = 0; i < min(light_count, MAX_LIGHTS); ++i)  // never index past the array
+#ifdef LIGHT_COUNT  // a program for this many lights: the loop unrolls, the array is indexed by constants
+    const int count = LIGHT_COUNT;
+#else
+    int count = light_count;
+#endif
+    for (int i = 0; i < min(count, MAX_LIGHTS); ++i)  // never index past the array
         color += fixed_function
                      ? fixed_function_light(material, lights[i], position, unit_normal)
                      : phong_light(material, lights[i], position, unit_normal, settings.attenuation_distance);

@@ -18,6 +18,9 @@ add_library(phonglab_core STATIC
   core/image_compare.cpp
   core/rasterizer.cpp
   core/reference_renderer.cpp
+  core/exact_renderer.cpp
+  core/render_error.cpp
+  core/auto_tessellation.cpp
   core/stb_impl.cpp)
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
@@ -53,4 +56,16 @@ phonglab_target_defaults(phonglab_headless)
 
 add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_headless CLI11::CLI11)
+
+# `phonglab bench`, with scripts/plot_bench.gp embedded like the shaders so that it plots from any directory.
+set(PLOT_SCRIPT_HEADER ${EMBEDDED_DIR}/scripts/plot_bench_gp.h)
+add_custom_command(
+  OUTPUT ${PLOT_SCRIPT_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/scripts/plot_bench.gp -DOUT=${PLOT_SCRIPT_HEADER}
+          -DNAME=plot_bench_gp_source -P ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot_bench.gp ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+  COMMENT "Embedding scripts/plot_bench.gp"
+  VERBATIM)
+target_sources(phonglab PRIVATE app/bench.cpp ${PLOT_SCRIPT_HEADER})
+target_include_directories(phonglab PRIVATE ${EMBEDDED_DIR})
 phonglab_target_defaults(phonglab)

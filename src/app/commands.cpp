@@ -4,15 +4,44 @@
 #include <cstdio>
 #include <iostream>
 
+#include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/image_compare.h"
 #include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/headless/headless_renderer.h"
+#include "timing.h"
 
 namespace phonglab::app {
 namespace {
 
 Scene scene_of(const std::optional<std::string>& file) { return file ? load_scene(*file) : default_scene(); }
+
+constexpr int kWarmupFrames = 3;
+
+// The image, and with frames > 0 the median time of that many more frames after kWarmupFrames.
+template <class Frame, class Render>
+Image render_and_time(const RenderOptions& options, Render render, Frame frame, double& frame_ms) {
+    Image image = render();
+    if (options.frames > 0) {
+        for (int k = 0; k < kWarmupFrames; ++k) frame();
+        frame_ms = median_ms(options.frames, frame);
+    }
+    return image;
+}
+
+Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms) {
+    const int w = options.width, h = options.height;
+    if (options.backend == "reference")
+        return render_and_time(options, [&] { return render_reference(scene, w, h).image; },
+                               [&] { render_reference(scene, w, h); }, frame_ms);
+    if (options.backend == "exact")
+        return render_and_time(options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); },
+                               frame_ms);
+    HeadlessRenderer renderer;
+    return render_and_time(options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); },
+                           frame_ms);
+}
 
 }  // namespace
 
@@ -36,21 +65,23 @@ int render_command(const RenderOptions& options) {
         std::cerr << error.what() << "\n";
         return kExitBadInput;
     }
-    Image image;
+    double frame_ms = 0.0;
     try {
-        if (options.backend == "reference") {
-            image = render_reference(scene, options.width, options.height).image;
-        } else {
-            HeadlessRenderer renderer;
-            image = renderer.render(scene, options.width, options.height);
-        }
-        save_png(options.output, image);
+        save_png(options.output, render_with_backend(options, scene, frame_ms));
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitFailure;
     }
     std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the " << options.backend
               << " backend at " << options.width << "x" << options.height << " to " << options.output << "\n";
+    if (scene.object.shape == Shape::egg && options.backend != "exact")
+        std::cout << "egg tessellation: N = " << resolved_object(scene, options.width, options.height).tessellation
+                  << (scene.object.tessellation == kAutoTessellation ? " (auto)" : "") << "\n";
+    if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))
+        std::cout << "the exact image is the object alone: light markers and normal lines are not drawn\n";
+    if (options.frames > 0)
+        std::cout << "median frame time of " << options.frames << " frames after " << kWarmupFrames
+                  << " warm-up: " << frame_ms << " ms\n";
     return kExitOk;
 }
 

@@ -12,10 +12,11 @@ inline constexpr int kExitBadInput = 2;
 
 struct RenderOptions {
     std::optional<std::string> scene_file;  // the default scene when empty
-    std::string backend = "gl";             // gl | reference
+    std::string backend = "gl";             // gl | reference | exact (the object only: no overlays)
     int width = 800;
     int height = 800;
     std::string output = "phonglab.png";
+    int frames = 0;  // > 0: also print the median time of that many frames after a warm-up
 };
 int render_command(const RenderOptions& options);
 

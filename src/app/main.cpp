@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench.h"
 #include "commands.h"
 #include "viewer.h"
 
@@ -18,10 +19,21 @@ int main(int argc, char** argv) {
     std::string size = "800x800";
     CLI::App* render_cli = cli.add_subcommand("render", "render a scene to a PNG file without a window");
     render_cli->add_option("--scene", render.scene_file, "scene file (JSON); the default scene when left out");
-    render_cli->add_option("--backend", render.backend, "gl (OSMesa), reference (CPU rasterizer)")
-        ->check(CLI::IsMember({"gl", "reference"}));
+    render_cli->add_option("--backend", render.backend,
+                           "gl (OSMesa), reference (CPU rasterizer), exact (ray-cast analytic surface, object only)")
+        ->check(CLI::IsMember({"gl", "reference", "exact"}));
     render_cli->add_option("--size", size, "WxH, e.g. 800x800");
     render_cli->add_option("-o,--output", render.output, "the PNG to write");
+    render_cli->add_option("--frames", render.frames, "also print the median time of K frames after a warm-up")
+        ->check(CLI::Range(1, 100000));
+
+    BenchOptions bench;
+    CLI::App* bench_cli = cli.add_subcommand("bench", "the speed/accuracy study: time and error for each N, rate, model, size");
+    bench_cli->add_flag("--quick", bench.quick, "fewer N, one size, fewer frames (within 2 minutes on 2 cores)");
+    bench_cli->add_option("--scene", bench.scene_file, "scene file (JSON); the default scene when left out");
+    bench_cli->add_option("--out", bench.out_dir, "folder for bench.csv and bench.png (default bench-results)");
+    bench_cli->add_option("--frames", bench.frames, "timed GPU frames per setting (default 15, 5 with --quick)")
+        ->check(CLI::Range(1, 100000));
 
     CompareOptions compare;
     CLI::App* compare_cli = cli.add_subcommand("compare", "check two renders of one scene against each other");
@@ -51,6 +63,7 @@ int main(int argc, char** argv) {
         return render_command(render);
     }
     if (*compare_cli) return compare_command(compare);
+    if (*bench_cli) return bench_command(bench);
     if (*scene_cli) return print_default_scene_command();
     return viewer_command(viewer);
 }

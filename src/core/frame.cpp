@@ -1,5 +1,7 @@
 #include "phonglab/core/frame.h"
 
+#include <stdexcept>
+
 #include <glm/vec4.hpp>
 
 namespace phonglab {
@@ -20,6 +22,8 @@ FrameSetup frame_setup(const Scene& scene, int width, int height) {
 
 Mesh build_object_mesh(const ObjectSettings& object) {
     if (object.shape == Shape::sphere) return build_sphere_mesh(object.radius, object.slices, object.stacks);
+    if (object.tessellation == kAutoTessellation)
+        throw std::invalid_argument("build_object_mesh: the tessellation is \"auto\"; resolve it for the target size first");
     return build_egg_mesh(object.tessellation, object.normals);
 }
 

@@ -11,6 +11,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec4.hpp>
 
+#include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
 #include "phonglab/core/rasterizer.h"
@@ -114,7 +115,8 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
 }  // namespace
 
 ReferenceRender render_reference(const Scene& scene, int width, int height) {
-    return render_reference(scene, build_object_mesh(scene.object), width, height);
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    return render_reference(scene, build_object_mesh(resolved_object(scene, width, height)), width, height);
 }
 
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height) {

@@ -33,7 +33,7 @@ Scene default_scene() {
     // outside the 70° view, and so would their markers.
     scene.camera = Camera{{0.0, 0.0, 20.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 70.0, 0.1, 300.0};
     scene.background = {0.0, 0.0, 0.0};
-    scene.object = ObjectSettings{Shape::egg, 64, NormalMode::fixed, 3.0, 10, 10};
+    scene.object = ObjectSettings{Shape::egg, kAutoTessellation, NormalMode::fixed, 3.0, 10, 10};
     scene.material = Material{{1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, 20.0};
     scene.lighting.model =
         LightingModelSettings{LightingModel::phong, AttenuationDistance::light, {0.2, 0.2, 0.2}};

@@ -94,7 +94,8 @@ void check_camera(const Pointer& at, const Camera& camera) {
 // Both shapes' settings are checked whatever the shape: the viewer may switch to the other one.
 void check_object(const Pointer& at, const ObjectSettings& object) {
     check_enum<Shape>(at / "shape", object.shape, kShapeNames);
-    check_range(at / "tessellation", object.tessellation, kTessellationRange);
+    if (object.tessellation != kAutoTessellation)
+        check_range(at / "tessellation", object.tessellation, kTessellationRange);
     check_enum<NormalMode>(at / "normals", object.normals, kNormalModeNames);
     check_range(at / "radius", object.radius, kSphereRadiusRange);
     check_range(at / "slices", object.slices, kSlicesRange);

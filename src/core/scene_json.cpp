@@ -111,9 +111,21 @@ void read_camera(const json& value, const Pointer& at, Camera& camera) {
                  number_field("near", camera.near), number_field("far", camera.far)});
 }
 
-// An int for now; "auto" will be a string alternative here.
+// "auto" (kAutoTessellation) or an integer in range: 0 is not a way to write "auto".
 Field tessellation_field(int& tessellation) {
-    return int_field("tessellation", tessellation, kTessellationRange);
+    return {"tessellation", [&tessellation](const json& v, const Pointer& at) {
+                if (v.is_string() && v.get_ref<const std::string&>() == "auto") {
+                    tessellation = kAutoTessellation;
+                    return;
+                }
+                if (!v.is_number()) fail(at, json_preview(v) + " is not an integer or \"auto\"");
+                tessellation = read_int(v, at, kTessellationRange);
+                check_range(at, tessellation, kTessellationRange);
+            }};
+}
+
+ordered_json tessellation_json(int tessellation) {
+    return tessellation == kAutoTessellation ? ordered_json("auto") : ordered_json(tessellation);
 }
 
 void read_object(const json& value, const Pointer& at, ObjectSettings& object) {
@@ -226,7 +238,7 @@ ordered_json scene_json(const Scene& s) {
         {"background", vec3_json(s.background)},
         {"object",
          {{"shape", name_json<Shape>(s.object.shape, kShapeNames)},
-          {"tessellation", s.object.tessellation},
+          {"tessellation", tessellation_json(s.object.tessellation)},
           {"normals", name_json<NormalMode>(s.object.normals, kNormalModeNames)},
           {"radius", s.object.radius},
           {"slices", s.object.slices},

@@ -1,6 +1,7 @@
 #include "phonglab/gl/renderer.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/ext/matrix_transform.hpp>
 
+#include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
 #include "shader_program.h"
@@ -60,10 +62,30 @@ struct ObjectProgram {
     explicit ObjectProgram(GLuint program) : id(program), uniforms(program) {}
 };
 
-GLuint link_object_program(bool per_vertex) {
-    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0")};
-    return link_program(per_vertex ? "object, per vertex" : "object, per fragment",
-                        shader_source(defines, {lighting_glsl_source, object_vert_source}),
+// One program per shading rate, lighting model and number of lights: llvmpipe runs both sides of a
+// branch under a mask and gathers from a uniform array indexed by a variable, so a program built for
+// one model and a fixed count (the loop unrolled, the array indexed by constants) leaves out what
+// the scene does not need instead of paying for it on every fragment.
+struct ProgramKey {
+    ShadingRate rate;
+    LightingModel model;
+    int lights;  // 0 … kMaxLights
+
+    std::size_t index() const {
+        return ((rate == ShadingRate::vertex ? 2u : 0u) + (model == LightingModel::phong ? 0u : 1u)) *
+                   (kMaxLights + 1) + static_cast<std::size_t>(lights);
+    }
+};
+constexpr std::size_t kObjectPrograms = 4 * (kMaxLights + 1);
+
+GLuint link_object_program(const ProgramKey& key) {
+    bool per_vertex = key.rate == ShadingRate::vertex, phong = key.model == LightingModel::phong;
+    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0"),
+                                        std::string("ONLY_LIGHTING_MODEL ") + (phong ? "0" : "1"),
+                                        "LIGHT_COUNT " + std::to_string(key.lights)};
+    std::string name = std::string("object, per ") + (per_vertex ? "vertex, " : "fragment, ") +
+                       (phong ? "phong, " : "fixed-function, ") + std::to_string(key.lights) + " lights";
+    return link_program(name.c_str(), shader_source(defines, {lighting_glsl_source, object_vert_source}),
                         shader_source(defines, {lighting_glsl_source, object_frag_source}));
 }
 
@@ -116,19 +138,24 @@ void upload_lines(GpuBuffers& buffers, const std::vector<glm::vec3>& points) {
 }  // namespace
 
 struct Renderer::State {
-    ObjectProgram per_fragment;
-    ObjectProgram per_vertex;
+    std::vector<std::optional<ObjectProgram>> object_programs{kObjectPrograms};  // by ProgramKey::index(), linked when first drawn
     GLuint line_program = 0;
     GLint line_mvp = -1, line_colour = -1;
 
     GpuBuffers object, normal_lines, marker;
     bool has_mesh = false;
-    ObjectSettings uploaded_object;
+    TessellationResolver resolver;
+    ObjectSettings uploaded_object;  // resolved: never "auto"
+    DrawOptions options;
     double uploaded_normal_length = -1.0;
     Mesh mesh;  // kept for rebuilding the normal lines when only their length changes
     std::size_t uploads = 0;
 
-    State() : per_fragment(link_object_program(false)), per_vertex(link_object_program(true)) {
+    State() {
+        // The default scene's programs now, so a broken shader fails here and not mid-frame.
+        const Scene defaults = default_scene();
+        for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex})
+            object_program({rate, defaults.lighting.model.model, static_cast<int>(defaults.lights.size())});
         line_program = link_program("lines", shader_source({}, {line_vert_source}), shader_source({}, {line_frag_source}));
         line_mvp = uniform_location(line_program, "model_view_projection");
         line_colour = uniform_location(line_program, "colour");
@@ -142,17 +169,24 @@ struct Renderer::State {
         normal_lines.destroy();
         object.destroy();
         glDeleteProgram(line_program);
-        glDeleteProgram(per_vertex.id);
-        glDeleteProgram(per_fragment.id);
+        for (const std::optional<ObjectProgram>& program : object_programs)
+            if (program) glDeleteProgram(program->id);
+    }
+
+    const ObjectProgram& object_program(const ProgramKey& key) {
+        std::optional<ObjectProgram>& program = object_programs[key.index()];
+        if (!program) program.emplace(link_object_program(key));
+        return *program;
     }
 
     // Rebuilds and uploads only what the scene changed since the last frame.
-    void update_meshes(const Scene& scene) {
-        bool mesh_changed = !has_mesh || !same_mesh(uploaded_object, scene.object);
+    void update_meshes(const Scene& scene, int width, int height) {
+        const ObjectSettings& resolved = resolver.resolve(scene, width, height);
+        bool mesh_changed = !has_mesh || !same_mesh(uploaded_object, resolved);
         if (mesh_changed) {
-            mesh = build_object_mesh(scene.object);
+            mesh = build_object_mesh(resolved);
             upload_mesh(object, mesh);
-            uploaded_object = scene.object;
+            uploaded_object = resolved;
             has_mesh = true;
             ++uploads;
         }
@@ -169,8 +203,25 @@ struct Renderer::State {
         return phonglab::normal_lines(mesh, static_cast<float>(scene.overlays.normal_length));
     }
 
+    // The object in one colour through the line program (position only, no lighting).
+    void draw_object_flat(const Scene& scene, const FrameSetup& frame) {
+        glUseProgram(line_program);
+        glUniformMatrix4fv(line_mvp, 1, GL_FALSE, glm::value_ptr(glm::mat4(frame.projection * frame.view)));
+        set_vec3(line_colour, scene.material.diffuse);
+        draw_object_triangles();
+    }
+
+    void draw_object_triangles() {
+        if (options.cull_back_faces) glEnable(GL_CULL_FACE);  // the meshes are wound counter-clockwise seen from outside
+        glBindVertexArray(object.vao);
+        glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_CULL_FACE);
+    }
+
     void draw_object(const Scene& scene, const FrameSetup& frame) {
-        const ObjectProgram& program = scene.lighting.shading == ShadingRate::vertex ? per_vertex : per_fragment;
+        if (options.flat_colour) return draw_object_flat(scene, frame);
+        ProgramKey key{scene.lighting.shading, scene.lighting.model.model, static_cast<int>(frame.lights.size())};
+        const ObjectProgram& program = object_program(key);
         const ObjectUniforms& u = program.uniforms;
         glUseProgram(program.id);
         glUniformMatrix4fv(u.model_view, 1, GL_FALSE, glm::value_ptr(glm::mat4(frame.view)));
@@ -197,11 +248,7 @@ struct Renderer::State {
         glUniform1i(u.model, settings.model == LightingModel::phong ? 0 : 1);
         glUniform1i(u.attenuation_distance, settings.attenuation_distance == AttenuationDistance::light ? 0 : 1);
         set_vec3(u.global_ambient, settings.global_ambient);
-
-        glEnable(GL_CULL_FACE);  // the meshes are wound counter-clockwise seen from outside
-        glBindVertexArray(object.vao);
-        glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
-        glDisable(GL_CULL_FACE);
+        draw_object_triangles();
     }
 
     void draw_lines(const GpuBuffers& lines, const glm::dmat4& model_view_projection, glm::dvec3 colour) {
@@ -227,7 +274,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::draw(const Scene& scene, int width, int height) {
     State& s = *state_;
-    s.update_meshes(scene);
+    s.update_meshes(scene, width, height);
     FrameSetup frame = frame_setup(scene, width, height);
 
     glViewport(0, 0, width, height);
@@ -262,6 +309,10 @@ Image Renderer::read_pixels(int width, int height) const {
 }
 
 void Renderer::finish() const { glFinish(); }
+
+void Renderer::set_draw_options(const DrawOptions& options) { state_->options = options; }
+
+int Renderer::drawn_tessellation() const { return state_->has_mesh ? state_->uploaded_object.tessellation : 0; }
 
 std::size_t Renderer::mesh_uploads() const { return state_->uploads; }
 

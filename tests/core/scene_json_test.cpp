@@ -98,7 +98,7 @@ TEST_CASE("the default scene is lab 5 finished and passes its own checks", "[sce
     CHECK(scene_problem(scene).empty());
     CHECK(scene.object.shape == Shape::egg);
     CHECK(scene.object.normals == NormalMode::fixed);
-    CHECK(scene.object.tessellation == 64);
+    CHECK(scene.object.tessellation == kAutoTessellation);  // resolved for each output size
     REQUIRE(scene.lights.size() == 2);
     CHECK(scene.lights[0].diffuse == glm::dvec3(0.8, 0.8, 0.0));  // the seed's yellow light
     CHECK(scene.lights[0].attenuation == Attenuation{1.0, 0.05, 0.001});
@@ -277,7 +277,7 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
         {"null", "scene.json: /: null is not an object"},
         // Wrong types.
         {R"({"object": {"tessellation": "abc"}})",
-         "scene.json: /object/tessellation: \"abc\" is not an integer"},
+         "scene.json: /object/tessellation: \"abc\" is not an integer or \"auto\""},
         {R"({"object": {"tessellation": 64.5}})", "scene.json: /object/tessellation: 64.5 is not an integer"},
         {R"({"object": {"slices": true}})", "scene.json: /object/slices: true is not an integer"},
         {R"({"material": {"shininess": "20"}})", "scene.json: /material/shininess: \"20\" is not a number"},

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gpu_test_support.h"
+#include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/reference_renderer.h"
 
@@ -48,6 +49,9 @@ std::vector<SceneLight> ring_of_lights(int count) {
 
 Scene scene_of(const Variant& v) {
     Scene scene = default_scene();
+    // A fixed N, so each variant draws the mesh it always drew ("auto" would pick one per size and
+    // rate); the auto tessellation has its own GPU checks in auto_tessellation_gpu_test.cpp.
+    scene.object.tessellation = 64;
     scene.object.shape = v.shape;
     scene.object.normals = v.normals;
     scene.lighting.model.model = v.model;
@@ -113,7 +117,7 @@ TEST_CASE("the image check fails for a wrong image", "[gpu]") {
                         .comparison.matches());
     }
     SECTION("one normal flipped") {
-        Mesh mesh = build_object_mesh(scene.object);
+        Mesh mesh = build_object_mesh(resolved_object(scene, w, h));
         // The vertex that faces the camera most squarely: certainly visible and lit.
         std::size_t facing = 0;
         for (std::size_t i = 0; i < mesh.vertices.size(); ++i)

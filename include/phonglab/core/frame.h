@@ -29,6 +29,8 @@ struct FrameSetup {
 FrameSetup frame_setup(const Scene& scene, int width, int height);
 
 // The mesh the scene's object needs: the egg at its tessellation and normals mode, or the sphere.
+// An "auto" tessellation must be resolved first (resolved_object in auto_tessellation.h, which needs
+// the target size); an unresolved one throws std::invalid_argument.
 Mesh build_object_mesh(const ObjectSettings& object);
 
 // True when one mesh serves both settings; false means a rebuild and a re-upload.

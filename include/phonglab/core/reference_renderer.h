@@ -16,7 +16,8 @@ struct ReferenceRender {
 
 // GL's rules: pixel centres at (x + ½, y + ½), llvmpipe's fill rule (rasterizer.h), vertices snapped to
 // the 1/256-pixel grid, perspective-correct interpolation, a depth test (GL_LESS), back faces culled,
-// the shading rate of the scene; markers and normal lines as 1-pixel lines.
+// the shading rate of the scene; markers and normal lines as 1-pixel lines. An "auto" tessellation is
+// resolved for width×height, as the GL renderer resolves it.
 ReferenceRender render_reference(const Scene& scene, int width, int height);
 
 // The same with the object's mesh given (a test flips one normal and shows the image check notices).

@@ -15,10 +15,13 @@ namespace phonglab {
 enum class Shape { egg, sphere };
 enum class ShadingRate { fragment, vertex };  // Phong shading, or Gouraud
 
+// "tessellation": "auto": N chosen for the output size (auto_tessellation.h resolves it).
+inline constexpr int kAutoTessellation = 0;
+
 // Both shapes' settings are kept, so switching the shape and back loses nothing.
 struct ObjectSettings {
     Shape shape = Shape::egg;
-    int tessellation = 64;                 // egg: N of the (N+1)×(N+1) grid
+    int tessellation = kAutoTessellation;  // egg: N of the (N+1)×(N+1) grid, or kAutoTessellation
     NormalMode normals = NormalMode::fixed;  // egg: raw (lab 4.5) or fixed (lab 5.0)
     double radius = 3.0;                   // sphere, gluSphere's parameters
     int slices = 10;

@@ -20,18 +20,35 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// How a frame is drawn, for measuring what its parts cost (phonglab bench); the defaults are what
+// every other frame uses.
+struct DrawOptions {
+    bool cull_back_faces = true;  // false: back faces rasterised too, as a renderer without culling does
+    bool flat_colour = false;     // true: the object in its material's diffuse colour, unlit (the floor
+                                  // a lit frame is measured against)
+    bool operator==(const DrawOptions&) const = default;
+};
+
 class Renderer {
 public:
-    // Loads GL through `loader`, checks for 3.3 core, compiles and links every program (a failure
-    // throws GlError with the info log) and uploads the light marker once.
+    // Loads GL through `loader`, checks for 3.3 core, compiles and links the default scene's programs
+    // (a failure throws GlError with the info log) and uploads the light marker once. The object's
+    // program is built per shading rate, lighting model and number of lights; one the default scene
+    // does not use is linked on the first frame that needs it (throwing the same errors).
     explicit Renderer(GlLoader loader);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Draws the scene into the bound framebuffer over (0, 0, width, height). Meshes are uploaded only
-    // when the object or the normal length changed since the last frame.
+    // Draws the scene into the bound framebuffer over (0, 0, width, height). "auto" tessellation is
+    // resolved for width×height (auto_tessellation.h). Meshes are uploaded only when the resolved
+    // object or the normal length changed since the last frame.
     void draw(const Scene& scene, int width, int height);
+
+    void set_draw_options(const DrawOptions& options);
+
+    // The egg's N in the last frame drawn (what "auto" resolved to); 0 before the first frame.
+    int drawn_tessellation() const;
 
     // Waits until every command so far has finished (for timing frames).
     void finish() const;

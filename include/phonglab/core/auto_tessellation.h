@@ -1,0 +1,49 @@
+// "tessellation": "auto": the smallest even N whose image is predicted to meet the error target at the
+// output size, derived from the egg's geometry, the camera, the viewport and the lighting — never by
+// rendering. README "Automatic tessellation" states the criterion.
+#pragma once
+
+#include "phonglab/core/render_error.h"
+#include "phonglab/core/scene.h"
+
+namespace phonglab {
+
+// The largest distance, in pixels, between the egg's true silhouette and the N-mesh's: the chord
+// sagitta (|II(Δ)| / 8 for a triangle's diagonal Δ = (1/N, 1/N), the profile's and the circle's
+// curvature together) at each silhouette point, times the pixels per unit at that point's depth.
+double predicted_silhouette_deviation(const Scene& scene, int n, int width, int height);
+
+// The mean per-channel colour error, in 1/255 units, over the egg's visible surface weighted by the
+// pixels it covers: at each of 24 × 24 cells spread over (u, v), the mesh's interpolation (the
+// normal and position per fragment, the colour per vertex) against shade() of the exact surface, at
+// the edge midpoints of the cell's triangles.
+double predicted_shading_error(const Scene& scene, int n, int width, int height);
+
+struct TessellationEstimate {
+    int silhouette_n = 0;  // smallest even N with predicted_silhouette_deviation ≤ target / … (see .cpp)
+    int shading_n = 0;     // smallest even N with predicted_shading_error ≤ target.max_mean
+    int n = 0;             // the larger of the two, within [kMinTessellation, kMaxTessellation]
+};
+
+// For the egg. The silhouette bound holds everywhere, so the measured mean deviation (RenderError's)
+// comes out below it.
+TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height, const ErrorTarget& target = {});
+
+// The scene's object with "auto" replaced by estimate_tessellation's N for this target size; any
+// other object is returned as it is. build_object_mesh takes what this returns.
+ObjectSettings resolved_object(const Scene& scene, int width, int height);
+
+// resolved_object, remembered: a frame whose scene (overlays and background aside) and size did not
+// change costs a comparison, not an estimate.
+class TessellationResolver {
+public:
+    const ObjectSettings& resolve(const Scene& scene, int width, int height);
+
+private:
+    bool valid_ = false;
+    Scene scene_;
+    int width_ = 0, height_ = 0;
+    ObjectSettings resolved_;
+};
+
+}  // namespace phonglab

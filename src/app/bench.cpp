@@ -1,0 +1,353 @@
+// phonglab bench: for each size, lighting model, shading rate and N, the mesh build, the GPU frame
+// (OSMesa), the CPU reference and the exact image, timed, and the render's error against the exact
+// one; then the auto N, culling on and off, lit against flat, mesh build against memset.
+#include "bench.h"
+
+#include <malloc.h>  // mallopt: glibc, to say where the mesh's blocks come from (bench/mesh_build_bench.cpp)
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/exact_renderer.h"
+#include "phonglab/core/frame.h"
+#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/render_error.h"
+#include "phonglab/core/scene_json.h"
+#include "phonglab/headless/headless_renderer.h"
+#include "scripts/plot_bench_gp.h"
+#include "timing.h"
+
+namespace phonglab::app {
+namespace {
+
+struct Plan {
+    std::vector<int> sizes;
+    std::vector<int> tessellations;
+    int frames = 15;     // timed GPU frames per setting, after
+    int warmup = 3;      // untimed ones (the first frame, which uploads, is never timed)
+    int build_runs = 5;  // mesh builds per N
+};
+
+Plan plan_for(const BenchOptions& options) {
+    Plan plan;
+    if (options.quick)
+        plan = {{512}, {4, 16, 64, 256}, 5, 1, 3};
+    else
+        plan = {{512, 1024}, {4, 8, 16, 32, 64, 128, 256, 512, 1024}, 15, 3, 5};
+    if (options.frames > 0) plan.frames = options.frames;
+    return plan;
+}
+
+struct Setting {
+    int size;
+    LightingModel model;
+    ShadingRate rate;
+};
+
+const char* model_name(LightingModel model) { return model == LightingModel::phong ? "phong" : "fixed-function"; }
+const char* rate_name(ShadingRate rate) { return rate == ShadingRate::fragment ? "fragment" : "vertex"; }
+
+std::string setting_name(const Setting& s) {
+    return std::to_string(s.size) + "x" + std::to_string(s.size) + " " + model_name(s.model) + " per " +
+           rate_name(s.rate);
+}
+
+struct Row {
+    Setting setting;
+    int n = 0;
+    bool is_auto = false;
+    std::size_t triangles = 0;
+    double build_ms = 0.0, gpu_ms = 0.0, reference_ms = 0.0, exact_ms = 0.0;
+    RenderError error;
+};
+
+// The object alone: overlays are no part of the exact image, so they are neither drawn nor timed.
+Scene study_scene(const Scene& base, const Setting& setting, int n) {
+    Scene scene = base;
+    scene.overlays.normals = false;
+    scene.overlays.light_markers = false;
+    scene.lighting.model.model = setting.model;
+    scene.lighting.shading = setting.rate;
+    scene.object.tessellation = n;
+    return scene;
+}
+
+// Keeps the compiler from dropping a store whose result nobody reads.
+void escape(const void* p) { asm volatile("" : : "g"(p) : "memory"); }
+
+class Progress {
+public:
+    explicit Progress(int total) : total_(total), terminal_(isatty(STDERR_FILENO) != 0) {}
+    void show(const std::string& what) {
+        std::fprintf(stderr, terminal_ ? "\r\033[K[%3d/%3d] %s" : "[%3d/%3d] %s\n", done_, total_, what.c_str());
+        std::fflush(stderr);
+    }
+    void step() { ++done_; }
+    void finish() {
+        if (terminal_) std::fputs("\r\033[K", stderr);
+    }
+
+private:
+    int done_ = 0, total_;
+    bool terminal_;
+};
+
+double gpu_frame_ms(HeadlessRenderer& gpu, const Scene& scene, int width, int height, const Plan& plan) {
+    for (int k = 0; k < plan.warmup; ++k) gpu.draw(scene, width, height);
+    return median_ms(plan.frames, [&] { gpu.draw(scene, width, height); });
+}
+
+Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, const Image& exact, const Plan& plan) {
+    Row row;
+    row.setting = setting;
+    row.n = scene.object.tessellation;
+    row.build_ms = median_ms(plan.build_runs, [&] {
+        Mesh mesh = build_object_mesh(scene.object);
+        escape(mesh.vertices.data());
+    });
+    Mesh mesh = build_object_mesh(scene.object);
+    row.triangles = mesh.triangle_count();
+    row.error = render_error(gpu.render(scene, setting.size, setting.size), exact);  // this frame uploads
+    row.gpu_ms = gpu_frame_ms(gpu, scene, setting.size, setting.size, plan);
+    row.reference_ms = time_ms([&] { escape(render_reference(scene, mesh, setting.size, setting.size).image.rgba.data()); });
+    return row;
+}
+
+// ---- the table and the CSV ----
+
+void print_header() {
+    std::printf("%6s %9s %9s %8s %8s %9s %8s %7s %7s %4s %4s %s\n", "N", "triangles", "build ms", "gpu ms", "ref ms",
+                "exact ms", "mismatch", "sil px", "mean", "p99", "max", "target");
+}
+
+void print_row(const Row& r) {
+    std::string n = r.is_auto ? "auto " + std::to_string(r.n) : std::to_string(r.n);
+    std::printf("%6s %9zu %9.2f %8.2f %8.1f %9.1f %8zu %7.3f %7.3f %4d %4d %s\n", n.c_str(), r.triangles, r.build_ms,
+                r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch, r.error.silhouette_deviation(),
+                r.error.mean, r.error.p99, r.error.max, meets(r.error) ? "meets" : "-");
+}
+
+std::string csv_of(const std::vector<Row>& rows) {
+    std::ostringstream out;
+    out << "size,model,rate,n,auto,triangles,build_ms,gpu_ms,reference_ms,exact_ms,coverage_mismatch,"
+           "silhouette_deviation_px,mean_error,p99_error,max_error,meets_target\n";
+    for (const Row& r : rows)
+        out << r.setting.size << ',' << model_name(r.setting.model) << ',' << rate_name(r.setting.rate) << ',' << r.n
+            << ',' << (r.is_auto ? 1 : 0) << ',' << r.triangles << ',' << r.build_ms << ',' << r.gpu_ms << ','
+            << r.reference_ms << ',' << r.exact_ms << ',' << r.error.coverage_mismatch << ','
+            << r.error.silhouette_deviation() << ',' << r.error.mean << ',' << r.error.p99 << ',' << r.error.max << ','
+            << (meets(r.error) ? 1 : 0) << '\n';
+    return out.str();
+}
+
+// ---- the targets ----
+
+const char* verdict(bool met) { return met ? "met" : "NOT met"; }
+
+// The auto row against the fastest fixed N of the same setting that meets the error target.
+void report_auto(const std::vector<Row>& rows, const Row& automatic) {
+    const Row* fastest = nullptr;
+    for (const Row& r : rows) {
+        bool same = r.setting.size == automatic.setting.size && r.setting.model == automatic.setting.model &&
+                    r.setting.rate == automatic.setting.rate;
+        if (same && !r.is_auto && meets(r.error) && (!fastest || r.gpu_ms < fastest->gpu_ms)) fastest = &r;
+    }
+    std::printf("  auto, %s: N = %d, silhouette %.3f px, mean %.3f/255: %s the error target", setting_name(automatic.setting).c_str(),
+                automatic.n, automatic.error.silhouette_deviation(), automatic.error.mean,
+                meets(automatic.error) ? "meets" : "does NOT meet");
+    if (!fastest) {
+        std::printf("; no fixed N measured meets it\n");
+        return;
+    }
+    double ratio = automatic.gpu_ms / fastest->gpu_ms;
+    std::printf("; %.2f ms = %.2fx the fastest N that meets it (N = %d, %.2f ms) [target <= 1.1x: %s]\n", automatic.gpu_ms,
+                ratio, fastest->n, fastest->gpu_ms, verdict(meets(automatic.error) && ratio <= 1.1));
+}
+
+// The default scene's frame with culling off and with a flat colour, against the normal frame.
+void report_frame_costs(HeadlessRenderer& gpu, const Scene& base, const Plan& plan, Progress& progress) {
+    constexpr int kSize = 800;  // `phonglab render`'s default size, the issue's figures' size
+    gl::Renderer& renderer = gpu.renderer();
+    for (int n : {64, 256}) {
+        progress.show("culling and flat colour at N = " + std::to_string(n));
+        Scene scene = base;
+        scene.object.tessellation = n;
+        double lit = gpu_frame_ms(gpu, scene, kSize, kSize, plan);
+        renderer.set_draw_options({.cull_back_faces = false, .flat_colour = false});
+        double unculled = gpu_frame_ms(gpu, scene, kSize, kSize, plan);
+        renderer.set_draw_options({.cull_back_faces = true, .flat_colour = true});
+        double flat = gpu_frame_ms(gpu, scene, kSize, kSize, plan);
+        renderer.set_draw_options({});
+        progress.step();
+        std::printf("  culling, the default scene at %dx%d, N = %d: %.2f ms culled, %.2f ms not: %.2f of the time "
+                    "[target <= 0.33: %s]\n",
+                    kSize, kSize, n, lit, unculled, lit / unculled, verdict(lit <= unculled / 3.0));
+        std::printf("  flat colour, same mesh: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]\n", lit, flat,
+                    lit / flat, verdict(lit <= 2.0 * flat));
+    }
+}
+
+// bench/mesh_build_bench.cpp's method: the build, and a memset of the mesh's bytes (a non-zero byte,
+// so malloc + memset never becomes calloc), both with their blocks freshly mapped each run, then
+// both into memory already mapped.
+void report_mesh_build(const Plan& plan, Progress& progress) {
+    constexpr int kN = 1024;
+    progress.show("mesh build N = 1024 against memset");
+    Mesh probe = build_egg_mesh(kN, NormalMode::fixed);
+    std::size_t vertex_bytes = probe.vertices.size() * sizeof(Vertex), index_bytes = probe.indices.size() * 4;
+    probe = {};
+    int runs = 3 * plan.build_runs;
+    auto build = [] {
+        Mesh mesh = build_egg_mesh(kN, NormalMode::fixed);
+        escape(mesh.vertices.data());
+        escape(mesh.indices.data());
+    };
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);  // every large block from mmap: fresh pages each run
+    double fresh_build = median_ms(runs, build);
+    double fresh_memset = median_ms(runs, [&] {
+        for (std::size_t bytes : {vertex_bytes, index_bytes}) {
+            void* p = std::malloc(bytes);
+            if (!p) std::abort();
+            std::memset(p, 0x5a, bytes);
+            escape(p);
+            std::free(p);
+        }
+    });
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);  // blocks kept in the heap and reused
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    build();
+    double warm_build = median_ms(runs, build);
+    std::vector<unsigned char> buffer(vertex_bytes + index_bytes, 1);
+    double warm_memset = median_ms(runs, [&] {
+        std::memset(buffer.data(), 0x5a, buffer.size());
+        escape(buffer.data());
+    });
+    progress.step();
+    std::printf("  mesh build, N = %d (%zu bytes): fresh memory %.1f ms vs memset %.1f ms = %.2fx; reused memory "
+                "%.2f ms vs %.2f ms = %.2fx [target <= 2x: %s]\n",
+                kN, vertex_bytes + index_bytes, fresh_build, fresh_memset, fresh_build / fresh_memset, warm_build,
+                warm_memset, warm_build / warm_memset,
+                verdict(fresh_build <= 2.0 * fresh_memset && warm_build <= 2.0 * warm_memset));
+}
+
+// gnuplot with scripts/plot_bench.gp (embedded), told where the CSV is and where the PNG goes.
+bool plot(const std::filesystem::path& csv, const std::filesystem::path& png, const std::vector<int>& sizes) {
+    for (const std::string& path : {csv.string(), png.string()})
+        if (path.find('\'') != std::string::npos) {
+            std::cerr << "phonglab bench: not plotting: the path " << path << " holds a quote\n";
+            return false;
+        }
+    std::FILE* gnuplot = popen("gnuplot", "w");
+    if (!gnuplot) return false;
+    std::string size_words;
+    for (int size : sizes) {
+        if (!size_words.empty()) size_words += ' ';
+        size_words += std::to_string(size);
+    }
+    std::fprintf(gnuplot, "csv = '%s'\npng = '%s'\nsizes = '%s'\n%s", csv.c_str(), png.c_str(), size_words.c_str(),
+                 plot_bench_gp_source);
+    return pclose(gnuplot) == 0;
+}
+
+bool write_text(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    return static_cast<bool>(out.flush());
+}
+
+}  // namespace
+
+int bench_command(const BenchOptions& options) {
+    Scene base;
+    try {
+        base = options.scene_file ? load_scene(*options.scene_file) : default_scene();
+    } catch (const SceneError& error) {
+        std::cerr << error.what() << "\n";
+        return kExitBadInput;
+    }
+    std::filesystem::path out_dir = options.out_dir;
+    std::error_code error;
+    std::filesystem::create_directories(out_dir, error);
+    if (error) {
+        std::cerr << "phonglab bench: cannot create " << out_dir << ": " << error.message() << "\n";
+        return kExitFailure;
+    }
+    const Plan plan = plan_for(options);
+    const int settings = static_cast<int>(plan.sizes.size()) * 4;
+    Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 3);
+    std::vector<Row> rows, auto_rows;
+    std::vector<std::pair<int, double>> exact_times;
+    try {
+        HeadlessRenderer gpu;
+        for (int size : plan.sizes)
+            for (LightingModel model : {LightingModel::phong, LightingModel::fixed_function})
+                for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex}) {
+                    Setting setting{size, model, rate};
+                    std::string name = setting_name(setting);
+                    progress.show(name + ": exact image");
+                    Image exact;
+                    double exact_ms = time_ms([&] { exact = render_exact(study_scene(base, setting, 0), size, size); });
+                    exact_times.push_back({size, exact_ms});
+                    progress.step();
+                    std::printf("\n%s (exact image %.0f ms)\n", name.c_str(), exact_ms);
+                    print_header();
+                    for (int n : plan.tessellations) {
+                        progress.show(name + ": N = " + std::to_string(n));
+                        rows.push_back(measure(gpu, study_scene(base, setting, n), setting, exact, plan));
+                        rows.back().exact_ms = exact_ms;
+                        print_row(rows.back());
+                        std::fflush(stdout);
+                        progress.step();
+                    }
+                    progress.show(name + ": auto");
+                    Scene automatic = study_scene(base, setting, kAutoTessellation);
+                    automatic.object = resolved_object(automatic, size, size);
+                    rows.push_back(measure(gpu, automatic, setting, exact, plan));
+                    rows.back().is_auto = true;
+                    rows.back().exact_ms = exact_ms;
+                    auto_rows.push_back(rows.back());
+                    print_row(rows.back());
+                    progress.step();
+                }
+        std::printf("\ntargets (issue 5; error target: silhouette deviation <= 0.5 px and mean error <= 1/255)\n");
+        for (const Row& r : auto_rows) report_auto(rows, r);
+        report_frame_costs(gpu, base, plan, progress);
+    } catch (const std::exception& failure) {
+        progress.finish();
+        std::cerr << "phonglab bench: " << failure.what() << "\n";
+        return kExitFailure;
+    }
+    report_mesh_build(plan, progress);
+    for (auto [size, ms] : exact_times)
+        if (size == 512) {
+            std::printf("  exact image, 512x512, one core: %.0f ms [target <= 2000 ms: %s]\n", ms, verdict(ms <= 2000.0));
+            break;
+        }
+    progress.finish();
+
+    std::filesystem::path csv = out_dir / "bench.csv", png = out_dir / "bench.png";
+    if (!write_text(csv, csv_of(rows))) {
+        std::cerr << "phonglab bench: cannot write " << csv << "\n";
+        return kExitFailure;
+    }
+    std::printf("\nCSV: %s\n", csv.c_str());
+    if (plot(csv, png, plan.sizes))
+        std::printf("plot: %s\n", png.c_str());
+    else
+        std::printf("no plot: gnuplot (Debian: gnuplot-nox) failed or is missing; by hand: gnuplot -e \"csv='%s'; "
+                    "png='%s'\" scripts/plot_bench.gp\n",
+                    csv.c_str(), png.c_str());
+    return kExitOk;
+}
+
+}  // namespace phonglab::app
