@@ -7,6 +7,7 @@ packages=(
   libglfw3-dev libglm-dev catch2 libstb-dev libosmesa6-dev python3-glad
   nlohmann-json3-dev libcli11-dev
   xvfb xauth xdotool
+  gnuplot-nox
 )
 
 missing=()

@@ -231,6 +231,9 @@ private:
 };
 
 constexpr int kShadingCells = 24;  // per side of the (u, v) square
+// The sampled prediction lands within about 10 % of the measured mean (README): aim that far below
+// the target so that the N it picks meets it when measured.
+constexpr double kShadingMargin = 0.9;
 
 int even_at_least(double n) {
     double clamped = std::clamp(n, static_cast<double>(kMinTessellation), static_cast<double>(kMaxTessellation));
@@ -284,7 +287,7 @@ TessellationEstimate estimate_tessellation(const Scene& scene, int width, int he
     double deviation_at_one = silhouette_deviation_at_unit_n(scene, width, height);
     estimate.silhouette_n = even_at_least(std::sqrt(deviation_at_one / target.max_silhouette_deviation));
     estimate.shading_n = smallest_even(
-        [&](int n) { return predicted_shading_error(scene, n, width, height) <= target.max_mean; });
+        [&](int n) { return predicted_shading_error(scene, n, width, height) <= kShadingMargin * target.max_mean; });
     estimate.n = std::max(estimate.silhouette_n, estimate.shading_n);
     return estimate;
 }

@@ -33,6 +33,7 @@ TEST_CASE("rendering the same scene twice gives the same bytes", "[gpu]") {
 
 TEST_CASE("a frame that changes nothing uploads nothing", "[gpu]") {
     Scene scene = default_scene();
+    scene.object.tessellation = 64;  // a fixed N: "auto" may pick another N for another camera (its own test)
     test::headless().render(scene, 64, 64);
     std::size_t uploads = test::headless().renderer().mesh_uploads();
     scene.lights[0].orbit.theta_deg += 10.0;  // lights, colours, camera: uniforms only
