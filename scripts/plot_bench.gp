@@ -10,7 +10,7 @@ set terminal pngcairo size 1400,650 font ',10'
 set output png
 
 # CSV columns: 1 size, 2 model, 3 rate, 4 n, 5 auto, 6 triangles, 7 build_ms, 8 gpu_ms,
-# 9 reference_ms, 10 exact_ms, 11 coverage_mismatch, 12 silhouette_deviation_px, 13 mean_error, ...
+# 9 reference_ms, 10 exact_ms, 11 coverage_mismatch, 12 silhouette_mean_px, 13 mean_error, ...
 at_least(y) = y > 0.002 ? y : 0.002  # an error of 0 has no place on a log axis
 pick(size, model, rate, auto) = column(1) == size && strcol(2) eq model && strcol(3) eq rate && column(5) == auto
 

@@ -6,6 +6,7 @@
 #include <malloc.h>  // mallopt: glibc, to say where the mesh's blocks come from (bench/mesh_build_bench.cpp)
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -41,7 +42,7 @@ struct Plan {
 Plan plan_for(const BenchOptions& options) {
     Plan plan;
     if (options.quick)
-        plan = {{512}, {4, 16, 64, 256}, 5, 1, 3};
+        plan = {{512}, {4, 8, 16, 32, 64, 128, 256}, 5, 1, 3};
     else
         plan = {{512, 1024}, {4, 8, 16, 32, 64, 128, 256, 512, 1024}, 15, 3, 5};
     if (options.frames > 0) plan.frames = options.frames;
@@ -102,9 +103,53 @@ private:
     bool terminal_;
 };
 
+// The median of at least plan.frames frames, and of enough to fill kMinTimedMs: a millisecond frame
+// measured 15 times on a shared machine is mostly noise.
 double gpu_frame_ms(HeadlessRenderer& gpu, const Scene& scene, int width, int height, const Plan& plan) {
-    for (int k = 0; k < plan.warmup; ++k) gpu.draw(scene, width, height);
-    return median_ms(plan.frames, [&] { gpu.draw(scene, width, height); });
+    constexpr double kMinTimedMs = 250.0;
+    double first = 0.0;
+    for (int k = 0; k < plan.warmup; ++k) first = time_ms([&] { gpu.draw(scene, width, height); });
+    int frames = std::max(plan.frames, static_cast<int>(kMinTimedMs / std::max(first, 0.01)));
+    return median_ms(std::min(frames, 2000), [&] { gpu.draw(scene, width, height); });
+}
+
+// What one timed frame draws.
+struct Variant {
+    Scene scene;
+    gl::DrawOptions options;
+    int size;
+};
+
+// Each variant's median frame time, measured in turns of kTurn frames (the first of each turn
+// untimed: it may upload the variant's mesh), so that all of them see the same machine load: on a
+// shared machine the load drifts between settings measured one after the other.
+std::vector<double> frame_ms_in_turns(HeadlessRenderer& gpu, const std::vector<Variant>& variants, const Plan& plan) {
+    constexpr int kTurn = 5;
+    constexpr double kMinTimedMs = 250.0;
+    auto draw = [&](const Variant& v) {
+        gpu.renderer().set_draw_options(v.options);
+        return time_ms([&] { gpu.draw(v.scene, v.size, v.size); });
+    };
+    double slowest = 0.01;
+    for (const Variant& v : variants) {
+        draw(v);
+        for (int k = 0; k < plan.warmup; ++k) slowest = std::max(slowest, draw(v));
+    }
+    int turns = std::max((plan.frames + kTurn - 2) / (kTurn - 1), static_cast<int>(kMinTimedMs / (slowest * (kTurn - 1))));
+    std::vector<std::vector<double>> ms(variants.size());
+    for (int turn = 0; turn < std::min(turns, 400); ++turn)
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            draw(variants[i]);
+            for (int k = 1; k < kTurn; ++k) ms[i].push_back(draw(variants[i]));
+        }
+    gpu.renderer().set_draw_options({});
+    std::vector<double> medians;
+    for (std::vector<double>& times : ms) {
+        auto middle = times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2);
+        std::nth_element(times.begin(), middle, times.end());
+        medians.push_back(*middle);
+    }
+    return medians;
 }
 
 Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, const Image& exact, const Plan& plan) {
@@ -117,7 +162,8 @@ Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, c
     });
     Mesh mesh = build_object_mesh(scene.object);
     row.triangles = mesh.triangle_count();
-    row.error = render_error(gpu.render(scene, setting.size, setting.size), exact);  // this frame uploads
+    row.error = render_error(gpu.render(scene, setting.size, setting.size), exact,  // this frame uploads
+                             exact_outline_distance(scene, setting.size, setting.size));
     row.gpu_ms = gpu_frame_ms(gpu, scene, setting.size, setting.size, plan);
     row.reference_ms = time_ms([&] { escape(render_reference(scene, mesh, setting.size, setting.size).image.rgba.data()); });
     return row;
@@ -125,28 +171,31 @@ Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, c
 
 // ---- the table and the CSV ----
 
+// sil mean: mismatched pixels over the silhouette's length; sil max: the farthest mismatched pixel
+// centre from the true outline (8 means 8 or more).
 void print_header() {
-    std::printf("%6s %9s %9s %8s %8s %9s %8s %7s %7s %4s %4s %s\n", "N", "triangles", "build ms", "gpu ms", "ref ms",
-                "exact ms", "mismatch", "sil px", "mean", "p99", "max", "target");
+    std::printf("%7s %9s %8s %8s %8s %8s %8s %8s %7s %7s %4s %4s %s\n", "N", "triangles", "build ms", "gpu ms",
+                "ref ms", "exact ms", "mismatch", "sil mean", "sil max", "mean", "p99", "max", "target");
 }
 
 void print_row(const Row& r) {
     std::string n = r.is_auto ? "auto " + std::to_string(r.n) : std::to_string(r.n);
-    std::printf("%6s %9zu %9.2f %8.2f %8.1f %9.1f %8zu %7.3f %7.3f %4d %4d %s\n", n.c_str(), r.triangles, r.build_ms,
-                r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch, r.error.silhouette_deviation(),
-                r.error.mean, r.error.p99, r.error.max, meets(r.error) ? "meets" : "-");
+    std::printf("%7s %9zu %8.2f %8.2f %8.1f %8.1f %8zu %8.3f %7.3f %7.3f %4d %4d %s\n", n.c_str(), r.triangles,
+                r.build_ms, r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch,
+                r.error.silhouette_deviation(), r.error.silhouette_max.value_or(-1.0), r.error.mean, r.error.p99,
+                r.error.max, meets(r.error) ? "meets" : "-");
 }
 
 std::string csv_of(const std::vector<Row>& rows) {
     std::ostringstream out;
     out << "size,model,rate,n,auto,triangles,build_ms,gpu_ms,reference_ms,exact_ms,coverage_mismatch,"
-           "silhouette_deviation_px,mean_error,p99_error,max_error,meets_target\n";
+           "silhouette_mean_px,mean_error,p99_error,max_error,meets_target,silhouette_max_px\n";
     for (const Row& r : rows)
         out << r.setting.size << ',' << model_name(r.setting.model) << ',' << rate_name(r.setting.rate) << ',' << r.n
             << ',' << (r.is_auto ? 1 : 0) << ',' << r.triangles << ',' << r.build_ms << ',' << r.gpu_ms << ','
             << r.reference_ms << ',' << r.exact_ms << ',' << r.error.coverage_mismatch << ','
             << r.error.silhouette_deviation() << ',' << r.error.mean << ',' << r.error.p99 << ',' << r.error.max << ','
-            << (meets(r.error) ? 1 : 0) << '\n';
+            << (meets(r.error) ? 1 : 0) << ',' << r.error.silhouette_max.value_or(-1.0) << '\n';
     return out.str();
 }
 
@@ -154,40 +203,46 @@ std::string csv_of(const std::vector<Row>& rows) {
 
 const char* verdict(bool met) { return met ? "met" : "NOT met"; }
 
-// The auto row against the fastest fixed N of the same setting that meets the error target.
-void report_auto(const std::vector<Row>& rows, const Row& automatic) {
+// The auto row against the fastest fixed N of the same setting that meets the error target, the two
+// timed again in turns.
+void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row>& rows, const Row& automatic,
+                 const Plan& plan, Progress& progress) {
     const Row* fastest = nullptr;
     for (const Row& r : rows) {
         bool same = r.setting.size == automatic.setting.size && r.setting.model == automatic.setting.model &&
                     r.setting.rate == automatic.setting.rate;
         if (same && !r.is_auto && meets(r.error) && (!fastest || r.gpu_ms < fastest->gpu_ms)) fastest = &r;
     }
-    std::printf("  auto, %s: N = %d, silhouette %.3f px, mean %.3f/255: %s the error target", setting_name(automatic.setting).c_str(),
-                automatic.n, automatic.error.silhouette_deviation(), automatic.error.mean,
-                meets(automatic.error) ? "meets" : "does NOT meet");
+    std::printf("  auto, %s: N = %d, silhouette within %.3f px, mean %.3f/255: %s the error target",
+                setting_name(automatic.setting).c_str(), automatic.n, automatic.error.silhouette_max.value_or(-1.0),
+                automatic.error.mean, meets(automatic.error) ? "meets" : "does NOT meet");
     if (!fastest) {
         std::printf("; no fixed N measured meets it\n");
         return;
     }
-    double ratio = automatic.gpu_ms / fastest->gpu_ms;
-    std::printf("; %.2f ms = %.2fx the fastest N that meets it (N = %d, %.2f ms) [target <= 1.1x: %s]\n", automatic.gpu_ms,
-                ratio, fastest->n, fastest->gpu_ms, verdict(meets(automatic.error) && ratio <= 1.1));
+    const Setting& s = automatic.setting;
+    progress.show(setting_name(s) + ": auto against N = " + std::to_string(fastest->n));
+    std::vector<double> ms = frame_ms_in_turns(
+        gpu, {{study_scene(base, s, automatic.n), {}, s.size}, {study_scene(base, s, fastest->n), {}, s.size}}, plan);
+    double ratio = ms[0] / ms[1];
+    std::printf("; %.2f ms = %.2fx the fastest N that meets it (N = %d, %.2f ms; timed in turns) [target <= 1.1x: %s]\n",
+                ms[0], ratio, fastest->n, ms[1], verdict(meets(automatic.error) && ratio <= 1.1));
 }
 
-// The default scene's frame with culling off and with a flat colour, against the normal frame.
+// The default scene's frame with culling off and with a flat colour, against the normal frame, the
+// three timed in turns.
 void report_frame_costs(HeadlessRenderer& gpu, const Scene& base, const Plan& plan, Progress& progress) {
     constexpr int kSize = 800;  // `phonglab render`'s default size, the issue's figures' size
-    gl::Renderer& renderer = gpu.renderer();
     for (int n : {64, 256}) {
         progress.show("culling and flat colour at N = " + std::to_string(n));
         Scene scene = base;
         scene.object.tessellation = n;
-        double lit = gpu_frame_ms(gpu, scene, kSize, kSize, plan);
-        renderer.set_draw_options({.cull_back_faces = false, .flat_colour = false});
-        double unculled = gpu_frame_ms(gpu, scene, kSize, kSize, plan);
-        renderer.set_draw_options({.cull_back_faces = true, .flat_colour = true});
-        double flat = gpu_frame_ms(gpu, scene, kSize, kSize, plan);
-        renderer.set_draw_options({});
+        std::vector<double> ms = frame_ms_in_turns(gpu,
+                                                   {{scene, {}, kSize},
+                                                    {scene, {.cull_back_faces = false, .flat_colour = false}, kSize},
+                                                    {scene, {.cull_back_faces = true, .flat_colour = true}, kSize}},
+                                                   plan);
+        double lit = ms[0], unculled = ms[1], flat = ms[2];
         progress.step();
         std::printf("  culling, the default scene at %dx%d, N = %d: %.2f ms culled, %.2f ms not: %.2f of the time "
                     "[target <= 0.33: %s]\n",
@@ -200,7 +255,7 @@ void report_frame_costs(HeadlessRenderer& gpu, const Scene& base, const Plan& pl
 // bench/mesh_build_bench.cpp's method: the build, and a memset of the mesh's bytes (a non-zero byte,
 // so malloc + memset never becomes calloc), both with their blocks freshly mapped each run, then
 // both into memory already mapped.
-void report_mesh_build(const Plan& plan, Progress& progress) {
+std::string report_mesh_build(const Plan& plan, Progress& progress) {
     constexpr int kN = 1024;
     progress.show("mesh build N = 1024 against memset");
     Mesh probe = build_egg_mesh(kN, NormalMode::fixed);
@@ -223,7 +278,7 @@ void report_mesh_build(const Plan& plan, Progress& progress) {
             std::free(p);
         }
     });
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);  // blocks kept in the heap and reused
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);  // from here on blocks are kept in the heap and reused
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     build();
     double warm_build = median_ms(runs, build);
@@ -233,11 +288,14 @@ void report_mesh_build(const Plan& plan, Progress& progress) {
         escape(buffer.data());
     });
     progress.step();
-    std::printf("  mesh build, N = %d (%zu bytes): fresh memory %.1f ms vs memset %.1f ms = %.2fx; reused memory "
-                "%.2f ms vs %.2f ms = %.2fx [target <= 2x: %s]\n",
-                kN, vertex_bytes + index_bytes, fresh_build, fresh_memset, fresh_build / fresh_memset, warm_build,
-                warm_memset, warm_build / warm_memset,
-                verdict(fresh_build <= 2.0 * fresh_memset && warm_build <= 2.0 * warm_memset));
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "  mesh build, N = %d (%zu bytes): fresh memory %.1f ms vs memset %.1f ms = %.2fx; reused memory "
+                  "%.2f ms vs %.2f ms = %.2fx [target <= 2x: %s]\n",
+                  kN, vertex_bytes + index_bytes, fresh_build, fresh_memset, fresh_build / fresh_memset, warm_build,
+                  warm_memset, warm_build / warm_memset,
+                  verdict(fresh_build <= 2.0 * fresh_memset && warm_build <= 2.0 * warm_memset));
+    return line;
 }
 
 // gnuplot with scripts/plot_bench.gp (embedded), told where the CSV is and where the PNG goes.
@@ -287,6 +345,8 @@ int bench_command(const BenchOptions& options) {
     Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 3);
     std::vector<Row> rows, auto_rows;
     std::vector<std::pair<int, double>> exact_times;
+    // First, while the heap is small: the fresh-memory measurement needs blocks that come from mmap.
+    const std::string mesh_build = report_mesh_build(plan, progress);
     try {
         HeadlessRenderer gpu;
         for (int size : plan.sizes)
@@ -319,15 +379,15 @@ int bench_command(const BenchOptions& options) {
                     print_row(rows.back());
                     progress.step();
                 }
-        std::printf("\ntargets (issue 5; error target: silhouette deviation <= 0.5 px and mean error <= 1/255)\n");
-        for (const Row& r : auto_rows) report_auto(rows, r);
+        std::printf("\ntargets (issue 5; error target: silhouette within 0.5 px (sil max) and mean error <= 1/255)\n");
+        for (const Row& r : auto_rows) report_auto(gpu, base, rows, r, plan, progress);
         report_frame_costs(gpu, base, plan, progress);
     } catch (const std::exception& failure) {
         progress.finish();
         std::cerr << "phonglab bench: " << failure.what() << "\n";
         return kExitFailure;
     }
-    report_mesh_build(plan, progress);
+    std::fputs(mesh_build.c_str(), stdout);
     for (auto [size, ms] : exact_times)
         if (size == 512) {
             std::printf("  exact image, 512x512, one core: %.0f ms [target <= 2000 ms: %s]\n", ms, verdict(ms <= 2000.0));

@@ -142,9 +142,12 @@ public:
           width_(width),
           height_(height) {}
 
-    Ray through(int x, int row) const {
-        double ndc_x = 2.0 * (x + 0.5) / width_ - 1.0;
-        double ndc_y = 2.0 * (height_ - row - 0.5) / height_ - 1.0;  // window y = height − 1 − row, y up
+    Ray through(int x, int row) const { return through_window(x + 0.5, height_ - row - 0.5); }
+
+    // Through the point (wx, wy) of GL's window coordinates: pixel (x, row)'s centre is
+    // (x + ½, height − row − ½), y up.
+    Ray through_window(double wx, double wy) const {
+        double ndc_x = 2.0 * wx / width_ - 1.0, ndc_y = 2.0 * wy / height_ - 1.0;
         glm::dvec3 near_point = unproject(ndc_x, ndc_y, -1.0), far_point = unproject(ndc_x, ndc_y, 1.0);
         Ray ray;
         ray.origin = glm::dvec3(inverse_view_ * glm::dvec4(0.0, 0.0, 0.0, 1.0));
@@ -164,7 +167,37 @@ private:
     int width_, height_;
 };
 
+// Whether the ring of radius r around window point (wx, wy) lies wholly on the side `inside` says.
+bool ring_on_one_side(const PixelRays& rays, const ObjectSettings& object, double wx, double wy, double r,
+                      bool inside) {
+    constexpr int kRays = 32;
+    for (int k = 0; k < kRays; ++k) {
+        double angle = 2.0 * std::numbers::pi * k / kRays;
+        bool hit = intersect_object(rays.through_window(wx + r * std::cos(angle), wy + r * std::sin(angle)), object)
+                       .has_value();
+        if (hit != inside) return false;
+    }
+    return true;
+}
+
 }  // namespace
+
+OutlineDistance exact_outline_distance(const Scene& scene, int width, int height) {
+    constexpr double kFarthest = 8.0, kResolution = 1.0 / 64.0;
+    return [rays = PixelRays(frame_setup(scene, width, height), width, height), object = scene.object, height](
+               int x, int row, double floor) {
+        double wx = x + 0.5, wy = height - row - 0.5;
+        bool inside = intersect_object(rays.through_window(wx, wy), object).has_value();
+        if (floor >= kFarthest || !ring_on_one_side(rays, object, wx, wy, floor, inside)) return floor;
+        double near = floor, far = kFarthest;  // the ring at `near` is on one side; at `far` maybe not
+        if (ring_on_one_side(rays, object, wx, wy, far, inside)) return far;
+        while (far - near > kResolution) {
+            double middle = 0.5 * (near + far);
+            (ring_on_one_side(rays, object, wx, wy, middle, inside) ? near : far) = middle;
+        }
+        return near;
+    };
+}
 
 double egg_radius_at(double y) {
     ProfileAtHeight p = profile_at(y);

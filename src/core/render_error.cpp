@@ -2,6 +2,7 @@
 // the per-channel differences (they are integers in [0, 255], so the percentile is exact).
 #include "phonglab/core/render_error.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdlib>
@@ -38,7 +39,7 @@ double RenderError::silhouette_deviation() const {
     return silhouette_length > 0.0 ? static_cast<double>(coverage_mismatch) / silhouette_length : 0.0;
 }
 
-RenderError render_error(const Image& render, const Image& exact) {
+RenderError render_error(const Image& render, const Image& exact, const OutlineDistance& outline) {
     if (render.width != exact.width || render.height != exact.height)
         throw std::invalid_argument("render_error: the images differ in size (" + std::to_string(render.width) + "x" +
                                     std::to_string(render.height) + " and " + std::to_string(exact.width) + "x" +
@@ -50,7 +51,11 @@ RenderError render_error(const Image& render, const Image& exact) {
         for (int x = 0; x < exact.width; ++x) {
             bool in_render = covered(render, x, y), in_exact = covered(exact, x, y);
             if (in_exact && on_boundary(exact, x, y)) ++boundary;
-            if (in_render != in_exact) ++error.coverage_mismatch;
+            if (in_render != in_exact) {
+                ++error.coverage_mismatch;
+                if (outline) error.silhouette_max = std::max(error.silhouette_max.value_or(0.0),
+                                                             outline(x, y, error.silhouette_max.value_or(0.0)));
+            }
             if (!in_render || !in_exact) continue;
             ++error.covered_both;
             const std::uint8_t *p = render.pixel(x, y), *q = exact.pixel(x, y);
@@ -62,6 +67,7 @@ RenderError render_error(const Image& render, const Image& exact) {
             }
         }
     }
+    if (outline && !error.silhouette_max) error.silhouette_max = 0.0;  // measured: no pixel strays
     error.silhouette_length = std::numbers::pi / 4.0 * static_cast<double>(boundary);
     std::size_t samples = 3 * error.covered_both;
     if (samples > 0) {
@@ -72,7 +78,8 @@ RenderError render_error(const Image& render, const Image& exact) {
 }
 
 bool meets(const RenderError& error, const ErrorTarget& target) {
-    return error.silhouette_deviation() <= target.max_silhouette_deviation && error.mean <= target.max_mean;
+    return error.silhouette_max && *error.silhouette_max <= target.max_silhouette_deviation &&
+           error.mean <= target.max_mean;
 }
 
 }  // namespace phonglab

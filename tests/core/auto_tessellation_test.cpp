@@ -160,8 +160,9 @@ TEST_CASE("auto N meets its target: the default scene, a close-up and a far-away
             Scene scene = plain_scene(cases[c].eye_z, rate);
             int n = resolved_object(scene, size, size).tessellation;
             n_of[c][rate == ShadingRate::vertex] = n;
-            RenderError error = render_error(render_reference(scene, size, size).image, render_exact(scene, size, size));
-            CAPTURE(cases[c].name, rate == ShadingRate::vertex, n, error.silhouette_deviation(), error.mean);
+            RenderError error = render_error(render_reference(scene, size, size).image, render_exact(scene, size, size),
+                                             exact_outline_distance(scene, size, size));
+            CAPTURE(cases[c].name, rate == ShadingRate::vertex, n, error.silhouette_max.value_or(-1.0), error.mean);
             CHECK(meets(error));
         }
     }

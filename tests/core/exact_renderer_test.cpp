@@ -200,3 +200,20 @@ TEST_CASE("the exact image ignores the tessellation and draws no overlays", "[ex
     CHECK(render_exact(scene, 64, 48) == with_overlays);
     CHECK_THROWS_AS(render_exact(scene, 0, 10), std::invalid_argument);
 }
+
+TEST_CASE("exact_outline_distance: a far sphere's outline is a circle of the radius worked out by hand", "[exact]") {
+    Scene scene = plain_scene();
+    scene.object.shape = Shape::sphere;
+    scene.object.radius = 3.0;
+    const int size = 41;  // the centre pixel's centre on the axis
+    // The sphere subtends asin(3/20) from the eye; the focal length is (size/2) / tan(35°) pixels.
+    double focal = size / 2.0 / std::tan(35.0 * std::acos(-1.0) / 180.0);
+    double radius = focal * std::tan(std::asin(3.0 / 20.0));
+    OutlineDistance outline = exact_outline_distance(scene, size, size);
+    CHECK(std::abs(outline(20, 20, 0.0) - radius) <= 1.0 / 64.0);
+    CHECK(outline(20, 20, radius + 0.1) <= radius + 0.1);  // not farther than the floor: says so cheaply
+    // A pixel outside: its centre's distance to the circle.
+    double centre_distance = std::hypot(20.0 + 7.0 - 20.0, 0.0);
+    CHECK(std::abs(outline(27, 20, 0.0) - (centre_distance - radius)) <= 1.0 / 64.0);
+    CHECK(outline(0, 0, 0.0) == 8.0);  // the corner is farther than the cap
+}

@@ -2,6 +2,8 @@
 // fragment beats per vertex at every N (the CPU reference stands in for the GPU: the two match).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <stdexcept>
@@ -25,6 +27,16 @@ Image square(int w, int h, int x0, int side, std::uint8_t r, std::uint8_t g, std
     return image;
 }
 
+// The distance from pixel (x, row)'s centre to the outline of the square [x0, x0 + side)², by hand.
+OutlineDistance square_outline(int x0, int side) {
+    return [=](int x, int row, double) {
+        double px = x + 0.5, py = row + 0.5, lo = x0, hi = x0 + side;
+        if (px > lo && px < hi && py > lo && py < hi) return std::min({px - lo, hi - px, py - lo, hi - py});
+        double dx = std::max({lo - px, 0.0, px - hi}), dy = std::max({lo - py, 0.0, py - hi});
+        return std::hypot(dx, dy);
+    };
+}
+
 }  // namespace
 
 TEST_CASE("render_error on hand-made images", "[exact]") {
@@ -40,13 +52,25 @@ TEST_CASE("render_error on hand-made images", "[exact]") {
         CHECK(e.silhouette_length == Approx(36.0 * std::numbers::pi / 4.0));
         CHECK(e.silhouette_deviation() == 0.0);
     }
-    SECTION("one row fewer: 10 mismatched pixels, a deviation of 10 over the length") {
+    SECTION("one row fewer: 10 mismatched pixels, a deviation of 10 over the length, at most ½ px") {
         Image render = square(20, 20, 5, 10, 100, 100, 100);
         for (int x = 5; x < 15; ++x) render.pixel(x, 14)[3] = 0;
-        RenderError e = render_error(render, exact);
+        RenderError e = render_error(render, exact, square_outline(5, 10));
         CHECK(e.coverage_mismatch == 10);
         CHECK(e.covered_both == 90);
         CHECK(e.silhouette_deviation() == Approx(10.0 / (36.0 * std::numbers::pi / 4.0)));
+        REQUIRE(e.silhouette_max);
+        CHECK(*e.silhouette_max == 0.5);  // row 14's centres are half a pixel inside the edge y = 15
+        CHECK(meets(e));
+        CHECK_FALSE(render_error(render, exact).silhouette_max);  // nothing to measure it with
+        CHECK_FALSE(meets(render_error(render, exact)));
+    }
+    SECTION("two rows fewer: the farther row is 1.5 px inside") {
+        Image render = square(20, 20, 5, 10, 100, 100, 100);
+        for (int x = 5; x < 15; ++x) render.pixel(x, 14)[3] = render.pixel(x, 13)[3] = 0;
+        RenderError e = render_error(render, exact, square_outline(5, 10));
+        CHECK(e.silhouette_max == 1.5);
+        CHECK_FALSE(meets(e));
     }
     SECTION("colour differences: mean, 99th percentile and max per channel") {
         // 100 pixels × 3 channels = 300 samples: one pixel off by (9, 0, 0), two by (0, 3, 3).
@@ -54,21 +78,21 @@ TEST_CASE("render_error on hand-made images", "[exact]") {
         render.pixel(5, 5)[0] = 109;
         render.pixel(6, 5)[1] = 97, render.pixel(6, 5)[2] = 103;
         render.pixel(7, 5)[1] = 103, render.pixel(7, 5)[2] = 97;
-        RenderError e = render_error(render, exact);
+        RenderError e = render_error(render, exact, square_outline(5, 10));
         CHECK(e.mean == Approx((9.0 + 4 * 3.0) / 300.0));
         CHECK(e.max == 9);
         CHECK(e.p99 == 3);  // 295 samples are 0, 4 are 3: the 297th (99 %) is 3
+        CHECK(e.silhouette_max == 0.0);
         CHECK(meets(e));
     }
     SECTION("the target: both figures must be met") {
         RenderError e;
-        e.silhouette_length = 100.0;
-        e.coverage_mismatch = 50;
+        e.silhouette_max = 0.5;
         e.mean = 1.0;
         CHECK(meets(e));
-        e.coverage_mismatch = 51;
+        e.silhouette_max = 0.51;
         CHECK_FALSE(meets(e));
-        e.coverage_mismatch = 0;
+        e.silhouette_max = 0.0;
         e.mean = 1.01;
         CHECK_FALSE(meets(e));
     }

@@ -49,8 +49,9 @@ TEST_CASE("auto: the GPU image meets the error target against the exact image", 
         Scene scene = default_scene();
         scene.overlays.light_markers = false;
         scene.lighting.shading = rate;
-        RenderError error = render_error(test::headless().render(scene, 320, 320), render_exact(scene, 320, 320));
-        CAPTURE(rate == ShadingRate::vertex, error.silhouette_deviation(), error.mean);
+        RenderError error = render_error(test::headless().render(scene, 320, 320), render_exact(scene, 320, 320),
+                                         exact_outline_distance(scene, 320, 320));
+        CAPTURE(rate == ShadingRate::vertex, error.silhouette_max.value_or(-1.0), error.mean);
         CHECK(meets(error));
     }
 }

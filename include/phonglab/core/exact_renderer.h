@@ -8,6 +8,7 @@
 
 #include "phonglab/core/frame.h"
 #include "phonglab/core/image.h"
+#include "phonglab/core/render_error.h"
 #include "phonglab/core/scene.h"
 
 namespace phonglab {
@@ -47,6 +48,10 @@ std::optional<SurfaceHit> intersect_object(const Ray& ray, const ObjectSettings&
 // The world-space ray through the centre of pixel (x, row), row 0 at the top, limited to the view
 // volume: t = 1 on the near plane, t = far / near on the far plane.
 Ray pixel_ray(const FrameSetup& frame, int width, int height, int x, int row);
+
+// How far pixel centres lie from the exact silhouette, for render_error: rings of 32 rays around the
+// centre, the radius bisected to 1/64 pixel between the floor and 8 pixels (farther reads as 8).
+OutlineDistance exact_outline_distance(const Scene& scene, int width, int height);
 
 // The object only: overlays (light markers, normal lines) are no part of the ground truth, and the
 // tessellation is ignored. RGBA, top row first; alpha 255 where the object is, 0 on the background.

@@ -3,14 +3,24 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <optional>
 
 #include "phonglab/core/image.h"
 
 namespace phonglab {
 
+// The distance, in pixels, from the centre of pixel (x, row) to the exact silhouette when that is
+// more than `floor`; any value ≤ floor otherwise (so a search for the largest can skip most pixels).
+// exact_renderer.h's exact_outline_distance makes one by casting rays.
+using OutlineDistance = std::function<double(int x, int row, double floor)>;
+
 struct RenderError {
     std::size_t coverage_mismatch = 0;  // pixels covered (alpha > 0) in one image only
     double silhouette_length = 0.0;     // the exact silhouette's length in pixels (see render_error)
+    // The largest distance from a mismatched pixel's centre to the exact silhouette: how far the
+    // render's outline strays, seen at pixel centres. Only with an OutlineDistance to ask.
+    std::optional<double> silhouette_max;
     std::size_t covered_both = 0;
     // Per channel (R, G, B each a sample) over the pixels covered in both, in 1/255 units.
     double mean = 0.0;
@@ -24,16 +34,18 @@ struct RenderError {
 
 // `exact`'s silhouette length is π/4 times its covered pixels that have an uncovered 4-neighbour inside
 // the image (the 4-connected boundary measures a curve's L1 length; π/4 is the mean of L2 / L1 over
-// all directions, exact for a disc). Throws std::invalid_argument when the sizes differ.
-RenderError render_error(const Image& render, const Image& exact);
+// all directions, exact for a disc). silhouette_max is set when `outline` is given. Throws
+// std::invalid_argument when the sizes differ.
+RenderError render_error(const Image& render, const Image& exact, const OutlineDistance& outline = nullptr);
 
-// The image-error target of "tessellation": "auto": silhouettes within half a pixel and a colour
-// error under 1/255 on average.
+// The image-error target of "tessellation": "auto": the outline within half a pixel of the true one
+// everywhere, and a colour error under 1/255 on average.
 struct ErrorTarget {
-    double max_silhouette_deviation = 0.5;  // pixels
+    double max_silhouette_deviation = 0.5;  // pixels, the largest (RenderError::silhouette_max)
     double max_mean = 1.0;                  // 1/255 units
 };
 
+// False when silhouette_max was not measured: an unmeasured outline meets no target.
 bool meets(const RenderError& error, const ErrorTarget& target = {});
 
 }  // namespace phonglab
