@@ -55,8 +55,12 @@ struct Setting {
     ShadingRate rate;
 };
 
-const char* model_name(LightingModel model) { return model == LightingModel::phong ? "phong" : "fixed-function"; }
-const char* rate_name(ShadingRate rate) { return rate == ShadingRate::fragment ? "fragment" : "vertex"; }
+const char* model_name(LightingModel model) {
+    return model == LightingModel::phong ? "phong" : "fixed-function";
+}
+const char* rate_name(ShadingRate rate) {
+    return rate == ShadingRate::fragment ? "fragment" : "vertex";
+}
 
 std::string setting_name(const Setting& s) {
     return std::to_string(s.size) + "x" + std::to_string(s.size) + " " + model_name(s.model) + " per " +
@@ -84,13 +88,16 @@ Scene study_scene(const Scene& base, const Setting& setting, int n) {
 }
 
 // Keeps the compiler from dropping a store whose result nobody reads.
-void escape(const void* p) { asm volatile("" : : "g"(p) : "memory"); }
+void escape(const void* p) {
+    asm volatile("" : : "g"(p) : "memory");
+}
 
 class Progress {
 public:
     explicit Progress(int total) : total_(total), terminal_(isatty(STDERR_FILENO) != 0) {}
     void show(const std::string& what) {
-        std::fprintf(stderr, terminal_ ? "\r\033[K[%3d/%3d] %s" : "[%3d/%3d] %s\n", done_, total_, what.c_str());
+        std::fprintf(stderr, terminal_ ? "\r\033[K[%3d/%3d] %s" : "[%3d/%3d] %s\n", done_, total_,
+                     what.c_str());
         std::fflush(stderr);
     }
     void step() { ++done_; }
@@ -123,7 +130,8 @@ struct Variant {
 // Each variant's median frame time, measured in turns of kTurn frames (the first of each turn
 // untimed: it may upload the variant's mesh), so that all of them see the same machine load: on a
 // shared machine the load drifts between settings measured one after the other.
-std::vector<double> frame_ms_in_turns(HeadlessRenderer& gpu, const std::vector<Variant>& variants, const Plan& plan) {
+std::vector<double> frame_ms_in_turns(HeadlessRenderer& gpu, const std::vector<Variant>& variants,
+                                      const Plan& plan) {
     constexpr int kTurn = 5;
     constexpr double kMinTimedMs = 250.0;
     auto draw = [&](const Variant& v) {
@@ -135,7 +143,8 @@ std::vector<double> frame_ms_in_turns(HeadlessRenderer& gpu, const std::vector<V
         draw(v);
         for (int k = 0; k < plan.warmup; ++k) slowest = std::max(slowest, draw(v));
     }
-    int turns = std::max((plan.frames + kTurn - 2) / (kTurn - 1), static_cast<int>(kMinTimedMs / (slowest * (kTurn - 1))));
+    int turns = std::max((plan.frames + kTurn - 2) / (kTurn - 1),
+                         static_cast<int>(kMinTimedMs / (slowest * (kTurn - 1))));
     std::vector<std::vector<double>> ms(variants.size());
     for (int turn = 0; turn < std::min(turns, 400); ++turn)
         for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -152,7 +161,8 @@ std::vector<double> frame_ms_in_turns(HeadlessRenderer& gpu, const std::vector<V
     return medians;
 }
 
-Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, const Image& exact, const Plan& plan) {
+Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, const Image& exact,
+            const Plan& plan) {
     Row row;
     row.setting = setting;
     row.n = scene.object.tessellation;
@@ -165,7 +175,8 @@ Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, c
     row.error = render_error(gpu.render(scene, setting.size, setting.size), exact,  // this frame uploads
                              exact_outline_distance(scene, setting.size, setting.size));
     row.gpu_ms = gpu_frame_ms(gpu, scene, setting.size, setting.size, plan);
-    row.reference_ms = time_ms([&] { escape(render_reference(scene, mesh, setting.size, setting.size).image.rgba.data()); });
+    row.reference_ms =
+        time_ms([&] { escape(render_reference(scene, mesh, setting.size, setting.size).image.rgba.data()); });
     return row;
 }
 
@@ -174,16 +185,17 @@ Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, c
 // sil mean: mismatched pixels over the silhouette's length; sil max: the farthest mismatched pixel
 // centre from the true outline (8 means 8 or more).
 void print_header() {
-    std::printf("%7s %9s %8s %8s %8s %8s %8s %8s %7s %7s %4s %4s %s\n", "N", "triangles", "build ms", "gpu ms",
-                "ref ms", "exact ms", "mismatch", "sil mean", "sil max", "mean", "p99", "max", "target");
+    std::printf("%7s %9s %8s %8s %8s %8s %8s %8s %7s %7s %4s %4s %s\n", "N", "triangles", "build ms",
+                "gpu ms", "ref ms", "exact ms", "mismatch", "sil mean", "sil max", "mean", "p99", "max",
+                "target");
 }
 
 void print_row(const Row& r) {
     std::string n = r.is_auto ? "auto " + std::to_string(r.n) : std::to_string(r.n);
-    std::printf("%7s %9zu %8.2f %8.2f %8.1f %8.1f %8zu %8.3f %7.3f %7.3f %4d %4d %s\n", n.c_str(), r.triangles,
-                r.build_ms, r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch,
-                r.error.silhouette_deviation(), r.error.silhouette_max.value_or(-1.0), r.error.mean, r.error.p99,
-                r.error.max, meets(r.error) ? "meets" : "-");
+    std::printf("%7s %9zu %8.2f %8.2f %8.1f %8.1f %8zu %8.3f %7.3f %7.3f %4d %4d %s\n", n.c_str(),
+                r.triangles, r.build_ms, r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch,
+                r.error.silhouette_deviation(), r.error.silhouette_max.value_or(-1.0), r.error.mean,
+                r.error.p99, r.error.max, meets(r.error) ? "meets" : "-");
 }
 
 std::string csv_of(const std::vector<Row>& rows) {
@@ -191,17 +203,20 @@ std::string csv_of(const std::vector<Row>& rows) {
     out << "size,model,rate,n,auto,triangles,build_ms,gpu_ms,reference_ms,exact_ms,coverage_mismatch,"
            "silhouette_mean_px,mean_error,p99_error,max_error,meets_target,silhouette_max_px\n";
     for (const Row& r : rows)
-        out << r.setting.size << ',' << model_name(r.setting.model) << ',' << rate_name(r.setting.rate) << ',' << r.n
-            << ',' << (r.is_auto ? 1 : 0) << ',' << r.triangles << ',' << r.build_ms << ',' << r.gpu_ms << ','
-            << r.reference_ms << ',' << r.exact_ms << ',' << r.error.coverage_mismatch << ','
-            << r.error.silhouette_deviation() << ',' << r.error.mean << ',' << r.error.p99 << ',' << r.error.max << ','
-            << (meets(r.error) ? 1 : 0) << ',' << r.error.silhouette_max.value_or(-1.0) << '\n';
+        out << r.setting.size << ',' << model_name(r.setting.model) << ',' << rate_name(r.setting.rate) << ','
+            << r.n << ',' << (r.is_auto ? 1 : 0) << ',' << r.triangles << ',' << r.build_ms << ',' << r.gpu_ms
+            << ',' << r.reference_ms << ',' << r.exact_ms << ',' << r.error.coverage_mismatch << ','
+            << r.error.silhouette_deviation() << ',' << r.error.mean << ',' << r.error.p99 << ','
+            << r.error.max << ',' << (meets(r.error) ? 1 : 0) << ',' << r.error.silhouette_max.value_or(-1.0)
+            << '\n';
     return out.str();
 }
 
 // ---- the targets ----
 
-const char* verdict(bool met) { return met ? "met" : "NOT met"; }
+const char* verdict(bool met) {
+    return met ? "met" : "NOT met";
+}
 
 // The auto row against the fastest fixed N of the same setting that meets the error target, the two
 // timed again in turns.
@@ -214,8 +229,9 @@ void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row
         if (same && !r.is_auto && meets(r.error) && (!fastest || r.gpu_ms < fastest->gpu_ms)) fastest = &r;
     }
     std::printf("  auto, %s: N = %d, silhouette within %.3f px, mean %.3f/255: %s the error target",
-                setting_name(automatic.setting).c_str(), automatic.n, automatic.error.silhouette_max.value_or(-1.0),
-                automatic.error.mean, meets(automatic.error) ? "meets" : "does NOT meet");
+                setting_name(automatic.setting).c_str(), automatic.n,
+                automatic.error.silhouette_max.value_or(-1.0), automatic.error.mean,
+                meets(automatic.error) ? "meets" : "does NOT meet");
     if (!fastest) {
         std::printf("; no fixed N measured meets it\n");
         return;
@@ -223,10 +239,14 @@ void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row
     const Setting& s = automatic.setting;
     progress.show(setting_name(s) + ": auto against N = " + std::to_string(fastest->n));
     std::vector<double> ms = frame_ms_in_turns(
-        gpu, {{study_scene(base, s, automatic.n), {}, s.size}, {study_scene(base, s, fastest->n), {}, s.size}}, plan);
+        gpu,
+        {{study_scene(base, s, automatic.n), {}, s.size}, {study_scene(base, s, fastest->n), {}, s.size}},
+        plan);
     double ratio = ms[0] / ms[1];
-    std::printf("; %.2f ms = %.2fx the fastest N that meets it (N = %d, %.2f ms; timed in turns) [target <= 1.1x: %s]\n",
-                ms[0], ratio, fastest->n, ms[1], verdict(meets(automatic.error) && ratio <= 1.1));
+    std::printf(
+        "; %.2f ms = %.2fx the fastest N that meets it (N = %d, %.2f ms; timed in turns) [target <= 1.1x: "
+        "%s]\n",
+        ms[0], ratio, fastest->n, ms[1], verdict(meets(automatic.error) && ratio <= 1.1));
 }
 
 // The default scene's frame with culling off and with a flat colour, against the normal frame, the
@@ -237,18 +257,21 @@ void report_frame_costs(HeadlessRenderer& gpu, const Scene& base, const Plan& pl
         progress.show("culling and flat colour at N = " + std::to_string(n));
         Scene scene = base;
         scene.object.tessellation = n;
-        std::vector<double> ms = frame_ms_in_turns(gpu,
-                                                   {{scene, {}, kSize},
-                                                    {scene, {.cull_back_faces = false, .flat_colour = false}, kSize},
-                                                    {scene, {.cull_back_faces = true, .flat_colour = true}, kSize}},
-                                                   plan);
+        std::vector<double> ms =
+            frame_ms_in_turns(gpu,
+                              {{scene, {}, kSize},
+                               {scene, {.cull_back_faces = false, .flat_colour = false}, kSize},
+                               {scene, {.cull_back_faces = true, .flat_colour = true}, kSize}},
+                              plan);
         double lit = ms[0], unculled = ms[1], flat = ms[2];
         progress.step();
-        std::printf("  culling, the default scene at %dx%d, N = %d: %.2f ms culled, %.2f ms not: %.2f of the time "
-                    "[target <= 0.33: %s]\n",
-                    kSize, kSize, n, lit, unculled, lit / unculled, verdict(lit <= unculled / 3.0));
-        std::printf("  flat colour, same mesh: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]\n", lit, flat,
-                    lit / flat, verdict(lit <= 2.0 * flat));
+        std::printf(
+            "  culling, the default scene at %dx%d, N = %d: %.2f ms culled, %.2f ms not: %.2f of the time "
+            "[target <= 0.33: %s]\n",
+            kSize, kSize, n, lit, unculled, lit / unculled, verdict(lit <= unculled / 3.0));
+        std::printf(
+            "  flat colour, same mesh: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]\n", lit,
+            flat, lit / flat, verdict(lit <= 2.0 * flat));
     }
 }
 
@@ -289,12 +312,13 @@ std::string report_mesh_build(const Plan& plan, Progress& progress) {
     });
     progress.step();
     char line[400];
-    std::snprintf(line, sizeof line,
-                  "  mesh build, N = %d (%zu bytes): fresh memory %.1f ms vs memset %.1f ms = %.2fx; reused memory "
-                  "%.2f ms vs %.2f ms = %.2fx [target <= 2x: %s]\n",
-                  kN, vertex_bytes + index_bytes, fresh_build, fresh_memset, fresh_build / fresh_memset, warm_build,
-                  warm_memset, warm_build / warm_memset,
-                  verdict(fresh_build <= 2.0 * fresh_memset && warm_build <= 2.0 * warm_memset));
+    std::snprintf(
+        line, sizeof line,
+        "  mesh build, N = %d (%zu bytes): fresh memory %.1f ms vs memset %.1f ms = %.2fx; reused memory "
+        "%.2f ms vs %.2f ms = %.2fx [target <= 2x: %s]\n",
+        kN, vertex_bytes + index_bytes, fresh_build, fresh_memset, fresh_build / fresh_memset, warm_build,
+        warm_memset, warm_build / warm_memset,
+        verdict(fresh_build <= 2.0 * fresh_memset && warm_build <= 2.0 * warm_memset));
     return line;
 }
 
@@ -312,8 +336,8 @@ bool plot(const std::filesystem::path& csv, const std::filesystem::path& png, co
         if (!size_words.empty()) size_words += ' ';
         size_words += std::to_string(size);
     }
-    std::fprintf(gnuplot, "csv = '%s'\npng = '%s'\nsizes = '%s'\n%s", csv.c_str(), png.c_str(), size_words.c_str(),
-                 plot_bench_gp_source);
+    std::fprintf(gnuplot, "csv = '%s'\npng = '%s'\nsizes = '%s'\n%s", csv.c_str(), png.c_str(),
+                 size_words.c_str(), plot_bench_gp_source);
     return pclose(gnuplot) == 0;
 }
 
@@ -356,7 +380,8 @@ int bench_command(const BenchOptions& options) {
                     std::string name = setting_name(setting);
                     progress.show(name + ": exact image");
                     Image exact;
-                    double exact_ms = time_ms([&] { exact = render_exact(study_scene(base, setting, 0), size, size); });
+                    double exact_ms =
+                        time_ms([&] { exact = render_exact(study_scene(base, setting, 0), size, size); });
                     exact_times.push_back({size, exact_ms});
                     progress.step();
                     std::printf("\n%s (exact image %.0f ms)\n", name.c_str(), exact_ms);
@@ -379,7 +404,9 @@ int bench_command(const BenchOptions& options) {
                     print_row(rows.back());
                     progress.step();
                 }
-        std::printf("\ntargets (issue 5; error target: silhouette within 0.5 px (sil max) and mean error <= 1/255)\n");
+        std::printf(
+            "\ntargets (issue 5; error target: silhouette within 0.5 px (sil max) and mean error <= "
+            "1/255)\n");
         for (const Row& r : auto_rows) report_auto(gpu, base, rows, r, plan, progress);
         report_frame_costs(gpu, base, plan, progress);
     } catch (const std::exception& failure) {
@@ -390,7 +417,8 @@ int bench_command(const BenchOptions& options) {
     std::fputs(mesh_build.c_str(), stdout);
     for (auto [size, ms] : exact_times)
         if (size == 512) {
-            std::printf("  exact image, 512x512, one core: %.0f ms [target <= 2000 ms: %s]\n", ms, verdict(ms <= 2000.0));
+            std::printf("  exact image, 512x512, one core: %.0f ms [target <= 2000 ms: %s]\n", ms,
+                        verdict(ms <= 2000.0));
             break;
         }
     progress.finish();
@@ -404,9 +432,10 @@ int bench_command(const BenchOptions& options) {
     if (plot(csv, png, plan.sizes))
         std::printf("plot: %s\n", png.c_str());
     else
-        std::printf("no plot: gnuplot (Debian: gnuplot-nox) failed or is missing; by hand: gnuplot -e \"csv='%s'; "
-                    "png='%s'\" scripts/plot_bench.gp\n",
-                    csv.c_str(), png.c_str());
+        std::printf(
+            "no plot: gnuplot (Debian: gnuplot-nox) failed or is missing; by hand: gnuplot -e \"csv='%s'; "
+            "png='%s'\" scripts/plot_bench.gp\n",
+            csv.c_str(), png.c_str());
     return kExitOk;
 }
 

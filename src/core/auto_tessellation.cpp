@@ -6,10 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "phonglab/core/egg.h"
@@ -62,7 +63,11 @@ Meridian meridian_at(double u) {
     double d2g = 320.0 * (2.0 * t + s * s);     // g″
     double length = std::hypot(p.df, p.dg);
     double normal_r = p.dg / length, normal_y = p.df / length;
-    return {-p.f, p.g, normal_r, normal_y, std::abs(-d2f * normal_r + d2g * normal_y),
+    return {-p.f,
+            p.g,
+            normal_r,
+            normal_y,
+            std::abs(-d2f * normal_r + d2g * normal_y),
             kPi * kPi * -p.f * normal_r};
 }
 
@@ -93,7 +98,8 @@ double silhouette_deviation_at_unit_n(const Scene& scene, int width, int height)
             double spread = std::acos(cosine);
             consider(m, azimuth + spread);
             consider(m, azimuth - spread);
-        } else if (k > 0 && !(std::abs(previous_cosine) <= 1.0) && (cosine > 0.0) != (previous_cosine > 0.0)) {
+        } else if (k > 0 && !(std::abs(previous_cosine) <= 1.0) &&
+                   (cosine > 0.0) != (previous_cosine > 0.0)) {
             // Jumped over [−1, 1] between two rows (the eye near the axis): the silhouette is a whole
             // circle of latitude there; any four points stand for it.
             for (double phi : {0.0, 0.5 * kPi, kPi, 1.5 * kPi}) consider(m, phi);
@@ -119,7 +125,8 @@ public:
     }
 
     SurfacePoint point(double u, double v) const {
-        glm::dvec3 normal = scene_.object.normals == NormalMode::fixed ? egg_normal_fixed(u, v) : egg_normal_raw(u, v);
+        glm::dvec3 normal =
+            scene_.object.normals == NormalMode::fixed ? egg_normal_fixed(u, v) : egg_normal_raw(u, v);
         return {view_.eye_space(egg_point(u, v)), normal_matrix_ * normal};
     }
 
@@ -183,7 +190,8 @@ public:
     // Mean |mesh − exact| over the cell per channel, in 1/255 units: the edge midpoints of its two
     // triangles (exact for a quadratic error), the shared diagonal's midpoint counted for both.
     double error() const {
-        constexpr double nodes[5][3] = {{0.5, 0.0, 1.0}, {1.0, 0.5, 1.0}, {0.5, 1.0, 1.0}, {0.0, 0.5, 1.0}, {0.5, 0.5, 2.0}};
+        constexpr double nodes[5][3] = {
+            {0.5, 0.0, 1.0}, {1.0, 0.5, 1.0}, {0.5, 1.0, 1.0}, {0.0, 0.5, 1.0}, {0.5, 0.5, 2.0}};
         double total = 0.0;
         for (const auto& node : nodes) total += node[2] * error_at(node[0], node[1]);
         return total / 6.0;
@@ -236,7 +244,8 @@ constexpr int kShadingCells = 24;  // per side of the (u, v) square
 constexpr double kShadingMargin = 0.9;
 
 int even_at_least(double n) {
-    double clamped = std::clamp(n, static_cast<double>(kMinTessellation), static_cast<double>(kMaxTessellation));
+    double clamped =
+        std::clamp(n, static_cast<double>(kMinTessellation), static_cast<double>(kMaxTessellation));
     int whole = static_cast<int>(std::ceil(clamped));
     return std::min(whole + whole % 2, kMaxTessellation);
 }
@@ -282,12 +291,14 @@ double predicted_shading_error(const Scene& scene, int n, int width, int height)
     return total_weight > 0.0 ? weighted_error / total_weight : 0.0;
 }
 
-TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height, const ErrorTarget& target) {
+TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height,
+                                           const ErrorTarget& target) {
     TessellationEstimate estimate;
     double deviation_at_one = silhouette_deviation_at_unit_n(scene, width, height);
     estimate.silhouette_n = even_at_least(std::sqrt(deviation_at_one / target.max_silhouette_deviation));
-    estimate.shading_n = smallest_even(
-        [&](int n) { return predicted_shading_error(scene, n, width, height) <= kShadingMargin * target.max_mean; });
+    estimate.shading_n = smallest_even([&](int n) {
+        return predicted_shading_error(scene, n, width, height) <= kShadingMargin * target.max_mean;
+    });
     estimate.n = std::max(estimate.silhouette_n, estimate.shading_n);
     return estimate;
 }

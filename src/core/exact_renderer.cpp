@@ -173,8 +173,9 @@ bool ring_on_one_side(const PixelRays& rays, const ObjectSettings& object, doubl
     constexpr int kRays = 32;
     for (int k = 0; k < kRays; ++k) {
         double angle = 2.0 * std::numbers::pi * k / kRays;
-        bool hit = intersect_object(rays.through_window(wx + r * std::cos(angle), wy + r * std::sin(angle)), object)
-                       .has_value();
+        bool hit =
+            intersect_object(rays.through_window(wx + r * std::cos(angle), wy + r * std::sin(angle)), object)
+                .has_value();
         if (hit != inside) return false;
     }
     return true;
@@ -184,8 +185,8 @@ bool ring_on_one_side(const PixelRays& rays, const ObjectSettings& object, doubl
 
 OutlineDistance exact_outline_distance(const Scene& scene, int width, int height) {
     constexpr double kFarthest = 8.0, kResolution = 1.0 / 64.0;
-    return [rays = PixelRays(frame_setup(scene, width, height), width, height), object = scene.object, height](
-               int x, int row, double floor) {
+    return [rays = PixelRays(frame_setup(scene, width, height), width, height), object = scene.object,
+            height](int x, int row, double floor) {
         double wx = x + 0.5, wy = height - row - 0.5;
         bool inside = intersect_object(rays.through_window(wx, wy), object).has_value();
         if (floor >= kFarthest || !ring_on_one_side(rays, object, wx, wy, floor, inside)) return floor;
@@ -214,7 +215,8 @@ glm::dvec3 egg_implicit_gradient(glm::dvec3 p) {
     // r² = 2025·(1 − 4w)·w²·(1 − w)² and dw/dy = 1 / (320w): the w of dr²/dw cancels, so
     // dr²/dy = (2025 / 160)·(1 − w)·((1 − 4w)(1 − 2w) − 2w(1 − w)) is finite at both poles.
     ProfileAtHeight h = profile_at(p.y);
-    double dr2_dy = 2025.0 / 160.0 * (1.0 - h.w) * (h.one_minus_4w * (1.0 - 2.0 * h.w) - 2.0 * h.w * (1.0 - h.w));
+    double dr2_dy =
+        2025.0 / 160.0 * (1.0 - h.w) * (h.one_minus_4w * (1.0 - 2.0 * h.w) - 2.0 * h.w * (1.0 - h.w));
     return {2.0 * p.x, -dr2_dy, 2.0 * p.z};
 }
 
@@ -251,7 +253,8 @@ std::optional<SurfaceHit> intersect_sphere(const Ray& ray, double radius) {
 }
 
 std::optional<SurfaceHit> intersect_object(const Ray& ray, const ObjectSettings& object) {
-    return object.shape == Shape::sphere ? intersect_sphere(ray, object.radius) : intersect_egg(ray, object.normals);
+    return object.shape == Shape::sphere ? intersect_sphere(ray, object.radius)
+                                         : intersect_egg(ray, object.normals);
 }
 
 Ray pixel_ray(const FrameSetup& frame, int width, int height, int x, int row) {
@@ -273,7 +276,9 @@ Image render_exact(const Scene& scene, int width, int height) {
                 continue;
             }
             glm::dvec3 position(frame.view * glm::dvec4(hit->position, 1.0));
-            write_pixel(pixel, shade(scene.material, frame.lights, scene.lighting.model, position, normal_matrix * hit->normal),
+            write_pixel(pixel,
+                        shade(scene.material, frame.lights, scene.lighting.model, position,
+                              normal_matrix * hit->normal),
                         255);
         }
     }

@@ -13,13 +13,16 @@
 namespace phonglab {
 namespace {
 
-bool covered(const Image& image, int x, int y) { return image.pixel(x, y)[3] > 0; }
+bool covered(const Image& image, int x, int y) {
+    return image.pixel(x, y)[3] > 0;
+}
 
 bool on_boundary(const Image& image, int x, int y) {
     constexpr int offsets[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
     for (const auto& o : offsets) {
         int nx = x + o[0], ny = y + o[1];
-        if (nx >= 0 && ny >= 0 && nx < image.width && ny < image.height && !covered(image, nx, ny)) return true;
+        if (nx >= 0 && ny >= 0 && nx < image.width && ny < image.height && !covered(image, nx, ny))
+            return true;
     }
     return false;
 }
@@ -41,8 +44,9 @@ double RenderError::silhouette_deviation() const {
 
 RenderError render_error(const Image& render, const Image& exact, const OutlineDistance& outline) {
     if (render.width != exact.width || render.height != exact.height)
-        throw std::invalid_argument("render_error: the images differ in size (" + std::to_string(render.width) + "x" +
-                                    std::to_string(render.height) + " and " + std::to_string(exact.width) + "x" +
+        throw std::invalid_argument("render_error: the images differ in size (" +
+                                    std::to_string(render.width) + "x" + std::to_string(render.height) +
+                                    " and " + std::to_string(exact.width) + "x" +
                                     std::to_string(exact.height) + ")");
     RenderError error;
     std::array<std::size_t, 256> histogram{};
@@ -53,8 +57,9 @@ RenderError render_error(const Image& render, const Image& exact, const OutlineD
             if (in_exact && on_boundary(exact, x, y)) ++boundary;
             if (in_render != in_exact) {
                 ++error.coverage_mismatch;
-                if (outline) error.silhouette_max = std::max(error.silhouette_max.value_or(0.0),
-                                                             outline(x, y, error.silhouette_max.value_or(0.0)));
+                if (outline)
+                    error.silhouette_max = std::max(error.silhouette_max.value_or(0.0),
+                                                    outline(x, y, error.silhouette_max.value_or(0.0)));
             }
             if (!in_render || !in_exact) continue;
             ++error.covered_both;

@@ -45,7 +45,8 @@ std::string error_of(const std::string& json) {
 double profile_sagitta(int n) {
     double largest = 0.0;
     for (int i = 0; 2 * i < n; ++i) {
-        EggProfile a = egg_profile(static_cast<double>(i) / n), b = egg_profile(static_cast<double>(i + 1) / n);
+        EggProfile a = egg_profile(static_cast<double>(i) / n),
+                   b = egg_profile(static_cast<double>(i + 1) / n);
         double dx = b.f - a.f, dy = b.g - a.g, length = std::hypot(dx, dy);
         for (int k = 1; k < 200; ++k) {
             EggProfile p = egg_profile((i + k / 200.0) / n);
@@ -68,14 +69,15 @@ TEST_CASE("\"auto\" in the scene file: read, written back, the default scene's s
     CHECK(scene_to_json(fixed).find("\"tessellation\": 96") != std::string::npos);
     CHECK(parse_scene(scene_to_json(fixed), "again") == fixed);
     // 0 is how the Scene spells "auto", never how a file does; other strings are refused.
-    CHECK(error_of(R"({"object": {"tessellation": 0}})") == "scene.json: /object/tessellation: 0 is outside [2, 2048]");
+    CHECK(error_of(R"({"object": {"tessellation": 0}})") ==
+          "scene.json: /object/tessellation: 0 is outside [2, 2048]");
     CHECK(error_of(R"({"object": {"tessellation": "Auto"}})") ==
           "scene.json: /object/tessellation: \"Auto\" is not an integer or \"auto\"");
     CHECK(error_of(R"({"object": {"tessellation": null}})") ==
           "scene.json: /object/tessellation: null is not an integer or \"auto\"");
 }
 
-TEST_CASE("a mesh needs a resolved N; the sphere and a fixed N pass through as they are", "[auto]") {
+TEST_CASE("a mesh needs a resolved N, and the sphere and a fixed N pass through as they are", "[auto]") {
     Scene scene = plain_scene();
     CHECK_THROWS_AS(build_object_mesh(scene.object), std::invalid_argument);
     ObjectSettings resolved = resolved_object(scene, 256, 256);
@@ -118,12 +120,15 @@ TEST_CASE("the shading prediction falls as 1/N^2, and Gouraud's is the larger", 
     for (int n : {32, 64}) {
         double fragment = predicted_shading_error(plain_scene(20.0, ShadingRate::fragment), n, 512, 512);
         double vertex = predicted_shading_error(plain_scene(20.0, ShadingRate::vertex), n, 512, 512);
-        double fragment_finer = predicted_shading_error(plain_scene(20.0, ShadingRate::fragment), 2 * n, 512, 512);
-        double vertex_finer = predicted_shading_error(plain_scene(20.0, ShadingRate::vertex), 2 * n, 512, 512);
+        double fragment_finer =
+            predicted_shading_error(plain_scene(20.0, ShadingRate::fragment), 2 * n, 512, 512);
+        double vertex_finer =
+            predicted_shading_error(plain_scene(20.0, ShadingRate::vertex), 2 * n, 512, 512);
         CAPTURE(n, fragment, vertex, fragment_finer, vertex_finer);
         CHECK(fragment_finer == Approx(fragment / 4.0).epsilon(0.25));  // second order, sampled: within 25 %
         CHECK(vertex_finer == Approx(vertex / 4.0).epsilon(0.25));
-        CHECK(vertex > 2.0 * fragment);  // the colour's curvature is the highlight's, the normal's is the egg's
+        CHECK(vertex >
+              2.0 * fragment);  // the colour's curvature is the highlight's, the normal's is the egg's
     }
     // No light, nothing to shade wrongly (the phong model has no global ambient).
     Scene dark = plain_scene();
@@ -140,8 +145,10 @@ TEST_CASE("the estimate is the smallest even N each prediction allows", "[auto]"
         CHECK(e.n == std::max(e.silhouette_n, e.shading_n));
         CHECK(e.silhouette_n % 2 == 0);
         CHECK(e.shading_n % 2 == 0);
-        CHECK(predicted_silhouette_deviation(scene, e.silhouette_n, 512, 512) <= target.max_silhouette_deviation);
-        CHECK(predicted_silhouette_deviation(scene, e.silhouette_n - 2, 512, 512) > target.max_silhouette_deviation);
+        CHECK(predicted_silhouette_deviation(scene, e.silhouette_n, 512, 512) <=
+              target.max_silhouette_deviation);
+        CHECK(predicted_silhouette_deviation(scene, e.silhouette_n - 2, 512, 512) >
+              target.max_silhouette_deviation);
         CHECK(predicted_shading_error(scene, e.shading_n, 512, 512) <= 0.9 * target.max_mean);
         CHECK(predicted_shading_error(scene, e.shading_n - 2, 512, 512) > 0.9 * target.max_mean);
     }
@@ -160,9 +167,11 @@ TEST_CASE("auto N meets its target: the default scene, a close-up and a far-away
             Scene scene = plain_scene(cases[c].eye_z, rate);
             int n = resolved_object(scene, size, size).tessellation;
             n_of[c][rate == ShadingRate::vertex] = n;
-            RenderError error = render_error(render_reference(scene, size, size).image, render_exact(scene, size, size),
-                                             exact_outline_distance(scene, size, size));
-            CAPTURE(cases[c].name, rate == ShadingRate::vertex, n, error.silhouette_max.value_or(-1.0), error.mean);
+            RenderError error =
+                render_error(render_reference(scene, size, size).image, render_exact(scene, size, size),
+                             exact_outline_distance(scene, size, size));
+            CAPTURE(cases[c].name, rate == ShadingRate::vertex, n, error.silhouette_max.value_or(-1.0),
+                    error.mean);
             CHECK(meets(error));
         }
     }

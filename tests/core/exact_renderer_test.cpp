@@ -21,7 +21,9 @@ using namespace phonglab;
 
 namespace {
 
-std::uint8_t unorm8(double c) { return static_cast<std::uint8_t>(std::nearbyint(std::clamp(c, 0.0, 1.0) * 255.0)); }
+std::uint8_t unorm8(double c) {
+    return static_cast<std::uint8_t>(std::nearbyint(std::clamp(c, 0.0, 1.0) * 255.0));
+}
 
 // The default camera (0, 0, 20) looking down −z; an odd size puts pixel (50, 50)'s centre on the axis.
 constexpr int kSize = 101, kCentre = 50;
@@ -62,12 +64,14 @@ TEST_CASE("the egg's radius and u at a height match the parametric egg", "[exact
     CHECK(egg_radius_at(-5.0) == 0.0);
     CHECK(egg_radius_at(5.0) == 0.0);
     double w = 1.0 / std::sqrt(32.0);
-    CHECK(egg_radius_at(0.0) == Approx(45.0 * w * (1.0 - w) * std::sqrt(1.0 - 1.0 / std::sqrt(2.0))).epsilon(1e-14));
+    CHECK(egg_radius_at(0.0) ==
+          Approx(45.0 * w * (1.0 - w) * std::sqrt(1.0 - 1.0 / std::sqrt(2.0))).epsilon(1e-14));
     // The bound the ray-caster clips with holds everywhere.
     for (int k = 0; k <= 10000; ++k) CHECK(egg_radius_at(-5.0 + k * 1e-3) < kEggBoundingRadius);
 }
 
-TEST_CASE("the centre pixel hits the egg where the hand computation says, with that normal and colour", "[exact]") {
+TEST_CASE("the centre pixel hits the egg where the hand computation says, with that normal and colour",
+          "[exact]") {
     Scene scene = plain_scene();
     // On the axis x = y = 0 the ray meets the egg at the equator y = 0 on its near side: z = r(0),
     // u = 1 − u₀ (z > 0 is the half u > ½) with u₀(1 − u₀) = w = 1/√32, v = ½.
@@ -104,13 +108,16 @@ TEST_CASE("raw normals: the hit carries the seed's raw normal, inward on the hal
     Scene scene = plain_scene();
     scene.object.normals = NormalMode::raw;
     FrameSetup frame = frame_setup(scene, kSize, kSize);
-    std::optional<SurfaceHit> fixed = intersect_egg(pixel_ray(frame, kSize, kSize, kCentre, kCentre), NormalMode::fixed);
-    std::optional<SurfaceHit> raw = intersect_egg(pixel_ray(frame, kSize, kSize, kCentre, kCentre), NormalMode::raw);
+    std::optional<SurfaceHit> fixed =
+        intersect_egg(pixel_ray(frame, kSize, kSize, kCentre, kCentre), NormalMode::fixed);
+    std::optional<SurfaceHit> raw =
+        intersect_egg(pixel_ray(frame, kSize, kSize, kCentre, kCentre), NormalMode::raw);
     REQUIRE(fixed);
     REQUIRE(raw);
     CHECK(glm::distance(raw->normal, -fixed->normal) < 1e-13);
     CHECK(glm::distance(raw->normal, egg_normal_raw(raw->u, raw->v)) == 0.0);
-    check_pixel_is_shade(scene, render_exact(scene, kSize, kSize), kCentre, kCentre, raw->position, raw->normal);
+    check_pixel_is_shade(scene, render_exact(scene, kSize, kSize), kCentre, kCentre, raw->position,
+                         raw->normal);
 }
 
 TEST_CASE("an off-axis pixel hits the sphere where the quadratic says", "[exact]") {
@@ -150,7 +157,8 @@ TEST_CASE("the parametric normal equals the implicit surface's gradient", "[exac
     // surface, and the hit's normal is the gradient's.
     for (int k = 0; k < 500; ++k) {
         glm::dvec3 aim = egg_point(unit(random), unit(random));
-        glm::dvec3 from = aim + 30.0 * glm::normalize(glm::dvec3(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5));
+        glm::dvec3 from = aim + 30.0 * glm::normalize(glm::dvec3(unit(random) - 0.5, unit(random) - 0.5,
+                                                                 unit(random) - 0.5));
         Ray ray{from, aim - from, 0.0, 2.0};
         std::optional<SurfaceHit> hit = intersect_egg(ray, NormalMode::fixed);
         CAPTURE(from, aim);
@@ -183,7 +191,8 @@ TEST_CASE("rays that miss, start inside or end before the egg see the background
         for (std::size_t i = 3; i < beyond.rgba.size(); i += 4) REQUIRE(beyond.rgba[i] == 0);
     }
     SECTION("a ray along the axis from below meets the bottom pole, whose normal is straight down") {
-        std::optional<SurfaceHit> hit = intersect_egg({{0.0, -20.0, 0.0}, {0.0, 1.0, 0.0}, 0.0, 100.0}, NormalMode::fixed);
+        std::optional<SurfaceHit> hit =
+            intersect_egg({{0.0, -20.0, 0.0}, {0.0, 1.0, 0.0}, 0.0, 100.0}, NormalMode::fixed);
         REQUIRE(hit);
         CHECK(hit->position == glm::dvec3(0.0, -5.0, 0.0));
         CHECK(glm::distance(hit->normal, glm::dvec3(0.0, -1.0, 0.0)) < 1e-12);
@@ -201,7 +210,8 @@ TEST_CASE("the exact image ignores the tessellation and draws no overlays", "[ex
     CHECK_THROWS_AS(render_exact(scene, 0, 10), std::invalid_argument);
 }
 
-TEST_CASE("exact_outline_distance: a far sphere's outline is a circle of the radius worked out by hand", "[exact]") {
+TEST_CASE("exact_outline_distance: a far sphere's outline is a circle of the radius worked out by hand",
+          "[exact]") {
     Scene scene = plain_scene();
     scene.object.shape = Shape::sphere;
     scene.object.radius = 3.0;

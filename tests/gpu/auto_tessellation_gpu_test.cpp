@@ -18,10 +18,12 @@ TEST_CASE("auto: the GPU draws the N the reference resolves, and the images matc
             scene.lighting.shading = rate;
             Image gpu = test::headless().render(scene, w, h);
             CAPTURE(rate == ShadingRate::vertex, w, h);
-            CHECK(test::headless().renderer().drawn_tessellation() == resolved_object(scene, w, h).tessellation);
-            test::MatchResult result = test::check_against("auto-" + std::to_string(w) + "x" + std::to_string(h) +
-                                                               (rate == ShadingRate::vertex ? "-vertex" : "-fragment"),
-                                                           gpu, render_reference(scene, w, h).image);
+            CHECK(test::headless().renderer().drawn_tessellation() ==
+                  resolved_object(scene, w, h).tessellation);
+            test::MatchResult result =
+                test::check_against("auto-" + std::to_string(w) + "x" + std::to_string(h) +
+                                        (rate == ShadingRate::vertex ? "-vertex" : "-fragment"),
+                                    gpu, render_reference(scene, w, h).image);
             INFO(result.report);
             CHECK(result.comparison.matches());
         }
@@ -49,8 +51,9 @@ TEST_CASE("auto: the GPU image meets the error target against the exact image", 
         Scene scene = default_scene();
         scene.overlays.light_markers = false;
         scene.lighting.shading = rate;
-        RenderError error = render_error(test::headless().render(scene, 320, 320), render_exact(scene, 320, 320),
-                                         exact_outline_distance(scene, 320, 320));
+        RenderError error =
+            render_error(test::headless().render(scene, 320, 320), render_exact(scene, 320, 320),
+                         exact_outline_distance(scene, 320, 320));
         CAPTURE(rate == ShadingRate::vertex, error.silhouette_max.value_or(-1.0), error.mean);
         CHECK(meets(error));
     }
@@ -65,7 +68,8 @@ TEST_CASE("draw options: no culling draws the same image, a flat colour draws on
 
     renderer.set_draw_options({.cull_back_faces = false, .flat_colour = false});
     Image unculled = test::headless().render(scene, 200, 200);
-    test::MatchResult result = test::check_against("unculled", unculled, culled);  // the egg is closed and convex
+    test::MatchResult result =
+        test::check_against("unculled", unculled, culled);  // the egg is closed and convex
     INFO(result.report);
     CHECK(result.comparison.matches());
 

@@ -20,14 +20,16 @@ double predicted_silhouette_deviation(const Scene& scene, int n, int width, int 
 double predicted_shading_error(const Scene& scene, int n, int width, int height);
 
 struct TessellationEstimate {
-    int silhouette_n = 0;  // smallest even N with predicted_silhouette_deviation ≤ target.max_silhouette_deviation
-    int shading_n = 0;     // smallest even N with predicted_shading_error ≤ 0.9 · target.max_mean
-    int n = 0;             // the larger of the two, within [kMinTessellation, kMaxTessellation]
+    int silhouette_n =
+        0;  // smallest even N with predicted_silhouette_deviation ≤ target.max_silhouette_deviation
+    int shading_n = 0;  // smallest even N with predicted_shading_error ≤ 0.9 · target.max_mean
+    int n = 0;          // the larger of the two, within [kMinTessellation, kMaxTessellation]
 };
 
 // For the egg. The silhouette bound holds everywhere, so the measured mean deviation (RenderError's)
 // comes out below it; the shading prediction keeps a 10 % margin for its own sampling error.
-TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height, const ErrorTarget& target = {});
+TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height,
+                                           const ErrorTarget& target = {});
 
 // The scene's object with "auto" replaced by estimate_tessellation's N for this target size; any
 // other object is returned as it is. build_object_mesh takes what this returns.

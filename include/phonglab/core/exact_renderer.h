@@ -19,8 +19,8 @@ namespace phonglab {
 inline constexpr double kEggHalfHeight = 5.0;
 inline constexpr double kEggBoundingRadius = 3.64;  // above max r(y) = 3.633229…, at y ≈ −1.153
 
-double egg_radius_at(double y);          // r(y) for y ∈ [−5, 5], 0 at both poles
-double egg_u_at(double y);               // the u ∈ [0, ½] with g(u) = y
+double egg_radius_at(double y);                  // r(y) for y ∈ [−5, 5], 0 at both poles
+double egg_u_at(double y);                       // the u ∈ [0, ½] with g(u) = y
 glm::dvec3 egg_implicit_gradient(glm::dvec3 p);  // ∇(x² + z² − r(y)²): outward, finite at the poles too
 
 // Points t ∈ [t_min, t_max] along origin + t·direction.
@@ -35,8 +35,8 @@ struct Ray {
 struct SurfaceHit {
     double t = 0.0;
     glm::dvec3 position{0.0};
-    glm::dvec3 normal{0.0};  // what the mesh's vertices carry there: fixed, raw (maybe zero) or the sphere's
-    double u = 0.0, v = 0.0; // the egg's parameters of the point (u ≤ ½ where z ≤ 0, as X(u, v) puts it)
+    glm::dvec3 normal{0.0};   // what the mesh's vertices carry there: fixed, raw (maybe zero) or the sphere's
+    double u = 0.0, v = 0.0;  // the egg's parameters of the point (u ≤ ½ where z ≤ 0, as X(u, v) puts it)
 };
 
 // The first point of the ray inside [t_min, t_max] where it enters the solid; none where it misses,
