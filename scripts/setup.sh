@@ -8,6 +8,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   clang libclang-rt-14-dev llvm
   xvfb xauth xdotool
+  gnuplot-nox
 )
 
 missing=()

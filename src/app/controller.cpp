@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
 
 namespace phonglab::app {
@@ -99,9 +100,13 @@ void scale_tessellation(Update& u, double factor) {
     if (object.shape == Shape::sphere)
         return say(u, "tessellation: the sphere keeps its " + std::to_string(object.slices) + " slices and " +
                           std::to_string(object.stacks) + " stacks; [ and ] change the egg");
-    object.tessellation =
-        std::clamp(static_cast<int>(object.tessellation * factor), kMinTessellation, kMaxTessellation);
-    say(u, "tessellation: " + std::to_string(object.tessellation));
+    // "auto" becomes the N it resolves to for this window, then a fixed N (R goes back to the scene's).
+    bool was_auto = object.tessellation == kAutoTessellation;
+    int n = was_auto ? resolved_object(u.state.scene, u.state.window_width, u.state.window_height).tessellation
+                     : object.tessellation;
+    object.tessellation = std::clamp(static_cast<int>(n * factor), kMinTessellation, kMaxTessellation);
+    say(u, "tessellation: " + std::to_string(object.tessellation) +
+               (was_auto ? " (was auto: " + std::to_string(n) + ")" : ""));
 }
 
 void toggle_markers(Update& u) {
@@ -242,7 +247,10 @@ Update handle_event(ViewerState state, const Event& event) {
             if constexpr (std::is_same_v<E, ButtonEvent>) on_button(u, e);
             if constexpr (std::is_same_v<E, CursorEvent>) on_cursor(u, e);
             if constexpr (std::is_same_v<E, ScrollEvent>) on_scroll(u, e);
-            if constexpr (std::is_same_v<E, ResizeEvent>) u.state.window_width = e.width;
+            if constexpr (std::is_same_v<E, ResizeEvent>) {
+                u.state.window_width = e.width;
+                u.state.window_height = e.height;
+            }
         },
         event);
     return u;
@@ -294,7 +302,10 @@ std::string help_text(const ViewerState& s) {
     const Scene& scene = s.scene;
     std::string text = light_table(s);
     text += std::string("object ") + (scene.object.shape == Shape::egg ? "egg" : "sphere") +
-            "  tessellation " + std::to_string(scene.object.tessellation) + "  normals " +
+            "  tessellation " +
+            (scene.object.tessellation == kAutoTessellation ? std::string("auto")
+                                                             : std::to_string(scene.object.tessellation)) +
+            "  normals " +
             (scene.object.normals == NormalMode::fixed ? "fixed" : "raw") + "\nshading " +
             (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") + "  model " +
             (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") + "\n\n";

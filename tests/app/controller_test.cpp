@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "phonglab/app/controller.h"
+#include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
 
 namespace phonglab::app {
@@ -270,6 +271,7 @@ TEST_CASE("M switches the lighting model, and refuses fixed-function above shini
 
 TEST_CASE("the bracket keys halve and double the tessellation within its limits", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
+    s.scene.object.tessellation = 64;
     Update u = press(s, Key::left_bracket);
     CHECK(u.state.scene.object.tessellation == 32);
     CHECK(only_line(u) == "tessellation: 32");
@@ -431,6 +433,17 @@ TEST_CASE("the title and the help show the selection and the values", "[controll
         INFO(key);
         CHECK(help.find(key) != std::string::npos);
     }
+}
+
+TEST_CASE("the bracket keys turn auto tessellation into the N it resolves to, halved or doubled", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    REQUIRE(s.scene.object.tessellation == kAutoTessellation);
+    int resolved = resolved_object(s.scene, 800, 800).tessellation;
+    Update u = press(s, Key::right_bracket);
+    CHECK(u.state.scene.object.tessellation == 2 * resolved);
+    CHECK(only_line(u) == "tessellation: " + std::to_string(2 * resolved) + " (was auto: " +
+                              std::to_string(resolved) + ")");
+    CHECK(press(u.state, Key::r).state.scene.object.tessellation == kAutoTessellation);  // reset: auto again
 }
 
 }  // namespace phonglab::app

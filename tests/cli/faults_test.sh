@@ -164,7 +164,7 @@ bad_input() {
   new_case "a size that is not WxH"
   refused 2 "phonglab render: --size 10: expected WxH, each in [1, 16384]" "$phonglab" render --size 10 -o out.png
   new_case "an unknown backend"
-  refused 2 "--backend: vulkan not in {gl,reference}" "$phonglab" render --backend vulkan -o out.png
+  refused 2 "--backend: vulkan not in {gl,reference,exact}" "$phonglab" render --backend vulkan -o out.png
   new_case "compare: a missing image"
   refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
     "$phonglab" compare missing.png missing.png
@@ -199,7 +199,7 @@ gl_faults() {
     fail "Mesa dumped no vertex shader into MESA_SHADER_DUMP_PATH"
   else
     for f in "${dumped[@]}"; do printf '#version 330 core\nvoid main() { gl_Position = undefined_thing; }\n' >"$f"; done
-    refused 1 "phonglab render: cannot compile the vertex shader of 'object, per fragment':" \
+    refused 1 "phonglab render: cannot compile the vertex shader of 'object, per fragment, phong, 2 lights':" \
       env MESA_SHADER_READ_PATH="$shaders" "$phonglab" render --size 64x64 -o out.png
     case "$err" in *"undefined_thing' undeclared"*) ;; *) fail "the compiler's log is not printed: $err" ;; esac
   fi

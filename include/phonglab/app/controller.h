@@ -61,6 +61,7 @@ struct ViewerState {
     glm::dvec2 cursor{0.0};  // where the drag last was
     bool help = false;
     int window_width = 800;
+    int window_height = 800;  // with the width, what "auto" tessellation resolves for
 };
 
 struct Update {
