@@ -70,7 +70,7 @@ TEST_CASE("tessellation auto in the scene file: read, written back, the default 
     CHECK(parse_scene(scene_to_json(fixed), "again") == fixed);
     // 0 is how the Scene spells "auto", never how a file does; other strings are refused.
     CHECK(error_of(R"({"object": {"tessellation": 0}})") ==
-          "scene.json: /object/tessellation: 0 is outside [2, 2048]");
+          "scene.json: /object/tessellation: 0 is outside [2, 2048] (the memory cap: the mesh is about 200 MB at 2048)");
     CHECK(error_of(R"({"object": {"tessellation": "Auto"}})") ==
           "scene.json: /object/tessellation: \"Auto\" is not an integer or \"auto\"");
     CHECK(error_of(R"({"object": {"tessellation": null}})") ==
