@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "quarter_turns.h"
+
 namespace phonglab {
 
 EggProfile egg_profile(double u) {
@@ -28,17 +30,9 @@ CosSinPi cos_sin_pi(double v) {
     // Reduce to the nearest multiple of ½ first, so that v = ½, 1, … give exact 0 and ±1.
     double half_turns = std::round(2.0 * v);
     double rest = (v - 0.5 * half_turns) * std::numbers::pi;
-    double c = std::cos(rest), s = std::sin(rest);
-    switch (static_cast<long long>(std::fmod(half_turns, 4.0) + 4.0) % 4) {
-        case 0:
-            return {c, s};
-        case 1:
-            return {-s, c};
-        case 2:
-            return {-c, -s};
-        default:
-            return {s, -c};
-    }
+    auto [c, s] = add_quarter_turns(std::cos(rest), std::sin(rest),
+                                    static_cast<long long>(std::fmod(half_turns, 4.0)));
+    return {c, s};
 }
 
 glm::dvec3 egg_point(double u, double v) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "quarter_turns.h"
+
 namespace phonglab {
 
 CosSinDeg cos_sin_deg(double degrees) {
@@ -13,17 +15,8 @@ CosSinDeg cos_sin_deg(double degrees) {
     if (std::isnan(wrapped)) return {wrapped, wrapped};  // ±∞ or NaN: casting it to int would be undefined
     double quarter_turns = std::round(wrapped / 90.0);   // −2 … 2
     double rest = (wrapped - 90.0 * quarter_turns) * (std::numbers::pi / 180.0);
-    double c = std::cos(rest), s = std::sin(rest);
-    switch ((static_cast<int>(quarter_turns) + 4) % 4) {
-        case 0:
-            return {c, s};
-        case 1:
-            return {-s, c};
-        case 2:
-            return {-c, -s};
-        default:
-            return {s, -c};
-    }
+    auto [c, s] = add_quarter_turns(std::cos(rest), std::sin(rest), static_cast<long long>(quarter_turns));
+    return {c, s};
 }
 
 double wrap_degrees(double degrees) {
