@@ -16,6 +16,7 @@
 #include "test_files.h"
 
 using namespace phonglab;
+using phonglab::test::error_of;
 using phonglab::test::FileSizeLimit;
 using phonglab::test::read_bytes;
 using phonglab::test::TempDir;
@@ -34,15 +35,6 @@ struct StringMaker<Scene> {
 namespace {
 
 const std::filesystem::path kScenesDir = PHONGLAB_SCENES_DIR;
-
-std::string error_of(const std::string& json_text) {
-    try {
-        parse_scene(json_text, "scene.json");
-    } catch (const SceneError& error) {
-        return error.what();
-    }
-    return "(no error)";
-}
 
 // ---- Random valid scenes, every double with a full 53-bit mantissa ----
 

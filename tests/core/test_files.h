@@ -1,5 +1,5 @@
-// File helpers for the tests: a fresh directory per test, whole-file reads and writes, and a way to
-// make a write fail even for root (who ignores permissions): a file size limit.
+// File helpers for the tests: a fresh directory per test, whole-file reads and writes, a way to
+// make a write fail even for root (who ignores permissions): a file size limit; and a scene text's error.
 #pragma once
 
 #include <atomic>
@@ -13,6 +13,8 @@
 
 #include <sys/resource.h>
 #include <unistd.h>
+
+#include "phonglab/core/scene_json.h"
 
 namespace phonglab::test {
 
@@ -46,6 +48,16 @@ public:
 private:
     std::filesystem::path path_;
 };
+
+// parse_scene's message for `json_text` read as "scene.json", or "(no error)".
+inline std::string error_of(const std::string& json_text) {
+    try {
+        parse_scene(json_text, "scene.json");
+    } catch (const SceneError& error) {
+        return error.what();
+    }
+    return "(no error)";
+}
 
 inline std::string read_bytes(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -1,34 +1,20 @@
 // The fuzzer's corpus replayed in the ordinary suite (every seed and every finding keeps the fuzzer's
 // property), and each finding spelled out with the message it now gets.
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include <catch2/catch.hpp>
 
 #include "phonglab/core/scene_json.h"
+#include "../core/test_files.h"
 #include "scene_round_trip.h"
 
 using namespace phonglab;
+using phonglab::test::error_of;
 
 namespace {
 
 const std::filesystem::path kCorpusDir = PHONGLAB_FUZZ_CORPUS_DIR;
-
-std::string file_bytes(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string error_of(const std::string& json_text) {
-    try {
-        parse_scene(json_text, "scene.json");
-    } catch (const SceneError& error) {
-        return error.what();
-    }
-    return "(no error)";
-}
 
 }  // namespace
 
@@ -36,7 +22,7 @@ TEST_CASE("every file of the fuzz corpus keeps the fuzzer's property", "[fuzz]")
     int files = 0, findings = 0;
     for (const auto& entry : std::filesystem::directory_iterator(kCorpusDir)) {
         INFO(entry.path());
-        CHECK(fuzz::scene_round_trip_problem(file_bytes(entry.path())) == "");
+        CHECK(fuzz::scene_round_trip_problem(test::read_bytes(entry.path())) == "");
         ++files;
         findings += entry.path().filename().string().starts_with("finding-");
     }
