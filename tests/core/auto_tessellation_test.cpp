@@ -18,8 +18,10 @@
 #include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/render_error.h"
 #include "phonglab/core/scene_json.h"
+#include "test_files.h"
 
 using namespace phonglab;
+using phonglab::test::error_of;
 
 namespace {
 
@@ -29,15 +31,6 @@ Scene plain_scene(double eye_z = 20.0, ShadingRate rate = ShadingRate::fragment)
     scene.camera.eye = {0.0, 0.0, eye_z};
     scene.lighting.shading = rate;
     return scene;
-}
-
-std::string error_of(const std::string& json) {
-    try {
-        parse_scene(json, "scene.json");
-    } catch (const SceneError& error) {
-        return error.what();
-    }
-    return "";
 }
 
 // The largest distance between the profile curve and its chords for rows u = i/n, found by sampling
