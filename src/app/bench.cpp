@@ -1,6 +1,6 @@
 // phonglab bench: for each size, lighting model, shading rate and N, the mesh build, the GPU frame
 // (OSMesa), the CPU reference and the exact image, timed, and the render's error against the exact
-// one; then the auto N, culling on and off, lit against flat, mesh build against memset.
+// one; then the auto N, what the parts of a frame cost against the issue's plain renderer, mesh build against memset.
 #include "bench.h"
 
 #include <malloc.h>  // mallopt: glibc, to say where the mesh's blocks come from (bench/mesh_build_bench.cpp)
@@ -249,29 +249,81 @@ void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row
         ms[0], ratio, fastest->n, ms[1], verdict(meets(automatic.error) && ratio <= 1.1));
 }
 
-// The default scene's frame with culling off and with a flat colour, against the normal frame, the
-// three timed in turns.
-void report_frame_costs(HeadlessRenderer& gpu, const Scene& base, const Plan& plan, Progress& progress) {
-    constexpr int kSize = 800;  // `phonglab render`'s default size, the issue's figures' size
-    for (int n : {64, 256}) {
-        progress.show("culling and flat colour at N = " + std::to_string(n));
+// What the parts of the default scene's frame cost: the frame, then the same frame with one thing
+// the scene does not need put back, the issue's plain renderer (all of them), and both flat. All
+// timed in turns, so that each ratio is measured under one machine load.
+struct FramePart {
+    const char* name;
+    gl::DrawOptions options;
+};
+
+struct FrameParts {
+    std::vector<int> tessellations;
+    std::vector<std::vector<double>> ms;  // [tessellation][part], the parts in the order of frame_parts()
+};
+
+constexpr int kFramePartsSize = 800;  // `phonglab render`'s default size, the issue's figures' size
+
+std::vector<FramePart> frame_parts() {
+    const gl::DrawOptions plain = gl::DrawOptions::plain();
+    gl::DrawOptions plain_flat = plain;
+    plain_flat.flat_colour = true;
+    return {
+        {"phonglab's frame", {}},
+        {"  + back faces drawn (no culling)", {.cull_back_faces = false}},
+        {"  + one program for every scene", {.one_program = true}},
+        {"  + unindexed (one buffer of corners)", {.indexed = false}},
+        {"  + the mesh uploaded every frame", {.upload_every_frame = true}},
+        {"the plain renderer (all three of: no culling, one program, unindexed)", plain},
+        {"phonglab's frame, flat colour", {.flat_colour = true}},
+        {"the plain renderer, flat colour", plain_flat},
+    };
+}
+
+FrameParts measure_frame_parts(HeadlessRenderer& gpu, const Scene& base, const Plan& plan, Progress& progress) {
+    FrameParts result{{64, 256}, {}};
+    for (int n : result.tessellations) {
+        progress.show("frame parts at N = " + std::to_string(n));
         Scene scene = base;
         scene.object.tessellation = n;
-        std::vector<double> ms =
-            frame_ms_in_turns(gpu,
-                              {{scene, {}, kSize},
-                               {scene, {.cull_back_faces = false, .flat_colour = false}, kSize},
-                               {scene, {.cull_back_faces = true, .flat_colour = true}, kSize}},
-                              plan);
-        double lit = ms[0], unculled = ms[1], flat = ms[2];
+        std::vector<Variant> variants;
+        for (const FramePart& part : frame_parts()) variants.push_back({scene, part.options, kFramePartsSize});
+        result.ms.push_back(frame_ms_in_turns(gpu, variants, plan));
         progress.step();
+    }
+    return result;
+}
+
+void print_frame_parts(const FrameParts& measured) {
+    const std::vector<FramePart> parts = frame_parts();
+    const std::vector<int>& tessellations = measured.tessellations;
+    const std::vector<std::vector<double>>& ms = measured.ms;
+    constexpr int kSize = kFramePartsSize;
+    std::printf("\nframe parts, the default scene at %dx%d (medians; ratio to phonglab's frame)\n", kSize, kSize);
+    std::printf("%-72s", "");
+    for (int n : tessellations) std::printf("   N = %-4d ratio", n);
+    std::printf("\n");
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+        std::printf("%-72s", parts[p].name);
+        for (std::size_t t = 0; t < tessellations.size(); ++t)
+            std::printf(" %7.2f ms %5.2f", ms[t][p], ms[t][p] / ms[t][0]);
+        std::printf("\n");
+    }
+}
+
+void report_frame_targets(const FrameParts& measured) {
+    for (std::size_t t = 0; t < measured.tessellations.size(); ++t) {
+        const std::vector<double>& m = measured.ms[t];
+        double frame = m[0], unculled = m[1], plain_ms = m[5], flat = m[6], plain_flat_ms = m[7];
+        int n = measured.tessellations[t];
         std::printf(
-            "  culling, the default scene at %dx%d, N = %d: %.2f ms culled, %.2f ms not: %.2f of the time "
-            "[target <= 0.33: %s]\n",
-            kSize, kSize, n, lit, unculled, lit / unculled, verdict(lit <= unculled / 3.0));
+            "  culling, N = %d: %.2f ms against the plain renderer's %.2f ms: %.2f of the time [target <= 0.33: "
+            "%s]; culling alone: %.2f of the frame with back faces drawn (README: why not a third)\n",
+            n, frame, plain_ms, frame / plain_ms, verdict(frame <= plain_ms / 3.0), frame / unculled);
         std::printf(
-            "  flat colour, same mesh: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]\n", lit,
-            flat, lit / flat, verdict(lit <= 2.0 * flat));
+            "  flat colour, N = %d: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]; the plain "
+            "renderer: %.2fx\n",
+            n, frame, flat, frame / flat, verdict(frame <= 2.0 * flat), plain_ms / plain_flat_ms);
     }
 }
 
@@ -404,11 +456,13 @@ int bench_command(const BenchOptions& options) {
                     print_row(rows.back());
                     progress.step();
                 }
+        const FrameParts parts = measure_frame_parts(gpu, base, plan, progress);
+        print_frame_parts(parts);
         std::printf(
             "\ntargets (issue 5; error target: silhouette within 0.5 px (sil max) and mean error <= "
             "1/255)\n");
         for (const Row& r : auto_rows) report_auto(gpu, base, rows, r, plan, progress);
-        report_frame_costs(gpu, base, plan, progress);
+        report_frame_targets(parts);
     } catch (const std::exception& failure) {
         progress.finish();
         std::cerr << "phonglab bench: " << failure.what() << "\n";

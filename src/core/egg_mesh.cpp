@@ -72,22 +72,33 @@ struct IndexWriter {
     }
 };
 
+// What sets a row pair's triangles apart: the half it lies in and the pole rows it touches.
+struct RowPairKind {
+    bool bridge;          // odd n: the pair straddling u = ½, filled by write_bridge
+    bool lower;           // below u = ½
+    bool starts_on_pole;  // row i is a pole (u = 0, or u = ½ for even n)
+    bool ends_on_pole;    // row i + 1 is
+    bool operator==(const RowPairKind&) const = default;
+};
+
+RowPairKind row_pair_kind(int i, int n) {
+    return {2 * i + 1 == n, 2 * (i + 1) <= n, i == 0 || 2 * i == n, i + 1 == n || 2 * (i + 1) == n};
+}
+
 // Quad a = (i, j), b = (i+1, j), c = (i+1, j+1), d = (i, j+1). X_u × X_v points outward below u = ½
 // and inward above it, so the two halves take opposite vertex orders; a triangle with two vertices
 // on a pole row (all one point) is left out.
 void write_row_pair(int i, int n, IndexWriter& w) {
     const std::uint32_t row = static_cast<std::uint32_t>(n + 1);
-    const bool lower = 2 * (i + 1) <= n;
-    const bool starts_on_pole = i == 0 || 2 * i == n;
-    const bool ends_on_pole = i + 1 == n || 2 * (i + 1) == n;
+    const RowPairKind kind = row_pair_kind(i, n);
     for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(n); ++j) {
         std::uint32_t a = i * row + j, b = a + row, c = b + 1, d = a + 1;
-        if (lower) {
-            if (!ends_on_pole) w.triangle(a, b, c);
-            if (!starts_on_pole) w.triangle(a, c, d);
+        if (kind.lower) {
+            if (!kind.ends_on_pole) w.triangle(a, b, c);
+            if (!kind.starts_on_pole) w.triangle(a, c, d);
         } else {
-            if (!ends_on_pole) w.triangle(a, c, b);
-            if (!starts_on_pole) w.triangle(a, d, c);
+            if (!kind.ends_on_pole) w.triangle(a, c, b);
+            if (!kind.starts_on_pole) w.triangle(a, d, c);
         }
     }
 }
@@ -106,13 +117,25 @@ void write_bridge(int i, int n, IndexWriter& w) {
     }
 }
 
+// Row pairs of one kind have the same triangles one grid row apart, so each after the first is its
+// predecessor plus n + 1: a loop the compiler vectorises, where writing triangle by triangle is a
+// scalar store per index. All but at most six of the n row pairs are such copies.
 void write_indices(int n, std::uint32_t* out) {
     IndexWriter w{out};
+    const std::uint32_t row = static_cast<std::uint32_t>(n + 1);
+    const std::uint32_t* previous = out;
     for (int i = 0; i < n; ++i) {
-        if (2 * i + 1 == n)
+        std::uint32_t* start = w.out;
+        if (i > 0 && row_pair_kind(i, n) == row_pair_kind(i - 1, n)) {
+            const std::size_t length = static_cast<std::size_t>(start - previous);
+            for (std::size_t k = 0; k < length; ++k) start[k] = previous[k] + row;
+            w.out += length;
+        } else if (row_pair_kind(i, n).bridge) {
             write_bridge(i, n, w);
-        else
+        } else {
             write_row_pair(i, n, w);
+        }
+        previous = start;
     }
     assert(w.out == out + 3 * triangle_count(n));
 }

@@ -65,26 +65,34 @@ struct ObjectProgram {
 // One program per shading rate, lighting model and number of lights: llvmpipe runs both sides of a
 // branch under a mask and gathers from a uniform array indexed by a variable, so a program built for
 // one model and a fixed count (the loop unrolled, the array indexed by constants) leaves out what
-// the scene does not need instead of paying for it on every fragment.
+// the scene does not need instead of paying for it on every fragment. The generic program per rate
+// (DrawOptions::one_program) is what a renderer with one shader for every scene pays.
 struct ProgramKey {
     ShadingRate rate;
     LightingModel model;
     int lights;  // 0 … kMaxLights
+    bool generic = false;  // model and light count uniforms read at run time; `model` and `lights` unused
 
     std::size_t index() const {
-        return ((rate == ShadingRate::vertex ? 2u : 0u) + (model == LightingModel::phong ? 0u : 1u)) *
-                   (kMaxLights + 1) + static_cast<std::size_t>(lights);
+        std::size_t by_rate = rate == ShadingRate::vertex ? 1u : 0u;
+        if (generic) return 4 * (kMaxLights + 1) + by_rate;
+        return (2 * by_rate + (model == LightingModel::phong ? 0u : 1u)) * (kMaxLights + 1) +
+               static_cast<std::size_t>(lights);
     }
 };
-constexpr std::size_t kObjectPrograms = 4 * (kMaxLights + 1);
+constexpr std::size_t kObjectPrograms = 4 * (kMaxLights + 1) + 2;
 
 GLuint link_object_program(const ProgramKey& key) {
     bool per_vertex = key.rate == ShadingRate::vertex, phong = key.model == LightingModel::phong;
-    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0"),
-                                        std::string("ONLY_LIGHTING_MODEL ") + (phong ? "0" : "1"),
-                                        "LIGHT_COUNT " + std::to_string(key.lights)};
-    std::string name = std::string("object, per ") + (per_vertex ? "vertex, " : "fragment, ") +
-                       (phong ? "phong, " : "fixed-function, ") + std::to_string(key.lights) + " lights";
+    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0")};
+    std::string name = std::string("object, per ") + (per_vertex ? "vertex, " : "fragment, ");
+    if (key.generic) {
+        name += "any model, any number of lights";
+    } else {
+        defines.push_back(std::string("ONLY_LIGHTING_MODEL ") + (phong ? "0" : "1"));
+        defines.push_back("LIGHT_COUNT " + std::to_string(key.lights));
+        name += (phong ? "phong, " : "fixed-function, ") + std::to_string(key.lights) + " lights";
+    }
     return link_program(name.c_str(), shader_source(defines, {lighting_glsl_source, object_vert_source}),
                         shader_source(defines, {lighting_glsl_source, object_frag_source}));
 }
@@ -108,6 +116,15 @@ struct GpuBuffers {
     }
 };
 
+void set_vertex_layout() {
+    glEnableVertexAttribArray(kPositionLocation);
+    glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(kNormalLocation);
+    glVertexAttribPointer(kNormalLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, normal)));
+}
+
 void upload_mesh(GpuBuffers& buffers, const Mesh& mesh) {
     glBindVertexArray(buffers.vao);
     glBindBuffer(GL_ARRAY_BUFFER, buffers.vbo);
@@ -116,13 +133,21 @@ void upload_mesh(GpuBuffers& buffers, const Mesh& mesh) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers.ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                  mesh.indices.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(kPositionLocation);
-    glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<void*>(offsetof(Vertex, position)));
-    glEnableVertexAttribArray(kNormalLocation);
-    glVertexAttribPointer(kNormalLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<void*>(offsetof(Vertex, normal)));
+    set_vertex_layout();
     buffers.count = static_cast<GLsizei>(mesh.indices.size());
+}
+
+// The mesh as its triangles' corners, three vertices per triangle and no index buffer.
+void upload_corners(GpuBuffers& buffers, const Mesh& mesh) {
+    std::vector<Vertex> corners;
+    corners.reserve(mesh.indices.size());
+    for (std::uint32_t index : mesh.indices) corners.push_back(mesh.vertices[index]);
+    glBindVertexArray(buffers.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(corners.size() * sizeof(Vertex)), corners.data(),
+                 GL_STATIC_DRAW);
+    set_vertex_layout();
+    buffers.count = static_cast<GLsizei>(corners.size());
 }
 
 void upload_lines(GpuBuffers& buffers, const std::vector<glm::vec3>& points) {
@@ -143,7 +168,8 @@ struct Renderer::State {
     GLint line_mvp = -1, line_colour = -1;
 
     GpuBuffers object, normal_lines, marker;
-    bool has_mesh = false;
+    GpuBuffers object_corners;  // the object unindexed (DrawOptions::indexed false), filled when first drawn
+    bool has_mesh = false, has_corners = false;
     TessellationResolver resolver;
     ObjectSettings uploaded_object;  // resolved: never "auto"
     DrawOptions options;
@@ -160,6 +186,7 @@ struct Renderer::State {
         line_mvp = uniform_location(line_program, "model_view_projection");
         line_colour = uniform_location(line_program, "colour");
         object.create();
+        object_corners.create();
         normal_lines.create();
         marker.create();
         upload_lines(marker, wire_sphere_lines(kMarkerRadius, kMarkerSlices, kMarkerStacks));
@@ -167,6 +194,7 @@ struct Renderer::State {
     ~State() {
         marker.destroy();
         normal_lines.destroy();
+        object_corners.destroy();
         object.destroy();
         glDeleteProgram(line_program);
         for (const std::optional<ObjectProgram>& program : object_programs)
@@ -179,15 +207,24 @@ struct Renderer::State {
         return *program;
     }
 
-    // Rebuilds and uploads only what the scene changed since the last frame.
+    // Rebuilds and uploads only what the scene changed since the last frame (and, with
+    // upload_every_frame, sends the object's mesh again, as a renderer without buffers on the GPU does).
     void update_meshes(const Scene& scene, int width, int height) {
         const ObjectSettings& resolved = resolver.resolve(scene, width, height);
         bool mesh_changed = !has_mesh || !same_mesh(uploaded_object, resolved);
         if (mesh_changed) {
             mesh = build_object_mesh(resolved);
-            upload_mesh(object, mesh);
             uploaded_object = resolved;
             has_mesh = true;
+            has_corners = false;
+        }
+        if (mesh_changed || (options.upload_every_frame && options.indexed)) {
+            upload_mesh(object, mesh);
+            ++uploads;
+        }
+        if (!options.indexed && (!has_corners || options.upload_every_frame)) {
+            upload_corners(object_corners, mesh);
+            has_corners = true;
             ++uploads;
         }
         if (scene.overlays.normals && (mesh_changed || uploaded_normal_length != scene.overlays.normal_length)) {
@@ -213,14 +250,20 @@ struct Renderer::State {
 
     void draw_object_triangles() {
         if (options.cull_back_faces) glEnable(GL_CULL_FACE);  // the meshes are wound counter-clockwise seen from outside
-        glBindVertexArray(object.vao);
-        glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
+        if (options.indexed) {
+            glBindVertexArray(object.vao);
+            glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
+        } else {
+            glBindVertexArray(object_corners.vao);
+            glDrawArrays(GL_TRIANGLES, 0, object_corners.count);
+        }
         glDisable(GL_CULL_FACE);
     }
 
     void draw_object(const Scene& scene, const FrameSetup& frame) {
         if (options.flat_colour) return draw_object_flat(scene, frame);
-        ProgramKey key{scene.lighting.shading, scene.lighting.model.model, static_cast<int>(frame.lights.size())};
+        ProgramKey key{scene.lighting.shading, scene.lighting.model.model, static_cast<int>(frame.lights.size()),
+                       options.one_program};
         const ObjectProgram& program = object_program(key);
         const ObjectUniforms& u = program.uniforms;
         glUseProgram(program.id);

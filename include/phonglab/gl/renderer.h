@@ -21,12 +21,19 @@ public:
 };
 
 // How a frame is drawn, for measuring what its parts cost (phonglab bench); the defaults are what
-// every other frame uses.
+// every other frame uses. Every choice but flat_colour draws the same image.
 struct DrawOptions {
-    bool cull_back_faces = true;  // false: back faces rasterised too, as a renderer without culling does
-    bool flat_colour = false;     // true: the object in its material's diffuse colour, unlit (the floor
-                                  // a lit frame is measured against)
+    bool cull_back_faces = true;      // false: back faces rasterised too, as a renderer without culling does
+    bool flat_colour = false;         // true: the object in its material's diffuse colour, unlit (the floor
+                                      // a lit frame is measured against)
+    bool indexed = true;              // false: one vertex buffer of the triangles' corners, glDrawArrays
+    bool one_program = false;         // true: one program for every scene, the lighting model chosen and
+                                      // the lights looped over at run time
+    bool upload_every_frame = false;  // true: the object's mesh sent again before every frame
     bool operator==(const DrawOptions&) const = default;
+
+    // The "plain VBO renderer": one unindexed buffer, one program, no culling.
+    static DrawOptions plain() { return {.cull_back_faces = false, .indexed = false, .one_program = true}; }
 };
 
 class Renderer {
