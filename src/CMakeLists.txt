@@ -3,6 +3,7 @@
 add_library(phonglab_core STATIC
   core/egg.cpp
   core/egg_mesh.cpp
+  core/triangle_clusters.cpp
   core/sphere.cpp
   core/lines.cpp
   core/orbit.cpp

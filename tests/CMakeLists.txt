@@ -20,7 +20,8 @@ add_executable(phonglab_core_tests
   fuzz/scene_corpus_test.cpp
   core/exact_renderer_test.cpp
   core/render_error_test.cpp
-  core/auto_tessellation_test.cpp)
+  core/auto_tessellation_test.cpp
+  core/triangle_clusters_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
@@ -35,7 +36,8 @@ add_executable(phonglab_gpu_tests
   gpu/gpu_matches_reference_test.cpp
   gpu/renderer_test.cpp
   gpu/no_lights_test.cpp
-  gpu/auto_tessellation_gpu_test.cpp)
+  gpu/auto_tessellation_gpu_test.cpp
+  gpu/draw_options_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")

@@ -270,6 +270,7 @@ std::vector<FramePart> frame_parts() {
     plain_flat.flat_colour = true;
     return {
         {"phonglab's frame", {}},
+        {"  - cluster culling (GL's back-face test alone)", {.cull_clusters = false}},
         {"  + back faces drawn (no culling)", {.cull_back_faces = false}},
         {"  + one program for every scene", {.one_program = true}},
         {"  + unindexed (one buffer of corners)", {.indexed = false}},
@@ -314,11 +315,11 @@ void print_frame_parts(const FrameParts& measured) {
 void report_frame_targets(const FrameParts& measured) {
     for (std::size_t t = 0; t < measured.tessellations.size(); ++t) {
         const std::vector<double>& m = measured.ms[t];
-        double frame = m[0], unculled = m[1], plain_ms = m[5], flat = m[6], plain_flat_ms = m[7];
+        double frame = m[0], unculled = m[2], plain_ms = m[6], flat = m[7], plain_flat_ms = m[8];
         int n = measured.tessellations[t];
         std::printf(
             "  culling, N = %d: %.2f ms against the plain renderer's %.2f ms: %.2f of the time [target <= 0.33: "
-            "%s]; culling alone: %.2f of the frame with back faces drawn (README: why not a third)\n",
+            "%s]; culling alone: %.2f of the same frame with back faces drawn (README: why not a third)\n",
             n, frame, plain_ms, frame / plain_ms, verdict(frame <= plain_ms / 3.0), frame / unculled);
         std::printf(
             "  flat colour, N = %d: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]; the plain "

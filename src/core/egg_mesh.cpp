@@ -1,4 +1,5 @@
 // The egg as an indexed triangle mesh: an (n+1)² grid in (u, v), evaluated once per row and column.
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -85,13 +86,18 @@ RowPairKind row_pair_kind(int i, int n) {
     return {2 * i + 1 == n, 2 * (i + 1) <= n, i == 0 || 2 * i == n, i + 1 == n || 2 * (i + 1) == n};
 }
 
+// Columns [first, end) of a row pair or of the bridge.
+struct Columns {
+    std::uint32_t first, end;
+};
+
 // Quad a = (i, j), b = (i+1, j), c = (i+1, j+1), d = (i, j+1). X_u × X_v points outward below u = ½
 // and inward above it, so the two halves take opposite vertex orders; a triangle with two vertices
 // on a pole row (all one point) is left out.
-void write_row_pair(int i, int n, IndexWriter& w) {
+void write_row_pair(int i, int n, Columns columns, IndexWriter& w) {
     const std::uint32_t row = static_cast<std::uint32_t>(n + 1);
     const RowPairKind kind = row_pair_kind(i, n);
-    for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(n); ++j) {
+    for (std::uint32_t j = columns.first; j < columns.end; ++j) {
         std::uint32_t a = i * row + j, b = a + row, c = b + 1, d = a + 1;
         if (kind.lower) {
             if (!kind.ends_on_pole) w.triangle(a, b, c);
@@ -107,35 +113,42 @@ void write_row_pair(int i, int n, IndexWriter& w) {
 // opposite signs), so their grid quads would be bowties through the axis. Instead fill the flat cap:
 // P_j = (i, j) and Q_j = (i+1, n−j) are mirror images across z = 0, and the strips P_j P_{j+1} Q_{j+1}
 // Q_j tile the regular 2n-gon, counter-clockwise seen from above. P_0 = Q_0 and P_n = Q_n (the seam).
-void write_bridge(int i, int n, IndexWriter& w) {
+void write_bridge(int i, int n, Columns columns, IndexWriter& w) {
     const std::uint32_t row = static_cast<std::uint32_t>(n + 1), last = static_cast<std::uint32_t>(n);
     auto p = [&](std::uint32_t j) { return i * row + j; };
     auto q = [&](std::uint32_t j) { return (i + 1) * row + (last - j); };
-    for (std::uint32_t j = 0; j < last; ++j) {
+    for (std::uint32_t j = columns.first; j < columns.end; ++j) {
         if (j != 0) w.triangle(p(j), q(j), q(j + 1));
         if (j + 1 != last) w.triangle(p(j), q(j + 1), p(j + 1));
     }
 }
 
-// Row pairs of one kind have the same triangles one grid row apart, so each after the first is its
-// predecessor plus n + 1: a loop the compiler vectorises, where writing triangle by triangle is a
-// scalar store per index. All but at most six of the n row pairs are such copies.
+// Column block by column block (kEggColumnBlocks of them, as wide as n allows), each from the bottom
+// pole to the top: so a run of consecutive triangles is a patch of the surface with nearly one
+// normal, which triangle_clusters() can skip as a whole when it faces away from the eye.
+// Within a block, row pairs of one kind have the same triangles one grid row apart, so each after
+// the first is its predecessor plus n + 1: a loop the compiler vectorises, where writing triangle
+// by triangle is a scalar store per index. All but at most six of the n row pairs are such copies.
 void write_indices(int n, std::uint32_t* out) {
     IndexWriter w{out};
-    const std::uint32_t row = static_cast<std::uint32_t>(n + 1);
-    const std::uint32_t* previous = out;
-    for (int i = 0; i < n; ++i) {
-        std::uint32_t* start = w.out;
-        if (i > 0 && row_pair_kind(i, n) == row_pair_kind(i - 1, n)) {
-            const std::size_t length = static_cast<std::size_t>(start - previous);
-            for (std::size_t k = 0; k < length; ++k) start[k] = previous[k] + row;
-            w.out += length;
-        } else if (row_pair_kind(i, n).bridge) {
-            write_bridge(i, n, w);
-        } else {
-            write_row_pair(i, n, w);
+    const std::uint32_t row = static_cast<std::uint32_t>(n + 1), columns = static_cast<std::uint32_t>(n);
+    const std::uint32_t width = (columns + kEggColumnBlocks - 1) / kEggColumnBlocks;
+    for (std::uint32_t first = 0; first < columns; first += width) {
+        const Columns block{first, std::min(first + width, columns)};
+        const std::uint32_t* previous = w.out;
+        for (int i = 0; i < n; ++i) {
+            std::uint32_t* start = w.out;
+            if (i > 0 && row_pair_kind(i, n) == row_pair_kind(i - 1, n)) {
+                const std::size_t length = static_cast<std::size_t>(start - previous);
+                for (std::size_t k = 0; k < length; ++k) start[k] = previous[k] + row;
+                w.out += length;
+            } else if (row_pair_kind(i, n).bridge) {
+                write_bridge(i, n, block, w);
+            } else {
+                write_row_pair(i, n, block, w);
+            }
+            previous = start;
         }
-        previous = start;
     }
     assert(w.out == out + 3 * triangle_count(n));
 }

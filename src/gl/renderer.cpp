@@ -12,6 +12,7 @@
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
+#include "phonglab/core/triangle_clusters.h"
 #include "shader_program.h"
 #include "shaders/lighting_glsl.h"
 #include "shaders/line_frag.h"
@@ -137,11 +138,22 @@ void upload_mesh(GpuBuffers& buffers, const Mesh& mesh) {
     buffers.count = static_cast<GLsizei>(mesh.indices.size());
 }
 
-// The mesh as its triangles' corners, three vertices per triangle and no index buffer.
+// The mesh as its triangles' corners, three vertices per triangle and no index buffer, in the order
+// of their first vertex: for the egg, row by row around the axis, as a plain loop over the grid (the
+// lab's) emits them, not phonglab's patch order. Without culling the order decides how many back
+// faces are shaded before the front faces hide them, so the plain renderer keeps the plain order.
 void upload_corners(GpuBuffers& buffers, const Mesh& mesh) {
+    std::vector<std::size_t> triangles(mesh.triangle_count());
+    for (std::size_t t = 0; t < triangles.size(); ++t) triangles[t] = t;
+    auto first_vertex = [&](std::size_t t) {
+        return std::min({mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]});
+    };
+    std::stable_sort(triangles.begin(), triangles.end(),
+                     [&](std::size_t a, std::size_t b) { return first_vertex(a) < first_vertex(b); });
     std::vector<Vertex> corners;
     corners.reserve(mesh.indices.size());
-    for (std::uint32_t index : mesh.indices) corners.push_back(mesh.vertices[index]);
+    for (std::size_t t : triangles)
+        for (int k = 0; k < 3; ++k) corners.push_back(mesh.vertices[mesh.indices[3 * t + k]]);
     glBindVertexArray(buffers.vao);
     glBindBuffer(GL_ARRAY_BUFFER, buffers.vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(corners.size() * sizeof(Vertex)), corners.data(),
@@ -168,6 +180,7 @@ struct Renderer::State {
     GLint line_mvp = -1, line_colour = -1;
 
     GpuBuffers object, normal_lines, marker;
+    std::vector<TriangleCluster> clusters;  // of the uploaded object's index buffer
     GpuBuffers object_corners;  // the object unindexed (DrawOptions::indexed false), filled when first drawn
     bool has_mesh = false, has_corners = false;
     TessellationResolver resolver;
@@ -176,6 +189,7 @@ struct Renderer::State {
     double uploaded_normal_length = -1.0;
     Mesh mesh;  // kept for rebuilding the normal lines when only their length changes
     std::size_t uploads = 0;
+    std::size_t sent_indices = 0;  // the object's indices (or corners) sent in the last frame
 
     State() {
         // The default scene's programs now, so a broken shader fails here and not mid-frame.
@@ -214,6 +228,7 @@ struct Renderer::State {
         bool mesh_changed = !has_mesh || !same_mesh(uploaded_object, resolved);
         if (mesh_changed) {
             mesh = build_object_mesh(resolved);
+            clusters = triangle_clusters(mesh, cluster_size(mesh));
             uploaded_object = resolved;
             has_mesh = true;
             has_corners = false;
@@ -245,17 +260,47 @@ struct Renderer::State {
         glUseProgram(line_program);
         glUniformMatrix4fv(line_mvp, 1, GL_FALSE, glm::value_ptr(glm::mat4(frame.projection * frame.view)));
         set_vec3(line_colour, scene.material.diffuse);
-        draw_object_triangles();
+        draw_object_triangles(scene);
     }
 
-    void draw_object_triangles() {
-        if (options.cull_back_faces) glEnable(GL_CULL_FACE);  // the meshes are wound counter-clockwise seen from outside
-        if (options.indexed) {
-            glBindVertexArray(object.vao);
-            glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
-        } else {
+    // Up to kClusters runs of at least kMinTriangles: small patches cull close to what GL's own test
+    // would (at N = 256, 43 % of the indices are sent, against 36 % front-facing), while testing them
+    // all stays near 0.1 ms a frame.
+    static std::size_t cluster_size(const Mesh& mesh) {
+        constexpr std::size_t kClusters = 1024, kMinTriangles = 32;
+        return std::max((mesh.triangle_count() + kClusters - 1) / kClusters, kMinTriangles);
+    }
+
+    void draw_object_triangles(const Scene& scene) {
+        if (!options.indexed) {
+            if (options.cull_back_faces) glEnable(GL_CULL_FACE);
             glBindVertexArray(object_corners.vao);
             glDrawArrays(GL_TRIANGLES, 0, object_corners.count);
+            glDisable(GL_CULL_FACE);
+            sent_indices = static_cast<std::size_t>(object_corners.count);
+            return;
+        }
+        glBindVertexArray(object.vao);
+        sent_indices = static_cast<std::size_t>(object.count);
+        if (!options.cull_back_faces) {
+            glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
+            return;
+        }
+        glEnable(GL_CULL_FACE);  // the meshes are wound counter-clockwise seen from outside
+        if (options.cull_clusters) {
+            std::vector<IndexRange> ranges = front_ranges(clusters, scene.camera.eye);  // the model matrix is the identity
+            std::vector<GLsizei> counts;
+            std::vector<const void*> offsets;
+            for (const IndexRange& range : ranges) {
+                counts.push_back(static_cast<GLsizei>(range.index_count));
+                offsets.push_back(reinterpret_cast<const void*>(std::uintptr_t{range.first_index} * sizeof(std::uint32_t)));
+            }
+            sent_indices = 0;
+            for (GLsizei count : counts) sent_indices += static_cast<std::size_t>(count);
+            glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                                static_cast<GLsizei>(ranges.size()));
+        } else {
+            glDrawElements(GL_TRIANGLES, object.count, GL_UNSIGNED_INT, nullptr);
         }
         glDisable(GL_CULL_FACE);
     }
@@ -291,7 +336,7 @@ struct Renderer::State {
         glUniform1i(u.model, settings.model == LightingModel::phong ? 0 : 1);
         glUniform1i(u.attenuation_distance, settings.attenuation_distance == AttenuationDistance::light ? 0 : 1);
         set_vec3(u.global_ambient, settings.global_ambient);
-        draw_object_triangles();
+        draw_object_triangles(scene);
     }
 
     void draw_lines(const GpuBuffers& lines, const glm::dmat4& model_view_projection, glm::dvec3 colour) {
@@ -358,6 +403,8 @@ void Renderer::set_draw_options(const DrawOptions& options) { state_->options = 
 int Renderer::drawn_tessellation() const { return state_->has_mesh ? state_->uploaded_object.tessellation : 0; }
 
 std::size_t Renderer::mesh_uploads() const { return state_->uploads; }
+
+std::size_t Renderer::object_indices_sent() const { return state_->sent_indices; }
 
 int Renderer::max_target_size() const {
     GLint viewport[2] = {0, 0}, renderbuffer = 0;

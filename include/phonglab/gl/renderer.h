@@ -24,6 +24,8 @@ public:
 // every other frame uses. Every choice but flat_colour draws the same image.
 struct DrawOptions {
     bool cull_back_faces = true;      // false: back faces rasterised too, as a renderer without culling does
+    bool cull_clusters = true;        // with cull_back_faces: runs of triangles that all face away are not
+                                      // sent at all (triangle_clusters.h); false: GL's culling alone
     bool flat_colour = false;         // true: the object in its material's diffuse colour, unlit (the floor
                                       // a lit frame is measured against)
     bool indexed = true;              // false: one vertex buffer of the triangles' corners, glDrawArrays
@@ -65,6 +67,10 @@ public:
 
     // How many times a mesh has been uploaded: a frame that changes nothing uploads nothing.
     std::size_t mesh_uploads() const;
+
+    // How many of the object's indices (unindexed: corners) the last frame sent to GL: with cluster
+    // culling, fewer than the mesh has.
+    std::size_t object_indices_sent() const;
 
     // GL_MAX_VIEWPORT_DIMS and GL_MAX_RENDERBUFFER_SIZE, the larger a target may be.
     int max_target_size() const;
