@@ -46,7 +46,7 @@ catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
                      PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
-foreach(section bad-input gl-faults saving no-lights)
+foreach(section bad-input gl-faults saving no-lights depth-ties)
   add_test(NAME "cli: ${section}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section})
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli)

@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include <charconv>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 
@@ -30,17 +31,28 @@ Image render_and_time(const RenderOptions& options, Render render, Frame frame, 
     return image;
 }
 
-Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms) {
+// `ties`: the reference's image with its depth ties decided the other way (reference backend only).
+Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms, Image& ties) {
     const int w = options.width, h = options.height;
-    if (options.backend == "reference")
-        return render_and_time(options, [&] { return render_reference(scene, w, h).image; },
-                               [&] { render_reference(scene, w, h); }, frame_ms);
+    if (options.backend == "reference") {
+        ReferenceRender reference;
+        render_and_time(options, [&] { reference = render_reference(scene, w, h); return Image{}; },
+                        [&] { render_reference(scene, w, h); }, frame_ms);
+        ties = std::move(reference.alternative);
+        return std::move(reference.image);
+    }
     if (options.backend == "exact")
         return render_and_time(options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); },
                                frame_ms);
     HeadlessRenderer renderer;
     return render_and_time(options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); },
                            frame_ms);
+}
+
+// out.png → out.ties.png: where the reference's depth ties, decided the other way, are written.
+std::string ties_path(const std::string& output) {
+    std::filesystem::path path(output);
+    return (path.parent_path() / (path.stem().string() + ".ties" + path.extension().string())).string();
 }
 
 }  // namespace
@@ -66,9 +78,9 @@ int render_command(const RenderOptions& options) {
         return kExitBadInput;
     }
     double frame_ms = 0.0;
-    Image image;
+    Image image, ties;
     try {
-        image = render_with_backend(options, scene, frame_ms);
+        image = render_with_backend(options, scene, frame_ms, ties);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitFailure;
@@ -76,6 +88,7 @@ int render_command(const RenderOptions& options) {
     // An output that cannot be written is bad input (the path is the user's), and the old file is intact.
     try {
         save_png(options.output, image);
+        if (ties.width > 0 && ties != image) save_png(ties_path(options.output), ties);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: not saved: " << error.what() << "\n";
         return kExitBadInput;
@@ -87,6 +100,10 @@ int render_command(const RenderOptions& options) {
                   << (scene.object.tessellation == kAutoTessellation ? " (auto)" : "") << "\n";
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))
         std::cout << "the exact image is the object alone: light markers and normal lines are not drawn\n";
+    if (ties.width > 0 && ties != image)
+        std::cout << "depth ties (a line's first fragment on the surface: GL may draw either): their other outcome is in "
+                  << ties_path(options.output) << "; phonglab compare GPU.png " << options.output << " --ties "
+                  << ties_path(options.output) << "\n";
     if (options.frames > 0)
         std::cout << "median frame time of " << options.frames << " frames after " << kWarmupFrames
                   << " warm-up: " << frame_ms << " ms\n";
@@ -106,6 +123,20 @@ int compare_command(const CompareOptions& options) {
         std::cerr << "phonglab compare: " << options.a << " is " << a.width << "x" << a.height << " but " << options.b
                   << " is " << b.width << "x" << b.height << "\n";
         return kExitBadInput;
+    }
+    if (options.ties) {
+        try {
+            Image ties = load_png(*options.ties);
+            if (ties.width != b.width || ties.height != b.height) {
+                std::cerr << "phonglab compare: " << *options.ties << " is " << ties.width << "x" << ties.height
+                          << " but " << options.b << " is " << b.width << "x" << b.height << "\n";
+                return kExitBadInput;
+            }
+            b = resolve_ties(a, b, ties);
+        } catch (const std::exception& error) {
+            std::cerr << "phonglab compare: " << error.what() << "\n";
+            return kExitBadInput;
+        }
     }
     Comparison comparison = compare_images(a, b);
     std::cout << describe(comparison);

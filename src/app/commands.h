@@ -23,6 +23,7 @@ int render_command(const RenderOptions& options);
 struct CompareOptions {
     std::string a, b;
     std::optional<std::string> heatmap;
+    std::optional<std::string> ties;  // B's depth ties decided the other way (render --backend reference)
 };
 int compare_command(const CompareOptions& options);
 

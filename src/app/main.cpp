@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
     compare_cli->add_option("A", compare.a, "first PNG (e.g. the GPU render)")->required();
     compare_cli->add_option("B", compare.b, "second PNG (e.g. the reference render)")->required();
     compare_cli->add_option("--heatmap", compare.heatmap, "write a PNG of the differences");
+    compare_cli->add_option("--ties", compare.ties,
+                            "B's depth ties decided the other way (the .ties.png render --backend reference wrote)");
 
     bool print_default = false;
     CLI::App* scene_cli = cli.add_subcommand("scene", "print a scene as JSON");

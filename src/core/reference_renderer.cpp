@@ -25,23 +25,56 @@ std::uint8_t unorm8(double c) {
 }
 
 // Colour and depth, addressed in GL window coordinates (y up); the Image keeps its top row first.
+// Depths closer than this decide a GL_LESS test the reference cannot call for the GPU: both come
+// from float arithmetic (the vertex stage, the window transform, the plane equations), good to a
+// few 1e-7 near the far end of [0, 1]. Where a normal line leaves the surface, its first fragment
+// and the surface are at one depth, and measured ties went either way.
+constexpr double kDepthTie = 1e-6;
+
+// The colour image and, beside it, the image with every depth tie decided the other way.
 class Framebuffer {
 public:
-    Framebuffer(int width, int height, glm::dvec3 clear) : image_(width, height), depth_(width, height) {
+    Framebuffer(int width, int height, glm::dvec3 clear)
+        : image_(width, height), alternative_(width, height), depth_(width, height) {
         for (int y = 0; y < height; ++y)
-            for (int x = 0; x < width; ++x) set(x, y, clear, 0);
+            for (int x = 0; x < width; ++x) set(image_, x, y, clear, 0);
+        alternative_ = image_;
     }
 
-    // GL_LESS with the depth written, then the colour, alpha 255: what a covered pixel gets.
-    void draw(const Fragment& fragment, glm::dvec3 colour) {
-        set(fragment.x, image_.height - 1 - fragment.y, colour, 255);
+    struct DepthResult {
+        bool passes = false;
+        bool tie = false;  // the GPU may decide the other way
+        bool drawn() const { return passes || tie; }  // the fragment's colour is needed
+    };
+
+    // GL_LESS, the depth written when it passes.
+    DepthResult depth_test(const Fragment& fragment) {
+        double stored = depth_.at(fragment.x, fragment.y);
+        DepthResult result;
+        result.tie = std::abs(static_cast<float>(fragment.depth) - stored) <= kDepthTie;
+        result.passes = depth_.test_and_write(fragment.x, fragment.y, fragment.depth);
+        return result;
     }
-    bool depth_test(const Fragment& fragment) {
-        return depth_.test_and_write(fragment.x, fragment.y, fragment.depth);
+
+    // The colour, alpha 255, where the test passed; at a tie the other outcome goes to the
+    // alternative image: the old colour where it passed, the new one where it did not.
+    void draw(const Fragment& fragment, glm::dvec3 colour, DepthResult result) {
+        int row = image_.height - 1 - fragment.y;
+        if (result.tie) {
+            if (result.passes) {
+                std::copy_n(image_.pixel(fragment.x, row), 4, alternative_.pixel(fragment.x, row));
+                set(image_, fragment.x, row, colour, 255);
+            } else {
+                set(alternative_, fragment.x, row, colour, 255);
+            }
+        } else if (result.passes) {
+            set(image_, fragment.x, row, colour, 255);
+            set(alternative_, fragment.x, row, colour, 255);
+        }
     }
 
     ReferenceRender finish() && {
-        ReferenceRender render{std::move(image_), {}};
+        ReferenceRender render{std::move(image_), std::move(alternative_), {}};
         int width = render.image.width, height = render.image.height;
         render.depth.resize(static_cast<std::size_t>(width) * height);
         for (int row = 0; row < height; ++row)
@@ -51,15 +84,15 @@ public:
     }
 
 private:
-    void set(int x, int row, glm::dvec3 colour, std::uint8_t alpha) {
-        std::uint8_t* p = image_.pixel(x, row);
+    static void set(Image& image, int x, int row, glm::dvec3 colour, std::uint8_t alpha) {
+        std::uint8_t* p = image.pixel(x, row);
         p[0] = unorm8(colour.r);
         p[1] = unorm8(colour.g);
         p[2] = unorm8(colour.b);
         p[3] = alpha;
     }
 
-    Image image_;
+    Image image_, alternative_;
     DepthBuffer depth_;
 };
 
@@ -90,12 +123,13 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
     RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3};
     auto fragment_shader = [&](const Fragment& f) {
-        if (!framebuffer.depth_test(f)) return;
+        Framebuffer::DepthResult depth = framebuffer.depth_test(f);
+        if (!depth.drawn()) return;
         const Varyings& v = f.varyings;
         glm::dvec3 colour = per_fragment ? shade(scene.material, frame.lights, scene.lighting.model,
                                                  {v[0], v[1], v[2]}, {v[3], v[4], v[5]})
                                          : glm::dvec3(v[0], v[1], v[2]);
-        framebuffer.draw(f, colour);
+        framebuffer.draw(f, colour, depth);
     };
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
         rasterize_triangle(
@@ -108,7 +142,7 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
                 glm::dvec3 colour, Framebuffer& framebuffer, int width, int height) {
     RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0};
     auto fragment_shader = [&](const Fragment& f) {
-        if (framebuffer.depth_test(f)) framebuffer.draw(f, colour);
+        framebuffer.draw(f, colour, framebuffer.depth_test(f));
     };
     for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
         RasterVertex a, b;
@@ -141,6 +175,30 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
                        frame.marker_colours[i], framebuffer, width, height);
     }
     return std::move(framebuffer).finish();
+}
+
+std::size_t ReferenceRender::depth_ties() const {
+    std::size_t ties = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+        if (!std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, alternative.rgba.begin() + i)) ++ties;
+    return ties;
+}
+
+Image resolve_ties(const Image& gpu, const Image& reference, const Image& alternative) {
+    bool same_size = gpu.width == reference.width && gpu.height == reference.height &&
+                     alternative.width == reference.width && alternative.height == reference.height;
+    if (!same_size) throw std::invalid_argument("resolve_ties: the images differ in size");
+    auto distance = [](const std::uint8_t* p, const std::uint8_t* q) {
+        int largest = 0;
+        for (int c = 0; c < 4; ++c) largest = std::max(largest, std::abs(int{p[c]} - int{q[c]}));
+        return largest;
+    };
+    Image resolved = reference;
+    for (std::size_t i = 0; i < resolved.rgba.size(); i += 4) {
+        const std::uint8_t *g = &gpu.rgba[i], *a = &alternative.rgba[i];
+        if (distance(g, a) < distance(g, &reference.rgba[i])) std::copy_n(a, 4, &resolved.rgba[i]);
+    }
+    return resolved;
 }
 
 }  // namespace phonglab

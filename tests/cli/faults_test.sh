@@ -4,7 +4,8 @@
 # file as it was: out.png is created beforehand with known bytes and must keep them, and no file may
 # appear (no new output, no temporary file); each refusal with -o out.png is also tried with -o
 # new.png, which must not appear.
-# Usage: faults_test.sh PHONGLAB SECTION, SECTION one of bad-input, gl-faults, saving, no-lights.
+# Usage: faults_test.sh PHONGLAB SECTION, SECTION one of bad-input, gl-faults, saving, no-lights,
+# depth-ties.
 set -uo pipefail
 
 phonglab="$(realpath "$1")"
@@ -260,7 +261,33 @@ no_lights() {
   done
 }
 
+# The reference's depth ties through the binary: render --backend reference writes R.ties.png and
+# says so, compare --ties accepts either outcome there, and a wrong ties file is bad input.
+depth_ties() {
+  new_case "depth ties: the scene where they decide the match"
+  "$phonglab" scene --default | sed -e 's/"tessellation": "auto"/"tessellation": 56/' \
+    -e 's/"normals": false/"normals": true/' >ties.json
+  run "$phonglab" render --scene ties.json --size 301x199 -o gl.png
+  [ "$status" -eq 0 ] || fail "gl: exit status $status: $err"
+  run "$phonglab" render --scene ties.json --size 301x199 --backend reference -o reference.png
+  [ "$status" -eq 0 ] || fail "reference: exit status $status: $err"
+  [ -s reference.ties.png ] || fail "no reference.ties.png"
+  grep -q "^depth ties .* reference.ties.png" <<<"$out" || fail "render did not name the ties file: $out"
+  run "$phonglab" compare gl.png reference.png --ties reference.ties.png
+  [ "$status" -eq 0 ] || fail "with the ties the two backends differ: $out"
+  run "$phonglab" render --scene ties.json --size 96x64 --backend reference -o small.png
+  new_case "compare: a ties file of another size"
+  cp ../case-$((cases - 1))/gl.png ../case-$((cases - 1))/reference.png ../case-$((cases - 1))/small.png .
+  refused 2 "phonglab compare: small.png is 96x64 but reference.png is 301x199" \
+    "$phonglab" compare gl.png reference.png --ties small.png
+  new_case "compare: a missing ties file"
+  cp ../case-$((cases - 2))/gl.png ../case-$((cases - 2))/reference.png .
+  refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
+    "$phonglab" compare gl.png reference.png --ties missing.png
+}
+
 case "$section" in
+  depth-ties) depth_ties ;;
   bad-input) bad_input ;;
   gl-faults) gl_faults ;;
   saving) saving ;;

@@ -208,3 +208,48 @@ TEST_CASE("render_reference refuses an empty target", "[reference]") {
     CHECK_THROWS_AS(render_reference(quad_scene(), quad(), 0, 10), std::invalid_argument);
     CHECK_THROWS_AS(render_reference(quad_scene(), quad(), 10, -1), std::invalid_argument);
 }
+
+TEST_CASE("reference: depth ties are where a normal line leaves the surface, and few", "[reference]") {
+    Scene scene = default_scene();
+    scene.object.tessellation = 64;
+    scene.overlays.light_markers = false;
+    CHECK(render_reference(scene, 256, 256).depth_ties() == 0);  // no lines, no ties: the egg is convex
+
+    scene.overlays.normals = true;
+    ReferenceRender render = render_reference(scene, 256, 256);
+    const glm::dvec3 line = kNormalLineColour;
+    std::size_t line_pixels = 0, ties = 0;
+    for (int row = 0; row < 256; ++row)
+        for (int x = 0; x < 256; ++x) {
+            const std::uint8_t *p = render.image.pixel(x, row), *q = render.alternative.pixel(x, row);
+            auto is_line = [&](const std::uint8_t* pixel) {
+                for (int c = 0; c < 3; ++c)
+                    if (pixel[c] != static_cast<int>(std::lround(line[c] * 255.0))) return false;
+                return true;
+            };
+            if (is_line(p)) ++line_pixels;
+            if (std::equal(p, p + 4, q)) continue;
+            ++ties;
+            CAPTURE(x, row);
+            CHECK(is_line(p) != is_line(q));  // a tie is always line against surface
+        }
+    CAPTURE(line_pixels);
+    CHECK(ties == render.depth_ties());
+    CHECK(ties > 0);
+    CHECK(ties * 50 < line_pixels);  // a handful, not a loophole: under 2 % of the line's pixels
+}
+
+TEST_CASE("reference: resolve_ties takes, per tie, the outcome nearer the GPU's pixel", "[reference]") {
+    Image reference(2, 1), alternative(2, 1), gpu(2, 1);
+    for (Image* image : {&reference, &alternative, &gpu}) std::fill(image->rgba.begin(), image->rgba.end(), 255);
+    reference.pixel(0, 0)[0] = 10;    // a tie: the GPU drew the alternative (200)
+    alternative.pixel(0, 0)[0] = 200;
+    gpu.pixel(0, 0)[0] = 199;
+    reference.pixel(1, 0)[1] = 40;    // a tie: the GPU drew the reference's outcome (40)
+    alternative.pixel(1, 0)[1] = 90;
+    gpu.pixel(1, 0)[1] = 41;
+    Image resolved = resolve_ties(gpu, reference, alternative);
+    CHECK(int{resolved.pixel(0, 0)[0]} == 200);
+    CHECK(int{resolved.pixel(1, 0)[1]} == 40);
+    CHECK_THROWS_AS(resolve_ties(Image(3, 1), reference, alternative), std::invalid_argument);
+}

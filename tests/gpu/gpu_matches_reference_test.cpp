@@ -80,7 +80,7 @@ void check_matrix(Shape shape, LightingModel model) {
     for (const Variant& v : matrix(shape, model)) {
         Scene scene = scene_of(v);
         Image gpu = test::headless().render(scene, v.width, v.height);
-        Image reference = render_reference(scene, v.width, v.height).image;
+        ReferenceRender reference = render_reference(scene, v.width, v.height);
         test::MatchResult result = test::check_against(name_of(v), gpu, reference);
         INFO(name_of(v) << "\n" << result.report);
         CHECK(result.comparison.matches());
@@ -98,11 +98,32 @@ TEST_CASE("GPU matches the reference: sphere with fixed-function", "[gpu]") {
     check_matrix(Shape::sphere, LightingModel::fixed_function);
 }
 
+// The scene where ties decided a match (DESIGN's checks alone said "differ" at one pixel of 3902 in
+// the interior): a normal line starting 0.001 px from a pixel centre, 1.6e-7 in front of the
+// surface by the reference's doubles, behind it by llvmpipe's floats.
+TEST_CASE("depth ties: a normal line's first pixel may be the line's or the surface's", "[gpu]") {
+    Scene scene = default_scene();
+    scene.object.tessellation = 56;
+    scene.overlays.normals = true;
+    ReferenceRender reference = render_reference(scene, 301, 199);
+    Image gpu = test::headless().render(scene, 301, 199);
+    Image resolved = resolve_ties(gpu, reference.image, reference.alternative);
+    std::size_t decided_otherwise = 0;
+    for (std::size_t i = 0; i < resolved.rgba.size(); i += 4)
+        if (resolved.rgba[i] != reference.image.rgba[i] || resolved.rgba[i + 1] != reference.image.rgba[i + 1])
+            ++decided_otherwise;
+    CAPTURE(reference.depth_ties(), decided_otherwise);
+    CHECK(reference.depth_ties() > 0);
+    test::MatchResult result = test::check_against("depth-ties", gpu, reference);
+    INFO(result.report);
+    CHECK(result.comparison.matches());
+}
+
 // Each wrong image must be reported as different: otherwise the checks above prove nothing.
 TEST_CASE("the image check fails for a wrong image", "[gpu]") {
     Scene scene = default_scene();
     const int w = 256, h = 256;
-    Image reference = render_reference(scene, w, h).image;
+    ReferenceRender reference = render_reference(scene, w, h);
 
     SECTION("a light moved 2 degrees") {
         Scene moved = scene;
@@ -123,7 +144,7 @@ TEST_CASE("the image check fails for a wrong image", "[gpu]") {
         for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
             if (mesh.vertices[i].normal.z > mesh.vertices[facing].normal.z) facing = i;
         mesh.vertices[facing].normal = -mesh.vertices[facing].normal;
-        Image flipped_reference = render_reference(scene, mesh, w, h).image;
+        ReferenceRender flipped_reference = render_reference(scene, mesh, w, h);
         CHECK_FALSE(test::check_against("wrong-normal-flipped", test::headless().render(scene, w, h), flipped_reference)
                         .comparison.matches());
     }

@@ -25,4 +25,8 @@ MatchResult check_against(const std::string& name, const Image& gpu, const Image
     return result;
 }
 
+MatchResult check_against(const std::string& name, const Image& gpu, const ReferenceRender& reference) {
+    return check_against(name, gpu, resolve_ties(gpu, reference.image, reference.alternative));
+}
+
 }  // namespace phonglab::test

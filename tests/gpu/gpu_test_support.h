@@ -5,6 +5,7 @@
 #include <string>
 
 #include "phonglab/core/image_compare.h"
+#include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/scene.h"
 #include "phonglab/headless/headless_renderer.h"
 
@@ -20,6 +21,10 @@ struct MatchResult {
 // Renders `scene` with the GPU and compares it with `reference` (alpha = coverage). On a mismatch
 // writes <name>-gpu.png, <name>-reference.png and <name>-heatmap.png under the failures folder.
 MatchResult check_against(const std::string& name, const Image& gpu, const Image& reference);
+
+// The same against a CPU reference render, its depth ties decided as the GPU decided them
+// (resolve_ties): either outcome of a tie is GL's.
+MatchResult check_against(const std::string& name, const Image& gpu, const ReferenceRender& reference);
 
 std::string failures_dir();
 
