@@ -1,8 +1,8 @@
 #include "commands.h"
 
 #include <charconv>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "phonglab/core/auto_tessellation.h"

@@ -24,14 +24,14 @@ std::uint8_t unorm8(double c) {
     return static_cast<std::uint8_t>(std::nearbyint(std::clamp(c, 0.0, 1.0) * 255.0));
 }
 
-// Colour and depth, addressed in GL window coordinates (y up); the Image keeps its top row first.
 // Depths closer than this decide a GL_LESS test the reference cannot call for the GPU: both come
 // from float arithmetic (the vertex stage, the window transform, the plane equations), good to a
 // few 1e-7 near the far end of [0, 1]. Where a normal line leaves the surface, its first fragment
 // and the surface are at one depth, and measured ties went either way.
 constexpr double kDepthTie = 1e-6;
 
-// The colour image and, beside it, the image with every depth tie decided the other way.
+// Colour and depth, addressed in GL window coordinates (y up); the Image keeps its top row first.
+// Beside the colour image, the alternative: the image with every depth tie decided the other way.
 class Framebuffer {
 public:
     Framebuffer(int width, int height, glm::dvec3 clear)

@@ -19,6 +19,13 @@ TriangleCluster bound(const Mesh& mesh, std::size_t first_triangle, std::size_t 
     cluster.first_index = static_cast<std::uint32_t>(3 * first_triangle);
     cluster.index_count = static_cast<std::uint32_t>(3 * (end_triangle - first_triangle));
     auto corner = [&](std::size_t t, int k) { return glm::dvec3(mesh.vertices[mesh.indices[3 * t + k]].position); };
+    auto unit_normal = [&](std::size_t t, glm::dvec3& n) {  // false for a triangle of zero area
+        n = glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0));
+        double length = glm::length(n);
+        if (!(length > 0.0)) return false;
+        n /= length;
+        return true;
+    };
 
     // The sphere: the centre of the corners' bounding box, the farthest corner from it.
     glm::dvec3 low(INFINITY), high(-INFINITY);
@@ -28,24 +35,26 @@ TriangleCluster bound(const Mesh& mesh, std::size_t first_triangle, std::size_t 
             high = glm::max(high, corner(t, k));
         }
     cluster.centre = 0.5 * (low + high);
+    double farthest = 0.0;  // squared
     for (std::size_t t = first_triangle; t < end_triangle; ++t)
-        for (int k = 0; k < 3; ++k) cluster.radius = std::max(cluster.radius, glm::length(corner(t, k) - cluster.centre));
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec3 d = corner(t, k) - cluster.centre;
+            farthest = std::max(farthest, glm::dot(d, d));
+        }
+    cluster.radius = std::sqrt(farthest) * (1.0 + 1e-12);  // rounded up: the sphere must hold them all
 
     // The cone: the mean of the unit face normals, and the widest angle from it.
-    std::vector<glm::dvec3> normals;
-    normals.reserve(end_triangle - first_triangle);
-    for (std::size_t t = first_triangle; t < end_triangle; ++t) {
-        glm::dvec3 n = glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0));
-        if (double length = glm::length(n); length > 0.0) normals.push_back(n / length);
-    }
-    glm::dvec3 sum(0.0);
-    for (glm::dvec3 n : normals) sum += n;
+    glm::dvec3 sum(0.0), n;
+    for (std::size_t t = first_triangle; t < end_triangle; ++t)
+        if (unit_normal(t, n)) sum += n;
     cluster.spread = std::numbers::pi;
-    if (normals.empty() || !(glm::length(sum) > 0.0)) return cluster;
+    if (!(glm::length(sum) > 0.0)) return cluster;  // no triangle with an area, or normals that cancel
     cluster.axis = glm::normalize(sum);
-    double spread = 0.0;
-    for (glm::dvec3 n : normals) spread = std::max(spread, angle_between(cluster.axis, n));
-    cluster.spread = spread;
+    double smallest_cos = 1.0;
+    for (std::size_t t = first_triangle; t < end_triangle; ++t)
+        if (unit_normal(t, n)) smallest_cos = std::min(smallest_cos, glm::dot(cluster.axis, n));
+    // acos is coarse near 0 (about 1e-8 rad here), far below kClusterCullMargin; widened by that much.
+    cluster.spread = std::min(std::acos(std::clamp(smallest_cos, -1.0, 1.0)) + 1e-7, std::numbers::pi);
     return cluster;
 }
 

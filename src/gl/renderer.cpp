@@ -142,7 +142,7 @@ void upload_mesh(GpuBuffers& buffers, const Mesh& mesh) {
 // of their first vertex: for the egg, row by row around the axis, as a plain loop over the grid (the
 // lab's) emits them, not phonglab's patch order. Without culling the order decides how many back
 // faces are shaded before the front faces hide them, so the plain renderer keeps the plain order.
-void upload_corners(GpuBuffers& buffers, const Mesh& mesh) {
+std::vector<Vertex> corners_of(const Mesh& mesh) {
     std::vector<std::size_t> triangles(mesh.triangle_count());
     for (std::size_t t = 0; t < triangles.size(); ++t) triangles[t] = t;
     auto first_vertex = [&](std::size_t t) {
@@ -154,6 +154,10 @@ void upload_corners(GpuBuffers& buffers, const Mesh& mesh) {
     corners.reserve(mesh.indices.size());
     for (std::size_t t : triangles)
         for (int k = 0; k < 3; ++k) corners.push_back(mesh.vertices[mesh.indices[3 * t + k]]);
+    return corners;
+}
+
+void upload_corners(GpuBuffers& buffers, const std::vector<Vertex>& corners) {
     glBindVertexArray(buffers.vao);
     glBindBuffer(GL_ARRAY_BUFFER, buffers.vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(corners.size() * sizeof(Vertex)), corners.data(),
@@ -182,6 +186,7 @@ struct Renderer::State {
     GpuBuffers object, normal_lines, marker;
     std::vector<TriangleCluster> clusters;  // of the uploaded object's index buffer
     GpuBuffers object_corners;  // the object unindexed (DrawOptions::indexed false), filled when first drawn
+    std::vector<Vertex> corners;  // what object_corners holds
     bool has_mesh = false, has_corners = false;
     TessellationResolver resolver;
     ObjectSettings uploaded_object;  // resolved: never "auto"
@@ -238,7 +243,8 @@ struct Renderer::State {
             ++uploads;
         }
         if (!options.indexed && (!has_corners || options.upload_every_frame)) {
-            upload_corners(object_corners, mesh);
+            if (!has_corners) corners = corners_of(mesh);
+            upload_corners(object_corners, corners);
             has_corners = true;
             ++uploads;
         }
