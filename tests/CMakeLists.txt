@@ -37,7 +37,8 @@ add_executable(phonglab_gpu_tests
   gpu/renderer_test.cpp
   gpu/no_lights_test.cpp
   gpu/auto_tessellation_gpu_test.cpp
-  gpu/draw_options_test.cpp)
+  gpu/draw_options_test.cpp
+  gpu/rasterizer_calibration_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
