@@ -197,16 +197,26 @@ void on_button(Update& u, const ButtonEvent& e) {
                    fixed1(light->orbit.phi_deg));
 }
 
+// A dragged orbit with its angles rounded to 1e-9°: sums of dx·pix2angle (360/800 = 0.45 has no
+// exact double) drift by an ulp a step, and a saved scene would read theta_deg −6.999999999999998
+// where the console said −7.0. A billionth of a degree moves a light 2e-10 of its radius.
+Orbit dragged(const Orbit& orbit, glm::dvec2 delta, double pix2angle) {
+    auto tidy = [](double degrees) { return wrap_degrees(std::round(degrees * 1e9) / 1e9); };  // 180 → −180
+    Orbit moved = orbit_dragged(orbit, delta.x, delta.y, pix2angle);
+    moved.theta_deg = tidy(moved.theta_deg);
+    moved.phi_deg = tidy(moved.phi_deg);
+    return moved;
+}
+
 void on_cursor(Update& u, const CursorEvent& e) {
     ViewerState& s = u.state;
     glm::dvec2 delta = e.cursor - s.cursor;
     s.cursor = e.cursor;
     double pix2angle = pix2angle_deg(s.window_width);
     if (s.drag == Drag::light) {
-        if (SceneLight* light = selected_light(s))
-            light->orbit = orbit_dragged(light->orbit, delta.x, delta.y, pix2angle);
+        if (SceneLight* light = selected_light(s)) light->orbit = dragged(light->orbit, delta, pix2angle);
     } else if (s.drag == Drag::camera) {
-        s.camera = orbit_dragged(s.camera, delta.x, delta.y, pix2angle);
+        s.camera = dragged(s.camera, delta, pix2angle);
         s.scene.camera = orbit_camera(s.scene.camera, s.camera);
     }
 }

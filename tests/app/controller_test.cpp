@@ -446,4 +446,15 @@ TEST_CASE("the bracket keys turn auto tessellation into the N it resolves to, ha
     CHECK(press(u.state, Key::r).state.scene.object.tessellation == kAutoTessellation);  // reset: auto again
 }
 
+TEST_CASE("dragged angles are saved as the console prints them, without float drift", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);  // pix2angle 0.45°, which no double holds exactly
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, {400.0, 300.0}}).state;
+    const double theta = s.scene.lights[0].orbit.theta_deg;
+    for (int k = 1; k <= 40; ++k) s = handle_event(s, CursorEvent{{400.0 + k, 300.0}}).state;
+    // 40 steps of 0.45° summed one by one: 18°, many ulps off without the rounding
+    CHECK(s.scene.lights[0].orbit.theta_deg == theta + 18.0);
+    for (int k = 1; k <= 400; ++k) s = handle_event(s, CursorEvent{{440.0 + k, 300.0}}).state;
+    CHECK(s.scene.lights[0].orbit.theta_deg == wrap_degrees(theta + 198.0));  // and wrapped
+}
+
 }  // namespace phonglab::app
