@@ -1,4 +1,4 @@
-// Temporary file, fsync, rename: the POSIX way to replace a file all at once.
+// Temporary file, fsync, rename, fsync of the directory: the POSIX way to replace a file all at once.
 #include "phonglab/core/atomic_file.h"
 
 #include <cerrno>
@@ -23,6 +23,16 @@ mode_t mode_for(const std::filesystem::path& path) {
     struct stat old {};
     if (::stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode)) return old.st_mode & 07777;
     return 0644;
+}
+
+// The rename is durable once the directory entry is on disk too. Best effort: the file is already
+// replaced, and some file systems refuse fsync on a directory (EINVAL), which loses nothing here.
+void sync_directory_of(const std::filesystem::path& path) {
+    std::filesystem::path directory = path.parent_path().empty() ? "." : path.parent_path();
+    int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
 }
 
 }  // namespace
@@ -59,6 +69,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
         ::unlink(temp.c_str());
         fail(path, "replace", error);
     }
+    sync_directory_of(path);
 }
 
 }  // namespace phonglab
