@@ -10,25 +10,9 @@ here=$(dirname "$(realpath "$0")")
 pixels="$here/png_pixels.py"
 # Under the asan preset: Mesa's and X11's own leaks are theirs; phonglab's are still reported.
 export LSAN_OPTIONS="suppressions=$here/lsan_system_gl.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-for tool in Xvfb xdotool python3; do
-    command -v "$tool" >/dev/null || { echo "skipped: $tool is not installed (scripts/setup.sh installs it)"; exit 77; }
-done
-
-work=$(mktemp -d)
-xvfb_pid="" app_pid="" passed=0
-cleanup() {
-    [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
-    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
-    if [ "$passed" = 1 ]; then rm -rf "$work"; else echo "kept the files of the failed run in $work"; fi
-}
-trap cleanup EXIT
-fail() {
-    echo "FAIL: $*"
-    echo "--- console:"; cat "$work/console.txt" 2>/dev/null || true
-    echo "--- stderr:"; cat "$work/stderr.txt" 2>/dev/null || true
-    exit 1
-}
-cd "$work"
+source "$here/../xvfb_session.sh"
+require_tools Xvfb xdotool python3
+start_session
 
 # Two lights at known places, so that every angle a drag gives can be computed by hand.
 cat > scene.json <<'EOF'
@@ -54,14 +38,8 @@ status=0
 "$phonglab" --scene bad.json > bad.txt 2>&1 || status=$?
 [ "$status" = 2 ] && grep -q "/lights/0/diffuse/2" bad.txt || fail "a bad scene gave status $status: $(cat bad.txt)"
 
-# 2. A private X server on a free display: Xvfb picks the number and writes it to fd 3.
-exec 3> display.txt
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp > xvfb.txt 2>&1 &
-xvfb_pid=$!
-exec 3>&-
-for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
-[ -s display.txt ] || fail "Xvfb did not start: $(cat xvfb.txt)"
-export DISPLAY=":$(head -1 display.txt)"
+# 2. A private X server on a free display.
+start_xvfb
 
 # Under ASan the window runs check memory errors but not leaks: Mesa's DRI driver is unloaded at
 # exit, so LSan cannot name (or suppress) the few bytes it leaves. The headless runs above and the

@@ -14,39 +14,20 @@ phonglab=$(realpath "$1")
 total_events=${2:-10000}
 warm_up_events=2000
 allowed_growth_kb=4096 # 4 MiB over ~4000 events: a leak of 1 kB per event would pass it
-for tool in Xvfb xdotool python3; do
-  command -v "$tool" >/dev/null || { echo "skipped: $tool is not installed (scripts/setup.sh installs it)"; exit 77; }
-done
+here="$(dirname "$(realpath "$0")")"
+source "$here/../xvfb_session.sh"
+log_lines=40
+require_tools Xvfb xdotool python3
 sanitized=0
 ldd "$phonglab" | grep -q libasan && sanitized=1
 # Mesa's DRI driver is unloaded at exit, so LeakSanitizer cannot name the bytes it leaves (as in
 # viewer_e2e.sh); memory errors are still reported.
 [ "$sanitized" = 1 ] && export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 
-work=$(mktemp -d)
-xvfb_pid="" app_pid="" passed=0
-cleanup() {
-  [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
-  if [ "$passed" = 1 ]; then rm -rf "$work"; else echo "kept the files of the failed run in $work"; fi
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  echo "--- last console lines:"; tail -n 5 "$work/console.txt" 2>/dev/null || true
-  echo "--- stderr:"; tail -n 40 "$work/stderr.txt" 2>/dev/null || true
-  exit 1
-}
-cd "$work"
+start_session
 echo '{}' >scene.json # the default scene: two lights
 
-exec 3>display.txt
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp >xvfb.txt 2>&1 &
-xvfb_pid=$!
-exec 3>&-
-for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
-[ -s display.txt ] || fail "Xvfb did not start: $(cat xvfb.txt)"
-export DISPLAY=":$(head -1 display.txt)"
+start_xvfb
 
 "$phonglab" --scene scene.json >console.txt 2>stderr.txt &
 app_pid=$!
