@@ -27,34 +27,32 @@ TriangleCluster bound(const Mesh& mesh, std::size_t first_triangle, std::size_t 
         return true;
     };
 
-    // The sphere: the centre of the corners' bounding box, the farthest corner from it.
-    glm::dvec3 low(INFINITY), high(-INFINITY);
-    for (std::size_t t = first_triangle; t < end_triangle; ++t)
+    // Two passes. First the corners' bounding box (its centre is the sphere's) and the sum of the
+    // unit face normals (its direction is the cone's axis); then the farthest corner from the centre
+    // and the widest normal from the axis.
+    glm::dvec3 low(INFINITY), high(-INFINITY), sum(0.0), n;
+    for (std::size_t t = first_triangle; t < end_triangle; ++t) {
         for (int k = 0; k < 3; ++k) {
             low = glm::min(low, corner(t, k));
             high = glm::max(high, corner(t, k));
         }
+        if (unit_normal(t, n)) sum += n;
+    }
     cluster.centre = 0.5 * (low + high);
-    double farthest = 0.0;  // squared
-    for (std::size_t t = first_triangle; t < end_triangle; ++t)
+    bool has_axis = glm::length(sum) > 0.0;  // false: no triangle with an area, or normals that cancel
+    if (has_axis) cluster.axis = glm::normalize(sum);
+    double farthest = 0.0, smallest_cos = 1.0;  // farthest: squared
+    for (std::size_t t = first_triangle; t < end_triangle; ++t) {
         for (int k = 0; k < 3; ++k) {
             glm::dvec3 d = corner(t, k) - cluster.centre;
             farthest = std::max(farthest, glm::dot(d, d));
         }
+        if (has_axis && unit_normal(t, n)) smallest_cos = std::min(smallest_cos, glm::dot(cluster.axis, n));
+    }
     cluster.radius = std::sqrt(farthest) * (1.0 + 1e-12);  // rounded up: the sphere must hold them all
-
-    // The cone: the mean of the unit face normals, and the widest angle from it.
-    glm::dvec3 sum(0.0), n;
-    for (std::size_t t = first_triangle; t < end_triangle; ++t)
-        if (unit_normal(t, n)) sum += n;
-    cluster.spread = std::numbers::pi;
-    if (!(glm::length(sum) > 0.0)) return cluster;  // no triangle with an area, or normals that cancel
-    cluster.axis = glm::normalize(sum);
-    double smallest_cos = 1.0;
-    for (std::size_t t = first_triangle; t < end_triangle; ++t)
-        if (unit_normal(t, n)) smallest_cos = std::min(smallest_cos, glm::dot(cluster.axis, n));
     // acos is coarse near 0 (about 1e-8 rad here), far below kClusterCullMargin; widened by that much.
-    cluster.spread = std::min(std::acos(std::clamp(smallest_cos, -1.0, 1.0)) + 1e-7, std::numbers::pi);
+    cluster.spread = has_axis ? std::min(std::acos(std::clamp(smallest_cos, -1.0, 1.0)) + 1e-7, std::numbers::pi)
+                              : std::numbers::pi;
     return cluster;
 }
 
