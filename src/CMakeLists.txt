@@ -62,7 +62,7 @@ target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
 add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp app/glfw_window.cpp)
-target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_headless glfw CLI11::CLI11)
+target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_headless phonglab_mesh_timing glfw CLI11::CLI11)
 
 # `phonglab bench`, with scripts/plot_bench.gp embedded like the shaders so that it plots from any directory.
 set(PLOT_SCRIPT_HEADER ${EMBEDDED_DIR}/scripts/plot_bench_gp.h)

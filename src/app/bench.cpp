@@ -3,13 +3,10 @@
 // one; then the auto N, what the parts of a frame cost against the plain renderer, mesh build against memset.
 #include "bench.h"
 
-#include <malloc.h>  // mallopt: glibc, to say where the mesh's blocks come from (bench/mesh_build_bench.cpp)
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,6 +15,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "mesh_build_timing.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/frame.h"
@@ -87,10 +85,7 @@ Scene study_scene(const Scene& base, const Setting& setting, int n) {
     return scene;
 }
 
-// Keeps the compiler from dropping a store whose result nobody reads.
-void escape(const void* p) {
-    asm volatile("" : : "g"(p) : "memory");
-}
+using bench::escape;
 
 class Progress {
 public:
@@ -328,50 +323,23 @@ void report_frame_targets(const FrameParts& measured) {
     }
 }
 
-// bench/mesh_build_bench.cpp's method: the build, and a memset of the mesh's bytes (a non-zero byte,
-// so malloc + memset never becomes calloc), both with their blocks freshly mapped each run, then
-// both into memory already mapped.
+// The build at N = 1024 against a memset of its bytes (bench/mesh_build_timing.h), on fresh pages
+// and on reused memory.
 std::string report_mesh_build(const Plan& plan, Progress& progress) {
     constexpr int kN = 1024;
     progress.show("mesh build N = 1024 against memset");
-    Mesh probe = build_egg_mesh(kN, NormalMode::fixed);
-    std::size_t vertex_bytes = probe.vertices.size() * sizeof(Vertex), index_bytes = probe.indices.size() * 4;
-    probe = {};
-    int runs = 3 * plan.build_runs;
-    auto build = [] {
-        Mesh mesh = build_egg_mesh(kN, NormalMode::fixed);
-        escape(mesh.vertices.data());
-        escape(mesh.indices.data());
-    };
-    mallopt(M_MMAP_THRESHOLD, 128 * 1024);  // every large block from mmap: fresh pages each run
-    double fresh_build = median_ms(runs, build);
-    double fresh_memset = median_ms(runs, [&] {
-        for (std::size_t bytes : {vertex_bytes, index_bytes}) {
-            void* p = std::malloc(bytes);
-            if (!p) std::abort();
-            std::memset(p, 0x5a, bytes);
-            escape(p);
-            std::free(p);
-        }
-    });
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);  // from here on blocks are kept in the heap and reused
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    build();
-    double warm_build = median_ms(runs, build);
-    std::vector<unsigned char> buffer(vertex_bytes + index_bytes, 1);
-    double warm_memset = median_ms(runs, [&] {
-        std::memset(buffer.data(), 0x5a, buffer.size());
-        escape(buffer.data());
-    });
+    const int runs = 3 * plan.build_runs;
+    bench::MeshBuildTiming fresh = bench::time_mesh_build(kN, bench::Memory::fresh, runs);
+    bench::MeshBuildTiming reused = bench::time_mesh_build(kN, bench::Memory::reused, runs);
     progress.step();
     char line[400];
     std::snprintf(
         line, sizeof line,
         "  mesh build, N = %d (%zu bytes): fresh memory %.1f ms vs memset %.1f ms = %.2fx; reused memory "
         "%.2f ms vs %.2f ms = %.2fx [target <= 2x: %s]\n",
-        kN, vertex_bytes + index_bytes, fresh_build, fresh_memset, fresh_build / fresh_memset, warm_build,
-        warm_memset, warm_build / warm_memset,
-        verdict(fresh_build <= 2.0 * fresh_memset && warm_build <= 2.0 * warm_memset));
+        kN, fresh.bytes, fresh.build_ms, fresh.memset_ms, fresh.build_ms / fresh.memset_ms, reused.build_ms,
+        reused.memset_ms, reused.build_ms / reused.memset_ms,
+        verdict(fresh.build_ms <= 2.0 * fresh.memset_ms && reused.build_ms <= 2.0 * reused.memset_ms));
     return line;
 }
 
