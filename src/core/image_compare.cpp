@@ -87,6 +87,18 @@ void heat_colour(int difference, std::uint8_t* out) {
 
 }  // namespace
 
+Image resolve_ties(const Image& gpu, const Image& reference, const Image& alternative) {
+    require_same_size(gpu, reference, "resolve_ties");
+    require_same_size(alternative, reference, "resolve_ties");
+    Image resolved = reference;
+    for (std::size_t i = 0; i < resolved.rgba.size(); i += 4) {
+        const std::uint8_t *g = &gpu.rgba[i], *a = &alternative.rgba[i];
+        if (channel_difference(g, a, 4) < channel_difference(g, &reference.rgba[i], 4))
+            std::copy_n(a, 4, &resolved.rgba[i]);
+    }
+    return resolved;
+}
+
 Comparison compare_images(const Image& a, const Image& b, const CompareTolerances& tolerances) {
     require_same_size(a, b, "compare_images");
     Comparison c;

@@ -184,21 +184,4 @@ std::size_t ReferenceRender::depth_ties() const {
     return ties;
 }
 
-Image resolve_ties(const Image& gpu, const Image& reference, const Image& alternative) {
-    bool same_size = gpu.width == reference.width && gpu.height == reference.height &&
-                     alternative.width == reference.width && alternative.height == reference.height;
-    if (!same_size) throw std::invalid_argument("resolve_ties: the images differ in size");
-    auto distance = [](const std::uint8_t* p, const std::uint8_t* q) {
-        int largest = 0;
-        for (int c = 0; c < 4; ++c) largest = std::max(largest, std::abs(int{p[c]} - int{q[c]}));
-        return largest;
-    };
-    Image resolved = reference;
-    for (std::size_t i = 0; i < resolved.rgba.size(); i += 4) {
-        const std::uint8_t *g = &gpu.rgba[i], *a = &alternative.rgba[i];
-        if (distance(g, a) < distance(g, &reference.rgba[i])) std::copy_n(a, 4, &resolved.rgba[i]);
-    }
-    return resolved;
-}
-
 }  // namespace phonglab

@@ -213,3 +213,18 @@ TEST_CASE("the heat map: black where equal, red to yellow with the difference, b
     CHECK(colour(15, 12) == std::array<int, 4>{255, 255, 0, 255});  // beyond: still yellow
     CHECK(colour(2, 2) == std::array<int, 4>{0, 0, 255, 255});
 }
+
+TEST_CASE("resolve_ties takes, per tie, the outcome nearer the GPU's pixel", "[compare]") {
+    Image reference(2, 1), alternative(2, 1), gpu(2, 1);
+    for (Image* image : {&reference, &alternative, &gpu}) std::fill(image->rgba.begin(), image->rgba.end(), 255);
+    reference.pixel(0, 0)[0] = 10;    // a tie: the GPU drew the alternative (200)
+    alternative.pixel(0, 0)[0] = 200;
+    gpu.pixel(0, 0)[0] = 199;
+    reference.pixel(1, 0)[1] = 40;    // a tie: the GPU drew the reference's outcome (40)
+    alternative.pixel(1, 0)[1] = 90;
+    gpu.pixel(1, 0)[1] = 41;
+    Image resolved = resolve_ties(gpu, reference, alternative);
+    CHECK(int{resolved.pixel(0, 0)[0]} == 200);
+    CHECK(int{resolved.pixel(1, 0)[1]} == 40);
+    CHECK_THROWS_AS(resolve_ties(Image(3, 1), reference, alternative), std::invalid_argument);
+}

@@ -238,18 +238,3 @@ TEST_CASE("reference: depth ties are where a normal line leaves the surface, and
     CHECK(ties > 0);
     CHECK(ties * 50 < line_pixels);  // a handful, not a loophole: under 2 % of the line's pixels
 }
-
-TEST_CASE("reference: resolve_ties takes, per tie, the outcome nearer the GPU's pixel", "[reference]") {
-    Image reference(2, 1), alternative(2, 1), gpu(2, 1);
-    for (Image* image : {&reference, &alternative, &gpu}) std::fill(image->rgba.begin(), image->rgba.end(), 255);
-    reference.pixel(0, 0)[0] = 10;    // a tie: the GPU drew the alternative (200)
-    alternative.pixel(0, 0)[0] = 200;
-    gpu.pixel(0, 0)[0] = 199;
-    reference.pixel(1, 0)[1] = 40;    // a tie: the GPU drew the reference's outcome (40)
-    alternative.pixel(1, 0)[1] = 90;
-    gpu.pixel(1, 0)[1] = 41;
-    Image resolved = resolve_ties(gpu, reference, alternative);
-    CHECK(int{resolved.pixel(0, 0)[0]} == 200);
-    CHECK(int{resolved.pixel(1, 0)[1]} == 40);
-    CHECK_THROWS_AS(resolve_ties(Image(3, 1), reference, alternative), std::invalid_argument);
-}

@@ -34,6 +34,12 @@ struct Comparison {
     bool matches() const { return coverage_ok && interior_ok && edge_ok && background_ok; }
 };
 
+// The reference as the GPU decided its depth ties: at each pixel where `alternative` differs from
+// `reference`, whichever of the two is closer to `gpu`. A tie is a depth test between depths closer
+// than float arithmetic can order (a normal line's first fragment on the surface it leaves): GL
+// allows either outcome, so the match accepts either. Throws std::invalid_argument when the sizes differ.
+Image resolve_ties(const Image& gpu, const Image& reference, const Image& alternative);
+
 // Throws std::invalid_argument when the sizes differ.
 Comparison compare_images(const Image& a, const Image& b, const CompareTolerances& tolerances = {});
 
