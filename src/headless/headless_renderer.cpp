@@ -77,18 +77,19 @@ struct HeadlessRenderer::Context {
 
 HeadlessRenderer::HeadlessRenderer() : context_(std::make_unique<Context>()) {
     renderer_ = std::make_unique<gl::Renderer>(reinterpret_cast<gl::GlLoader>(&OSMesaGetProcAddress));
+    max_size_ = std::min(Context::max_size(), renderer_->max_target_size());
 }
 
 HeadlessRenderer::~HeadlessRenderer() {
     renderer_.reset();  // its GL objects go while the context still exists
 }
 
-int HeadlessRenderer::max_size() const { return std::min(Context::max_size(), renderer_->max_target_size()); }
+int HeadlessRenderer::max_size() const { return max_size_; }
 
 void HeadlessRenderer::draw(const Scene& scene, int width, int height) {
-    if (width < 1 || height < 1 || width > max_size() || height > max_size())
+    if (width < 1 || height < 1 || width > max_size_ || height > max_size_)
         throw gl::GlError("cannot render " + std::to_string(width) + "x" + std::to_string(height) +
-                          ": each side must be in [1, " + std::to_string(max_size()) + "]");
+                          ": each side must be in [1, " + std::to_string(max_size_) + "]");
     context_->make_current(width, height);
     renderer_->draw(scene, width, height);
     renderer_->finish();

@@ -31,6 +31,7 @@ private:
     struct Context;
     std::unique_ptr<Context> context_;
     std::unique_ptr<gl::Renderer> renderer_;
+    int max_size_ = 0;  // the context's limits do not change: asked once, not every frame
 };
 
 }  // namespace phonglab
