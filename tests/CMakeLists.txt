@@ -21,12 +21,14 @@ add_executable(phonglab_core_tests
   core/exact_renderer_test.cpp
   core/render_error_test.cpp
   core/auto_tessellation_test.cpp
-  core/triangle_clusters_test.cpp)
-target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
+  core/triangle_clusters_test.cpp
+  core/scene_file_doc_test.cpp)
+target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
 target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-                                                       PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+                                                       PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
+                                                       PHONGLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
                      PROPERTIES LABELS core FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 

@@ -74,7 +74,7 @@ std::string Range::shown() const {
     text += number_text(lo);
     text += ", ";
     text += number_text(hi);
-    text += "]";
+    text += hi_open ? ")" : "]";
     if (why) text.append(" (").append(why).append(")");
     return text;
 }
@@ -112,7 +112,15 @@ void check_camera(const Pointer& at, const Camera& camera) {
     check_finite(at / "fovy_deg", camera.fovy_deg);
     check_finite(at / "near", camera.near);
     check_finite(at / "far", camera.far);
-    if (const char* problem = camera_problem(camera)) fail(at, problem);
+    // Each rule of camera_problem() at the key it is about; camera_problem() stays the last word.
+    check_range(at / "fovy_deg", camera.fovy_deg, kFovyRange);
+    if (!(camera.near > 0.0)) fail(at / "near", number_text(camera.near) + " is not > 0");
+    if (!(camera.far > camera.near))
+        fail(at / "far", number_text(camera.far) + " is not above near (" + number_text(camera.near) + ")");
+    if (camera.eye == camera.target) fail(at / "eye", "the eye is on the target");
+    if (!std::isfinite(glm::length(camera.target - camera.eye)))
+        fail(at / "eye", "the eye's distance to the target is not a finite number");
+    if (const char* problem = camera_problem(camera)) fail(at / "up", problem);
 }
 
 // Both shapes' settings are checked whatever the shape: the viewer may switch to the other one.

@@ -44,12 +44,14 @@ struct Range {
     double hi;
     bool lo_open = false;
     const char* why = nullptr;
+    bool hi_open = false;
 
-    bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && x <= hi; }
+    bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi); }
     std::string shown() const;  // "[0, 1]", "(0, 1000000]"
 };
 
 inline constexpr Range kUnitRange{0.0, 1.0};
+inline constexpr Range kFovyRange{0.0, 180.0, true, nullptr, true};
 inline constexpr Range kShininessRange{0.0, 10000.0};
 inline constexpr Range kFixedFunctionShininessRange{0.0, kMaxFixedFunctionShininess, false,
                                                     "GL's limit, and the lighting model is fixed-function"};

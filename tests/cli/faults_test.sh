@@ -122,12 +122,12 @@ bad_input() {
   bad_scene "negative attenuation" '{"lights": [{}, {"attenuation": {"linear": -0.5}}]}' \
     'scene.json: /lights/1/attenuation/linear: -0.5 is negative'
   bad_scene "degenerate camera: the eye on the target" '{"camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}}' \
-    'scene.json: /camera: the eye is on the target'
+    'scene.json: /camera/eye: the eye is on the target'
   bad_scene "degenerate camera: up along the view" '{"camera": {"up": [0, 0, -2]}}' \
-    'scene.json: /camera: up is parallel to the view direction'
-  bad_scene "degenerate camera: near 0" '{"camera": {"near": 0}}' 'scene.json: /camera: near must be > 0'
+    'scene.json: /camera/up: up is parallel to the view direction'
+  bad_scene "degenerate camera: near 0" '{"camera": {"near": 0}}' 'scene.json: /camera/near: 0 is not > 0'
   bad_scene "degenerate camera: fovy 180" '{"camera": {"fovy_deg": 180}}' \
-    'scene.json: /camera: fovy_deg must be in (0, 180)'
+    'scene.json: /camera/fovy_deg: 180 is outside (0, 180)'
   bad_scene "9 lights" '{"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}]}' 'scene.json: /lights: 9 lights, at most 8'
   local cap="(the memory cap: the mesh is about 200 MB at 2048)"
   bad_scene "tessellation 0" '{"object": {"tessellation": 0}}' \

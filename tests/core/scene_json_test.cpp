@@ -343,12 +343,12 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
          "scene.json: /lights/0/orbit/radius: 10000000 is outside (0, 1000000]"},
         // The camera.
         {R"({"camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}})",
-         "scene.json: /camera: the eye is on the target"},
-        {R"({"camera": {"up": [0, 0, -2]}})", "scene.json: /camera: up is parallel to the view direction"},
-        {R"({"camera": {"up": [0, 0, 0]}})", "scene.json: /camera: up is the zero vector"},
-        {R"({"camera": {"near": 0}})", "scene.json: /camera: near must be > 0"},
-        {R"({"camera": {"far": 0.05}})", "scene.json: /camera: far must be > near"},
-        {R"({"camera": {"fovy_deg": 180}})", "scene.json: /camera: fovy_deg must be in (0, 180)"},
+         "scene.json: /camera/eye: the eye is on the target"},
+        {R"({"camera": {"up": [0, 0, -2]}})", "scene.json: /camera/up: up is parallel to the view direction"},
+        {R"({"camera": {"up": [0, 0, 0]}})", "scene.json: /camera/up: up is the zero vector"},
+        {R"({"camera": {"near": 0}})", "scene.json: /camera/near: 0 is not > 0"},
+        {R"({"camera": {"far": 0.05}})", "scene.json: /camera/far: 0.05 is not above near (0.1)"},
+        {R"({"camera": {"fovy_deg": 180}})", "scene.json: /camera/fovy_deg: 180 is outside (0, 180)"},
         // Lights: at most 8.
         {R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}]})", "scene.json: /lights: 9 lights, at most 8"},
         // The object.
