@@ -57,7 +57,7 @@ target_link_libraries(phonglab_headless PUBLIC phonglab_gl PRIVATE PkgConfig::OS
 phonglab_target_defaults(phonglab_headless)
 
 # The viewer's input handling, GL-free so that its tests need no window.
-add_library(phonglab_controller STATIC app/controller.cpp)
+add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 

@@ -54,7 +54,7 @@ foreach(section bad-input gl-faults saving no-lights depth-ties)
 endforeach()
 
 # [controller]: the viewer's input handling, without a window.
-add_executable(phonglab_app_tests app/controller_test.cpp)
+add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "

@@ -5,13 +5,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "phonglab/app/light_drag.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
 
 namespace phonglab::app {
 namespace {
 
-using Action = void (*)(Update&);
+using Action = void (*)(Update&, bool shift);
 
 void say(Update& u, std::string line) {
     u.lines.push_back(std::move(line));
@@ -46,15 +47,16 @@ void step_colour(Update& u, int steps) {
     say(u, colour_line(u.state));
 }
 
-void next_light(Update& u) {
+// Shift goes backwards: Shift+Tab the previous light, Shift+C the previous component.
+void next_light(Update& u, bool backwards) {
     int count = static_cast<int>(u.state.scene.lights.size());
     if (count == 0) return say(u, "no lights to select: the scene has none");
-    u.state.light = (u.state.light + 1) % count;
+    u.state.light = (u.state.light + (backwards ? count - 1 : 1)) % count;
     say(u, "selected light " + std::to_string(u.state.light) + (count == 1 ? " (the only light)" : ""));
 }
 
-void next_component(Update& u) {
-    u.state.component = (u.state.component + 1) % kComponentCount;
+void next_component(Update& u, bool backwards) {
+    u.state.component = (u.state.component + (backwards ? kComponentCount - 1 : 1)) % kComponentCount;
     if (selected_light(u.state)) return say(u, colour_line(u.state));
     say(u, "selected " + component_name(u.state.component) + " (the scene has no lights)");
 }
@@ -66,6 +68,9 @@ void toggle_normals(Update& u) {
 }
 
 void toggle_fixed(Update& u) {
+    if (u.state.scene.object.shape == Shape::sphere)
+        return say(
+            u, "normals: the sphere's are exact (position / radius), nothing to fix; F changes the egg's");
     NormalMode& mode = u.state.scene.object.normals;
     mode = mode == NormalMode::fixed ? NormalMode::raw : NormalMode::fixed;
     say(u, mode == NormalMode::fixed ? "normals: fixed" : "normals: raw");
@@ -93,20 +98,32 @@ void toggle_shape(Update& u) {
     say(u, shape == Shape::egg ? "object: egg" : "object: sphere");
 }
 
-// The egg's grid scaled by `factor` (½ or 2) within the mesh limits. The sphere keeps the
-// slices and stacks of its scene: they are gluSphere's parameters, which the lab's sample fixes.
-void scale_tessellation(Update& u, double factor) {
-    ObjectSettings& object = u.state.scene.object;
+// The egg's N one step down (−1) or up (+1) the ladder of TessellationSteps, never to an empty mesh
+// or past kMaxTessellation; the line gives the N drawn. The sphere keeps the slices and stacks of its
+// scene: they are gluSphere's parameters, which the lab's sample fixes.
+void step_tessellation(Update& u, int direction) {
+    ViewerState& s = u.state;
+    ObjectSettings& object = s.scene.object;
     if (object.shape == Shape::sphere)
         return say(u, "tessellation: the sphere keeps its " + std::to_string(object.slices) + " slices and " +
                           std::to_string(object.stacks) + " stacks; [ and ] change the egg");
-    // "auto" becomes the N it resolves to for this window, then a fixed N (R goes back to the scene's).
-    bool was_auto = object.tessellation == kAutoTessellation;
-    int n = was_auto ? resolved_object(u.state.scene, u.state.window_width, u.state.window_height).tessellation
-                     : object.tessellation;
-    object.tessellation = std::clamp(static_cast<int>(n * factor), kMinTessellation, kMaxTessellation);
-    say(u, "tessellation: " + std::to_string(object.tessellation) +
-               (was_auto ? " (was auto: " + std::to_string(n) + ")" : ""));
+    auto drawn_n = [&s] { return resolved_object(s.scene, s.window_width, s.window_height).tessellation; };
+    if (s.steps.level == 0) s.steps = {0, object.tessellation, drawn_n()};
+    int level = s.steps.level + direction;
+    int n = static_cast<int>(std::lround(std::ldexp(s.steps.anchor_n, level)));
+    if (n < kMinKeyTessellation)
+        return say(u, "tessellation: N = " + std::to_string(drawn_n()) +
+                          " stays: the keys go no lower than " + std::to_string(kMinKeyTessellation) +
+                          " (at N = 2 the egg has no triangles)");
+    if (n > kMaxTessellation)
+        return say(u, "tessellation: N = " + std::to_string(drawn_n()) + " stays: the next step, " +
+                          std::to_string(n) + ", is above the limit " + std::to_string(kMaxTessellation));
+    s.steps.level = level;
+    object.tessellation = level == 0 ? s.steps.anchor_setting : n;
+    if (object.tessellation == kAutoTessellation)
+        return say(u, "tessellation: auto, N = " + std::to_string(drawn_n()) + " at " +
+                          std::to_string(s.window_width) + "x" + std::to_string(s.window_height));
+    say(u, "tessellation: N = " + std::to_string(n));
 }
 
 void toggle_markers(Update& u) {
@@ -125,44 +142,50 @@ void reset(Update& u) {
     s.scene = s.start_scene;
     s.camera = camera_orbit(s.scene.camera);
     s.drag = Drag::none;
-    say(u, "reset");
+    s.steps = {};
+    s.light = 0;
+    s.component = 0;
+    say(u, "reset: " + s.scene_name + " as it was loaded (lights, colours, camera, object, switches); " +
+               (s.scene.lights.empty() ? "no lights to select" : "selected light 0, ambient.R"));
 }
 
 struct Binding {
     std::array<Key, 2> keys;  // the second repeats the first where one key suffices
     const char* label;
     const char* what;
-    bool repeats;  // acts on the window system's auto-repeat too
+    const char* brief;  // for the short key list of a small window
+    bool repeats;       // acts on the window system's auto-repeat too
     Action act;
 };
 
 // clang-format off
-void raise(Update& u) { step_colour(u, +1); }
-void lower(Update& u) { step_colour(u, -1); }
-void coarser(Update& u) { scale_tessellation(u, 0.5); }
-void finer(Update& u) { scale_tessellation(u, 2.0); }
-void ask_screenshot(Update& u) { u.effects.push_back(Effect::save_screenshot); }
-void ask_save_scene(Update& u) { u.effects.push_back(Effect::save_scene); }
-void ask_quit(Update& u) { u.effects.push_back(Effect::quit); }
+void raise(Update& u, bool) { step_colour(u, +1); }
+void lower(Update& u, bool) { step_colour(u, -1); }
+void coarser(Update& u, bool) { step_tessellation(u, -1); }
+void finer(Update& u, bool) { step_tessellation(u, +1); }
+void ask_screenshot(Update& u, bool) { u.effects.push_back(Effect::save_screenshot); }
+void ask_save_scene(Update& u, bool) { u.effects.push_back(Effect::save_scene); }
+void ask_quit(Update& u, bool) { u.effects.push_back(Effect::quit); }
+template <void (*toggle)(Update&)> void plain(Update& u, bool) { toggle(u); }
 
 const Binding kBindings[] = {
-    {{Key::tab, Key::tab},                     "Tab",    "next light",                 false, next_light},
-    {{Key::c, Key::c},                         "C",      "next colour component",      false, next_component},
-    {{Key::up, Key::equal},                    "Up =",   "component + 0.1",            true,  raise},
-    {{Key::down, Key::minus},                  "Down -", "component - 0.1",            true,  lower},
-    {{Key::n, Key::n},                         "N",      "normal lines on/off",        false, toggle_normals},
-    {{Key::f, Key::f},                         "F",      "normals fixed/raw",          false, toggle_fixed},
-    {{Key::g, Key::g},                         "G",      "shading fragment/vertex",    false, toggle_shading},
-    {{Key::m, Key::m},                         "M",      "model phong/fixed-function", false, toggle_model},
-    {{Key::o, Key::o},                         "O",      "object egg/sphere",          false, toggle_shape},
-    {{Key::left_bracket, Key::left_bracket},   "[",      "tessellation halved",        false, coarser},
-    {{Key::right_bracket, Key::right_bracket}, "]",      "tessellation doubled",       false, finer},
-    {{Key::l, Key::l},                         "L",      "light markers on/off",       false, toggle_markers},
-    {{Key::p, Key::p},                         "P",      "save a screenshot",          false, ask_screenshot},
-    {{Key::s, Key::s},                         "S",      "save the scene",             false, ask_save_scene},
-    {{Key::r, Key::r},                         "R",      "reset the scene",            false, reset},
-    {{Key::h, Key::h},                         "H",      "this help on/off",           false, toggle_help},
-    {{Key::escape, Key::q},                    "Esc Q",  "quit",                       false, ask_quit},
+    {{Key::tab, Key::tab},                     "Tab",    "next light (Shift: previous)",     "Tab light",   false, next_light},
+    {{Key::c, Key::c},                         "C",      "next component (Shift: previous)", "C component", false, next_component},
+    {{Key::up, Key::equal},                    "Up =",   "component + 0.1",                  "Up +0.1",     true,  raise},
+    {{Key::down, Key::minus},                  "Down -", "component - 0.1",                  "Down -0.1",   true,  lower},
+    {{Key::n, Key::n},                         "N",      "normal lines on/off",              "N lines",     false, plain<toggle_normals>},
+    {{Key::f, Key::f},                         "F",      "egg normals fixed/raw",            "F fix",       false, plain<toggle_fixed>},
+    {{Key::g, Key::g},                         "G",      "shading fragment/vertex",          "G shading",   false, plain<toggle_shading>},
+    {{Key::m, Key::m},                         "M",      "model phong/fixed-function",       "M model",     false, plain<toggle_model>},
+    {{Key::o, Key::o},                         "O",      "object egg/sphere",                "O object",    false, plain<toggle_shape>},
+    {{Key::left_bracket, Key::left_bracket},   "[",      "egg N halved",                     "[ N/2",       false, coarser},
+    {{Key::right_bracket, Key::right_bracket}, "]",      "egg N doubled",                    "] N*2",       false, finer},
+    {{Key::l, Key::l},                         "L",      "light markers on/off",             "L markers",   false, plain<toggle_markers>},
+    {{Key::p, Key::p},                         "P",      "save a screenshot",                "P shot",      false, ask_screenshot},
+    {{Key::s, Key::s},                         "S",      "save the scene",                   "S save",      false, ask_save_scene},
+    {{Key::r, Key::r},                         "R",      "reset scene and selection",        "R reset",     false, plain<reset>},
+    {{Key::h, Key::h},                         "H",      "this help on/off",                 "H help",      false, plain<toggle_help>},
+    {{Key::escape, Key::q},                    "Esc Q",  "quit",                             "Q quit",      false, ask_quit},
 };
 // clang-format on
 
@@ -171,7 +194,7 @@ void on_key(Update& u, const KeyEvent& e) {
         if (b.keys[0] != e.key && b.keys[1] != e.key) continue;
         if (e.repeat && !b.repeats) return;
         std::vector<SceneLight> before = u.state.scene.lights;
-        b.act(u);
+        b.act(u, e.shift);
         // A key held at the end of the range: its first press said so, the repeats stay quiet.
         if (e.repeat && u.state.scene.lights == before) u.lines.clear();
         return;
@@ -185,6 +208,8 @@ void on_button(Update& u, const ButtonEvent& e) {
         if (s.drag != Drag::none) return;  // one drag at a time: the first button keeps it
         s.drag = drag;
         s.cursor = e.cursor;
+        if (const SceneLight* light = selected_light(s); light && drag == Drag::light)
+            s.drag_sense = light_drag_sense(s.scene.camera, light->orbit);
         return;
     }
     if (s.drag != drag) return;
@@ -200,9 +225,8 @@ void on_button(Update& u, const ButtonEvent& e) {
 // A dragged orbit with its angles rounded to 1e-9°: sums of dx·pix2angle (360/800 = 0.45 has no
 // exact double) drift by an ulp a step, and a saved scene would read theta_deg −6.999999999999998
 // where the console said −7.0. A billionth of a degree moves a light 2e-10 of its radius.
-Orbit dragged(const Orbit& orbit, glm::dvec2 delta, double pix2angle) {
+Orbit tidied(Orbit moved) {
     auto tidy = [](double degrees) { return wrap_degrees(std::round(degrees * 1e9) / 1e9); };  // 180 → −180
-    Orbit moved = orbit_dragged(orbit, delta.x, delta.y, pix2angle);
     moved.theta_deg = tidy(moved.theta_deg);
     moved.phi_deg = tidy(moved.phi_deg);
     return moved;
@@ -214,19 +238,28 @@ void on_cursor(Update& u, const CursorEvent& e) {
     s.cursor = e.cursor;
     double pix2angle = pix2angle_deg(s.window_width);
     if (s.drag == Drag::light) {
-        if (SceneLight* light = selected_light(s)) light->orbit = dragged(light->orbit, delta, pix2angle);
+        if (SceneLight* light = selected_light(s))
+            light->orbit =
+                tidied(light_dragged(s.scene.camera, light->orbit, delta, s.drag_sense, pix2angle));
     } else if (s.drag == Drag::camera) {
-        s.camera = dragged(s.camera, delta, pix2angle);
+        double sense = camera_drag_sense(s.camera);
+        s.camera = tidied(orbit_dragged(s.camera, sense * delta.x, delta.y, pix2angle));
         s.scene.camera = orbit_camera(s.scene.camera, s.camera);
     }
 }
 
+// Only the wheel's own axis moves the camera: sideways scrolling is bound to nothing and says nothing.
+// At a limit the notch that reached it says so, and the notches after it stay quiet.
 void on_scroll(Update& u, const ScrollEvent& e) {
     ViewerState& s = u.state;
+    if (e.dy == 0.0) return;
+    double before = s.camera.radius;
     s.camera.radius =
         std::clamp(s.camera.radius * std::pow(kScrollFactor, e.dy), kMinCameraDistance, kMaxCameraDistance);
+    if (s.camera.radius == before) return;
     s.scene.camera = orbit_camera(s.scene.camera, s.camera);
-    say(u, "camera distance " + fixed2(s.camera.radius));
+    bool at_limit = s.camera.radius == kMinCameraDistance || s.camera.radius == kMaxCameraDistance;
+    say(u, "camera distance " + fixed2(s.camera.radius) + (at_limit ? " (the limit)" : ""));
 }
 
 }  // namespace
@@ -239,10 +272,11 @@ double step_tenths(double value, int steps) {
     return std::clamp(tenths, 0.0, 10.0) / 10.0;
 }
 
-ViewerState initial_state(const Scene& scene, int window_width) {
+ViewerState initial_state(const Scene& scene, int window_width, std::string scene_name) {
     ViewerState s;
     s.scene = scene;
     s.start_scene = scene;
+    s.scene_name = std::move(scene_name);
     s.camera = camera_orbit(scene.camera);
     s.window_width = window_width;
     return s;
@@ -289,38 +323,11 @@ std::string window_title(const ViewerState& s, double frame_ms) {
     return "phonglab — " + selection + " — " + fixed1(frame_ms) + " ms";
 }
 
-// The selected light's colours, one per line, the selected value in brackets.
-std::string light_table(const ViewerState& s) {
-    if (s.scene.lights.empty()) return "no lights\n";
-    SceneLight light = s.scene.lights[s.light];
-    std::string text =
-        "light " + std::to_string(s.light) + " of " + std::to_string(s.scene.lights.size()) + "\n";
-    const char* names[] = {"ambient ", "diffuse ", "specular"};
-    for (int colour = 0; colour < 3; ++colour) {
-        text += names[colour];
-        for (int channel = 0; channel < 3; ++channel) {
-            bool selected = s.component == colour * 3 + channel;
-            std::string value = fixed2(component_value(light, colour * 3 + channel));
-            text += selected ? " [" + value + "]" : "  " + value + " ";
-        }
-        text += "\n";
-    }
-    return text;
-}
-
-std::string help_text(const ViewerState& s) {
-    const Scene& scene = s.scene;
-    std::string text = light_table(s);
-    text += std::string("object ") + (scene.object.shape == Shape::egg ? "egg" : "sphere") +
-            "  tessellation " +
-            (scene.object.tessellation == kAutoTessellation ? std::string("auto")
-                                                             : std::to_string(scene.object.tessellation)) +
-            "  normals " +
-            (scene.object.normals == NormalMode::fixed ? "fixed" : "raw") + "\nshading " +
-            (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") + "  model " +
-            (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") + "\n\n";
-    for (const Binding& b : kBindings) text += std::string(b.label) + "  " + b.what + "\n";
-    return text + "left drag  move the light\nright drag  orbit the camera\nscroll  camera distance\n";
+std::vector<std::string> key_lines(bool brief) {
+    std::vector<std::string> lines;
+    for (const Binding& b : kBindings)
+        lines.push_back(brief ? b.brief : std::string(b.label) + "  " + b.what);
+    return lines;
 }
 
 }  // namespace phonglab::app

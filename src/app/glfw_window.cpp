@@ -1,5 +1,6 @@
 #include "glfw_window.h"
 
+#include <cstdlib>
 #include <optional>
 #include <utility>
 
@@ -58,10 +59,11 @@ std::optional<Key> key_of(int glfw_key) {
     return std::nullopt;
 }
 
-void on_key(GLFWwindow* window, int glfw_key, int /*scancode*/, int action, int /*mods*/) {
+void on_key(GLFWwindow* window, int glfw_key, int /*scancode*/, int action, int mods) {
     std::optional<Key> key = key_of(glfw_key);
     if (key && action != GLFW_RELEASE)
-        input_of(window).events.push_back(KeyEvent{*key, action == GLFW_REPEAT});
+        input_of(window).events.push_back(
+            KeyEvent{*key, action == GLFW_REPEAT, (mods & GLFW_MOD_SHIFT) != 0});
 }
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {
@@ -77,8 +79,8 @@ void on_cursor(GLFWwindow* window, double x, double y) {
     input_of(window).events.push_back(CursorEvent{{x, y}});
 }
 
-void on_scroll(GLFWwindow* window, double /*dx*/, double dy) {
-    input_of(window).events.push_back(ScrollEvent{dy});
+void on_scroll(GLFWwindow* window, double dx, double dy) {
+    input_of(window).events.push_back(ScrollEvent{dy, dx});
 }
 
 void on_window_size(GLFWwindow* window, int width, int height) {
@@ -102,11 +104,11 @@ GlfwWindow::GlfwWindow(const char* title, int width, int height) : input_(std::m
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
-    if (!window_) {
+    if (!window_) {  // GLFW started, so the display is there: it is its OpenGL that failed
         std::string why = g_last_description;
-        bool no_gl33 = g_last_error == GLFW_VERSION_UNAVAILABLE;
+        bool missing = g_last_error == GLFW_API_UNAVAILABLE;  // e.g. "GLX: GLX extension not found"
         glfwTerminate();
-        throw WindowError(no_gl33 ? WindowError::Kind::no_gl33 : WindowError::Kind::no_display, why);
+        throw WindowError(missing ? WindowError::Kind::gl_missing : WindowError::Kind::gl_too_old, why);
     }
     glfwSetWindowUserPointer(window_, input_.get());
     glfwSetKeyCallback(window_, on_key);
@@ -127,6 +129,12 @@ GlfwWindow::~GlfwWindow() {
 
 gl::GlLoader GlfwWindow::loader() {
     return glfwGetProcAddress;
+}
+
+std::string GlfwWindow::display_name() {
+    for (const char* variable : {"DISPLAY", "WAYLAND_DISPLAY"})
+        if (const char* name = std::getenv(variable); name && *name) return name;
+    return "";
 }
 
 std::vector<Event> GlfwWindow::wait_events() {

@@ -16,10 +16,11 @@ struct GLFWwindow;
 
 namespace phonglab::app {
 
-// Why no window could be opened: no display at all, or a display without OpenGL 3.3 core.
+// Why no window could be opened: no display at all (GLFW cannot start), or a display that is there
+// but whose OpenGL is missing (no GLX on the X server) or older than 3.3 core.
 class WindowError : public std::runtime_error {
 public:
-    enum class Kind { no_display, no_gl33 };
+    enum class Kind { no_display, gl_missing, gl_too_old };
     WindowError(Kind kind, const std::string& message) : std::runtime_error(message), kind(kind) {}
     Kind kind;
 };
@@ -33,6 +34,9 @@ public:
     GlfwWindow& operator=(const GlfwWindow&) = delete;
 
     static gl::GlLoader loader();  // glfwGetProcAddress, for the renderer
+
+    // The display GLFW connects to, for messages: $DISPLAY or $WAYLAND_DISPLAY ("" when neither is set).
+    static std::string display_name();
 
     // Sleeps until input arrives (or the window needs repainting) and returns the input since the last call.
     std::vector<Event> wait_events();

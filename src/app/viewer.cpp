@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "commands.h"
 #include "glfw_window.h"
 #include "phonglab/app/controller.h"
+#include "phonglab/app/help_layout.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
@@ -18,7 +20,8 @@ namespace phonglab::app {
 namespace {
 
 constexpr int kWindowSize = 800;
-constexpr float kHelpScale = 2.0f;  // stb_easy_font's glyphs are 7 px high: too small unscaled
+constexpr float kHelpScale =
+    2.0f;  // stb_easy_font's glyphs are 7 px high: small unscaled, where the window allows
 const char* const kDefaultSceneFile = "phonglab-scene.json";
 const char* const kHeadlessImage = "phonglab.png";
 
@@ -26,14 +29,18 @@ void print_line(const std::string& line) {
     std::cout << line << std::endl;
 }  // endl: a pipe sees it at once
 
-// phonglab-YYYYMMDD-HHMMSS.png, with -2, -3, … when several are taken within one second.
+// phonglab-YYYYMMDD-HHMMSS-NN.png, NN = 01, 02, … within one second: every name has the same
+// length, so that sorting by name (bytes or a locale's collation alike) is sorting by time.
 std::filesystem::path screenshot_path() {
     std::time_t now = std::time(nullptr);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "phonglab-%Y%m%d-%H%M%S", std::localtime(&now));
-    std::filesystem::path path = std::string(stamp) + ".png";
-    for (int n = 2; std::filesystem::exists(path); ++n)
-        path = std::string(stamp) + "-" + std::to_string(n) + ".png";
+    std::filesystem::path path;
+    for (int n = 1; path.empty() || std::filesystem::exists(path); ++n) {
+        char name[64];
+        std::snprintf(name, sizeof name, "%s-%02d.png", stamp, n);
+        path = name;
+    }
     return path;
 }
 
@@ -51,18 +58,32 @@ int render_headlessly(const Scene& scene, const std::string& why) {
     return kExitOk;
 }
 
+// A display that is there but cannot run the viewer: one rule whether its OpenGL is missing or too
+// old, exit status 1 and nothing written (render_headlessly is for a machine with no display at all).
+int no_gl33(const std::string& what, const std::string& why) {
+    std::string display = GlfwWindow::display_name();
+    std::cerr << "phonglab: the display " << (display.empty() ? "GLFW opened" : display)
+              << " is there, but it " << what << " (" << why
+              << "): the viewer needs OpenGL 3.3 core; nothing was drawn. "
+              << "phonglab render draws the scene to a PNG without a display.\n";
+    return kExitFailure;
+}
+
 class Viewer {
 public:
     Viewer(GlfwWindow& window, const Scene& scene, const ViewerOptions& options)
         : window_(window),
           renderer_(GlfwWindow::loader()),
           overlay_(GlfwWindow::loader()),
-          state_(initial_state(scene, window.window_size().x)),
+          state_(
+              initial_state(scene, window.window_size().x, options.scene_file.value_or("the default scene"))),
           scene_file_(options.scene_file.value_or(kDefaultSceneFile)) {}
 
     void run() {
         print_line("phonglab viewer: H shows the keys, Esc or Q quits");
-        print_line(state_.scene.lights.empty() ? "no lights in the scene" : colour_line(state_));
+        std::string hint = no_lights_hint(state_);
+        std::replace(hint.begin(), hint.end(), '\n', ' ');
+        print_line(state_.scene.lights.empty() ? hint : colour_line(state_));
         while (!window_.should_close()) {
             std::vector<Effect> effects;
             bool changed = apply(window_.wait_events(), effects);
@@ -92,11 +113,9 @@ private:
         glm::ivec2 size = window_.framebuffer_size();
         if (size.x <= 0 || size.y <= 0) return false;
         auto start = std::chrono::steady_clock::now();
+        renderer_.set_marker_style({.for_viewer = true, .selected = state_.light});
         renderer_.draw(state_.scene, size.x, size.y);
-        if (state_.help) {
-            float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
-            overlay_.draw(help_text(state_), size.x, size.y, kHelpScale * pixels_per_point);
-        }
+        draw_text(size);
         renderer_.finish();
         frame_ms_ =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -104,6 +123,21 @@ private:
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
         return true;
+    }
+
+    // The help, or without it the no-lights hint, over the untouched image.
+    void draw_text(glm::ivec2 size) {
+        float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
+        std::vector<TextBlock> blocks;
+        if (state_.help) {
+            HelpText help = help_text(state_, {renderer_.drawn_tessellation(), frame_ms_});
+            blocks = help_layout(help, size, kHelpScale * pixels_per_point, gl::TextOverlay::measure);
+        } else if (std::string hint = no_lights_hint(state_); !hint.empty()) {
+            blocks =
+                help_layout({{hint}, {}, {}}, size, kHelpScale * pixels_per_point, gl::TextOverlay::measure);
+        }
+        for (const TextBlock& block : blocks)
+            overlay_.draw(block.text, block.origin, size.x, size.y, block.scale);
     }
 
     void save_screenshot(glm::ivec2 size) {
@@ -114,6 +148,11 @@ private:
             for (std::size_t i = 3; i < shot.rgba.size(); i += 4) shot.rgba[i] = 255;
             save_png(path, shot);
             print_line("saved screenshot " + path.string());
+            if (!told_opaque_)  // once a session: why compare refuses a screenshot against a render
+                print_line(
+                    "(screenshots are opaque, as the window shows them; phonglab compare reads coverage "
+                    "from alpha, so compare images from phonglab render)");
+            told_opaque_ = true;
         } catch (const std::exception& error) {
             print_line(std::string("cannot save the screenshot: ") + error.what());
         }
@@ -144,6 +183,7 @@ private:
     ViewerState state_;
     std::string scene_file_;
     double frame_ms_ = 0.0;
+    bool told_opaque_ = false;
 };
 
 }  // namespace
@@ -162,12 +202,11 @@ int viewer_command(const ViewerOptions& options) {
         return kExitOk;
     } catch (const WindowError& error) {
         if (error.kind == WindowError::Kind::no_display) return render_headlessly(scene, error.what());
-        std::cerr << "phonglab: the viewer needs OpenGL 3.3 core, which this display does not offer: "
-                  << error.what() << "\n";
-        return kExitFailure;
-    } catch (const gl::GlError& error) {
-        std::cerr << "phonglab: " << error.what() << "\n";
-        return kExitFailure;
+        return no_gl33(
+            error.kind == WindowError::Kind::gl_missing ? "has no OpenGL" : "offers no OpenGL 3.3 core",
+            error.what());
+    } catch (const gl::GlError& error) {  // a window came, but its GL is older than 3.3 or fails the shaders
+        return no_gl33("cannot run the viewer's OpenGL", error.what());
     }
 }
 

@@ -1,6 +1,7 @@
 #include "phonglab/gl/renderer.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -191,6 +192,7 @@ struct Renderer::State {
     TessellationResolver resolver;
     ObjectSettings uploaded_object;  // resolved: never "auto"
     DrawOptions options;
+    MarkerStyle marker_style;
     double uploaded_normal_length = -1.0;
     Mesh mesh;  // kept for rebuilding the normal lines when only their length changes
     std::size_t uploads = 0;
@@ -351,6 +353,32 @@ struct Renderer::State {
         glBindVertexArray(lines.vao);
         glDrawArrays(GL_LINES, 0, lines.count);
     }
+
+    // A light marker; for the viewer drawn again shifted by whole pixels (a shift of dx pixels is
+    // clip x += dx · 2/width · w): first the outline, without writing depth, then the marker itself,
+    // three pixels thick when selected.
+    void draw_marker(const glm::dmat4& model_view_projection, glm::dvec3 colour, glm::dvec3 background,
+                     bool selected, glm::ivec2 size) {
+        bool faint = glm::length(colour - background) < 0.25;  // hard to tell from the background
+        if (!marker_style.for_viewer || (!selected && !faint))
+            return draw_lines(marker, model_view_projection, colour);
+        auto shifted = [&](int dx, int dy) {
+            glm::dmat4 shift(1.0);
+            shift[3][0] = 2.0 * dx / size.x;
+            shift[3][1] = 2.0 * dy / size.y;
+            return shift * model_view_projection;
+        };
+        int core = selected ? 1 : 0, rim = core + 1;
+        double luminance = glm::dot(colour, glm::dvec3(0.2126, 0.7152, 0.0722));
+        glm::dvec3 outline(luminance > 0.5 ? 0.0 : 1.0);
+        glDepthMask(GL_FALSE);
+        for (int dy = -rim; dy <= rim; ++dy)
+            for (int dx = -rim; dx <= rim; ++dx) draw_lines(marker, shifted(dx, dy), outline);
+        glDepthMask(GL_TRUE);
+        for (int dy = -core; dy <= core; ++dy)
+            for (int dx = -core; dx <= core; ++dx)
+                if (std::abs(dx) + std::abs(dy) <= core) draw_lines(marker, shifted(dx, dy), colour);
+    }
 };
 
 Renderer::Renderer(GlLoader loader) {
@@ -385,8 +413,9 @@ void Renderer::draw(const Scene& scene, int width, int height) {
     if (scene.overlays.normals) s.draw_lines(s.normal_lines, view_projection, kNormalLineColour);
     if (scene.overlays.light_markers)
         for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
-            s.draw_lines(s.marker, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
-                         frame.marker_colours[i]);
+            s.draw_marker(view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
+                          frame.marker_colours[i], scene.background,
+                          static_cast<int>(i) == s.marker_style.selected, {width, height});
     glBindVertexArray(0);
 }
 
@@ -405,6 +434,8 @@ Image Renderer::read_pixels(int width, int height) const {
 void Renderer::finish() const { glFinish(); }
 
 void Renderer::set_draw_options(const DrawOptions& options) { state_->options = options; }
+
+void Renderer::set_marker_style(const MarkerStyle& style) { state_->marker_style = style; }
 
 int Renderer::drawn_tessellation() const { return state_->has_mesh ? state_->uploaded_object.tessellation : 0; }
 

@@ -1,5 +1,7 @@
 #include "phonglab/gl/text_overlay.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <glad/gl.h>
@@ -20,7 +22,6 @@ struct FontVertex {  // stb_easy_font's vertex layout
 
 // stb_easy_font averages ~270 bytes per character; this bound leaves room for the densest glyphs.
 constexpr std::size_t kFontBytesPerChar = 1024;
-constexpr float kMargin = 8.0f;  // pixels between the box's edge and the text
 
 void append_rect(std::vector<glm::vec2>& triangles, glm::vec2 a, glm::vec2 b) {
     for (glm::vec2 corner : {a, glm::vec2(b.x, a.y), b, a, b, glm::vec2(a.x, b.y)})
@@ -75,19 +76,26 @@ TextOverlay::~TextOverlay() {
     glDeleteProgram(program_);
 }
 
-void TextOverlay::draw(const std::string& text, int width, int height, float scale) {
-    std::string safe = printable(text);  // also mutable, as stb_easy_font wants it
-    glm::vec2 size(stb_easy_font_width(safe.data()), stb_easy_font_height(safe.data()));
-    std::vector<glm::vec2> box;
-    append_rect(box, glm::vec2(0.0f), scale * size + 2.0f * kMargin);
-    std::vector<glm::vec2> glyphs = text_triangles(safe, glm::vec2(kMargin), scale);
+glm::vec2 TextOverlay::measure(const std::string& text) {
+    std::string safe = printable(text);  // mutable, as stb_easy_font wants it
+    return {static_cast<float>(stb_easy_font_width(safe.data())),
+            static_cast<float>(stb_easy_font_height(safe.data()))};
+}
+
+void TextOverlay::draw(const std::string& text, glm::vec2 origin, int width, int height, float scale) {
+    std::string safe = printable(text);
+    std::vector<glm::vec2> glyphs = text_triangles(safe, origin, scale);
+    // The outline: every glyph rectangle grown by a pixel or two, drawn first in black, so that white
+    // letters read over the white highlight and over the black background alike.
+    float outline = std::max(1.0f, std::round(scale / 2.0f));
+    std::vector<glm::vec2> outlines;
+    outlines.reserve(glyphs.size());
+    for (std::size_t i = 0; i + 5 < glyphs.size(); i += 6)
+        append_rect(outlines, glyphs[i] - outline, glyphs[i + 2] + outline);
 
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    // Colour blends by the source alpha; alpha becomes 1, since an overlay covers its pixels.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_CONSTANT_ALPHA, GL_ZERO);
-    glBlendColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glDisable(GL_BLEND);
     glUseProgram(program_);
     glUniform2f(framebuffer_size_, static_cast<float>(width), static_cast<float>(height));
     glBindVertexArray(vao_);
@@ -97,12 +105,11 @@ void TextOverlay::draw(const std::string& text, int width, int height, float sca
                      triangles.data(), GL_STREAM_DRAW);
         glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
     };
-    glUniform4f(colour_, 0.0f, 0.0f, 0.0f, 0.6f);
-    draw_triangles(box);
+    glUniform4f(colour_, 0.0f, 0.0f, 0.0f, 1.0f);
+    draw_triangles(outlines);
     glUniform4f(colour_, 1.0f, 1.0f, 1.0f, 1.0f);
     draw_triangles(glyphs);
     glBindVertexArray(0);
-    glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
 }
 

@@ -1,5 +1,9 @@
 // The viewer's controller without a window: every binding, the 0.1 grid, drags and the console lines.
+#include <cstdio>
 #include <random>
+
+#include <glm/trigonometric.hpp>
+#include <glm/vec4.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -194,6 +198,23 @@ TEST_CASE("a held key repeats the ± steps only", "[controller]") {
     }
 }
 
+TEST_CASE("Shift+Tab and Shift+C go backwards", "[controller]") {
+    ViewerState s = initial_state(lights(3), 800);
+    Update u = handle_event(s, KeyEvent{Key::tab, false, true});
+    CHECK(u.state.light == 2);
+    CHECK(only_line(u) == "selected light 2");
+    u = handle_event(s, KeyEvent{Key::c, false, true});
+    CHECK(component_name(u.state.component) == "specular.B");
+}
+
+TEST_CASE("in sphere mode F says it does not apply and changes nothing", "[controller]") {
+    ViewerState sphere = press(initial_state(two_lights(), 800), Key::o).state;
+    Update u = press(sphere, Key::f);
+    CHECK(only_line(u) ==
+          "normals: the sphere's are exact (position / radius), nothing to fix; F changes the egg's");
+    CHECK(u.state.scene == sphere.scene);
+}
+
 TEST_CASE("Tab with one light stays on it, with eight cycles through all, with none says so",
           "[controller]") {
     SECTION("one light") {
@@ -269,27 +290,46 @@ TEST_CASE("M switches the lighting model, and refuses fixed-function above shini
     CHECK(only_line(u) == "model: stays phong: shininess 200.0 is above fixed-function's limit of 128.0");
 }
 
-TEST_CASE("the bracket keys halve and double the tessellation within its limits", "[controller]") {
+TEST_CASE("the bracket keys halve and double N, undo each other exactly and say the N drawn",
+          "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
-    s.scene.object.tessellation = 64;
+    s.scene.object.tessellation = 26;
     Update u = press(s, Key::left_bracket);
-    CHECK(u.state.scene.object.tessellation == 32);
-    CHECK(only_line(u) == "tessellation: 32");
-    CHECK(press(s, Key::right_bracket).state.scene.object.tessellation == 128);
+    CHECK(u.state.scene.object.tessellation == 13);
+    CHECK(only_line(u) == "tessellation: N = 13");
+    CHECK(press(s, Key::right_bracket).state.scene.object.tessellation == 52);
 
-    ViewerState low = pressed(s, Key::left_bracket, 20);
-    CHECK(low.scene.object.tessellation == kMinTessellation);
-    s.scene.object.tessellation = 3;
-    CHECK(press(s, Key::left_bracket).state.scene.object.tessellation == kMinTessellation);
-    ViewerState high = pressed(s, Key::right_bracket, 20);
-    CHECK(high.scene.object.tessellation == kMaxTessellation);
-
+    SECTION("odd N: down and back up come home (26 13 7 3, then 7 13 26)") {
+        std::vector<int> seen;
+        ViewerState t = s;
+        for (Key key : {Key::left_bracket, Key::left_bracket, Key::left_bracket, Key::right_bracket,
+                        Key::right_bracket, Key::right_bracket}) {
+            t = press(t, key).state;
+            seen.push_back(t.scene.object.tessellation);
+        }
+        CHECK(seen == std::vector<int>{13, 7, 3, 7, 13, 26});
+    }
+    SECTION("never an empty mesh: [ stops at N = 3 and says so") {
+        ViewerState low = pressed(s, Key::left_bracket, 20);
+        CHECK(low.scene.object.tessellation == 3);
+        CHECK(build_egg_mesh(3, NormalMode::fixed).triangle_count() > 0);
+        CHECK(build_egg_mesh(2, NormalMode::fixed).triangle_count() == 0);  // why the keys stop above it
+        CHECK(only_line(press(low, Key::left_bracket)) ==
+              "tessellation: N = 3 stays: the keys go no lower than 3 (at N = 2 the egg has no triangles)");
+        CHECK(pressed(low, Key::right_bracket, 3).scene.object.tessellation == 26);
+    }
+    SECTION("nor past the largest N") {
+        ViewerState high = pressed(s, Key::right_bracket, 20);
+        CHECK(high.scene.object.tessellation == 1664);
+        CHECK(only_line(press(high, Key::right_bracket)) ==
+              "tessellation: N = 1664 stays: the next step, 3328, is above the limit 2048");
+    }
     SECTION("the sphere keeps gluSphere's slices and stacks, and says so") {
         ViewerState sphere = press(s, Key::o).state;
         u = press(sphere, Key::right_bracket);
         CHECK(u.state.scene.object.slices == 10);
         CHECK(u.state.scene.object.stacks == 10);
-        CHECK(u.state.scene.object.tessellation == 3);
+        CHECK(u.state.scene.object.tessellation == 26);
         CHECK(only_line(u) ==
               "tessellation: the sphere keeps its 10 slices and 10 stacks; [ and ] change the egg");
     }
@@ -315,51 +355,82 @@ TEST_CASE("R goes back to the scene the viewer started with", "[controller]") {
     s = handle_event(s, ScrollEvent{3.0}).state;
     REQUIRE_FALSE(s.scene.camera.eye == start.scene.camera.eye);
 
+    s = pressed(pressed(s, Key::tab), Key::c, 4);
+    REQUIRE(s.light == 1);
+
     Update u = press(s, Key::r);
-    CHECK(only_line(u) == "reset");
+    CHECK(only_line(u) ==
+          "reset: the scene as it was loaded (lights, colours, camera, object, switches); "
+          "selected light 0, ambient.R");
     CHECK(u.state.scene == start.scene);
     CHECK(u.state.camera == start.camera);
+    CHECK(u.state.light == 0);
+    CHECK(u.state.component == 0);
+    CHECK(u.state.steps == TessellationSteps{});
+    CHECK(only_line(press(initial_state(lights(0), 800, "empty.json"), Key::r)) ==
+          "reset: empty.json as it was loaded (lights, colours, camera, object, switches); no lights to "
+          "select");
 }
 
-TEST_CASE("a left drag moves the selected light by pix2angle per pixel", "[controller]") {
-    // 360 px wide: pix2angle is 1° per pixel, so the angles can be checked exactly.
-    ViewerState s = pressed(initial_state(two_lights(), 360), Key::tab);
+TEST_CASE("a left drag turns the selected light by pix2angle per pixel, with the mouse", "[controller]") {
+    // 360 px wide: pix2angle is 1° per pixel. The default camera looks down −z with y up, so a
+    // horizontal drag turns the light about y (θ alone) and a vertical one about x.
+    ViewerState s = pressed(initial_state(two_lights(), 360), Key::tab);  // light 1: θ −90, behind the egg
     s = handle_event(s, ButtonEvent{MouseButton::left, true, {100.0, 100.0}}).state;
     CHECK(s.drag == Drag::light);
-    s = handle_event(s, CursorEvent{{130.0, 90.0}}).state;
-    s = handle_event(s, CursorEvent{{150.0, 80.0}}).state;
+    CHECK(s.drag_sense == glm::dvec2(-1.0, -1.0));  // the far side: turned the other way to go with the mouse
+    s = handle_event(s, CursorEvent{{130.0, 100.0}}).state;
+    s = handle_event(s, CursorEvent{{150.0, 100.0}}).state;
     const Orbit& moved = s.scene.lights[1].orbit;
-    CHECK(moved.theta_deg == -40.0);  // −90 + 50
-    CHECK(moved.phi_deg == -20.0);    // dy = −20: the lab's φ += dy·pix2angle
+    CHECK(moved.theta_deg == -40.0);  // x = 10 cos θ goes from 0 to 7.7: right on screen
+    CHECK(moved.phi_deg == 0.0);
     CHECK(moved.radius == 10.0);
     CHECK(s.scene.lights[0] == two_lights().lights[0]);
     CHECK(s.scene.camera.eye == two_lights().camera.eye);
 
-    Update released = handle_event(s, ButtonEvent{MouseButton::left, false, {150.0, 80.0}});
-    CHECK(only_line(released) == "light 1 at theta -40.0 phi -20.0");
+    Update released = handle_event(s, ButtonEvent{MouseButton::left, false, {150.0, 100.0}});
+    CHECK(only_line(released) == "light 1 at theta -40.0 phi 0.0");
     CHECK(released.state.drag == Drag::none);
     s = handle_event(released.state, CursorEvent{{300.0, 300.0}}).state;
     CHECK(s.scene.lights[1].orbit.theta_deg == -40.0);  // no button: the cursor moves nothing
+
+    SECTION("up is up: 20 px up raises a light in front by 20°") {
+        ViewerState t = initial_state(two_lights(), 360);
+        t.scene.camera.eye = {0.0, 0.0, 30.0};  // light 0 at (0, 0, 10), in front of the egg
+        t = handle_event(t, ButtonEvent{MouseButton::left, true, {100.0, 100.0}}).state;
+        CHECK(t.drag_sense == glm::dvec2(1.0, 1.0));
+        t = handle_event(t, CursorEvent{{100.0, 80.0}}).state;
+        CHECK(t.scene.lights[0].orbit.phi_deg == 20.0);
+        CHECK(t.scene.lights[0].orbit.theta_deg == 90.0);
+    }
 }
 
 TEST_CASE("pix2angle follows the window width", "[controller]") {
     ViewerState s = initial_state(two_lights(), 360);
+    s.scene.camera.eye = {0.0, 0.0, 30.0};
     s = handle_event(s, ResizeEvent{720, 500}).state;
     CHECK(s.window_width == 720);
     s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
     s = handle_event(s, CursorEvent{{90.0, 0.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == 135.0);  // 90 + 90 px · 0.5°
+    CHECK(s.scene.lights[0].orbit.theta_deg == 45.0);  // 90 − 90 px · 0.5°: x grows, to the right
 
     s = handle_event(s, ResizeEvent{0, 0}).state;  // minimised: pix2angle 0, the light stays
     s = handle_event(s, CursorEvent{{500.0, 500.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == 135.0);
+    CHECK(s.scene.lights[0].orbit.theta_deg == 45.0);
 }
 
 TEST_CASE("dragging wraps the angles, so the light keeps going round", "[controller]") {
     ViewerState s = initial_state(two_lights(), 360);
+    s.scene.camera.eye = {0.0, 0.0, 30.0};
     s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
     s = handle_event(s, CursorEvent{{200.0, 0.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == -70.0);  // 290 wrapped into [−180, 180)
+    CHECK(s.scene.lights[0].orbit.theta_deg == -110.0);  // 90 − 200 wrapped into [−180, 180)
+    s = handle_event(s, ButtonEvent{MouseButton::left, false, {200.0, 0.0}}).state;
+    s.scene.lights[0].orbit.theta_deg = 90.0;
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
+    s = handle_event(s, CursorEvent{{0.0, 100.0}}).state;  // 100° down, under the pole: φ stays in [−90, 90]
+    CHECK(s.scene.lights[0].orbit.phi_deg == -80.0);
+    CHECK(s.scene.lights[0].orbit.theta_deg == -90.0);
 }
 
 TEST_CASE("a right drag orbits the camera, and the lights stay put in the world", "[controller]") {
@@ -377,6 +448,22 @@ TEST_CASE("a right drag orbits the camera, and the lights stay put in the world"
 
     Update released = handle_event(s, ButtonEvent{MouseButton::right, false, {100.0, 40.0}});
     CHECK(only_line(released) == "camera at theta -180.0 phi 30.0 distance 10.00");
+}
+
+TEST_CASE("upside down, a right drag still turns the scene with the mouse", "[controller]") {
+    for (double phi : {0.0, 60.0, 150.0, 180.0, -120.0}) {
+        ViewerState s = initial_state(two_lights(), 360);
+        s = handle_event(s, ButtonEvent{MouseButton::right, true, {0.0, 0.0}}).state;
+        s = handle_event(s, CursorEvent{{0.0, phi}}).state;
+        INFO("camera phi " << s.camera.phi_deg);
+        double theta = s.camera.theta_deg;
+        glm::dvec3 near_point = 0.5 * s.scene.camera.eye;  // in the middle of the view, in front of the egg
+        s = handle_event(s, CursorEvent{{10.0, phi}}).state;
+        bool upright = std::cos(glm::radians(phi)) > 0.0;
+        CHECK(s.camera.theta_deg == wrap_degrees(theta + (upright ? 10.0 : -10.0)));
+        glm::dvec4 seen = view_matrix(s.scene.camera) * glm::dvec4(near_point, 1.0);
+        CHECK(seen.x > 0.0);  // it went right on screen, with the mouse
+    }
 }
 
 TEST_CASE("over the pole the camera's up turns over with the sign of cos φ", "[controller]") {
@@ -416,34 +503,70 @@ TEST_CASE("scroll changes the camera distance within its limits", "[controller]"
     CHECK(near.camera.radius == kMinCameraDistance);
     CHECK(far.camera.radius == kMaxCameraDistance);
     CHECK(camera_problem(near.scene.camera) == nullptr);
+
+    SECTION("at a limit, the notch that reaches it says so and the next ones stay quiet") {
+        ViewerState t = s;
+        t.camera.radius = kMaxCameraDistance * 0.95;
+        Update reach = handle_event(t, ScrollEvent{-1.0});
+        char expected[64];
+        std::snprintf(expected, sizeof expected, "camera distance %.2f (the limit)", kMaxCameraDistance);
+        CHECK(only_line(reach) == expected);
+        CHECK(handle_event(reach.state, ScrollEvent{-1.0}).lines.empty());
+    }
+    SECTION("sideways scrolling moves nothing and says nothing") {
+        Update sideways = handle_event(s, ScrollEvent{0.0, 1.0});
+        CHECK(sideways.lines.empty());
+        CHECK(sideways.state.camera == s.camera);
+    }
 }
 
-TEST_CASE("the title and the help show the selection and the values", "[controller]") {
+TEST_CASE("the title and the help show the selection, the values, the object, N and the frame time",
+          "[controller]") {
     ViewerState s = pressed(pressed(initial_state(two_lights(), 800), Key::tab), Key::c, 4);
     CHECK(window_title(s, 2.345) == "phonglab — light 1 diffuse.G — 2.3 ms");
-    std::string help = help_text(s);
-    CHECK(
-        help.starts_with("light 1 of 2\n"
-                         "ambient   0.00   0.00   0.10 \n"
-                         "diffuse   0.00  [0.30]  0.80 \n"
-                         "specular  1.00   1.00   1.00 \n"));
+    HelpText help = help_text(s, {42, 2.345});
+    CHECK(help.status ==
+          std::vector<std::string>{"light 1 of 2, diffuse.G selected", "ambient   0.00   0.00   0.10 ",
+                                   "diffuse   0.00  [0.30]  0.80 ", "specular  1.00   1.00   1.00 ",
+                                   "egg  N = 42 (auto)  normals fixed", "shading fragment  model phong",
+                                   "last frame 2.3 ms"});
+    std::string keys;
+    for (const std::string& line : help.keys) keys += line + "\n";
     for (const char* key :
          {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ",    "M ",        "O ",         "[ ",
           "] ",  "L ", "P ",   "S ",     "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
         INFO(key);
-        CHECK(help.find(key) != std::string::npos);
+        CHECK(keys.find(key) != std::string::npos);
+    }
+    CHECK(help.short_keys.size() < help.keys.size() / 2);
+
+    SECTION("the sphere's own settings, not the egg's") {
+        help = help_text(press(s, Key::o).state, {42, 1.0});
+        CHECK(help.status[4] == "sphere  r 3.00  slices 10  stacks 10");
+    }
+    SECTION("a fixed N is shown as it is, and no lights are explained") {
+        s.scene.object.tessellation = 13;
+        CHECK(help_text(s, {13, 1.0}).status[4] == "egg  N = 13  normals fixed");
+        ViewerState none = initial_state(lights(0), 800);
+        CHECK(help_text(none, {42, 1.0}).status[0] == "no lights: the object gets no light");
+        CHECK(no_lights_hint(none) ==
+              "no lights: the object gets no light\nand stays black (the scene file adds them)");
+        CHECK(no_lights_hint(s).empty());
     }
 }
 
-TEST_CASE("the bracket keys turn auto tessellation into the N it resolves to, halved or doubled", "[controller]") {
+TEST_CASE("the bracket keys turn auto tessellation into the N it resolves to, halved or doubled",
+          "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
     REQUIRE(s.scene.object.tessellation == kAutoTessellation);
     int resolved = resolved_object(s.scene, 800, 800).tessellation;
     Update u = press(s, Key::right_bracket);
     CHECK(u.state.scene.object.tessellation == 2 * resolved);
-    CHECK(only_line(u) == "tessellation: " + std::to_string(2 * resolved) + " (was auto: " +
-                              std::to_string(resolved) + ")");
+    CHECK(only_line(u) == "tessellation: N = " + std::to_string(2 * resolved));
     CHECK(press(u.state, Key::r).state.scene.object.tessellation == kAutoTessellation);  // reset: auto again
+    Update back = press(u.state, Key::left_bracket);  // ] then [: auto again, and its N said
+    CHECK(back.state.scene.object.tessellation == kAutoTessellation);
+    CHECK(only_line(back) == "tessellation: auto, N = " + std::to_string(resolved) + " at 800x800");
 }
 
 TEST_CASE("dragged angles are saved as the console prints them, without float drift", "[controller]") {
@@ -451,10 +574,11 @@ TEST_CASE("dragged angles are saved as the console prints them, without float dr
     s = handle_event(s, ButtonEvent{MouseButton::left, true, {400.0, 300.0}}).state;
     const double theta = s.scene.lights[0].orbit.theta_deg;
     for (int k = 1; k <= 40; ++k) s = handle_event(s, CursorEvent{{400.0 + k, 300.0}}).state;
-    // 40 steps of 0.45° summed one by one: 18°, many ulps off without the rounding
-    CHECK(s.scene.lights[0].orbit.theta_deg == theta + 18.0);
+    // 40 turns of 0.45° one by one: 18°, many ulps off without the rounding
+    CHECK(s.scene.lights[0].orbit.theta_deg == theta - 18.0);
     for (int k = 1; k <= 400; ++k) s = handle_event(s, CursorEvent{{440.0 + k, 300.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == wrap_degrees(theta + 198.0));  // and wrapped
+    CHECK(s.scene.lights[0].orbit.theta_deg == wrap_degrees(theta - 198.0));  // and wrapped
+    CHECK(s.scene.lights[0].orbit.phi_deg == 0.0);
 }
 
 }  // namespace phonglab::app

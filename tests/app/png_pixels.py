@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Pixel statistics of an 8-bit RGBA PNG (as phonglab writes them), with nothing but the standard library.
 
-usage: png_pixels.py FILE [R G B]
-prints: size=<W>x<H> covered=<alpha 255 pixels> mean_r=… mean_g=… mean_b=… (over the covered pixels) [matching=<pixels of R G B>]
+usage: png_pixels.py FILE [R G B [X0 Y0 X1 Y1]]
+prints: size=<W>x<H> covered=<alpha 255 pixels> mean_r=… mean_g=… mean_b=… (over the covered pixels)
+        [matching=<pixels of R G B> cx=… cy=… (their centroid, pixels from the top left)]
+        (X0 Y0 X1 Y1: only pixels with X0 <= x < X1, Y0 <= y < Y1 count as matching)
 """
 import struct
 import sys
@@ -60,19 +62,24 @@ def read_rgba(path):
 def main():
     width, height, pixels = read_rgba(sys.argv[1])
     target = tuple(int(v) for v in sys.argv[2:5]) if len(sys.argv) >= 5 else None
-    covered, sums, matching = 0, [0, 0, 0], 0
+    x0, y0, x1, y1 = (int(v) for v in sys.argv[5:9]) if len(sys.argv) >= 9 else (0, 0, width, height)
+    covered, sums, matching, at = 0, [0, 0, 0], 0, [0, 0]
     for i in range(0, len(pixels), 4):
         r, g, b, a = pixels[i:i + 4]
+        x, y = (i // 4) % width, (i // 4) // width
         if a == 255:
             covered += 1
             sums[0] += r
             sums[1] += g
             sums[2] += b
-        if target and (r, g, b) == target:
+        if target and (r, g, b) == target and x0 <= x < x1 and y0 <= y < y1:
             matching += 1
+            at[0] += x + 0.5
+            at[1] += y + 0.5
     means = [s / covered if covered else 0.0 for s in sums]
     line = f"size={width}x{height} covered={covered} mean_r={means[0]:.3f} mean_g={means[1]:.3f} mean_b={means[2]:.3f}"
-    print(line + (f" matching={matching}" if target else ""))
+    centroid = [c / matching if matching else -1.0 for c in at]
+    print(line + (f" matching={matching} cx={centroid[0]:.2f} cy={centroid[1]:.2f}" if target else ""))
 
 
 if __name__ == "__main__":

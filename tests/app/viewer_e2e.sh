@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end test of the viewer: the real phonglab binary in a private Xvfb, driven with xdotool the
 # way the lab's student would (two lights, one recoloured, both dragged, normals shown raw then fixed),
-# checked through its console lines, the scene file it saves and its screenshots.
+# checked through its console lines, the scene file it saves and its screenshots. Then, in
+# viewer_e2e_student.sh, what a student sees: the light's marker following the mouse from three
+# cameras, the help leaving the scene's colours alone, the selected marker standing out, and the
+# console line of every key on the sphere.
 # usage: viewer_e2e.sh PHONGLAB_BINARY    (exit 77 = skipped: Xvfb, xdotool or python3 missing)
 set -euo pipefail
 
@@ -46,18 +49,47 @@ start_xvfb
 # controller's unit tests still check phonglab's own leaks.
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 
-# A display without OpenGL 3.3 core (Mesa told to offer 3.1): said so, exit status 1.
+# A display without OpenGL 3.3 core (Mesa told to offer 3.1): said so, exit status 1, nothing written.
 status=0
 MESA_GL_VERSION_OVERRIDE=3.1 timeout 30 "$phonglab" --scene scene.json > old_gl.txt 2>&1 || status=$?
-[ "$status" = 1 ] && grep -q "needs OpenGL 3.3 core" old_gl.txt || fail "GL 3.1 gave status $status: $(cat old_gl.txt)"
+[ "$status" = 1 ] && grep -q "^phonglab: the display $DISPLAY is there, but it offers no OpenGL 3.3 core (.*): the viewer needs OpenGL 3.3 core; nothing was drawn" old_gl.txt ||
+    fail "GL 3.1 gave status $status: $(cat old_gl.txt)"
 
-"$phonglab" --scene scene.json > console.txt 2> stderr.txt &
-app_pid=$!
-window=$(timeout 30 xdotool search --sync --onlyvisible --name '^phonglab' | head -1) || fail "no viewer window appeared"
-xdotool windowfocus --sync "$window"
-sleep 0.5
+# A display whose X server has no GLX at all: the same rule, and it says that the GL is missing.
+exec 4>display_noglx.txt
+Xvfb -displayfd 4 -extension GLX -screen 0 640x480x24 -nolisten tcp >xvfb_noglx.txt 2>&1 &
+noglx_pid=$!
+exec 4>&-
+for _ in $(seq 100); do [ -s display_noglx.txt ] && break; sleep 0.1; done
+mkdir noglx
+status=0
+(cd noglx && DISPLAY=":$(head -1 ../display_noglx.txt)" timeout 30 "$phonglab" --scene ../scene.json > ../noglx.txt 2>&1) || status=$?
+kill "$noglx_pid" 2>/dev/null || true
+[ "$status" = 1 ] && grep -q "is there, but it has no OpenGL (GLX: GLX extension not found): the viewer needs OpenGL 3.3 core" noglx.txt ||
+    fail "a display without GLX gave status $status: $(cat noglx.txt)"
+[ -z "$(ls noglx)" ] || fail "a display without GLX wrote files: $(ls noglx)"
 
-seen=0
+# Starts the viewer on scene file $1 with a fresh console.txt (the last session's is kept as $2.txt).
+start_viewer() {
+    [ -s console.txt ] && mv console.txt "${2:-previous}.txt"
+    "$phonglab" --scene "$1" > console.txt 2> stderr.txt &
+    app_pid=$!
+    window=$(timeout 30 xdotool search --sync --onlyvisible --pid "$app_pid" --name '^phonglab' | head -1) ||
+        fail "no viewer window appeared"
+    xdotool windowfocus --sync "$window"
+    sleep 0.5
+    seen=0 shots=0
+}
+quit_viewer() {  # Esc: the viewer must quit with status 0
+    xdotool key Escape
+    for _ in $(seq 100); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
+    kill -0 "$app_pid" 2>/dev/null && fail "Esc did not quit the viewer"
+    local status=0
+    wait "$app_pid" || status=$?
+    app_pid=""
+    [ "$status" = 0 ] || fail "the viewer exited with status $status"
+}
+start_viewer scene.json
 # Waits for the next console line (20 s at most) and leaves it in $line.
 next_line() {
     local deadline=$((SECONDS + 20))
@@ -77,11 +109,18 @@ press() {  # presses each key in turn (the caller expects its lines)
     local key
     for key in "$@"; do xdotool key "$key"; sleep 0.1; done
 }
-shoot() {  # P, then copies the screenshot to $1.png
+shoot() {  # P, then copies the screenshot to $1.png (the first of a session is followed by a note)
     press p
     next_line
-    [[ "$line" =~ ^saved\ screenshot\ (phonglab-[0-9]{8}-[0-9]{6}(-[0-9]+)?\.png)$ ]] || fail "P printed '$line'"
+    [[ "$line" =~ ^saved\ screenshot\ (phonglab-[0-9]{8}-[0-9]{6}-[0-9]{2}\.png)$ ]] || fail "P printed '$line'"
     cp "${BASH_REMATCH[1]}" "$1.png"
+    shots=$((shots + 1))
+    [ "$shots" -gt 1 ] || expect "(screenshots are opaque, as the window shows them; phonglab compare reads coverage from alpha, so compare images from phonglab render)"
+}
+dragged_light() {  # the next line must say where light $1 went; leaves theta and phi
+    next_line
+    [[ "$line" =~ ^light\ $1\ at\ theta\ (-?[0-9.]+)\ phi\ (-?[0-9.]+)$ ]] || fail "the drag printed '$line'"
+    theta=${BASH_REMATCH[1]} phi=${BASH_REMATCH[2]}
 }
 drag() {  # drags with button $1 from ($2, $3) by ($4, $5) pixels in five steps
     xdotool mousemove --window "$window" "$2" "$3"
@@ -128,15 +167,17 @@ differ start recoloured
 less_than "$(figure recoloured mean_g)" "$(figure start mean_g)" ||
     fail "less green light, yet the mean green did not drop: $(figure start mean_g) -> $(figure recoloured mean_g)"
 
-# 4. Move both lights with the left button. 800 px wide: pix2angle = 0.45°, so θ += 0.45·dx, φ += 0.45·dy.
+# 4. Move both lights with the left button (800 px wide: 0.45° a pixel, turned about the camera's
+# axes); the console's θ and φ are what the saved scene holds (checked in 7).
 drag 1 400 400 80 40
-expect "light 0 at theta 126.0 phi 18.0"
+dragged_light 0
+light0_theta=$theta light0_phi=$phi
 shoot light0_moved
 differ recoloured light0_moved
 press Tab
 expect "selected light 1"
 drag 1 300 500 -60 -20
-expect "light 1 at theta 3.0 phi 11.0"
+dragged_light 1
 shoot light1_moved
 differ light0_moved light1_moved
 
@@ -164,7 +205,8 @@ sleep 0.5
 shoot small
 [ "$(figure small size)" = 400x300 ] || fail "after resizing to 400x300 the screenshot is $(figure small size)"
 drag 1 200 150 10 0
-expect "light 1 at theta 12.0 phi 11.0"
+dragged_light 1
+light1_theta=$theta light1_phi=$phi
 xdotool windowsize "$window" 1 1
 sleep 0.5
 shoot tiny
@@ -175,26 +217,24 @@ sleep 0.5
 # 7. Save the scene to the --scene file and read it back.
 press s
 expect "saved scene scene.json"
-python3 - scene.json <<'EOF' || fail "the saved scene is not what the viewer showed: $(cat scene.json)"
+python3 - scene.json "$light0_theta" "$light0_phi" "$light1_theta" "$light1_phi" <<'EOF' ||
 import json, sys
 scene = json.load(open(sys.argv[1]))
 lights = scene["lights"]
-def near(a, b): return abs(a - b) < 1e-9
+printed = [float(v) for v in sys.argv[2:6]]
+def near(a, b): return abs(a - b) <= 0.05  # the console prints one decimal
 assert lights[0]["diffuse"] == [0.8, 0.5, 0.0], lights[0]["diffuse"]
-assert near(lights[0]["orbit"]["theta_deg"], 126.0) and near(lights[0]["orbit"]["phi_deg"], 18.0), lights[0]["orbit"]
-assert near(lights[1]["orbit"]["theta_deg"], 12.0) and near(lights[1]["orbit"]["phi_deg"], 11.0), lights[1]["orbit"]
+assert near(lights[0]["orbit"]["theta_deg"], printed[0]) and near(lights[0]["orbit"]["phi_deg"], printed[1]), lights[0]["orbit"]
+assert near(lights[1]["orbit"]["theta_deg"], printed[2]) and near(lights[1]["orbit"]["phi_deg"], printed[3]), lights[1]["orbit"]
 assert lights[1]["diffuse"] == [0.2, 0.4, 0.9], lights[1]["diffuse"]
 assert scene["overlays"]["normals"] is True and scene["object"]["normals"] == "fixed"
 EOF
+    fail "the saved scene is not what the viewer showed: $(cat scene.json)"
 
 # 8. Esc quits with status 0.
-press Escape
-for _ in $(seq 100); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$app_pid" 2>/dev/null && fail "Esc did not quit the viewer"
-status=0
-wait "$app_pid" || status=$?
-app_pid=""
-[ "$status" = 0 ] || fail "the viewer exited with status $status"
+quit_viewer
+
+source "$here/viewer_e2e_student.sh"
 
 passed=1
 echo "viewer end to end: all checks passed"

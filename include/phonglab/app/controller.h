@@ -24,6 +24,7 @@ enum class MouseButton { left, right };
 struct KeyEvent {
     Key key;
     bool repeat = false;  // the window system's auto-repeat of a held key
+    bool shift = false;   // Shift held: Tab and C go backwards
 };
 struct ButtonEvent {
     MouseButton button;
@@ -34,7 +35,8 @@ struct CursorEvent {
     glm::dvec2 cursor;
 };
 struct ScrollEvent {
-    double dy;  // notches; positive = away from the user = closer to the object
+    double dy;        // notches; positive = away from the user = closer to the object
+    double dx = 0.0;  // sideways notches (a touchpad, a tilted wheel): nothing is bound to them
 };
 struct ResizeEvent {
     int width, height;  // window size in the cursor's coordinates (pix2angle uses the width)
@@ -51,14 +53,32 @@ inline constexpr double kMinCameraDistance = 1.0;
 inline constexpr double kMaxCameraDistance = 100.0;
 inline constexpr double kScrollFactor = 0.9;  // distance × 0.9 per notch towards the object
 
+// Where [ and ] are on their ladder: N = round(anchor_n · 2^level), level 0 being the scene's own
+// setting (a number, or "auto" that drew anchor_n), so that ] undoes [ exactly, odd N included.
+struct TessellationSteps {
+    int level = 0;
+    int anchor_setting = kAutoTessellation;  // the scene's tessellation when the first key was pressed
+    int anchor_n = 0;                        // the N it drew then
+
+    bool operator==(const TessellationSteps&) const = default;
+};
+
+// The coarsest N the bracket keys reach: at N = 2 every triangle of the egg is degenerate.
+inline constexpr int kMinKeyTessellation = 3;
+
 struct ViewerState {
     Scene scene;
-    Scene start_scene;  // what R goes back to
-    Orbit camera;       // scene.camera's eye on its orbit, kept so that dragging never drifts
-    int light = 0;      // selected light
-    int component = 0;  // selected colour component, 0 … kComponentCount − 1
+    Scene start_scene;       // what R goes back to
+    std::string scene_name;  // where start_scene came from, for R's line: "scene.json", "the default scene"
+    Orbit camera;            // scene.camera's eye on its orbit, kept so that dragging never drifts
+    int light = 0;           // selected light
+    int component = 0;       // selected colour component, 0 … kComponentCount − 1
     Drag drag = Drag::none;
     glm::dvec2 cursor{0.0};  // where the drag last was
+    // A light drag's turn per pixel (±1 on each axis), chosen when the button went down so that the
+    // marker moves with the mouse from the camera of that moment (light_drag.h).
+    glm::dvec2 drag_sense{1.0};
+    TessellationSteps steps;
     bool help = false;
     int window_width = 800;
     int window_height = 800;  // with the width, what "auto" tessellation resolves for
@@ -71,7 +91,7 @@ struct Update {
 };
 
 // Light 0 and its ambient R selected, no drag, help off.
-ViewerState initial_state(const Scene& scene, int window_width);
+ViewerState initial_state(const Scene& scene, int window_width, std::string scene_name = "the scene");
 
 Update handle_event(ViewerState state, const Event& event);
 
@@ -84,8 +104,28 @@ std::string colour_line(const ViewerState& state);
 // "phonglab — light 0 diffuse.G — 2.3 ms"
 std::string window_title(const ViewerState& state, double frame_ms);
 
-// The H overlay: the selected light's values, the scene's switches and the key list.
-std::string help_text(const ViewerState& state);
+// The key list of the help: a line per key ("Tab  next light (Shift: previous)"), or brief: a word
+// or two per key ("Tab light"), for packing a few to a line.
+std::vector<std::string> key_lines(bool brief);
+
+// What only the renderer knows, for the help: the N it drew and how long the last frame took.
+struct FrameFacts {
+    int drawn_tessellation = 0;  // 0: nothing drawn yet
+    double frame_ms = 0.0;
+};
+
+// The H overlay's text in parts that its layout may place apart (help_layout.h): the status (the
+// selection, its values, the object and its resolved N, the frame time), always shown; the keys in
+// full, one per line; and the same keys packed a few to a line for small windows.
+struct HelpText {
+    std::vector<std::string> status;
+    std::vector<std::string> keys;
+    std::vector<std::string> short_keys;
+};
+HelpText help_text(const ViewerState& state, const FrameFacts& facts);
+
+// What the screen says, with or without the help, when the scene has no lights (two lines; else empty).
+std::string no_lights_hint(const ViewerState& state);
 
 // One grid step of a colour value: the next multiple of 0.1 above (steps = +1) or below (−1),
 // clamped to [0, 1]; the result is always k/10.0 exactly, so a value on the grid stays on it.

@@ -38,6 +38,15 @@ struct DrawOptions {
     static DrawOptions plain() { return {.cull_back_faces = false, .indexed = false, .one_program = true}; }
 };
 
+// How the viewer draws the light markers (Renderer::set_marker_style). The default, plain markers,
+// is what every rendered image uses and the CPU reference draws the same way.
+struct MarkerStyle {
+    bool for_viewer = false;  // true: a marker whose colour is close to the background gets an outline in
+                              // black or white, whichever is farther from its colour, so that it is seen
+                              // (a light with a black diffuse colour on the black background)
+    int selected = -1;        // with for_viewer, this light's marker is drawn three pixels thick, outlined
+};
+
 class Renderer {
 public:
     // Loads GL through `loader`, checks for 3.3 core, compiles and links the default scene's programs
@@ -55,6 +64,7 @@ public:
     void draw(const Scene& scene, int width, int height);
 
     void set_draw_options(const DrawOptions& options);
+    void set_marker_style(const MarkerStyle& style);
 
     // The egg's N in the last frame drawn (what "auto" resolved to); 0 before the first frame.
     int drawn_tessellation() const;

@@ -1,0 +1,69 @@
+// The help's layout: the status whole at every size down to 320×240, the keys as far as they fit.
+#include <catch2/catch.hpp>
+
+#include "phonglab/app/help_layout.h"
+
+namespace phonglab::app {
+namespace {
+
+// stb_easy_font's proportions: about 6 units a character, 12 a line.
+glm::vec2 monospaced(const std::string& text) {
+    float widest = 0.0f, width = 0.0f, lines = 1.0f;
+    for (char c : text) {
+        if (c == '\n') {
+            lines += 1.0f;
+            width = 0.0f;
+        } else {
+            width += 6.0f;
+        }
+        widest = std::max(widest, width);
+    }
+    return {widest, 12.0f * lines};
+}
+
+HelpText sample() {
+    Scene scene = default_scene();
+    scene.object.shape = Shape::sphere;  // its status line is the widest
+    return help_text(initial_state(scene, 800), {42, 12.3});
+}
+
+std::string all_text(const std::vector<TextBlock>& blocks) {
+    std::string text;
+    for (const TextBlock& b : blocks) text += b.text + "\n";
+    return text;
+}
+
+}  // namespace
+
+TEST_CASE("the help fits every window from 320x240 up, the status always whole", "[help]") {
+    HelpText help = sample();
+    for (glm::ivec2 size : {glm::ivec2(800, 800), glm::ivec2(640, 480), glm::ivec2(400, 300),
+                            glm::ivec2(320, 240), glm::ivec2(1920, 1080)}) {
+        std::vector<TextBlock> blocks = help_layout(help, size, 2.0f, monospaced);
+        INFO(size.x << "x" << size.y);
+        REQUIRE_FALSE(blocks.empty());
+        for (const TextBlock& b : blocks) {
+            glm::vec2 extent = b.origin + b.scale * monospaced(b.text);
+            CHECK(b.origin.x >= 0.0f);
+            CHECK(extent.x <= size.x);
+            CHECK(extent.y <= size.y);
+            CHECK(b.scale >= 1.0f);
+        }
+        std::string text = all_text(blocks);
+        for (const std::string& line : help.status) CHECK(text.find(line) != std::string::npos);
+        bool every_key = text.find(help.keys.back()) != std::string::npos ||
+                         text.find(help.short_keys.back()) != std::string::npos;
+        CHECK(every_key);  // down to 320×240 no key is left out
+    }
+    CHECK(help_layout(help, {800, 800}, 2.0f, monospaced).front().scale == 2.0f);
+    CHECK(help_layout(help, {320, 240}, 2.0f, monospaced).front().scale == 1.0f);
+}
+
+TEST_CASE("below 320x240 the keys give way before the status does", "[help]") {
+    HelpText help = sample();
+    std::string text = all_text(help_layout(help, {300, 160}, 2.0f, monospaced));
+    for (const std::string& line : help.status) CHECK(text.find(line) != std::string::npos);
+    CHECK(text.find("(more keys in a larger window)") != std::string::npos);
+}
+
+}  // namespace phonglab::app

@@ -1,0 +1,167 @@
+# Sourced by viewer_e2e.sh (its helpers and X server): the viewer as a student sees it.
+# 9. The selected light's marker follows the mouse, from the front, from above the pole and upside down.
+# 10. The help leaves every pixel of the scene that its letters do not cover exactly as it was.
+# 11. The selected marker stands out, and a light with a black diffuse colour still has a visible marker.
+# 12. On the sphere every key's console line says what happened; scrolling sideways and at the limit.
+
+magenta="255 0 255" # light 0's diffuse (1, 0, 1): no lit pixel of the egg is exactly this colour
+marker_at() {       # the magenta marker's centroid in $1.png: "x y"
+    python3 "$pixels" "$1.png" $magenta | sed -n 's/.*cx=\([-0-9.]*\) cy=\([-0-9.]*\).*/\1 \2/p'
+}
+lights_for_views='"lights": [
+    {"ambient": [0, 0, 0], "diffuse": [1, 0, 1], "specular": [1, 1, 1], "orbit": {"radius": 10, "theta_deg": 60, "phi_deg": LIGHT_PHI}},
+    {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "specular": [1, 1, 1], "orbit": {"radius": 10, "theta_deg": 150, "phi_deg": -20}}]'
+view_scene() { # view_scene NAME EYE UP LIGHT_PHI: a scene file NAME.json
+    echo "{\"camera\": {\"eye\": $2, \"up\": $3}, ${lights_for_views/LIGHT_PHI/$4}}" > "$1.json"
+}
+view_scene front "[0, 0, 20]" "[0, 1, 0]" 20
+view_scene above_pole "[0, 20, 0]" "[0, 0, -1]" 50
+view_scene upside_down "[0, 0, 20]" "[0, -1, 0]" 20
+
+echo "marker displacement (window pixels, y down) for 40 px drags, 800x800:"
+for view in front above_pole upside_down; do
+    start_viewer "$view.json" "console-before-$view"
+    expect "phonglab viewer: H shows the keys, Esc or Q quits"
+    next_line
+    shoot "$view-0"
+    before=$(marker_at "$view-0")
+    [ "${before%% *}" != "-1.00" ] || fail "$view: no magenta marker on screen"
+    step=0
+    for direction in "right 40 0" "left -40 0" "up 0 -40" "down 0 40"; do
+        set -- $direction
+        step=$((step + 1))
+        drag 1 400 700 "$2" "$3"
+        dragged_light 0
+        shoot "$view-$step"
+        after=$(marker_at "$view-$step")
+        read -r dx dy < <(awk -v a="$before" -v b="$after" 'BEGIN { split(a, p, " "); split(b, q, " "); printf "%+.1f %+.1f\n", q[1] - p[1], q[2] - p[2] }')
+        echo "  $view: drag $1 ($2, $3) -> marker ($dx, $dy); light 0 at theta $theta phi $phi"
+        # The marker moves the mouse's way, by more than it moves across.
+        awk -v dx="$dx" -v dy="$dy" -v mx="$2" -v my="$3" 'BEGIN {
+            along = (mx != 0) ? dx * (mx > 0 ? 1 : -1) : dy * (my > 0 ? 1 : -1)
+            across = (mx != 0) ? dy : dx
+            exit !(along > 10 && along > (across < 0 ? -across : across)) }' ||
+            fail "$view: a drag $1 moved the marker by ($dx, $dy)"
+        before=$after
+    done
+    quit_viewer
+done
+
+# 10-12 in one session: two lights of one colour, left and right, and a third, black one at the top.
+cat > select.json <<'EOF'
+{
+  "lights": [
+    {"ambient": [0, 0, 0], "diffuse": [0.2, 0.6, 1.0], "specular": [1, 1, 1], "orbit": {"radius": 10, "theta_deg": 30, "phi_deg": 20}},
+    {"ambient": [0, 0, 0], "diffuse": [0.2, 0.6, 1.0], "specular": [1, 1, 1], "orbit": {"radius": 10, "theta_deg": 150, "phi_deg": 20}},
+    {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "specular": [1, 1, 1], "orbit": {"radius": 10, "theta_deg": 90, "phi_deg": 40}}
+  ]
+}
+EOF
+start_viewer select.json console-before-select
+expect "phonglab viewer: H shows the keys, Esc or Q quits"
+expect "light 0  ambient 0.00 0.00 0.00  diffuse 0.20 0.60 1.00  specular 1.00 1.00 1.00  [ambient.R]"
+
+# 10. Help off and on: what changed must be letters (white) or their outline (black).
+shoot help_off
+press h
+expect "help: shown"
+shoot help_on
+press h
+expect "help: hidden"
+python3 "$here/overlay_check.py" help_off.png help_on.png > overlay.txt ||
+    fail "the help changed pixels other than its letters: $(cat overlay.txt)"
+echo "help on against help off: $(cat overlay.txt)"
+python3 "$here/overlay_check.py" help_off.png help_on.png --dim > overlay_dimmed.txt &&
+    fail "the overlay check passed an image dimmed under a box: $(cat overlay_dimmed.txt)"
+
+# 11. The selected marker has at least twice the pixels of the other, which has the same colour.
+marker_pixels() { # pixels of the two blue markers' colour in the right and left halves of $1.png
+    echo "$(python3 "$pixels" "$1.png" 51 153 255 400 0 800 800 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')" \
+        "$(python3 "$pixels" "$1.png" 51 153 255 0 0 400 800 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')"
+}
+read -r right left < <(marker_pixels help_off) # light 0 (θ 30°) is on the right
+echo "light 0 selected: its marker $right pixels, light 1's $left"
+[ "$right" -ge $((2 * left)) ] && [ "$left" -gt 20 ] || fail "the selected marker does not stand out: $right against $left"
+press Tab
+expect "selected light 1"
+shoot light1_selected
+read -r right left < <(marker_pixels light1_selected)
+echo "light 1 selected: its marker $left pixels, light 0's $right"
+[ "$left" -ge $((2 * right)) ] && [ "$right" -gt 20 ] || fail "the selected marker does not stand out: $left against $right"
+# The black light's marker (top middle, above the egg) is outlined in white on the black background.
+white_top() { python3 "$pixels" "$1.png" 255 255 255 300 0 500 200 | sed -n 's/.*matching=\([0-9]*\).*/\1/p'; }
+press l
+expect "markers: hidden"
+shoot markers_hidden
+press l
+expect "markers: shown"
+echo "the black light's marker: $(white_top light1_selected) white pixels with markers shown, $(white_top markers_hidden) hidden"
+[ "$(white_top light1_selected)" -gt $(($(white_top markers_hidden) + 50)) ] || fail "the black light's marker cannot be seen"
+
+# 12. The sphere: every key, and what it said.
+press o
+expect "object: sphere"
+colour_line() { echo "light $1  ambient $2  diffuse 0.20 0.60 1.00  specular 1.00 1.00 1.00  [$3]"; }
+press shift+Tab
+expect "selected light 0"
+press Tab
+expect "selected light 1"
+press c
+expect "$(colour_line 1 "0.00 0.00 0.00" ambient.G)"
+press shift+c
+expect "$(colour_line 1 "0.00 0.00 0.00" ambient.R)"
+press Up equal Down minus
+expect "$(colour_line 1 "0.10 0.00 0.00" ambient.R)"
+expect "$(colour_line 1 "0.20 0.00 0.00" ambient.R)"
+expect "$(colour_line 1 "0.10 0.00 0.00" ambient.R)"
+expect "$(colour_line 1 "0.00 0.00 0.00" ambient.R)"
+press n n
+expect "normals: shown"
+expect "normals: hidden"
+press f
+expect "normals: the sphere's are exact (position / radius), nothing to fix; F changes the egg's"
+press g g
+expect "shading: vertex"
+expect "shading: fragment"
+press m m
+expect "model: fixed-function"
+expect "model: phong"
+press bracketleft bracketright
+expect "tessellation: the sphere keeps its 10 slices and 10 stacks; [ and ] change the egg"
+expect "tessellation: the sphere keeps its 10 slices and 10 stacks; [ and ] change the egg"
+press l l
+expect "markers: hidden"
+expect "markers: shown"
+press h
+expect "help: shown"
+shoot sphere_help
+press h
+expect "help: hidden"
+press s
+expect "saved scene select.json"
+# Sideways scrolling says nothing; the wheel does; at the far limit one line, then quiet.
+xdotool click 6 click 7 click 4
+expect "camera distance 18.00"
+xdotool click --repeat 30 --delay 20 5
+sleep 1
+far_lines=$(($(wc -l < console.txt) - seen))
+last_far=$(tail -1 console.txt)
+[[ "$last_far" =~ ^camera\ distance\ [0-9.]+\ \(the\ limit\)$ ]] || fail "the far limit said '$last_far'"
+[ "$(tail -n "$far_lines" console.txt | sort | uniq -d)" = "" ] || fail "a zoom line repeated: $(tail -n "$far_lines" console.txt)"
+seen=$((seen + far_lines))
+echo "30 notches out: $far_lines lines, the last '$last_far'"
+press r
+expect "reset: select.json as it was loaded (lights, colours, camera, object, switches); selected light 0, ambient.R"
+press o
+expect "object: sphere" # reset brought the egg back
+press bracketleft
+next_line
+[[ "$line" =~ ^tessellation:\ the\ sphere ]] || fail "[ on the sphere printed '$line'"
+press o bracketleft bracketright
+expect "object: egg"
+next_line
+[[ "$line" =~ ^tessellation:\ N\ =\ ([0-9]+)$ ]] || fail "[ from auto printed '$line'"
+next_line
+[[ "$line" =~ ^tessellation:\ auto,\ N\ =\ [0-9]+\ at\ 800x800$ ]] || fail "] back to auto printed '$line'"
+cp console.txt sphere_session.txt
+quit_viewer
