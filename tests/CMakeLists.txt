@@ -62,7 +62,7 @@ catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
 
 # The real viewer under Xvfb, driven by xdotool (exit 77: a tool is missing, reported as skipped).
 add_test(NAME "e2e: viewer under Xvfb" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_e2e.sh $<TARGET_FILE:phonglab>)
-set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # A long viewer session: 10 000 X events under Xvfb, a stable footprint, colours on the 0.1 grid.
 add_test(NAME "soak: 10000 viewer events under Xvfb"

@@ -124,7 +124,7 @@ TEST_CASE("over a seeded sweep of cameras and lights in view, a short drag goes 
                                                                 << " views");
 }
 
-TEST_CASE("a drag keeps the radius and writes φ within [−90°, 90°]", "[drag]") {
+TEST_CASE("a drag keeps the radius and writes φ between −90° and 90°", "[drag]") {
     Camera camera = looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0});
     Orbit light{7.5, 90.0, 80.0};  // in front, near the top
     Orbit moved =

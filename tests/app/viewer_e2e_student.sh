@@ -101,6 +101,7 @@ echo "the black light's marker: $(white_top light1_selected) white pixels with m
 # 12. The sphere: every key, and what it said.
 press o
 expect "object: sphere"
+sphere_from=$seen
 colour_line() { echo "light $1  ambient $2  diffuse 0.20 0.60 1.00  specular 1.00 1.00 1.00  [$3]"; }
 press shift+Tab
 expect "selected light 0"
@@ -163,5 +164,6 @@ next_line
 [[ "$line" =~ ^tessellation:\ N\ =\ ([0-9]+)$ ]] || fail "[ from auto printed '$line'"
 next_line
 [[ "$line" =~ ^tessellation:\ auto,\ N\ =\ [0-9]+\ at\ 800x800$ ]] || fail "] back to auto printed '$line'"
-cp console.txt sphere_session.txt
+echo "the sphere session's console, from O on:"
+tail -n "+$sphere_from" console.txt | sed 's/^/  /'
 quit_viewer
