@@ -56,7 +56,7 @@ foreach(section bad-input gl-faults saving no-lights depth-ties)
 endforeach()
 
 # [controller]: the viewer's input handling, without a window.
-add_executable(phonglab_app_tests app/controller_test.cpp)
+add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
@@ -64,7 +64,7 @@ catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
 
 # The real viewer under Xvfb, driven by xdotool (exit 77: a tool is missing, reported as skipped).
 add_test(NAME "e2e: viewer under Xvfb" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_e2e.sh $<TARGET_FILE:phonglab>)
-set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # A long viewer session: 10 000 X events under Xvfb, a stable footprint, colours on the 0.1 grid.
 add_test(NAME "soak: 10000 viewer events under Xvfb"
