@@ -20,8 +20,8 @@ namespace phonglab::app {
 namespace {
 
 constexpr int kWindowSize = 800;
-constexpr float kHelpScale =
-    2.0f;  // stb_easy_font's glyphs are 7 px high: small unscaled, where the window allows
+// stb_easy_font's glyphs are 7 px high: the help doubles them where the window has room (help_layout.h).
+constexpr float kHelpScale = 2.0f;
 const char* const kDefaultSceneFile = "phonglab-scene.json";
 const char* const kHeadlessImage = "phonglab.png";
 
