@@ -52,8 +52,19 @@ target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PRIVATE glad)
 phonglab_target_defaults(phonglab_gl)
 
+# Always built: with no context compiled in, creating a HeadlessRenderer throws saying so.
 add_library(phonglab_headless STATIC headless/headless_renderer.cpp)
-target_link_libraries(phonglab_headless PUBLIC phonglab_gl PRIVATE PkgConfig::OSMesa)
+target_link_libraries(phonglab_headless PUBLIC phonglab_gl PRIVATE glad)
+if(PHONGLAB_WITH_EGL)
+  target_sources(phonglab_headless PRIVATE headless/egl_context.cpp)
+  target_link_libraries(phonglab_headless PRIVATE PkgConfig::EGL)
+  target_compile_definitions(phonglab_headless PRIVATE PHONGLAB_HAVE_EGL=1)
+endif()
+if(PHONGLAB_WITH_OSMESA)
+  target_sources(phonglab_headless PRIVATE headless/osmesa_context.cpp)
+  target_link_libraries(phonglab_headless PRIVATE PkgConfig::OSMesa)
+  target_compile_definitions(phonglab_headless PRIVATE PHONGLAB_HAVE_OSMESA=1)
+endif()
 phonglab_target_defaults(phonglab_headless)
 
 # The viewer's input handling, GL-free so that its tests need no window.

@@ -30,7 +30,9 @@ target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PR
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
                      PROPERTIES LABELS core FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 
-# [gpu]: rendered through OSMesa (llvmpipe) and checked against the CPU reference.
+# [gpu]: rendered through a headless context and checked against the CPU reference, once per context
+# this build has (PHONGLAB_CONTEXT picks it): "gpu egl: ..." and "gpu osmesa: ...". A build with
+# neither still builds them; each then exits 77 saying why, and ctest reports it as skipped.
 add_executable(phonglab_gpu_tests
   gpu/gpu_test_support.cpp
   gpu/gpu_matches_reference_test.cpp
@@ -43,8 +45,31 @@ target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
-catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
-                     PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+set(gpu_contexts)
+if(PHONGLAB_WITH_EGL)
+  list(APPEND gpu_contexts egl)
+endif()
+if(PHONGLAB_WITH_OSMESA)
+  list(APPEND gpu_contexts osmesa)
+endif()
+if(PHONGLAB_WITH_EGL AND PHONGLAB_WITH_OSMESA)
+  # Both contexts draw each test scene: run once, in the EGL registration.
+  target_sources(phonglab_gpu_tests PRIVATE gpu/contexts_agree_test.cpp)
+endif()
+foreach(context ${gpu_contexts})
+  set(spec)
+  if(NOT context STREQUAL "egl")
+    set(spec "~[contexts]")
+  endif()
+  catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu ${context}: " TEST_SPEC ${spec}
+                       PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
+                                  FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endforeach()
+if(NOT gpu_contexts)
+  message(STATUS "GPU tests: skipped (no headless context: PHONGLAB_WITH_EGL and PHONGLAB_WITH_OSMESA are OFF)")
+  catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
+                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endif()
 
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
 foreach(section bad-input gl-faults saving no-lights depth-ties)

@@ -1,5 +1,5 @@
 // phonglab bench: for each size, lighting model, shading rate and N, the mesh build, the GPU frame
-// (OSMesa), the CPU reference and the exact image, timed, and the render's error against the exact
+// (EGL or OSMesa), the CPU reference and the exact image, timed, and the render's error against the exact
 // one; then the auto N, what the parts of a frame cost against the plain renderer, mesh build against memset.
 #include "bench.h"
 
@@ -323,6 +323,34 @@ void report_frame_targets(const FrameParts& measured) {
     }
 }
 
+// The default scene's frame through each headless context this build has, in three rounds (one
+// context at a time: each loads GL for itself), so that both see the same drift of the machine's load.
+std::string report_contexts(const Scene& base, const Plan& plan, Progress& progress) {
+    std::vector<HeadlessContext> built;
+    for (HeadlessContext context : {HeadlessContext::egl, HeadlessContext::osmesa})
+        if (context_built(context)) built.push_back(context);
+    std::vector<std::vector<double>> rounds(built.size());
+    std::vector<std::string> renderers(built.size());
+    progress.show("the frame through each headless context");
+    for (int round = 0; round < 3; ++round)
+        for (std::size_t c = 0; c < built.size(); ++c) {
+            HeadlessRenderer gpu(built[c]);
+            renderers[c] = gpu.gl_renderer() + ", " + gpu.platform();
+            rounds[c].push_back(gpu_frame_ms(gpu, base, kFramePartsSize, kFramePartsSize, plan));
+        }
+    progress.step();
+    std::string report;
+    for (std::size_t c = 0; c < built.size(); ++c) {
+        std::sort(rounds[c].begin(), rounds[c].end());
+        char line[400];
+        std::snprintf(line, sizeof line, "  frame through %s, the default scene at %dx%d: %.2f ms (median of 3 rounds; %s)\n",
+                      context_name(built[c]).c_str(), kFramePartsSize, kFramePartsSize, rounds[c][1],
+                      renderers[c].c_str());
+        report += line;
+    }
+    return report;
+}
+
 // The build at N = 1024 against a memset of its bytes (bench/mesh_build_timing.h), on fresh pages
 // and on reused memory.
 std::string report_mesh_build(const Plan& plan, Progress& progress) {
@@ -387,13 +415,15 @@ int bench_command(const BenchOptions& options) {
     }
     const Plan plan = plan_for(options);
     const int settings = static_cast<int>(plan.sizes.size()) * 4;
-    Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 3);
+    Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 4);
     std::vector<Row> rows, auto_rows;
     std::vector<std::pair<int, double>> exact_times;
     // First, while the heap is small: the fresh-memory measurement needs blocks that come from mmap.
     const std::string mesh_build = report_mesh_build(plan, progress);
     try {
-        HeadlessRenderer gpu;
+        HeadlessRenderer gpu(options.context ? *parse_context(*options.context) : context_from_environment());
+        std::printf("GPU frames: %s (%s), %s\n", gpu.gl_renderer().c_str(), gpu.gl_version().c_str(),
+                    gpu.platform().c_str());
         for (int size : plan.sizes)
             for (LightingModel model : {LightingModel::phong, LightingModel::fixed_function})
                 for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex}) {
@@ -438,6 +468,13 @@ int bench_command(const BenchOptions& options) {
         return kExitFailure;
     }
     std::fputs(mesh_build.c_str(), stdout);
+    try {
+        std::fputs(report_contexts(base, plan, progress).c_str(), stdout);
+    } catch (const std::exception& failure) {
+        progress.finish();
+        std::cerr << "phonglab bench: " << failure.what() << "\n";
+        return kExitFailure;
+    }
     for (auto [size, ms] : exact_times)
         if (size == 512) {
             std::printf("  exact image, 512x512, one core: %.0f ms [target <= 2000 ms: %s]\n", ms,

@@ -12,6 +12,7 @@ struct BenchOptions {
     std::optional<std::string> scene_file;  // the default scene when empty
     std::string out_dir = "bench-results";  // bench.csv and bench.png go here
     int frames = 0;                         // timed GPU frames per setting; 0: 15 (5 with --quick)
+    std::optional<std::string> context;     // egl | osmesa; empty: PHONGLAB_CONTEXT, else egl
 };
 
 // Returns the exit status (commands.h): 0 when it ran, whatever the targets say.

@@ -31,8 +31,10 @@ Image render_and_time(const RenderOptions& options, Render render, Frame frame, 
     return image;
 }
 
-// `ties`: the reference's image with its depth ties decided the other way (reference backend only).
-Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms, Image& ties) {
+// `ties`: the reference's image with its depth ties decided the other way (reference backend only);
+// `gl_context`: the gl backend's GL renderer and how its context was made.
+Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms, Image& ties,
+                          std::string& gl_context) {
     const int w = options.width, h = options.height;
     if (options.backend == "reference") {
         ReferenceRender reference;
@@ -44,7 +46,8 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
     if (options.backend == "exact")
         return render_and_time(options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); },
                                frame_ms);
-    HeadlessRenderer renderer;
+    HeadlessRenderer renderer(options.context ? *parse_context(*options.context) : context_from_environment());
+    gl_context = renderer.gl_renderer() + " (" + renderer.gl_version() + "), " + renderer.platform();
     return render_and_time(options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); },
                            frame_ms);
 }
@@ -79,8 +82,9 @@ int render_command(const RenderOptions& options) {
     }
     double frame_ms = 0.0;
     Image image, ties;
+    std::string gl_context;
     try {
-        image = render_with_backend(options, scene, frame_ms, ties);
+        image = render_with_backend(options, scene, frame_ms, ties, gl_context);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitFailure;
@@ -95,6 +99,7 @@ int render_command(const RenderOptions& options) {
     }
     std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the " << options.backend
               << " backend at " << options.width << "x" << options.height << " to " << options.output << "\n";
+    if (!gl_context.empty()) std::cout << "GL renderer: " << gl_context << "\n";
     if (scene.object.shape == Shape::egg && options.backend != "exact")
         std::cout << "egg tessellation: N = " << resolved_object(scene, options.width, options.height).tessellation
                   << (scene.object.tessellation == kAutoTessellation ? " (auto)" : "") << "\n";

@@ -17,6 +17,7 @@ struct RenderOptions {
     int height = 800;
     std::string output = "phonglab.png";
     int frames = 0;  // > 0: also print the median time of that many frames after a warm-up
+    std::optional<std::string> context;  // gl: egl | osmesa; empty: PHONGLAB_CONTEXT, else egl
 };
 int render_command(const RenderOptions& options);
 

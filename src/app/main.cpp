@@ -20,8 +20,10 @@ int main(int argc, char** argv) {
     CLI::App* render_cli = cli.add_subcommand("render", "render a scene to a PNG file without a window");
     render_cli->add_option("--scene", render.scene_file, "scene file (JSON); the default scene when left out");
     render_cli->add_option("--backend", render.backend,
-                           "gl (OSMesa), reference (CPU rasterizer), exact (ray-cast analytic surface, object only)")
+                           "gl (GL shaders, headless), reference (CPU rasterizer), exact (ray-cast analytic surface, object only)")
         ->check(CLI::IsMember({"gl", "reference", "exact"}));
+    render_cli->add_option("--context", render.context, "the gl backend's headless context: egl (default) or osmesa")
+        ->check(CLI::IsMember({"egl", "osmesa"}));
     render_cli->add_option("--size", size, "WxH, e.g. 800x800");
     render_cli->add_option("-o,--output", render.output, "the PNG to write");
     render_cli->add_option("--frames", render.frames, "also print the median time of K frames after a warm-up")
@@ -34,6 +36,8 @@ int main(int argc, char** argv) {
     bench_cli->add_option("--out", bench.out_dir, "folder for bench.csv and bench.png (default bench-results)");
     bench_cli->add_option("--frames", bench.frames, "timed GPU frames per setting (default 15, 5 with --quick)")
         ->check(CLI::Range(1, 100000));
+    bench_cli->add_option("--context", bench.context, "the headless context of the GPU frames: egl (default) or osmesa")
+        ->check(CLI::IsMember({"egl", "osmesa"}));
 
     CompareOptions compare;
     CLI::App* compare_cli = cli.add_subcommand("compare", "check two renders of one scene against each other");

@@ -2,95 +2,94 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <string>
-#include <vector>
 
-#include <GL/osmesa.h>
+#include <glad/gl.h>
+
+#include "headless_context.h"
 
 namespace phonglab {
 namespace {
 
-std::string environment_value(const char* name) {
-    const char* value = std::getenv(name);
-    return value ? value : "";
+// Which contexts this build has: PHONGLAB_WITH_EGL and PHONGLAB_WITH_OSMESA at configure time.
+#ifndef PHONGLAB_HAVE_EGL
+#define PHONGLAB_HAVE_EGL 0
+#endif
+#ifndef PHONGLAB_HAVE_OSMESA
+#define PHONGLAB_HAVE_OSMESA 0
+#endif
+
+std::unique_ptr<HeadlessContextBackend> make_context(HeadlessContext context) {
+#if PHONGLAB_HAVE_EGL
+    if (context == HeadlessContext::egl) return make_egl_context();
+#endif
+#if PHONGLAB_HAVE_OSMESA
+    if (context == HeadlessContext::osmesa) return make_osmesa_context();
+#endif
+    throw gl::GlError(
+        "this build has no " + context_name(context) + " context (configured with PHONGLAB_WITH_" +
+        (context == HeadlessContext::egl ? "EGL" : "OSMESA") + "=OFF, or its library was not found)");
 }
 
-// Settings on which Debian's libOSMesa 22.3 crashes inside OSMesaCreateContextAttribs instead of
-// failing (any other GALLIUM_DRIVER, a GLSL override of 1.30 or below): refused before it is called.
-std::string environment_problem() {
-    std::string driver = environment_value("GALLIUM_DRIVER");
-    if (!driver.empty() && driver != "llvmpipe" && driver != "softpipe")
-        return "GALLIUM_DRIVER=" + driver + ": OSMesa renders only with llvmpipe or softpipe; unset it";
-    std::string glsl = environment_value("MESA_GLSL_VERSION_OVERRIDE");
-    if (!glsl.empty() && std::atoi(glsl.c_str()) < 330)
-        return "MESA_GLSL_VERSION_OVERRIDE=" + glsl + ": phonglab's shaders need GLSL 3.30; unset it";
-    return {};
-}
-
-std::string context_failure() {
-    std::string message = "cannot create an OSMesa OpenGL 3.3 core context";
-    if (std::string version = environment_value("MESA_GL_VERSION_OVERRIDE"); !version.empty())
-        return message + " (MESA_GL_VERSION_OVERRIDE=" + version + " is set; unset it)";
-    return message + " (is libosmesa6 installed, and is its driver llvmpipe?)";
+std::string gl_string(GLenum name) {
+    const char* value = reinterpret_cast<const char*>(glGetString(name));
+    return value ? value : "unknown";
 }
 
 }  // namespace
 
-struct HeadlessRenderer::Context {
-    OSMesaContext context = nullptr;
-    std::vector<std::uint8_t> buffer;  // OSMesa's colour buffer, RGBA
-    int width = 0, height = 0;
+std::string context_name(HeadlessContext context) {
+    return context == HeadlessContext::egl ? "egl" : "osmesa";
+}
 
-    Context() {
-        const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                                  OSMESA_DEPTH_BITS, 24,
-                                  OSMESA_STENCIL_BITS, 0,
-                                  OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                                  OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                                  OSMESA_CONTEXT_MINOR_VERSION, 3,
-                                  0};
-        if (std::string problem = environment_problem(); !problem.empty())
-            throw gl::GlError("cannot create an OSMesa context: " + problem);
-        context = OSMesaCreateContextAttribs(attributes, nullptr);
-        if (!context) throw gl::GlError(context_failure());
-        make_current(1, 1);  // a context must be current before GL can be loaded
+std::optional<HeadlessContext> parse_context(const std::string& name) {
+    if (name == "egl") return HeadlessContext::egl;
+    if (name == "osmesa") return HeadlessContext::osmesa;
+    return std::nullopt;
+}
+
+bool context_built(HeadlessContext context) {
+    return context == HeadlessContext::egl ? PHONGLAB_HAVE_EGL : PHONGLAB_HAVE_OSMESA;
+}
+
+std::optional<HeadlessContext> default_context() {
+    if (context_built(HeadlessContext::egl)) return HeadlessContext::egl;
+    if (context_built(HeadlessContext::osmesa)) return HeadlessContext::osmesa;
+    return std::nullopt;
+}
+
+HeadlessContext context_from_environment() {
+    const char* value = std::getenv("PHONGLAB_CONTEXT");
+    if (value && *value) {
+        std::optional<HeadlessContext> context = parse_context(value);
+        if (!context)
+            throw gl::GlError("PHONGLAB_CONTEXT=" + std::string(value) + ": expected egl or osmesa");
+        return *context;
     }
-    ~Context() { OSMesaDestroyContext(context); }
+    if (std::optional<HeadlessContext> context = default_context()) return *context;
+    throw gl::GlError("this build has no headless context: it was configured without EGL and without OSMesa");
+}
 
-    void make_current(int w, int h) {
-        if (w == width && h == height) return;
-        buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
-        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h))
-            throw gl::GlError("cannot make the OSMesa context current at " + std::to_string(w) + "x" +
-                              std::to_string(h));
-        width = w;
-        height = h;
-    }
+HeadlessRenderer::HeadlessRenderer() : HeadlessRenderer(context_from_environment()) {}
 
-    static int max_size() {
-        int max_width = 0, max_height = 0;
-        OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_width);
-        OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_height);
-        return std::min(max_width, max_height);
-    }
-};
-
-HeadlessRenderer::HeadlessRenderer() : context_(std::make_unique<Context>()) {
-    renderer_ = std::make_unique<gl::Renderer>(reinterpret_cast<gl::GlLoader>(&OSMesaGetProcAddress));
-    max_size_ = std::min(Context::max_size(), renderer_->max_target_size());
+HeadlessRenderer::HeadlessRenderer(HeadlessContext context)
+    : kind_(context), context_(make_context(context)) {
+    renderer_ = std::make_unique<gl::Renderer>(context_->loader());
+    max_size_ = std::min(context_->max_target_side(), renderer_->max_target_size());
 }
 
 HeadlessRenderer::~HeadlessRenderer() {
     renderer_.reset();  // its GL objects go while the context still exists
 }
 
-int HeadlessRenderer::max_size() const { return max_size_; }
+int HeadlessRenderer::max_size() const {
+    return max_size_;
+}
 
 void HeadlessRenderer::draw(const Scene& scene, int width, int height) {
     if (width < 1 || height < 1 || width > max_size_ || height > max_size_)
         throw gl::GlError("cannot render " + std::to_string(width) + "x" + std::to_string(height) +
                           ": each side must be in [1, " + std::to_string(max_size_) + "]");
-    context_->make_current(width, height);
+    context_->bind_target(width, height);
     renderer_->draw(scene, width, height);
     renderer_->finish();
 }
@@ -100,6 +99,24 @@ Image HeadlessRenderer::render(const Scene& scene, int width, int height) {
     return renderer_->read_pixels(width, height);
 }
 
-gl::Renderer& HeadlessRenderer::renderer() { return *renderer_; }
+gl::Renderer& HeadlessRenderer::renderer() {
+    return *renderer_;
+}
+
+HeadlessContext HeadlessRenderer::context() const {
+    return kind_;
+}
+
+std::string HeadlessRenderer::gl_renderer() const {
+    return gl_string(GL_RENDERER);
+}
+
+std::string HeadlessRenderer::gl_version() const {
+    return gl_string(GL_VERSION);
+}
+
+std::string HeadlessRenderer::platform() const {
+    return context_->platform();
+}
 
 }  // namespace phonglab

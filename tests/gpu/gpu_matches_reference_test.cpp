@@ -1,4 +1,4 @@
-// The GPU image (OSMesa, llvmpipe) against the CPU reference, over DESIGN.md's matrix of scenes,
+// The GPU image (EGL or OSMesa, llvmpipe) against the CPU reference, over DESIGN.md's matrix of scenes,
 // and proof that the check fails when the image is wrong.
 #include <catch2/catch.hpp>
 

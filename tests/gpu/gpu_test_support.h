@@ -1,5 +1,5 @@
-// Shared by the [gpu] tests: one OSMesa renderer per process, and the image check that writes
-// both images and the heat map under the build folder when it fails.
+// Shared by the [gpu] tests: one headless renderer per process (PHONGLAB_CONTEXT=egl|osmesa picks
+// it), and the image check that writes both images and the heat map under the build folder when it fails.
 #pragma once
 
 #include <string>
@@ -12,6 +12,10 @@
 namespace phonglab::test {
 
 HeadlessRenderer& headless();
+
+// Empty on llvmpipe; on any other GL renderer, which of llvmpipe's rules the reference follows and
+// that renderer may not (a failed image check adds it to its report).
+std::string rasterizer_caveat(const std::string& gl_renderer);
 
 struct MatchResult {
     Comparison comparison;

@@ -143,7 +143,8 @@ void check_against_llvmpipe(GLenum mode, int corners, std::uint32_t seed) {
             for (const glm::vec4& c : clip)
                 corners_text += " [" + std::to_string(c.x) + " " + std::to_string(c.y) + " " + std::to_string(c.z) + " " +
                                 std::to_string(c.w) + "]";
-            FAIL_CHECK("primitive" << corners_text << (cull ? " culled" : "") << " differs at" << where);
+            FAIL_CHECK("primitive" << corners_text << (cull ? " culled" : "") << " differs at" << where << "\n"
+                                   << test::rasterizer_caveat(test::headless().gl_renderer()));
         }
     }
     CAPTURE(compared, covering);

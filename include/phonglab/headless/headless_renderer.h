@@ -1,7 +1,10 @@
-// Rendering without a window: an OSMesa core-profile context (llvmpipe) with the GL renderer on it.
+// Rendering without a window: a core-profile context made through EGL (device platform, else Mesa's
+// surfaceless platform) or OSMesa, drawing into a framebuffer of the asked size, with the GL renderer on it.
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "phonglab/core/image.h"
 #include "phonglab/core/scene.h"
@@ -9,10 +12,27 @@
 
 namespace phonglab {
 
+// How the headless context is made. EGL works on any current Mesa and on hardware drivers; OSMesa
+// (removed in Mesa 25.1) where it is installed. A build may have either, both or neither.
+enum class HeadlessContext { egl, osmesa };
+
+std::string context_name(HeadlessContext context);  // "egl" | "osmesa"
+std::optional<HeadlessContext> parse_context(const std::string& name);
+bool context_built(HeadlessContext context);       // compiled into this build
+std::optional<HeadlessContext> default_context();  // egl where built, else osmesa, else none
+
+// PHONGLAB_CONTEXT=egl|osmesa when set (the tests read it), else default_context(). Throws gl::GlError
+// for another value or for a context this build lacks.
+HeadlessContext context_from_environment();
+
+class HeadlessContextBackend;  // src/headless/headless_context.h
+
 class HeadlessRenderer {
 public:
-    // Creates an OSMesa OpenGL 3.3 core context; throws gl::GlError saying why where it cannot.
-    HeadlessRenderer();
+    // Creates an OpenGL 3.3 core context of that kind; throws gl::GlError saying which step of which
+    // platform failed and why.
+    explicit HeadlessRenderer(HeadlessContext context);
+    HeadlessRenderer();  // context_from_environment()
     ~HeadlessRenderer();
     HeadlessRenderer(const HeadlessRenderer&) = delete;
     HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
@@ -27,9 +47,14 @@ public:
     int max_size() const;
     gl::Renderer& renderer();
 
+    HeadlessContext context() const;
+    std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    std::string gl_version() const;   // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
+    std::string platform() const;     // how the context was made, e.g. "EGL device platform"
+
 private:
-    struct Context;
-    std::unique_ptr<Context> context_;
+    HeadlessContext kind_;
+    std::unique_ptr<HeadlessContextBackend> context_;
     std::unique_ptr<gl::Renderer> renderer_;
     int max_size_ = 0;  // the context's limits do not change: asked once, not every frame
 };
