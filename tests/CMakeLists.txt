@@ -72,10 +72,13 @@ if(NOT gpu_contexts)
 endif()
 
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
+# The third argument: the headless contexts this build has (none: the sections that render are skipped).
+string(JOIN " " gpu_context_words ${gpu_contexts})
 foreach(section bad-input gl-faults saving no-lights depth-ties)
   add_test(NAME "cli: ${section}"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section})
-  set_tests_properties("cli: ${section}" PROPERTIES LABELS cli)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section}
+                   "${gpu_context_words}")
+  set_tests_properties("cli: ${section}" PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endforeach()
 
 # [controller]: the viewer's input handling, without a window.

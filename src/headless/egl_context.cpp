@@ -115,6 +115,17 @@ EGLConfig rgba8_depth24_config(EGLDisplay display) {
     return nullptr;
 }
 
+// Mesa's settings that make every platform fail (a bogus driver: eglInitialize; a GL or GLSL version
+// below 3.3: eglCreateContext), else a missing driver.
+std::string likely_cause() {
+    std::string settings;
+    for (const char* name : {"GALLIUM_DRIVER", "MESA_GL_VERSION_OVERRIDE", "MESA_GLSL_VERSION_OVERRIDE"})
+        if (const char* value = std::getenv(name))
+            settings += (settings.empty() ? "" : ", ") + std::string(name) + "=" + value;
+    if (!settings.empty()) return "(" + settings + " is set: unset it)";
+    return "(is libegl-mesa0, or a GPU driver's EGL, installed?)";
+}
+
 class EglContext : public HeadlessContextBackend {
 public:
     EglContext() {
@@ -133,7 +144,7 @@ public:
             return;
         std::string message = "cannot create an EGL OpenGL 3.3 core context:";
         for (const std::string& failure : failures) message += "\n  " + failure;
-        throw gl::GlError(message + "\n  (is libegl-mesa0, or a GPU driver's EGL, installed?)");
+        throw gl::GlError(message + "\n  " + likely_cause());
     }
 
     ~EglContext() override {
@@ -261,13 +272,8 @@ private:
                                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                              EGL_NONE};
         EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attributes);
-        if (context == EGL_NO_CONTEXT) {
-            std::string error = last_egl_error();
-            std::string hint;
-            if (const char* version = std::getenv("MESA_GL_VERSION_OVERRIDE"))
-                hint = "; MESA_GL_VERSION_OVERRIDE=" + std::string(version) + " is set: unset it";
-            return fail_terminated("no OpenGL 3.3 core context (eglCreateContext: " + error + hint + ")");
-        }
+        if (context == EGL_NO_CONTEXT)
+            return fail_terminated("no OpenGL 3.3 core context (eglCreateContext: " + last_egl_error() + ")");
         if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
             std::string error = last_egl_error();
             eglDestroyContext(display, context);

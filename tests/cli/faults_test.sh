@@ -4,14 +4,20 @@
 # file as it was: out.png is created beforehand with known bytes and must keep them, and no file may
 # appear (no new output, no temporary file); each refusal with -o out.png is also tried with -o
 # new.png, which must not appear.
-# Usage: faults_test.sh PHONGLAB SECTION, SECTION one of bad-input, gl-faults, saving, no-lights,
-# depth-ties.
+# Usage: faults_test.sh PHONGLAB SECTION [CONTEXTS], SECTION one of bad-input, gl-faults, saving,
+# no-lights, depth-ties; CONTEXTS the headless contexts the build has ("egl osmesa"; where empty,
+# every section but bad-input exits 77: skipped).
 set -uo pipefail
 
 phonglab="$(realpath "$1")"
 # An ASan build reports Mesa's own leaks at exit; the asan preset suppresses them, and so does a run by hand.
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(dirname "$(realpath "$0")")/../sanitizers/lsan-mesa.supp}"
 section="$2"
+contexts=" ${3-egl osmesa} "
+if [ "$contexts" = "  " ] && [ "$section" != bad-input ]; then
+  echo "skipped: this build has no headless context (PHONGLAB_WITH_EGL and PHONGLAB_WITH_OSMESA are OFF)"
+  exit 77
+fi
 work="$(mktemp -d "${TMPDIR:-/tmp}/phonglab-faults.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -55,7 +61,10 @@ refused() {
   before="$(snapshot)"
   run "$@"
   [ "$status" -eq "$want_status" ] || fail "exit status $status, want $want_status; stderr: $err"
-  [ "$(head -n 1 <<<"$err")" = "$want_line" ] || fail "stderr's first line is '$(head -n 1 <<<"$err")', want '$want_line'"
+  # Mesa's own warnings ("libEGL warning: ...") may come before phonglab's message.
+  local first
+  first="$(grep -v '^libEGL warning: ' <<<"$err" | head -n 1)"
+  [ "$first" = "$want_line" ] || fail "stderr's first line is '$first', want '$want_line'"
   case "$err" in *Sanitizer* | *"runtime error"*) fail "a sanitizer report: $err" ;; esac
   case "$out" in *rendered*) fail "stdout says it rendered: $out" ;; esac
   [ "$(snapshot)" = "$before" ] || fail "files changed: before
@@ -74,6 +83,12 @@ $(snapshot)"
     [ ! -e new.png ] || fail "with -o new.png: new.png appeared"
     [ "$(snapshot)" = "$before" ] || fail "with -o new.png: files changed"
   fi
+}
+
+# egl_says LINE...: each line is one of the last refusal's stderr (which platform failed, and why).
+egl_says() {
+  local line
+  for line in "$@"; do grep -qxF -- "$line" <<<"$err" || fail "stderr lacks the line '$line': $err"; done
 }
 
 # bad_scene NAME JSON "MESSAGE": render refuses the scene file with exit status 2 and the message.
@@ -172,17 +187,45 @@ bad_input() {
 }
 
 gl_faults() {
-  new_case "no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
-  refused 1 "phonglab render: cannot create an OSMesa OpenGL 3.3 core context (MESA_GL_VERSION_OVERRIDE=3.2 is set; unset it)" \
-    env MESA_GL_VERSION_OVERRIDE=3.2 "$phonglab" render --size 64x64 -o out.png
-  new_case "no context: a driver OSMesa does not have (Mesa would crash)"
-  refused 1 "phonglab render: cannot create an OSMesa context: GALLIUM_DRIVER=bogus: OSMesa renders only with llvmpipe or softpipe; unset it" \
-    env GALLIUM_DRIVER=bogus "$phonglab" render --size 64x64 -o out.png
-  new_case "no context: GLSL 1.30 (Mesa would crash)"
-  refused 1 "phonglab render: cannot create an OSMesa context: MESA_GLSL_VERSION_OVERRIDE=130: phonglab's shaders need GLSL 3.30; unset it" \
-    env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --size 64x64 -o out.png
+  case "$contexts" in *" egl "*)
+    local egl_failed="phonglab render: cannot create an EGL OpenGL 3.3 core context:"
+    new_case "EGL: no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
+    refused 1 "$egl_failed" env MESA_GL_VERSION_OVERRIDE=3.2 "$phonglab" render --context egl --size 64x64 -o out.png
+    egl_says "  EGL surfaceless platform: no OpenGL 3.3 core context (eglCreateContext: EGL_BAD_MATCH)" \
+      "  (MESA_GL_VERSION_OVERRIDE=3.2 is set: unset it)"
+    new_case "EGL: no driver: GALLIUM_DRIVER=bogus"
+    refused 1 "$egl_failed" env GALLIUM_DRIVER=bogus "$phonglab" render --size 64x64 -o out.png
+    egl_says "  EGL surfaceless platform: eglInitialize failed (EGL_NOT_INITIALIZED)" \
+      "  (GALLIUM_DRIVER=bogus is set: unset it)"
+    new_case "EGL: GLSL 1.30"
+    refused 1 "$egl_failed" env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --size 64x64 -o out.png
+    egl_says "  (MESA_GLSL_VERSION_OVERRIDE=130 is set: unset it)"
+    new_case "EGL: an unknown PHONGLAB_EGL_PLATFORM"
+    refused 1 "phonglab render: PHONGLAB_EGL_PLATFORM=x11: expected device or surfaceless (or unset: both)" \
+      env PHONGLAB_EGL_PLATFORM=x11 "$phonglab" render --size 64x64 -o out.png
+    ;;
+  esac
+  case "$contexts" in *" osmesa "*)
+    new_case "OSMesa: no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
+    refused 1 "phonglab render: cannot create an OSMesa OpenGL 3.3 core context (MESA_GL_VERSION_OVERRIDE=3.2 is set; unset it)" \
+      env MESA_GL_VERSION_OVERRIDE=3.2 "$phonglab" render --context osmesa --size 64x64 -o out.png
+    new_case "OSMesa: a driver OSMesa does not have (Mesa would crash)"
+    refused 1 "phonglab render: cannot create an OSMesa context: GALLIUM_DRIVER=bogus: OSMesa renders only with llvmpipe or softpipe; unset it" \
+      env GALLIUM_DRIVER=bogus "$phonglab" render --context osmesa --size 64x64 -o out.png
+    new_case "OSMesa: GLSL 1.30 (Mesa would crash)"
+    refused 1 "phonglab render: cannot create an OSMesa context: MESA_GLSL_VERSION_OVERRIDE=130: phonglab's shaders need GLSL 3.30; unset it" \
+      env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --context osmesa --size 64x64 -o out.png
+    ;;
+  *)
+    new_case "a context this build lacks: --context osmesa"
+    refused 1 "phonglab render: this build has no osmesa context (configured with PHONGLAB_WITH_OSMESA=OFF, or its library was not found)" \
+      "$phonglab" render --context osmesa --size 64x64 -o out.png
+    ;;
+  esac
+  new_case "an unknown --context"
+  refused 2 "--context: vulkan not in {egl,osmesa}" "$phonglab" render --context vulkan -o out.png
 
-  # OSMesa's limit (OSMESA_MAX_WIDTH, GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE) is 16384, the
+  # The context's limit (GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE; OSMesa's OSMESA_MAX_WIDTH) is 16384, the
   # same as --size's: 16385 is refused as bad input above, 16384 itself renders.
   new_case "a size at the context's limit renders"
   run "$phonglab" render --size 16384x16 -o out.png
