@@ -80,23 +80,14 @@ std::string requested_platform() {
 }
 
 // A pbuffer config for desktop GL with exactly 8 bits per channel, 24 of depth and no stencil, as
-// OSMesa's buffer has; eglChooseConfig only promises at least that many, sorted by other rules.
+// OSMesa's buffer has (eglChooseConfig only promises at least that many, sorted by other rules);
+// where a driver has none so exact, its first with at least that many.
 EGLConfig rgba8_depth24_config(EGLDisplay display) {
-    const EGLint wanted[] = {EGL_RENDERABLE_TYPE,
-                             EGL_OPENGL_BIT,
-                             EGL_SURFACE_TYPE,
-                             EGL_PBUFFER_BIT,
-                             EGL_RED_SIZE,
-                             8,
-                             EGL_GREEN_SIZE,
-                             8,
-                             EGL_BLUE_SIZE,
-                             8,
-                             EGL_ALPHA_SIZE,
-                             8,
-                             EGL_DEPTH_SIZE,
-                             24,
-                             EGL_NONE};
+    // clang-format off
+    const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                             EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
+                             EGL_DEPTH_SIZE, 24, EGL_NONE};
+    // clang-format on
     EGLint count = 0;
     if (!eglChooseConfig(display, wanted, nullptr, 0, &count) || count == 0) return nullptr;
     std::vector<EGLConfig> configs(static_cast<std::size_t>(count));
@@ -112,7 +103,7 @@ EGLConfig rgba8_depth24_config(EGLDisplay display) {
             attribute(config, EGL_DEPTH_SIZE) == 24 && attribute(config, EGL_STENCIL_SIZE) == 0 &&
             attribute(config, EGL_SAMPLES) == 0)
             return config;
-    return nullptr;
+    return configs.front();
 }
 
 // Mesa's settings that make every platform fail (a bogus driver: eglInitialize; a GL or GLSL version
