@@ -142,7 +142,8 @@ public:
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
         eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        // Not eglTerminate: a platform's display is one per process and not reference-counted, so
+        // terminating it would end every other headless renderer on it; it lives until exit.
         eglReleaseThread();
     }
 
