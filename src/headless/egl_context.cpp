@@ -174,6 +174,16 @@ public:
     // GL's own limits only: Mesa's configs advertise EGL_MAX_PBUFFER_WIDTH 4096, a constant of its EGL
     // layer, yet its pbuffers of 16384 (GL's limit on llvmpipe) work; a size the driver cannot
     // allocate fails in bind_target with EGL's error.
+    void make_current() override {
+        EGLSurface surface = surface_;  // EGL_NO_SURFACE before the first frame: surfaceless
+        // Released first: EGL still counts its context current after OSMesa took Mesa's dispatch,
+        // and would not bind it again.
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        if (!eglMakeCurrent(display_, surface, surface, context_))
+            throw gl::GlError(
+                "cannot make the EGL context current again (eglMakeCurrent: " + last_egl_error() + ")");
+    }
+
     int max_target_side() const override { return INT_MAX; }
 
     std::string platform() const override { return platform_; }

@@ -19,6 +19,9 @@ public:
     // Makes a width×height target current and bound (after gl::Renderer has loaded GL).
     virtual void bind_target(int width, int height) = 0;
 
+    // Makes the context current again, with its last target, after another context was.
+    virtual void make_current() = 0;
+
     // The largest side the target itself allows; GL's own limits are asked separately.
     virtual int max_target_side() const = 0;
 

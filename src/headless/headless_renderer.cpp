@@ -30,6 +30,10 @@ std::unique_ptr<HeadlessContextBackend> make_context(HeadlessContext context) {
         (context == HeadlessContext::egl ? "EGL" : "OSMESA") + "=OFF, or its library was not found)");
 }
 
+// The renderer whose context is current and whose entry points glad holds (glad's are global): a
+// process may hold several, EGL and OSMesa ones among them.
+const HeadlessRenderer* current_renderer = nullptr;
+
 std::string gl_string(GLenum name) {
     const char* value = reinterpret_cast<const char*>(glGetString(name));
     return value ? value : "unknown";
@@ -75,10 +79,21 @@ HeadlessRenderer::HeadlessRenderer(HeadlessContext context)
     : kind_(context), context_(make_context(context)) {
     renderer_ = std::make_unique<gl::Renderer>(context_->loader());
     max_size_ = std::min(context_->max_target_side(), renderer_->max_target_size());
+    current_renderer = this;
 }
 
 HeadlessRenderer::~HeadlessRenderer() {
+    make_current();
     renderer_.reset();  // its GL objects go while the context still exists
+    current_renderer = nullptr;
+}
+
+void HeadlessRenderer::make_current() const {
+    if (current_renderer == this) return;
+    context_->make_current();
+    if (gladLoadGL(reinterpret_cast<GLADloadfunc>(context_->loader())) == 0)
+        throw gl::GlError("cannot load OpenGL again for the " + context_name(kind_) + " context");
+    current_renderer = this;
 }
 
 int HeadlessRenderer::max_size() const {
@@ -89,6 +104,7 @@ void HeadlessRenderer::draw(const Scene& scene, int width, int height) {
     if (width < 1 || height < 1 || width > max_size_ || height > max_size_)
         throw gl::GlError("cannot render " + std::to_string(width) + "x" + std::to_string(height) +
                           ": each side must be in [1, " + std::to_string(max_size_) + "]");
+    make_current();
     context_->bind_target(width, height);
     renderer_->draw(scene, width, height);
     renderer_->finish();
@@ -108,10 +124,12 @@ HeadlessContext HeadlessRenderer::context() const {
 }
 
 std::string HeadlessRenderer::gl_renderer() const {
+    make_current();
     return gl_string(GL_RENDERER);
 }
 
 std::string HeadlessRenderer::gl_version() const {
+    make_current();
     return gl_string(GL_VERSION);
 }
 

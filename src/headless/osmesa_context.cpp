@@ -72,6 +72,11 @@ public:
         height_ = height;
     }
 
+    void make_current() override {
+        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+            throw gl::GlError("cannot make the OSMesa context current again");
+    }
+
     int max_target_side() const override {
         int max_width = 0, max_height = 0;
         OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_width);

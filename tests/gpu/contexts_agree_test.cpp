@@ -74,3 +74,20 @@ TEST_CASE("the byte comparison of the two contexts sees a slightly different sce
 }
 
 }  // namespace phonglab
+
+namespace phonglab {
+
+TEST_CASE("an EGL and an OSMesa renderer alive at once draw in turns: each in its own context", "[gpu][contexts]") {
+    HeadlessRenderer egl(HeadlessContext::egl);
+    HeadlessRenderer osmesa(HeadlessContext::osmesa);
+    Scene lines = default_scene();
+    lines.overlays.normals = true;
+    Image first = egl.render(lines, 200, 120);
+    Image second = osmesa.render(default_scene(), 64, 64);
+    CHECK(egl.render(lines, 200, 120) == first);  // EGL current again, and its GL loaded again
+    CHECK(osmesa.render(default_scene(), 64, 64) == second);
+    CHECK(osmesa.render(lines, 200, 120) == first);
+    CHECK(egl.gl_renderer() == osmesa.gl_renderer());
+}
+
+}  // namespace phonglab

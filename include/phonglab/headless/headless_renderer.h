@@ -34,6 +34,7 @@ public:
     explicit HeadlessRenderer(HeadlessContext context);
     HeadlessRenderer();  // context_from_environment()
     ~HeadlessRenderer();
+    // Several may exist at once, of either kind: each call makes its own context current first.
     HeadlessRenderer(const HeadlessRenderer&) = delete;
     HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
 
@@ -53,6 +54,10 @@ public:
     std::string platform() const;     // how the context was made, e.g. "EGL device platform"
 
 private:
+    // Makes this renderer's context current and loads its GL entry points where another renderer's
+    // were (glad keeps one set per process); a no-op while this one is current.
+    void make_current() const;
+
     HeadlessContext kind_;
     std::unique_ptr<HeadlessContextBackend> context_;
     std::unique_ptr<gl::Renderer> renderer_;
