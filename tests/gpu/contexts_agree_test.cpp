@@ -77,7 +77,8 @@ TEST_CASE("the byte comparison of the two contexts sees a slightly different sce
 
 namespace phonglab {
 
-TEST_CASE("an EGL and an OSMesa renderer alive at once draw in turns: each in its own context", "[gpu][contexts]") {
+TEST_CASE("an EGL and an OSMesa renderer alive at once draw in turns: each in its own context",
+          "[gpu][contexts]") {
     HeadlessRenderer egl(HeadlessContext::egl);
     HeadlessRenderer osmesa(HeadlessContext::osmesa);
     Scene lines = default_scene();
