@@ -22,6 +22,7 @@ add_library(phonglab_core STATIC
   core/exact_renderer.cpp
   core/render_error.cpp
   core/auto_tessellation.cpp
+  core/camera_clearance.cpp
   core/stb_impl.cpp)
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})

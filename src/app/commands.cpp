@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/image_compare.h"
 #include "phonglab/core/reference_renderer.h"
@@ -98,6 +99,12 @@ int render_command(const RenderOptions& options) {
     if (scene.object.shape == Shape::egg && options.backend != "exact")
         std::cout << "egg tessellation: N = " << resolved_object(scene, options.width, options.height).tessellation
                   << (scene.object.tessellation == kAutoTessellation ? " (auto)" : "") << "\n";
+    if (scene.object.shape == Shape::egg && scene.object.tessellation == kAutoTessellation &&
+        !estimate_tessellation(scene, options.width, options.height).target_met)
+        std::cout << "auto tessellation: even N = " << kMaxTessellation
+                  << " is predicted to miss the error target in this view\n";
+    if (camera_inside_object(scene))
+        std::cout << "the camera is inside the object: GL draws what the inside shows (back faces are culled)\n";
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))
         std::cout << "the exact image is the object alone: light markers and normal lines are not drawn\n";
     if (ties.width > 0 && ties != image)

@@ -7,6 +7,7 @@
 
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
+#include "phonglab/core/camera_clearance.h"
 
 namespace phonglab::app {
 namespace {
@@ -223,8 +224,14 @@ void on_cursor(Update& u, const CursorEvent& e) {
 
 void on_scroll(Update& u, const ScrollEvent& e) {
     ViewerState& s = u.state;
+    // Never into the object or so close that the near plane cuts it: the closest point from this side.
+    double aspect = s.window_height > 0 ? static_cast<double>(s.window_width) / s.window_height : 1.0;
+    double closest =
+        std::max(kMinCameraDistance, closest_camera_distance(s.scene, s.scene.camera.target,
+                                                             glm::normalize(orbit_offset(s.camera)), aspect));
+    double wanted = s.camera.radius * std::pow(kScrollFactor, e.dy);
     s.camera.radius =
-        std::clamp(s.camera.radius * std::pow(kScrollFactor, e.dy), kMinCameraDistance, kMaxCameraDistance);
+        std::clamp(wanted, std::min(closest, s.camera.radius), std::max(closest, kMaxCameraDistance));
     s.scene.camera = orbit_camera(s.scene.camera, s.camera);
     say(u, "camera distance " + fixed2(s.camera.radius));
 }

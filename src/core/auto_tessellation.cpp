@@ -1,19 +1,25 @@
-// The auto tessellation's two predictions: the silhouette's chord sagitta in pixels (closed form per
-// silhouette point, ∝ 1/N²) and the mean shading error of the mesh's interpolation (sampled over the
-// surface, no rasterising), then the smallest even N meeting both targets.
+// The auto tessellation's two predictions, both judged on what the camera sees: the silhouette's
+// chord sagitta in pixels (closed form per silhouette point, ∝ 1/N², wherever the mesh's outline
+// could enter the image) and the mean shading error at pixel samples (rays through a jittered grid of
+// the image meet the exact surface; the N-mesh's triangle on the same ray is interpolated as GL does),
+// then the smallest even N meeting both targets.
 #include "phonglab/core/auto_tessellation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "phonglab/core/egg.h"
+#include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lighting.h"
 
@@ -22,28 +28,63 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// What a view needs to turn a world point into pixels: eye-space depth and pixels per world unit.
+// What a view needs to turn an eye-space point into window coordinates (pixels, y up).
 struct View {
     glm::dmat4 view;
     glm::dmat4 projection;
-    double near = 0.1;
-    double pixels_at_unit_depth = 0.0;  // focal length in pixels: the larger of x and y
+    double near, far;
+    int width, height;
 
-    View(const Scene& scene, int width, int height) {
-        FrameSetup frame = frame_setup(scene, width, height);
+    View(const Scene& scene, int w, int h)
+        : near(scene.camera.near), far(scene.camera.far), width(w), height(h) {
+        FrameSetup frame = frame_setup(scene, w, h);
         view = frame.view;
         projection = frame.projection;
-        near = scene.camera.near;
-        pixels_at_unit_depth = std::max(projection[0][0] * width, projection[1][1] * height) / 2.0;
     }
 
     glm::dvec3 eye_space(glm::dvec3 world) const { return glm::dvec3(view * glm::dvec4(world, 1.0)); }
+    bool in_depth(glm::dvec3 eye) const { return -eye.z > near && -eye.z < far; }
 
-    // In front of the near plane and inside the view (with a margin of a few pixels' worth).
-    bool visible(glm::dvec3 eye) const {
-        if (-eye.z <= near) return false;
+    glm::dvec2 window(glm::dvec3 eye) const {
         glm::dvec4 clip = projection * glm::dvec4(eye, 1.0);
-        return std::abs(clip.x) <= 1.05 * clip.w && std::abs(clip.y) <= 1.05 * clip.w;
+        return {(clip.x / clip.w + 1.0) * 0.5 * width, (clip.y / clip.w + 1.0) * 0.5 * height};
+    }
+
+    // How far, in pixels, the segment a–b stays from the image rectangle: 0 when it crosses it.
+    double outside(glm::dvec2 a, glm::dvec2 b) const {
+        if (crosses(a, b)) return 0.0;
+        auto to_box = [&](glm::dvec2 p) {
+            return glm::length(
+                glm::dvec2(std::max({0.0, -p.x, p.x - width}), std::max({0.0, -p.y, p.y - height})));
+        };
+        auto to_segment = [&](glm::dvec2 p) {
+            glm::dvec2 ab = b - a;
+            double along =
+                glm::dot(ab, ab) > 0.0 ? std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0) : 0.0;
+            return glm::length(a + along * ab - p);
+        };
+        double distance = std::min(to_box(a), to_box(b));
+        for (glm::dvec2 corner :
+             {glm::dvec2(0, 0), glm::dvec2(width, 0), glm::dvec2(0, height), glm::dvec2(width, height)})
+            distance = std::min(distance, to_segment(corner));
+        return distance;
+    }
+
+private:
+    bool crosses(glm::dvec2 a, glm::dvec2 b) const {  // Liang–Barsky against [0, w] × [0, h]
+        double lo = 0.0, hi = 1.0;
+        glm::dvec2 d = b - a;
+        const double p[4] = {-d.x, d.x, -d.y, d.y}, q[4] = {a.x, width - a.x, a.y, height - a.y};
+        for (int k = 0; k < 4; ++k) {
+            if (p[k] == 0.0) {
+                if (q[k] < 0.0) return false;
+            } else if (double r = q[k] / p[k]; p[k] < 0.0) {
+                lo = std::max(lo, r);
+            } else {
+                hi = std::min(hi, r);
+            }
+        }
+        return lo <= hi;
     }
 };
 
@@ -78,189 +119,221 @@ double silhouette_cosine(const Meridian& m, glm::dvec3 eye) {
     return (m.normal_r * m.radius + m.normal_y * (m.height - eye.y)) / (m.normal_r * eye_r);
 }
 
-// max over the silhouette of (|II_uu| + |II_vv|) / 8 · pixels per unit: the deviation at N = 1.
-double silhouette_deviation_at_unit_n(const Scene& scene, int width, int height) {
+// A piece of the silhouette between two neighbouring sample points: its sagitta at N = 1 in pixels
+// (the larger of its ends) and how far it lies outside the image.
+struct SilhouettePiece {
+    double deviation_at_unit_n;
+    double outside;
+
+    // The smallest N at which this piece keeps the mesh's outline within `allowed` pixels of the true
+    // one, or far enough outside the image (beyond a pixel) not to be seen: N² ≥ D / allowed, or
+    // N² > D / (outside − 1).
+    double required_n(double allowed) const {
+        double within = std::sqrt(deviation_at_unit_n / allowed);
+        return outside > 1.0 ? std::min(within, std::sqrt(deviation_at_unit_n / (outside - 1.0))) : within;
+    }
+    bool seen_at(int n) const { return outside <= deviation_at_unit_n / (static_cast<double>(n) * n) + 1.0; }
+};
+
+// The silhouette, sampled at 1024 circles of latitude over u ∈ (0, ½) (the rotation covers the whole
+// egg with them), two points on each, joined into pieces along each branch.
+std::vector<SilhouettePiece> silhouette_pieces(const Scene& scene, int width, int height) {
     const View view(scene, width, height);
     const glm::dvec3 eye = scene.camera.eye;
     const double azimuth = std::atan2(eye.z, eye.x);
-    constexpr int kSamples = 1024;  // over u ∈ (0, ½), which the rotation covers the whole egg with
-    double largest = 0.0, previous_cosine = NAN;
-    auto consider = [&](const Meridian& m, double phi) {
-        glm::dvec3 eye_point = view.eye_space({m.radius * std::cos(phi), m.height, m.radius * std::sin(phi)});
-        if (!view.visible(eye_point)) return;
-        double pixels_per_unit = view.pixels_at_unit_depth / -eye_point.z;
-        largest = std::max(largest, (m.ii_uu + m.ii_vv) / 8.0 * pixels_per_unit);
+    struct Point {
+        glm::dvec2 window;
+        double deviation;
     };
-    for (int k = 0; k < kSamples; ++k) {
-        Meridian m = meridian_at(0.5 * (k + 0.5) / kSamples);
+    // The point's window position and its sagitta per unit of II in pixels: the projection of a small
+    // step along the inward normal (exact at any field of view, not only at the image centre).
+    auto point_at = [&](const Meridian& m, double phi) -> std::optional<Point> {
+        glm::dvec3 world(m.radius * std::cos(phi), m.height, m.radius * std::sin(phi));
+        glm::dvec3 normal(m.normal_r * std::cos(phi), m.normal_y, m.normal_r * std::sin(phi));
+        glm::dvec3 p = view.eye_space(world);
+        if (!view.in_depth(p)) return std::nullopt;
+        double step = 1e-6 * -p.z;
+        glm::dvec2 here = view.window(p), inside = view.window(view.eye_space(world - step * normal));
+        return Point{here, (m.ii_uu + m.ii_vv) / 8.0 * glm::length(inside - here) / step};
+    };
+    std::vector<SilhouettePiece> pieces;
+    auto join = [&](const std::optional<Point>& a, const std::optional<Point>& b) {
+        if (a && b)
+            pieces.push_back({std::max(a->deviation, b->deviation), view.outside(a->window, b->window)});
+        else if (a || b)
+            pieces.push_back(
+                {(a ? a : b)->deviation, view.outside((a ? a : b)->window, (a ? a : b)->window)});
+    };
+    constexpr int kRows = 1024, kAround = 32;
+    std::optional<Point> previous[2];
+    double previous_cosine = NAN;
+    for (int k = 0; k < kRows; ++k) {
+        Meridian m = meridian_at(0.5 * (k + 0.5) / kRows);
         double cosine = silhouette_cosine(m, eye);
         if (std::abs(cosine) <= 1.0) {
             double spread = std::acos(cosine);
-            consider(m, azimuth + spread);
-            consider(m, azimuth - spread);
-        } else if (k > 0 && !(std::abs(previous_cosine) <= 1.0) &&
-                   (cosine > 0.0) != (previous_cosine > 0.0)) {
-            // Jumped over [−1, 1] between two rows (the eye near the axis): the silhouette is a whole
-            // circle of latitude there; any four points stand for it.
-            for (double phi : {0.0, 0.5 * kPi, kPi, 1.5 * kPi}) consider(m, phi);
+            for (int branch = 0; branch < 2; ++branch) {
+                std::optional<Point> point = point_at(m, azimuth + (branch ? spread : -spread));
+                join(previous[branch], point);
+                previous[branch] = point;
+            }
+        } else {
+            if (k > 0 && !(std::abs(previous_cosine) <= 1.0) && (cosine > 0.0) != (previous_cosine > 0.0)) {
+                // Jumped over [−1, 1] between two rows (the eye near the axis): the silhouette is a
+                // whole circle of latitude there.
+                std::optional<Point> first = point_at(m, 0.0), last = first;
+                for (int a = 1; a <= kAround; ++a) {
+                    std::optional<Point> point = point_at(m, 2.0 * kPi * a / kAround);
+                    join(last, point);
+                    last = point;
+                }
+            }
+            previous[0] = previous[1] = std::nullopt;
         }
         previous_cosine = cosine;
     }
+    return pieces;
+}
+
+double deviation_at(const std::vector<SilhouettePiece>& pieces, int n) {
+    double largest = 0.0;
+    for (const SilhouettePiece& piece : pieces)
+        if (piece.seen_at(n))
+            largest = std::max(largest, piece.deviation_at_unit_n / (static_cast<double>(n) * n));
     return largest;
 }
 
 // ---- the shading ----
 
-// A point of the egg in eye space: position and normal (the mesh's vertices carry exactly these).
-struct SurfacePoint {
-    glm::dvec3 position;
-    glm::dvec3 normal;
+// A pixel sample: the eye-space ray through a point of the image and what the exact image shows there.
+struct PixelSample {
+    glm::dvec3 direction;  // eye space, z = −1
+    double u, v;           // the exact surface point the ray meets
+    glm::dvec3 colour;     // shade() there, with the normal the mesh's vertices would carry
 };
+
+// Rays through a jittered kGrid × kGrid grid over the image (R2 jitter: even in every cell, never on
+// a lattice the mesh could alias with): each sample stands for the same number of pixels, so their
+// mean is the image's mean over what the camera sees, close-ups and narrow fields of view included.
+constexpr int kGrid = 48;
 
 class ShadingProbe {
 public:
-    ShadingProbe(const Scene& scene, int width, int height)
-        : scene_(scene), view_(scene, width, height), normal_matrix_(view_.view) {
+    ShadingProbe(const Scene& scene, int width, int height) : scene_(scene), view_(scene, width, height) {
+        normal_matrix_ = glm::dmat3(view_.view);
         lights_ = frame_setup(scene, width, height).lights;
+        glm::dmat3 to_world = glm::transpose(normal_matrix_);  // a rotation
+        Ray ray;
+        ray.origin = scene.camera.eye;
+        ray.t_min = scene.camera.near;
+        ray.t_max = scene.camera.far;
+        for (int k = 0; k < kGrid * kGrid; ++k) {
+            double jitter_x = std::fmod(0.5 + k * 0.7548776662466927, 1.0);
+            double jitter_y = std::fmod(0.5 + k * 0.5698402909980532, 1.0);
+            double ndc_x = 2.0 * (k % kGrid + jitter_x) / kGrid - 1.0,
+                   ndc_y = 2.0 * (k / kGrid + jitter_y) / kGrid - 1.0;
+            glm::dvec3 direction(ndc_x / view_.projection[0][0], ndc_y / view_.projection[1][1], -1.0);
+            ray.direction = to_world * direction;  // t is the eye-space depth
+            std::optional<SurfaceHit> hit = intersect_egg(ray, scene.object.normals);
+            if (!hit) continue;
+            samples_.push_back({direction, hit->u, hit->v,
+                                colour(view_.eye_space(hit->position), normal_matrix_ * hit->normal)});
+        }
     }
 
-    SurfacePoint point(double u, double v) const {
+    // Mean |mesh − exact| per channel over the samples, in 1/255 units: on each sample's ray, the
+    // N-mesh's triangle there interpolated as GL does (per fragment the position and the normal,
+    // renormalised by shade(); per vertex the corners' colours).
+    double mean_error(int n) const {
+        if (samples_.empty()) return 0.0;
+        double total = 0.0;
+        for (const PixelSample& sample : samples_) total += error_at(sample, n);
+        return total / static_cast<double>(samples_.size());
+    }
+
+private:
+    struct Vertex {
+        glm::dvec3 position, normal, colour;
+    };
+
+    Vertex vertex(int i, int j, int n) const {
+        double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
         glm::dvec3 normal =
             scene_.object.normals == NormalMode::fixed ? egg_normal_fixed(u, v) : egg_normal_raw(u, v);
-        return {view_.eye_space(egg_point(u, v)), normal_matrix_ * normal};
+        Vertex corner{view_.eye_space(egg_point(u, v)), normal_matrix_ * normal, glm::dvec3(0.0)};
+        if (per_vertex()) corner.colour = colour(corner.position, corner.normal);
+        return corner;
     }
 
-    // The parameters of the surface point that the eye's ray through the mesh point `seen` meets,
-    // near X(u, v): one Newton step on the tangent plane at X(u, v), moved at most `reach` in u and v
-    // (a grazing ray's step is unreliable, and it covers almost no pixels anyway).
-    glm::dvec2 seen_at(glm::dvec3 seen, double u, double v, double reach) const {
-        glm::dvec3 origin = view_.eye_space(egg_point(u, v));
-        glm::dvec3 du = normal_matrix_ * egg_du(u, v), dv = normal_matrix_ * egg_dv(u, v);
-        glm::dvec3 normal = glm::cross(du, dv);
-        double along = glm::dot(seen, normal);
-        if (along == 0.0) return {u, v};
-        glm::dvec3 offset = seen * (glm::dot(origin, normal) / along) - origin;  // in the tangent plane
-        double uu = glm::dot(du, du), uv = glm::dot(du, dv), vv = glm::dot(dv, dv);
-        double det = uu * vv - uv * uv;
-        if (!(det > 0.0)) return {u, v};
-        double ou = glm::dot(offset, du), ov = glm::dot(offset, dv);
-        double step_u = std::clamp((vv * ou - uv * ov) / det, -reach, reach);
-        double step_v = std::clamp((uu * ov - uv * ou) / det, -reach, reach);
-        return {std::clamp(u + step_u, 0.0, 1.0), v + step_v};
+    // The cell (i, j)–(i + 1, j + 1) of the N-grid holding the sample, split along a–c as egg_mesh.cpp
+    // does, or one triangle where a row is a pole (even N: rows 0, N/2 and N); of its triangles the
+    // one the ray passes through (or comes closest to), interpolated at the ray's point.
+    double error_at(const PixelSample& sample, int n) const {
+        int i = std::min(static_cast<int>(sample.u * n), n - 1),
+            j = std::min(static_cast<int>(sample.v * n), n - 1);
+        Vertex a = vertex(i, j, n), b = vertex(i + 1, j, n), c = vertex(i + 1, j + 1, n),
+               d = vertex(i, j + 1, n);
+        bool starts_on_pole = i == 0 || 2 * i == n, ends_on_pole = i + 1 == n || 2 * (i + 1) == n;
+        const Vertex* triangles[2][3] = {{&a, &b, &c}, {&a, &c, &d}};
+        int first = ends_on_pole ? 1 : 0, last = starts_on_pole ? 0 : 1;
+        double best_inside = -std::numeric_limits<double>::infinity();
+        glm::dvec3 mesh(0.0);
+        for (int t = first; t <= last; ++t) {
+            const Vertex &p0 = *triangles[t][0], &p1 = *triangles[t][1], &p2 = *triangles[t][2];
+            glm::dvec3 normal = glm::cross(p1.position - p0.position, p2.position - p0.position);
+            double along = glm::dot(sample.direction, normal);
+            if (along == 0.0) continue;
+            glm::dvec3 x = sample.direction * (glm::dot(p0.position, normal) / along);
+            double area = glm::dot(normal, normal);
+            glm::dvec3 offset = x - p0.position;  // = w1·(p1 − p0) + w2·(p2 − p0)
+            double w1 = glm::dot(glm::cross(offset, p2.position - p0.position), normal) / area;
+            double w2 = glm::dot(glm::cross(p1.position - p0.position, offset), normal) / area;
+            double w0 = 1.0 - w1 - w2;
+            double inside = std::min({w0, w1, w2});
+            if (!(inside > best_inside)) continue;
+            best_inside = inside;
+            mesh = per_vertex() ? w0 * p0.colour + w1 * p1.colour + w2 * p2.colour
+                                : colour(x, w0 * p0.normal + w1 * p1.normal + w2 * p2.normal);
+        }
+        if (best_inside == -std::numeric_limits<double>::infinity()) return 0.0;  // a degenerate cell
+        glm::dvec3 difference = glm::abs(glm::clamp(mesh, 0.0, 1.0) - sample.colour);
+        return 255.0 * (difference.r + difference.g + difference.b) / 3.0;
     }
 
     glm::dvec3 colour(glm::dvec3 position, glm::dvec3 normal) const {
         return shade(scene_.material, lights_, scene_.lighting.model, position, normal);
     }
-
-    // The pixels a patch of the surface du·dv around (u, v) covers, up to a constant: its area times
-    // the perspective's n·p / z³; zero where it faces away or is out of view.
-    double pixel_weight(double u, double v) const {
-        SurfacePoint p = point(u, v);
-        double area = glm::length(egg_normal_cross(u, v));
-        double facing = -glm::dot(glm::normalize(p.normal), p.position);  // n·(eye − p), eye at the origin
-        if (!(area > 0.0) || facing <= 0.0 || !view_.visible(p.position)) return 0.0;
-        double depth = -p.position.z;
-        return area * facing / (depth * depth * depth);
-    }
-
     bool per_vertex() const { return scene_.lighting.shading == ShadingRate::vertex; }
 
-private:
     const Scene& scene_;
     View view_;
     glm::dmat3 normal_matrix_;
     std::vector<PointLight> lights_;
+    std::vector<PixelSample> samples_;
 };
 
-// A grid cell of the N-mesh, (i, j) to (i + 1, j + 1), with its corners a = (i, j), b = (i+1, j),
-// c = (i+1, j+1), d = (i, j+1) as egg_mesh.cpp names them: split along a–c, or a fan to the pole where
-// a row is one (even N only: the poles are rows 0, N/2 and N).
-class MeshCell {
-public:
-    MeshCell(const ShadingProbe& probe, int i, int j, int n) : probe_(probe), i_(i), j_(j), n_(n) {
-        for (int k = 0; k < 4; ++k) {
-            corner_[k] = probe.point(corner_u(k), corner_v(k));
-            if (probe.per_vertex()) corner_colour_[k] = probe.colour(corner_[k].position, corner_[k].normal);
-        }
-        starts_on_pole_ = i == 0 || 2 * i == n;
-        ends_on_pole_ = i + 1 == n || 2 * (i + 1) == n;
-    }
-
-    // Mean |mesh − exact| over the cell per channel, in 1/255 units: the edge midpoints of its two
-    // triangles (exact for a quadratic error), the shared diagonal's midpoint counted for both.
-    double error() const {
-        constexpr double nodes[5][3] = {
-            {0.5, 0.0, 1.0}, {1.0, 0.5, 1.0}, {0.5, 1.0, 1.0}, {0.0, 0.5, 1.0}, {0.5, 0.5, 2.0}};
-        double total = 0.0;
-        for (const auto& node : nodes) total += node[2] * error_at(node[0], node[1]);
-        return total / 6.0;
-    }
-
-private:
-    enum { a, b, c, d };
-    double corner_u(int k) const { return static_cast<double>(i_ + (k == b || k == c)) / n_; }
-    double corner_v(int k) const { return static_cast<double>(j_ + (k == c || k == d)) / n_; }
-
-    // The interpolation weights of the corners at (s, t) ∈ [0, 1]² of the cell, s along u.
-    void weights(double s, double t, double w[4]) const {
-        if (starts_on_pole_) {  // a ≡ d: triangle (a, b, c), the pole to the far edge
-            w[a] = 1.0 - s, w[b] = s * (1.0 - t), w[c] = s * t, w[d] = 0.0;
-        } else if (ends_on_pole_) {  // b ≡ c: triangle (a, c, d)
-            w[a] = (1.0 - s) * (1.0 - t), w[b] = 0.0, w[c] = s, w[d] = (1.0 - s) * t;
-        } else if (s >= t) {
-            w[a] = 1.0 - s, w[b] = s - t, w[c] = t, w[d] = 0.0;
-        } else {
-            w[a] = 1.0 - t, w[b] = 0.0, w[c] = s, w[d] = t - s;
-        }
-    }
-
-    double error_at(double s, double t) const {
-        double w[4];
-        weights(s, t, w);
-        glm::dvec3 position(0.0), normal(0.0), colour(0.0);
-        for (int k = 0; k < 4; ++k) {
-            position += w[k] * corner_[k].position;
-            normal += w[k] * corner_[k].normal;
-            colour += w[k] * corner_colour_[k];
-        }
-        if (!probe_.per_vertex()) colour = probe_.colour(position, normal);
-        glm::dvec2 seen = probe_.seen_at(position, (i_ + s) / n_, (j_ + t) / n_, 1.0 / n_);
-        SurfacePoint exact = probe_.point(seen.x, seen.y);
-        glm::dvec3 difference = glm::abs(colour - probe_.colour(exact.position, exact.normal));
-        return 255.0 * (difference.r + difference.g + difference.b) / 3.0;
-    }
-
-    const ShadingProbe& probe_;
-    int i_, j_, n_;
-    SurfacePoint corner_[4];
-    glm::dvec3 corner_colour_[4]{};
-    bool starts_on_pole_ = false, ends_on_pole_ = false;
-};
-
-constexpr int kShadingCells = 24;  // per side of the (u, v) square
-// The sampled prediction lands within about 10 % of the measured mean (README): aim that far below
-// the target so that the N it picks meets it when measured.
+// The sampled prediction lands within about 10 % of the measured mean: aim that far below the target
+// so that the N it picks meets it when measured.
 constexpr double kShadingMargin = 0.9;
 
 int even_at_least(double n) {
     double clamped =
-        std::clamp(n, static_cast<double>(kMinTessellation), static_cast<double>(kMaxTessellation));
+        std::clamp(n, static_cast<double>(kMinAutoTessellation), static_cast<double>(kMaxTessellation));
     int whole = static_cast<int>(std::ceil(clamped));
     return std::min(whole + whole % 2, kMaxTessellation);
 }
 
-// The smallest even N in [kMinTessellation, kMaxTessellation] for which `fits` holds, taking `fits`
-// to be monotone in N; kMaxTessellation when none does.
+// The smallest even N in [start, kMaxTessellation] for which `fits` holds, taking `fits` to be monotone
+// in N; nullopt when none does. Most scenes fit at the start (the silhouette's N): one evaluation.
 template <class Fits>
-int smallest_even(Fits fits) {
-    int lo = kMinTessellation, hi = 64;  // most scenes settle below 64: bracket from there
+std::optional<int> smallest_even_from(int start, Fits fits) {
+    int lo = start, hi = start;
     while (!fits(hi)) {
-        if (hi == kMaxTessellation) return hi;
+        if (hi == kMaxTessellation) return std::nullopt;
         lo = hi;
         hi = std::min(2 * hi, kMaxTessellation);
     }
-    if (fits(lo)) return lo;
+    if (hi == start) return hi;
     while (hi - lo > 2) {  // fits(hi), !fits(lo)
         int middle = (lo + hi) / 2;
         middle += middle % 2;
@@ -272,34 +345,28 @@ int smallest_even(Fits fits) {
 }  // namespace
 
 double predicted_silhouette_deviation(const Scene& scene, int n, int width, int height) {
-    return silhouette_deviation_at_unit_n(scene, width, height) / (static_cast<double>(n) * n);
+    return deviation_at(silhouette_pieces(scene, width, height), n);
 }
 
 double predicted_shading_error(const Scene& scene, int n, int width, int height) {
-    ShadingProbe probe(scene, width, height);
-    double weighted_error = 0.0, total_weight = 0.0;
-    for (int ku = 0; ku < kShadingCells; ++ku) {
-        for (int kv = 0; kv < kShadingCells; ++kv) {
-            double u = (ku + 0.5) / kShadingCells, v = (kv + 0.5) / kShadingCells;
-            double weight = probe.pixel_weight(u, v);
-            if (weight == 0.0) continue;
-            int i = std::min(static_cast<int>(u * n), n - 1), j = std::min(static_cast<int>(v * n), n - 1);
-            weighted_error += weight * MeshCell(probe, i, j, n).error();
-            total_weight += weight;
-        }
-    }
-    return total_weight > 0.0 ? weighted_error / total_weight : 0.0;
+    return ShadingProbe(scene, width, height).mean_error(n);
 }
 
 TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height,
                                            const ErrorTarget& target) {
     TessellationEstimate estimate;
-    double deviation_at_one = silhouette_deviation_at_unit_n(scene, width, height);
-    estimate.silhouette_n = even_at_least(std::sqrt(deviation_at_one / target.max_silhouette_deviation));
-    estimate.shading_n = smallest_even([&](int n) {
-        return predicted_shading_error(scene, n, width, height) <= kShadingMargin * target.max_mean;
+    double needed = 0.0;
+    for (const SilhouettePiece& piece : silhouette_pieces(scene, width, height))
+        needed = std::max(needed, piece.required_n(target.max_silhouette_deviation));
+    estimate.silhouette_n = even_at_least(needed);
+    bool silhouette_met = needed <= kMaxTessellation;
+    ShadingProbe probe(scene, width, height);
+    std::optional<int> shading_n = smallest_even_from(estimate.silhouette_n, [&](int n) {
+        return probe.mean_error(n) <= kShadingMargin * target.max_mean;
     });
+    estimate.shading_n = shading_n.value_or(kMaxTessellation);
     estimate.n = std::max(estimate.silhouette_n, estimate.shading_n);
+    estimate.target_met = silhouette_met && shading_n.has_value();
     return estimate;
 }
 

@@ -6,6 +6,7 @@
 #include "phonglab/app/controller.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
+#include "phonglab/core/camera_clearance.h"
 
 namespace phonglab::app {
 namespace {
@@ -413,9 +414,36 @@ TEST_CASE("scroll changes the camera distance within its limits", "[controller]"
         near = handle_event(near, ScrollEvent{1.0}).state;
         far = handle_event(far, ScrollEvent{-1.0}).state;
     }
-    CHECK(near.camera.radius == kMinCameraDistance);
     CHECK(far.camera.radius == kMaxCameraDistance);
     CHECK(camera_problem(near.scene.camera) == nullptr);
+    // Scrolled all the way in, the eye stays outside the egg with the near plane clear of it — and
+    // close: within 1 % of the near plane's reach beyond that.
+    double reach = near_plane_reach(near.scene.camera, 1.0);
+    double gap = distance_to_object(near.scene.object, near.scene.camera.eye);
+    CHECK(gap >= reach);
+    CHECK(gap <= 1.02 * reach + 1e-6);
+}
+
+TEST_CASE("scrolling in stops outside the object, from every side and for every sphere radius",
+          "[controller]") {
+    for (Shape shape : {Shape::egg, Shape::sphere}) {
+        for (double radius : {0.01, 3.0, 50.0, 999.0}) {
+            for (double phi : {-90.0, -60.0, 0.0, 45.0, 90.0}) {
+                Scene scene = two_lights();
+                scene.object.shape = shape;
+                scene.object.radius = radius;
+                scene.camera.eye = 2000.0 * orbit_offset(Orbit{1.0, 30.0, phi});
+                scene.camera.far = 5000.0;
+                ViewerState s = initial_state(scene, 800);
+                for (int i = 0; i < 200; ++i) s = handle_event(s, ScrollEvent{1.0}).state;
+                CAPTURE(shape == Shape::sphere, radius, phi, s.camera.radius);
+                CHECK(distance_to_object(s.scene.object, s.scene.camera.eye) >=
+                      near_plane_reach(s.scene.camera, 1.0));
+                CHECK_FALSE(camera_inside_object(s.scene));
+                if (shape == Shape::egg) break;  // the egg has no radius
+            }
+        }
+    }
 }
 
 TEST_CASE("the title and the help show the selection and the values", "[controller]") {
@@ -435,14 +463,15 @@ TEST_CASE("the title and the help show the selection and the values", "[controll
     }
 }
 
-TEST_CASE("the bracket keys turn auto tessellation into the N it resolves to, halved or doubled", "[controller]") {
+TEST_CASE("the bracket keys turn auto tessellation into the N it resolves to, halved or doubled",
+          "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
     REQUIRE(s.scene.object.tessellation == kAutoTessellation);
     int resolved = resolved_object(s.scene, 800, 800).tessellation;
     Update u = press(s, Key::right_bracket);
     CHECK(u.state.scene.object.tessellation == 2 * resolved);
-    CHECK(only_line(u) == "tessellation: " + std::to_string(2 * resolved) + " (was auto: " +
-                              std::to_string(resolved) + ")");
+    CHECK(only_line(u) ==
+          "tessellation: " + std::to_string(2 * resolved) + " (was auto: " + std::to_string(resolved) + ")");
     CHECK(press(u.state, Key::r).state.scene.object.tessellation == kAutoTessellation);  // reset: auto again
 }
 

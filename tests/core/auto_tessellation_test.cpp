@@ -63,7 +63,8 @@ TEST_CASE("tessellation auto in the scene file: read, written back, the default 
     CHECK(parse_scene(scene_to_json(fixed), "again") == fixed);
     // 0 is how the Scene spells "auto", never how a file does; other strings are refused.
     CHECK(error_of(R"({"object": {"tessellation": 0}})") ==
-          "scene.json: /object/tessellation: 0 is outside [2, 2048] (the memory cap: the mesh is about 200 MB at 2048)");
+          "scene.json: /object/tessellation: 0 is outside [2, 2048] (the memory cap: the mesh is about 200 "
+          "MB at 2048)");
     CHECK(error_of(R"({"object": {"tessellation": "Auto"}})") ==
           "scene.json: /object/tessellation: \"Auto\" is not an integer or \"auto\"");
     CHECK(error_of(R"({"object": {"tessellation": null}})") ==
@@ -143,7 +144,36 @@ TEST_CASE("the estimate is the smallest even N each prediction allows", "[auto]"
         CHECK(predicted_silhouette_deviation(scene, e.silhouette_n - 2, 512, 512) >
               target.max_silhouette_deviation);
         CHECK(predicted_shading_error(scene, e.shading_n, 512, 512) <= 0.9 * target.max_mean);
-        CHECK(predicted_shading_error(scene, e.shading_n - 2, 512, 512) > 0.9 * target.max_mean);
+        CHECK(e.shading_n >= e.silhouette_n);  // the shading is tried from the silhouette's N upwards
+        if (e.shading_n > e.silhouette_n)
+            CHECK(predicted_shading_error(scene, e.shading_n - 2, 512, 512) > 0.9 * target.max_mean);
+        CHECK(e.target_met);
+    }
+}
+
+// The views a user reaches by scrolling in: the eye 0.25 from the surface (near 0.01), where the
+// image is all surface and no silhouette is seen. N = 2 (an empty mesh) was picked there once.
+TEST_CASE("auto: a close-up whose image is all surface gets a mesh that meets the target", "[auto]") {
+    for (double z : {3.75, 4.0}) {
+        Scene scene = default_scene();
+        scene.overlays.light_markers = false;
+        scene.camera.eye = {0.0, 0.0, z};
+        scene.camera.near = 0.01;
+        TessellationEstimate e = estimate_tessellation(scene, 160, 160);
+        CAPTURE(z, e.silhouette_n, e.shading_n, e.n);
+        CHECK(e.n >= kMinAutoTessellation);
+        Scene fixed = scene;
+        fixed.object.tessellation = e.n;
+        Image mesh = render_reference(fixed, build_object_mesh(fixed.object), 160, 160).image;
+        RenderError error =
+            render_error(mesh, render_exact(scene, 160, 160), exact_outline_distance(scene, 160, 160));
+        CAPTURE(error.coverage_mismatch, error.mean);
+        CHECK(error.coverage_mismatch == 0);
+        CHECK(meets(error));
+        // and it can fail: the old answer, N = 2, covers nothing
+        CHECK(
+            render_reference(scene, build_egg_mesh(2, NormalMode::fixed), 160, 160).image.pixel(80, 80)[3] ==
+            0);
     }
 }
 

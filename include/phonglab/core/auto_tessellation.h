@@ -8,22 +8,32 @@
 
 namespace phonglab {
 
-// The largest distance, in pixels, between the egg's true silhouette and the N-mesh's: the chord
-// sagitta (|II(Δ)| / 8 for a triangle's diagonal Δ = (1/N, 1/N), the profile's and the circle's
-// curvature together) at each silhouette point, times the pixels per unit at that point's depth.
+// The smallest N "auto" picks: below it the egg's mesh is empty (N = 2: every row a pole) or a
+// handful of facets, whatever the view.
+inline constexpr int kMinAutoTessellation = 8;
+
+// The largest distance, in pixels, between the egg's true silhouette and the N-mesh's where the
+// mesh's outline is in the image (or within a pixel of it): the chord sagitta (|II(Δ)| / 8 for a
+// triangle's diagonal Δ = (1/N, 1/N), the profile's and the circle's curvature together) at each
+// silhouette point, projected to pixels at that point.
 double predicted_silhouette_deviation(const Scene& scene, int n, int width, int height);
 
-// The mean per-channel colour error, in 1/255 units, over the egg's visible surface weighted by the
-// pixels it covers: at each of 24 × 24 cells spread over (u, v), the mesh's interpolation (the
-// normal and position per fragment, the colour per vertex) against shade() of the exact surface, at
-// the edge midpoints of the cell's triangles.
+// The mean per-channel colour error, in 1/255 units, over the egg's pixels: at rays through a
+// jittered 48 × 48 grid of the image that meet the exact surface, the N-mesh's triangle on the same
+// ray interpolated as GL does (the normal and position per fragment, the colour per vertex) against
+// shade() of the exact surface point.
 double predicted_shading_error(const Scene& scene, int n, int width, int height);
 
 struct TessellationEstimate {
-    int silhouette_n =
-        0;  // smallest even N with predicted_silhouette_deviation ≤ target.max_silhouette_deviation
-    int shading_n = 0;  // smallest even N with predicted_shading_error ≤ 0.9 · target.max_mean
-    int n = 0;          // the larger of the two, within [kMinTessellation, kMaxTessellation]
+    // smallest even N ≥ kMinAutoTessellation whose predicted outline stays within
+    // target.max_silhouette_deviation wherever it is seen
+    int silhouette_n = 0;
+    // smallest even N ≥ silhouette_n with predicted_shading_error ≤ 0.9 · target.max_mean
+    int shading_n = 0;
+    int n = 0;  // the larger of the two, within [kMinAutoTessellation, kMaxTessellation]
+    // False when even kMaxTessellation is predicted to miss the target (n is then kMaxTessellation or
+    // what the silhouette allows): render and the viewer say so.
+    bool target_met = true;
 };
 
 // For the egg. The silhouette bound holds everywhere, so the measured mean deviation (RenderError's)

@@ -1,0 +1,27 @@
+// How close the camera may come to the object: outside it, with its near plane clear of it, so that
+// the object never vanishes into the near clip or around the eye without a word.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "phonglab/core/scene.h"
+
+namespace phonglab {
+
+// The distance from a world point to the object's surface, negative inside (the egg's to within
+// 1e-3 of its size: its profile as 512 chords).
+double distance_to_object(const ObjectSettings& object, glm::dvec3 point);
+
+// The eye inside the object or on its surface: GL then draws what the inside shows (nothing of the
+// egg, whose back faces are culled), and render and the viewer say so.
+bool camera_inside_object(const Scene& scene);
+
+// The radius of the near plane's corners around the eye: near · √(1 + tan²(fovy/2)·(1 + aspect²)).
+double near_plane_reach(const Camera& camera, double aspect);
+
+// The smallest distance from `target` along the unit `direction` beyond which the eye stays outside
+// the object with its whole near plane clear of it (the near plane's reach plus 1 % of it): the
+// closest a camera orbiting `target` may come from that side.
+double closest_camera_distance(const Scene& scene, glm::dvec3 target, glm::dvec3 direction, double aspect);
+
+}  // namespace phonglab
