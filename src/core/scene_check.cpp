@@ -85,6 +85,11 @@ void check_range(const Pointer& at, double value, const Range& range, std::optio
     if (!range.contains(value)) fail(at, *text + " is outside " + range.shown());
 }
 
+void check_zero_or_range(const Pointer& at, double value, const Range& range) {
+    if (!std::isfinite(value)) fail(at, number_text(value) + " is not a finite number");
+    if (value != 0.0 && !range.contains(value)) fail(at, number_text(value) + " is outside 0 or " + range.shown());
+}
+
 namespace {
 
 void check_finite(const Pointer& at, double value) {
@@ -131,6 +136,7 @@ void check_material(const Pointer& at, const Material& material, LightingModel m
     check_colour(at / "diffuse", material.diffuse);
     check_colour(at / "specular", material.specular);
     check_range(at / "shininess", material.shininess, kShininessRange);
+    check_zero_or_range(at / "shininess", material.shininess, kPositiveShininessRange);
     if (model == LightingModel::fixed_function)
         check_range(at / "shininess", material.shininess, kFixedFunctionShininessRange);
 }
@@ -152,6 +158,9 @@ void check_attenuation(const Pointer& at, const Attenuation& attenuation) {
     check_non_negative(at / "constant", attenuation.constant);
     check_non_negative(at / "linear", attenuation.linear);
     check_non_negative(at / "quadratic", attenuation.quadratic);
+    check_zero_or_range(at / "constant", attenuation.constant, kAttenuationRange);
+    check_zero_or_range(at / "linear", attenuation.linear, kAttenuationRange);
+    check_zero_or_range(at / "quadratic", attenuation.quadratic, kAttenuationRange);
     if (attenuation.constant == 0.0 && attenuation.linear == 0.0 && attenuation.quadratic == 0.0)
         fail(at, "constant, linear and quadratic are all 0: the light would be infinitely bright");
 }

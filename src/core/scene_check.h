@@ -60,12 +60,19 @@ inline constexpr Range kSphereRadiusRange{0.0, 1e3, true};
 inline constexpr Range kSlicesRange{3.0, 1024.0};
 inline constexpr Range kStacksRange{2.0, 1024.0};
 inline constexpr Range kNormalLengthRange{0.0, 100.0, true};
+// The precision contract (docs/accuracy.md): the GPU computes in float, the reference in double, and
+// a value either takes must draw the same on both. These are allowed as 0 or within the range.
+inline constexpr Range kAttenuationRange{1e-6, 1e6, false, "the GPU's float would under- or overflow beyond it"};
+inline constexpr Range kPositiveShininessRange{1e-6, 10000.0, false, "the GPU's float reads less as 0"};
 
 // A number as a user would write it: "2", "1.5", "1e+300", "nan".
 std::string number_text(double x);
 
 // Throws unless `value` is finite and in `range`; `text` is how the value is shown (number_text by default).
 void check_range(const Pointer& at, double value, const Range& range, std::optional<std::string> text = {});
+
+// Throws unless `value` is 0 or finite and in `range`.
+void check_zero_or_range(const Pointer& at, double value, const Range& range);
 
 // The spelling of each value of an enum, as the scene file writes it.
 template <class E>

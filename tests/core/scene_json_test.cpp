@@ -588,3 +588,25 @@ TEST_CASE("the other example scenes show what their names say", "[scene]") {
         colours.insert({light.diffuse.x, light.diffuse.y, light.diffuse.z});
     CHECK(colours.size() == 4);
 }
+
+// The precision contract: what the GPU's float cannot carry as the reference's double does is refused.
+TEST_CASE("attenuation and shininess the float path cannot carry are refused, 0 and the range ends pass",
+          "[scene]") {
+    for (const char* text : {
+             R"({"lights": [{"attenuation": {"constant": 1e-6, "linear": 1e6, "quadratic": 0}}]})",
+             R"({"lights": [{"attenuation": {"constant": 1e6, "linear": 0, "quadratic": 1e-6}}]})",
+             R"({"material": {"shininess": 1e-6}})",
+         }) {
+        INFO(text);
+        CHECK(error_of(text) == "(no error)");
+    }
+    const std::string attenuation = " is outside 0 or [1e-06, 1000000] (the GPU's float would under- or overflow beyond it)";
+    CHECK(error_of(R"({"lights": [{"attenuation": {"constant": 1e-300, "quadratic": 1e-300}}]})") ==
+          "scene.json: /lights/0/attenuation/constant: 1e-300" + attenuation);
+    CHECK(error_of(R"({"lights": [{}, {"attenuation": {"linear": 2e6}}]})") ==
+          "scene.json: /lights/1/attenuation/linear: 2000000" + attenuation);
+    CHECK(error_of(R"({"lights": [{"attenuation": {"quadratic": 1e-7}}]})") ==
+          "scene.json: /lights/0/attenuation/quadratic: 1e-07" + attenuation);
+    CHECK(error_of(R"({"material": {"shininess": 1e-300}})") ==
+          "scene.json: /material/shininess: 1e-300 is outside 0 or [1e-06, 10000] (the GPU's float reads less as 0)");
+}
