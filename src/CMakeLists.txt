@@ -23,6 +23,7 @@ add_library(phonglab_core STATIC
   core/render_error.cpp
   core/auto_tessellation.cpp
   core/camera_clearance.cpp
+  core/verification_sweep.cpp
   core/stb_impl.cpp)
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
@@ -62,7 +63,7 @@ add_library(phonglab_controller STATIC app/controller.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp app/glfw_window.cpp)
+add_executable(phonglab app/main.cpp app/commands.cpp app/verify.cpp app/viewer.cpp app/glfw_window.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_headless phonglab_mesh_timing glfw CLI11::CLI11)
 
 # `phonglab bench`, with scripts/plot_bench.gp embedded like the shaders so that it plots from any directory.

@@ -5,6 +5,7 @@
 
 #include "bench.h"
 #include "commands.h"
+#include "verify.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
@@ -34,6 +35,15 @@ int main(int argc, char** argv) {
     bench_cli->add_option("--out", bench.out_dir, "folder for bench.csv and bench.png (default bench-results)");
     bench_cli->add_option("--frames", bench.frames, "timed GPU frames per setting (default 15, 5 with --quick)")
         ->check(CLI::Range(1, 100000));
+
+    VerifyOptions verify;
+    CLI::App* verify_cli =
+        cli.add_subcommand("verify", "the seeded sweep: GPU vs reference and auto N vs exact over random scenes and views");
+    verify_cli->add_option("--count", verify.count, "views to try (default 60)")->check(CLI::Range(1, 1000000));
+    verify_cli->add_option("--seed", verify.seed, "the sweep's seed (default 1)");
+    verify_cli->add_option("--max-side", verify.max_side, "largest width or height (default 1024)")
+        ->check(CLI::Range(64, 4096));
+    verify_cli->add_option("--out", verify.out_dir, "folder for the failing cases' scene files");
 
     CompareOptions compare;
     CLI::App* compare_cli = cli.add_subcommand("compare", "check two renders of one scene against each other");
@@ -66,6 +76,7 @@ int main(int argc, char** argv) {
     }
     if (*compare_cli) return compare_command(compare);
     if (*bench_cli) return bench_command(bench);
+    if (*verify_cli) return verify_command(verify);
     if (*scene_cli) return print_default_scene_command();
     return viewer_command(viewer);
 }

@@ -1,0 +1,51 @@
+// A seeded sweep over the space of valid scenes and views, to check the accuracy claims where users
+// go and not at the default camera alone: random scenes (the egg with "auto" tessellation, now and
+// then the sphere) seen from touching distance to far away, above and below the poles, through
+// narrow and wide fields of view, at sizes from 64² to 1024². Each case is checked twice: the GPU
+// image against the CPU reference (the image match), and the auto-N GPU image against the exact one
+// (the error target). The GPU is a callback, so the sweep stays in core.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "phonglab/core/image.h"
+#include "phonglab/core/image_compare.h"
+#include "phonglab/core/render_error.h"
+#include "phonglab/core/scene.h"
+
+namespace phonglab {
+
+struct SweepCase {
+    Scene scene;  // overlays off: the exact image has none to compare with
+    int width = 0, height = 0;
+};
+
+// The index-th case of the sweep with this seed: the same on every run and machine (splitmix64).
+// max_side caps the size (the test suite's slice keeps it small); sizes run from 64 to max_side.
+SweepCase sweep_case(std::uint64_t seed, int index, int max_side = 1024);
+
+struct SweepResult {
+    int n = 0;                     // the egg's resolved N (0 for the sphere)
+    bool target_predicted = true;  // the estimate's target_met
+    Comparison gpu_vs_reference;   // depth ties resolved as the GPU decided them
+    bool egg = true;               // the error target applies (the sphere keeps gluSphere's mesh)
+    RenderError error;             // the GPU image against the exact one (egg only)
+    std::size_t exact_covered = 0, gpu_covered = 0;  // pixels (egg only): an empty mesh shows as 0 of many
+    bool meets_outline() const {
+        return error.silhouette_max && *error.silhouette_max <= ErrorTarget{}.max_silhouette_deviation;
+    }
+    bool meets_mean() const { return error.mean <= ErrorTarget{}.max_mean; }
+    bool passes() const { return gpu_vs_reference.matches() && (!egg || (meets_outline() && meets_mean())); }
+};
+
+using GpuRender = std::function<Image(const Scene& scene, int width, int height)>;
+
+SweepResult check_case(const SweepCase& sweep_case, const GpuRender& gpu);
+
+// One line that says what the case is: "640x480 egg fixed phong/vertex 3 lights fovy 12.5 distance 0.31".
+std::string describe_case(const SweepCase& sweep_case);
+
+}  // namespace phonglab

@@ -1,0 +1,127 @@
+#include "verify.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+#include "commands.h"
+#include "phonglab/core/atomic_file.h"
+#include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/scene_json.h"
+#include "phonglab/core/verification_sweep.h"
+#include "phonglab/headless/headless_renderer.h"
+
+namespace phonglab::app {
+namespace {
+
+struct Row {
+    int index;
+    SweepCase sweep_case;
+    SweepResult result;
+};
+
+std::string percent(std::size_t part, std::size_t whole) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%zu / %zu (%.1f %%)", part, whole, whole ? 100.0 * part / whole : 0.0);
+    return text;
+}
+
+// The median time of one auto estimate at 1024² over the sweep's first cases (egg scenes only).
+double median_estimate_ms(const std::vector<Row>& rows) {
+    std::vector<double> times;
+    for (const Row& row : rows) {
+        if (!row.result.egg) continue;
+        auto start = std::chrono::steady_clock::now();
+        estimate_tessellation(row.sweep_case.scene, 1024, 1024);
+        times.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    if (times.empty()) return 0.0;
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+}  // namespace
+
+int verify_command(const VerifyOptions& options) {
+    if (options.count < 1 || options.max_side < 64) {
+        std::cerr << "phonglab verify: --count must be at least 1 and --max-side at least 64\n";
+        return kExitBadInput;
+    }
+    HeadlessRenderer renderer;
+    GpuRender gpu = [&](const Scene& scene, int w, int h) { return renderer.render(scene, w, h); };
+    std::vector<Row> rows;
+    for (int k = 0; k < options.count; ++k) {
+        SweepCase c = sweep_case(options.seed, k, options.max_side);
+        std::cerr << "case " << k << ": " << describe_case(c) << "\n";
+        rows.push_back({k, c, check_case(c, gpu)});
+    }
+
+    std::size_t eggs = 0, matched = 0, outline = 0, mean = 0, both = 0, empty = 0, unreachable = 0;
+    const Row *worst_mean = nullptr, *worst_outline = nullptr;
+    for (const Row& row : rows) {
+        const SweepResult& r = row.result;
+        matched += r.gpu_vs_reference.matches();
+        if (!r.egg) continue;
+        ++eggs;
+        outline += r.meets_outline();
+        mean += r.meets_mean();
+        both += r.meets_outline() && r.meets_mean();
+        empty += r.exact_covered > 0 && r.gpu_covered == 0;
+        unreachable += !r.target_predicted;
+        if (!worst_mean || r.error.mean > worst_mean->result.error.mean) worst_mean = &row;
+        if (!worst_outline ||
+            r.error.silhouette_max.value_or(0.0) > worst_outline->result.error.silhouette_max.value_or(0.0))
+            worst_outline = &row;
+    }
+    std::printf("seed %llu, %d views, sizes 64 to %d\n", static_cast<unsigned long long>(options.seed),
+                options.count, options.max_side);
+    std::printf("GPU matches the reference         %s\n", percent(matched, rows.size()).c_str());
+    std::printf("auto N, egg views                 %zu\n", eggs);
+    std::printf("  outline within 1/2 px           %s\n", percent(outline, eggs).c_str());
+    std::printf("  mean <= 1/255                   %s\n", percent(mean, eggs).c_str());
+    std::printf("  both (the target)               %s\n", percent(both, eggs).c_str());
+    std::printf("  empty where the exact image is not  %zu\n", empty);
+    std::printf("  predicted out of reach (N 2048) %zu\n", unreachable);
+    if (worst_mean)
+        std::printf("worst mean     %.3f/255  case %d (N = %d): %s\n", worst_mean->result.error.mean,
+                    worst_mean->index, worst_mean->result.n, describe_case(worst_mean->sweep_case).c_str());
+    if (worst_outline)
+        std::printf("worst outline  %.3f px   case %d (N = %d): %s\n",
+                    worst_outline->result.error.silhouette_max.value_or(0.0), worst_outline->index,
+                    worst_outline->result.n, describe_case(worst_outline->sweep_case).c_str());
+    std::printf("auto estimate at 1024x1024: median %.2f ms over the egg views\n", median_estimate_ms(rows));
+
+    bool failed = false;
+    for (const Row& row : rows) {
+        const SweepResult& r = row.result;
+        if (r.passes()) continue;
+        failed = true;
+        char name[96];
+        std::snprintf(name, sizeof name, "case-%d-%dx%d.json", row.index, row.sweep_case.width,
+                      row.sweep_case.height);
+        std::printf("FAIL case %d: %s; N = %d; GPU vs reference %s; outline %.3f px, mean %.3f/255",
+                    row.index, describe_case(row.sweep_case).c_str(), r.n,
+                    r.gpu_vs_reference.matches() ? "match" : "DIFFER", r.error.silhouette_max.value_or(0.0),
+                    r.error.mean);
+        if (options.out_dir) {
+            try {
+                std::filesystem::create_directories(*options.out_dir);
+                std::filesystem::path path = std::filesystem::path(*options.out_dir) / name;
+                write_file_atomically(path, scene_to_json(row.sweep_case.scene));
+                std::printf(" -> phonglab render --scene %s --size %dx%d", path.string().c_str(),
+                            row.sweep_case.width, row.sweep_case.height);
+            } catch (const std::exception& error) {
+                std::cerr << "phonglab verify: not saved: " << error.what() << "\n";
+                return kExitBadInput;
+            }
+        }
+        std::printf("\n");
+    }
+    return failed ? kExitFailure : kExitOk;
+}
+
+}  // namespace phonglab::app
