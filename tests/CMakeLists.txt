@@ -21,6 +21,7 @@ add_executable(phonglab_core_tests
   core/exact_renderer_test.cpp
   core/render_error_test.cpp
   core/auto_tessellation_test.cpp
+  core/verification_sweep_test.cpp
   core/triangle_clusters_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
@@ -37,6 +38,7 @@ add_executable(phonglab_gpu_tests
   gpu/renderer_test.cpp
   gpu/no_lights_test.cpp
   gpu/auto_tessellation_gpu_test.cpp
+  gpu/verification_sweep_gpu_test.cpp
   gpu/draw_options_test.cpp
   gpu/rasterizer_calibration_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)

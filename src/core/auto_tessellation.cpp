@@ -212,9 +212,10 @@ struct PixelSample {
     glm::dvec3 colour;     // shade() there, with the normal the mesh's vertices would carry
 };
 
-// Rays through a jittered kGrid × kGrid grid over the image (R2 jitter: even in every cell, never on
-// a lattice the mesh could alias with): each sample stands for the same number of pixels, so their
-// mean is the image's mean over what the camera sees, close-ups and narrow fields of view included.
+// Rays through a grid over the part of the image the egg can cover: at most kGrid × kGrid, jittered
+// (R2 jitter: even in every cell, never on a lattice the mesh could alias with) or at the pixel
+// centres themselves. Each sample stands for the same number of pixels, so their mean is the image's
+// mean over what the camera sees, close-ups and narrow fields of view included.
 constexpr int kGrid = 48;
 
 class ShadingProbe {
@@ -227,11 +228,10 @@ public:
         ray.origin = scene.camera.eye;
         ray.t_min = scene.camera.near;
         ray.t_max = scene.camera.far;
-        for (int k = 0; k < kGrid * kGrid; ++k) {
-            double jitter_x = std::fmod(0.5 + k * 0.7548776662466927, 1.0);
-            double jitter_y = std::fmod(0.5 + k * 0.5698402909980532, 1.0);
-            double ndc_x = 2.0 * (k % kGrid + jitter_x) / kGrid - 1.0,
-                   ndc_y = 2.0 * (k / kGrid + jitter_y) / kGrid - 1.0;
+        const Span columns = span_of(0, width), rows = span_of(1, height);
+        for (int k = 0; k < columns.count * rows.count; ++k) {
+            double ndc_x = 2.0 * columns.at(k % columns.count, 0.7548776662466927 * k) / width - 1.0;
+            double ndc_y = 2.0 * rows.at(k / columns.count, 0.5698402909980532 * k) / height - 1.0;
             glm::dvec3 direction(ndc_x / view_.projection[0][0], ndc_y / view_.projection[1][1], -1.0);
             ray.direction = to_world * direction;  // t is the eye-space depth
             std::optional<SurfaceHit> hit = intersect_egg(ray, scene.object.normals);
@@ -252,6 +252,43 @@ public:
     }
 
 private:
+    // Where along one axis of the image the samples go: over the egg's projected bounding box only,
+    // at every pixel centre when it spans at most kGrid pixels (a small egg is then sampled where the
+    // image is), else at kGrid jittered points.
+    struct Span {
+        double lo = 0.0, step = 1.0;
+        int count = 0;
+        bool centres = true;
+        double at(int index, double jitter) const {
+            return lo + step * (index + (centres ? 0.5 : std::fmod(0.5 + jitter, 1.0)));
+        }
+    };
+
+    Span span_of(int axis, int pixels) const {
+        double lo = 0.0, hi = pixels;
+        bool all_in_front = true;
+        double min = std::numeric_limits<double>::infinity(), max = -min;
+        for (int corner = 0; corner < 8; ++corner) {
+            glm::dvec3 world((corner & 1 ? 1 : -1) * kEggBoundingRadius,
+                             (corner & 2 ? 1 : -1) * kEggHalfHeight,
+                             (corner & 4 ? 1 : -1) * kEggBoundingRadius);
+            glm::dvec3 eye = view_.eye_space(world);
+            if (-eye.z <= view_.near) all_in_front = false;
+            double w = view_.window(eye)[axis];
+            min = std::min(min, w), max = std::max(max, w);
+        }
+        if (all_in_front) lo = std::clamp(std::floor(min), 0.0, hi), hi = std::clamp(std::ceil(max), lo, hi);
+        Span span;
+        span.lo = lo;
+        int whole = static_cast<int>(hi - lo);
+        if (whole <= kGrid) {
+            span.count = whole;
+        } else {
+            span.count = kGrid, span.step = (hi - lo) / kGrid, span.centres = false;
+        }
+        return span;
+    }
+
     struct Vertex {
         glm::dvec3 position, normal, colour;
     };
@@ -268,16 +305,19 @@ private:
     // The cell (i, j)–(i + 1, j + 1) of the N-grid holding the sample, split along a–c as egg_mesh.cpp
     // does, or one triangle where a row is a pole (even N: rows 0, N/2 and N); of its triangles the
     // one the ray passes through (or comes closest to), interpolated at the ray's point.
-    double error_at(const PixelSample& sample, int n) const {
-        int i = std::min(static_cast<int>(sample.u * n), n - 1),
-            j = std::min(static_cast<int>(sample.v * n), n - 1);
+    // The mesh's colour where the ray meets the cell's triangle that it passes through (or comes
+    // closest to: `inside` is the smallest barycentric weight, ≥ 0 inside).
+    struct MeshHit {
+        double inside = -std::numeric_limits<double>::infinity();
+        glm::dvec3 colour{0.0};
+    };
+
+    void try_cell(const PixelSample& sample, int i, int j, int n, MeshHit& best) const {
         Vertex a = vertex(i, j, n), b = vertex(i + 1, j, n), c = vertex(i + 1, j + 1, n),
                d = vertex(i, j + 1, n);
         bool starts_on_pole = i == 0 || 2 * i == n, ends_on_pole = i + 1 == n || 2 * (i + 1) == n;
         const Vertex* triangles[2][3] = {{&a, &b, &c}, {&a, &c, &d}};
         int first = ends_on_pole ? 1 : 0, last = starts_on_pole ? 0 : 1;
-        double best_inside = -std::numeric_limits<double>::infinity();
-        glm::dvec3 mesh(0.0);
         for (int t = first; t <= last; ++t) {
             const Vertex &p0 = *triangles[t][0], &p1 = *triangles[t][1], &p2 = *triangles[t][2];
             glm::dvec3 normal = glm::cross(p1.position - p0.position, p2.position - p0.position);
@@ -290,13 +330,35 @@ private:
             double w2 = glm::dot(glm::cross(p1.position - p0.position, offset), normal) / area;
             double w0 = 1.0 - w1 - w2;
             double inside = std::min({w0, w1, w2});
-            if (!(inside > best_inside)) continue;
-            best_inside = inside;
-            mesh = per_vertex() ? w0 * p0.colour + w1 * p1.colour + w2 * p2.colour
-                                : colour(x, w0 * p0.normal + w1 * p1.normal + w2 * p2.normal);
+            if (!(inside > best.inside)) continue;
+            best.inside = inside;
+            best.colour = per_vertex() ? w0 * p0.colour + w1 * p1.colour + w2 * p2.colour
+                                       : colour(x, w0 * p0.normal + w1 * p1.normal + w2 * p2.normal);
         }
-        if (best_inside == -std::numeric_limits<double>::infinity()) return 0.0;  // a degenerate cell
-        glm::dvec3 difference = glm::abs(glm::clamp(mesh, 0.0, 1.0) - sample.colour);
+    }
+
+    // The cell (i, j)–(i + 1, j + 1) of the N-grid holding the sample's exact point, split along a–c
+    // as egg_mesh.cpp does, or one triangle where a row is a pole (even N: rows 0, N/2 and N). Near
+    // the cell's edges the ray may meet a neighbour instead (the mesh lies inside the surface): then
+    // the 8 around it, across the seams too — X(u, v) for v beyond 1 is X(1 − u, v − 1). Where the
+    // neighbour's colour differs sharply (raw normals flip across the seam) that is the error.
+    double error_at(const PixelSample& sample, int n) const {
+        int i = std::min(static_cast<int>(sample.u * n), n - 1),
+            j = std::min(static_cast<int>(sample.v * n), n - 1);
+        MeshHit best;
+        try_cell(sample, i, j, n, best);
+        if (best.inside < -1e-9) {
+            for (int di = -1; di <= 1; ++di) {
+                for (int dj = -1; dj <= 1; ++dj) {
+                    int ci = i + di, cj = j + dj;
+                    if (cj < 0 || cj >= n) ci = n - 1 - ci, cj = cj < 0 ? n - 1 : 0;
+                    if ((di == 0 && dj == 0) || ci < 0 || ci >= n) continue;
+                    try_cell(sample, ci, cj, n, best);
+                }
+            }
+        }
+        if (best.inside == -std::numeric_limits<double>::infinity()) return 0.0;  // a degenerate cell
+        glm::dvec3 difference = glm::abs(glm::clamp(best.colour, 0.0, 1.0) - sample.colour);
         return 255.0 * (difference.r + difference.g + difference.b) / 3.0;
     }
 
