@@ -39,10 +39,12 @@ add_executable(phonglab_gpu_tests
   gpu/no_lights_test.cpp
   gpu/auto_tessellation_gpu_test.cpp
   gpu/verification_sweep_gpu_test.cpp
+  gpu/regression_scenes_test.cpp
   gpu/draw_options_test.cpp
   gpu/rasterizer_calibration_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
+  PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
 catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "

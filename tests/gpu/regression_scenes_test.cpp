@@ -1,0 +1,34 @@
+// Every view the sweep (or a user) once found failing, kept in tests/regression/ as NAME-WxH.json:
+// the GPU matches the reference there and the auto N meets the error target against the exact image.
+// The checks themselves are shown to fail in verification_sweep_gpu_test.cpp.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "gpu_test_support.h"
+#include "phonglab/core/scene_json.h"
+#include "phonglab/core/verification_sweep.h"
+
+namespace phonglab {
+
+TEST_CASE("the regression scenes match the reference and meet the target at their size", "[gpu][sweep]") {
+    int scenes = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(PHONGLAB_REGRESSION_DIR)) {
+        std::string stem = entry.path().stem().string();  // …-WxH
+        std::string size = stem.substr(stem.rfind('-') + 1);
+        SweepCase c{load_scene(entry.path()), std::stoi(size), std::stoi(size.substr(size.find('x') + 1))};
+        SweepResult r = check_case(
+            c, [](const Scene& scene, int w, int h) { return test::headless().render(scene, w, h); });
+        CAPTURE(stem, r.n, r.error.silhouette_max.value_or(-1.0), r.error.mean);
+        INFO(describe(r.gpu_vs_reference));
+        CHECK(r.gpu_vs_reference.matches());
+        CHECK(r.meets_outline());
+        CHECK(r.meets_mean());
+        CHECK(r.gpu_covered > 0);
+        ++scenes;
+    }
+    CHECK(scenes >= 7);
+}
+
+}  // namespace phonglab
