@@ -216,7 +216,7 @@ struct PixelSample {
 // (R2 jitter: even in every cell, never on a lattice the mesh could alias with) or at the pixel
 // centres themselves. Each sample stands for the same number of pixels, so their mean is the image's
 // mean over what the camera sees, close-ups and narrow fields of view included.
-constexpr int kGrid = 48;
+constexpr int kGrid = 32;
 
 class ShadingProbe {
 public:
@@ -385,21 +385,23 @@ int even_at_least(double n) {
     return std::min(whole + whole % 2, kMaxTessellation);
 }
 
-// The smallest even N in [start, kMaxTessellation] for which `fits` holds, taking `fits` to be monotone
-// in N; nullopt when none does. Most scenes fit at the start (the silhouette's N): one evaluation.
-template <class Fits>
-std::optional<int> smallest_even_from(int start, Fits fits) {
-    int lo = start, hi = start;
-    while (!fits(hi)) {
+// An even N in [start, kMaxTessellation] whose error(N) ≤ goal, within 6 % of the smallest (error
+// taken to fall with N); nullopt when none. Most scenes meet it at the start (the silhouette's N): one
+// evaluation. Otherwise the error's 1/N² fall gives the next guess, and a short bisection the rest.
+template <class Error>
+std::optional<int> smallest_even_from(int start, double goal, Error error) {
+    double first = error(start);
+    if (first <= goal) return start;
+    int lo = start, hi = even_at_least(1.05 * start * std::sqrt(first / goal));
+    while (error(hi) > goal) {
         if (hi == kMaxTessellation) return std::nullopt;
         lo = hi;
         hi = std::min(2 * hi, kMaxTessellation);
     }
-    if (hi == start) return hi;
-    while (hi - lo > 2) {  // fits(hi), !fits(lo)
+    while (hi - lo > std::max(2, hi / 16)) {  // error(hi) ≤ goal < error(lo)
         int middle = (lo + hi) / 2;
         middle += middle % 2;
-        (fits(middle) ? hi : lo) = middle;
+        (error(middle) <= goal ? hi : lo) = middle;
     }
     return hi;
 }
@@ -423,9 +425,8 @@ TessellationEstimate estimate_tessellation(const Scene& scene, int width, int he
     estimate.silhouette_n = even_at_least(needed);
     bool silhouette_met = needed <= kMaxTessellation;
     ShadingProbe probe(scene, width, height);
-    std::optional<int> shading_n = smallest_even_from(estimate.silhouette_n, [&](int n) {
-        return probe.mean_error(n) <= kShadingMargin * target.max_mean;
-    });
+    std::optional<int> shading_n = smallest_even_from(estimate.silhouette_n, kShadingMargin * target.max_mean,
+                                                      [&](int n) { return probe.mean_error(n); });
     estimate.shading_n = shading_n.value_or(kMaxTessellation);
     estimate.n = std::max(estimate.silhouette_n, estimate.shading_n);
     estimate.target_met = silhouette_met && shading_n.has_value();

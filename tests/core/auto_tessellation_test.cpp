@@ -145,8 +145,11 @@ TEST_CASE("the estimate is the smallest even N each prediction allows", "[auto]"
               target.max_silhouette_deviation);
         CHECK(predicted_shading_error(scene, e.shading_n, 512, 512) <= 0.9 * target.max_mean);
         CHECK(e.shading_n >= e.silhouette_n);  // the shading is tried from the silhouette's N upwards
-        if (e.shading_n > e.silhouette_n)
-            CHECK(predicted_shading_error(scene, e.shading_n - 2, 512, 512) > 0.9 * target.max_mean);
+        if (e.shading_n > e.silhouette_n) {  // found to within 6 %: an N that much below it fails
+            int below = e.shading_n - std::max(2, e.shading_n / 16) - 2;
+            below -= below % 2;
+            CHECK(predicted_shading_error(scene, below, 512, 512) > 0.9 * target.max_mean);
+        }
         CHECK(e.target_met);
     }
 }

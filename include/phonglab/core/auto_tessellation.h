@@ -18,17 +18,19 @@ inline constexpr int kMinAutoTessellation = 8;
 // silhouette point, projected to pixels at that point.
 double predicted_silhouette_deviation(const Scene& scene, int n, int width, int height);
 
-// The mean per-channel colour error, in 1/255 units, over the egg's pixels: at rays through a
-// jittered 48 × 48 grid of the image that meet the exact surface, the N-mesh's triangle on the same
-// ray interpolated as GL does (the normal and position per fragment, the colour per vertex) against
-// shade() of the exact surface point.
+// The mean per-channel colour error, in 1/255 units, over the egg's pixels: at the rays through a
+// grid of at most 32 × 32 over the part of the image the egg can cover (its pixel centres when that
+// is small) that meet the exact surface, the N-mesh's triangle on the same ray interpolated as GL
+// does (the normal and position per fragment, the colour per vertex) against shade() of the exact
+// surface point.
 double predicted_shading_error(const Scene& scene, int n, int width, int height);
 
 struct TessellationEstimate {
     // smallest even N ≥ kMinAutoTessellation whose predicted outline stays within
     // target.max_silhouette_deviation wherever it is seen
     int silhouette_n = 0;
-    // smallest even N ≥ silhouette_n with predicted_shading_error ≤ 0.9 · target.max_mean
+    // an even N ≥ silhouette_n with predicted_shading_error ≤ 0.9 · target.max_mean, within 6 % of the
+    // smallest
     int shading_n = 0;
     int n = 0;  // the larger of the two, within [kMinAutoTessellation, kMaxTessellation]
     // False when even kMaxTessellation is predicted to miss the target (n is then kMaxTessellation or
