@@ -75,6 +75,6 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot_bench.gp ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
   COMMENT "Embedding scripts/plot_bench.gp"
   VERBATIM)
-target_sources(phonglab PRIVATE app/bench.cpp ${PLOT_SCRIPT_HEADER})
+target_sources(phonglab PRIVATE app/bench.cpp app/bench_sweep.cpp ${PLOT_SCRIPT_HEADER})
 target_include_directories(phonglab PRIVATE ${EMBEDDED_DIR})
 phonglab_target_defaults(phonglab)

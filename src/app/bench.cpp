@@ -2,6 +2,7 @@
 // (OSMesa), the CPU reference and the exact image, timed, and the render's error against the exact
 // one; then the auto N, what the parts of a frame cost against the plain renderer, mesh build against memset.
 #include "bench.h"
+#include "bench_sweep.h"
 
 #include <unistd.h>
 
@@ -432,6 +433,7 @@ int bench_command(const BenchOptions& options) {
             "1/255)\n");
         for (const Row& r : auto_rows) report_auto(gpu, base, rows, r, plan, progress);
         report_frame_targets(parts);
+        report_sweep(gpu, options.quick);
     } catch (const std::exception& failure) {
         progress.finish();
         std::cerr << "phonglab bench: " << failure.what() << "\n";

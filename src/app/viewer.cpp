@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "glfw_window.h"
 #include "phonglab/app/controller.h"
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
@@ -63,6 +64,8 @@ public:
     void run() {
         print_line("phonglab viewer: H shows the keys, Esc or Q quits");
         print_line(state_.scene.lights.empty() ? "no lights in the scene" : colour_line(state_));
+        if (camera_inside_object(state_.scene))
+            print_line("the camera is inside the object: GL draws what the inside shows (scroll out to see it)");
         while (!window_.should_close()) {
             std::vector<Effect> effects;
             bool changed = apply(window_.wait_events(), effects);

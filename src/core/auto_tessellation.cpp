@@ -234,10 +234,21 @@ public:
             double ndc_y = 2.0 * rows.at(k / columns.count, 0.5698402909980532 * k) / height - 1.0;
             glm::dvec3 direction(ndc_x / view_.projection[0][0], ndc_y / view_.projection[1][1], -1.0);
             ray.direction = to_world * direction;  // t is the eye-space depth
-            std::optional<SurfaceHit> hit = intersect_egg(ray, scene.object.normals);
-            if (!hit) continue;
-            samples_.push_back({direction, hit->u, hit->v,
-                                colour(view_.eye_space(hit->position), normal_matrix_ * hit->normal)});
+            // The previous sample's point is a good start for Newton's method (a few steps, against
+            // intersect_egg's robust ~100); where it does not settle on a front-facing entry point
+            // inside the parameter square, intersect_egg decides.
+            std::optional<glm::dvec2> uv;
+            if (k % columns.count > 0 && !samples_.empty())
+                uv = newton_entry(ray, {samples_.back().u, samples_.back().v});
+            if (!uv) {
+                std::optional<SurfaceHit> hit = intersect_egg(ray, scene.object.normals);
+                if (!hit) continue;
+                uv = glm::dvec2(hit->u, hit->v);
+            }
+            glm::dvec3 normal = scene.object.normals == NormalMode::fixed ? egg_normal_fixed(uv->x, uv->y)
+                                                                          : egg_normal_raw(uv->x, uv->y);
+            samples_.push_back({direction, uv->x, uv->y,
+                                colour(view_.eye_space(egg_point(uv->x, uv->y)), normal_matrix_ * normal)});
         }
     }
 
@@ -252,6 +263,34 @@ public:
     }
 
 private:
+    // X(u, v) = o + t·d by Newton's method from `start`: accepted when it converges to a point inside
+    // the parameter square, within [t_min, t_max], where the surface faces the ray — on the convex egg
+    // that is the ray's entry point.
+    static std::optional<glm::dvec2> newton_entry(const Ray& ray, glm::dvec2 start) {
+        double u = start.x, v = start.y, t = 0.0;
+        glm::dvec3 p0 = egg_point(u, v);
+        t = glm::dot(p0 - ray.origin, ray.direction) / glm::dot(ray.direction, ray.direction);
+        for (int step = 0; step < 8; ++step) {
+            glm::dvec3 residual = egg_point(u, v) - (ray.origin + t * ray.direction);
+            glm::dvec3 du = egg_du(u, v), dv = egg_dv(u, v), dt = -ray.direction;
+            double det = glm::dot(du, glm::cross(dv, dt));
+            if (!(std::abs(det) > 1e-12)) return std::nullopt;
+            // J·(Δu, Δv, Δt) = −residual, by Cramer's rule
+            double delta_u = -glm::dot(residual, glm::cross(dv, dt)) / det;
+            double delta_v = -glm::dot(du, glm::cross(residual, dt)) / det;
+            double delta_t = -glm::dot(du, glm::cross(dv, residual)) / det;
+            u += delta_u, v += delta_v, t += delta_t;
+            if (!(u > 0.0 && u < 1.0 && v >= 0.0 && v <= 1.0)) return std::nullopt;
+            if (std::abs(delta_u) + std::abs(delta_v) < 1e-12) {
+                glm::dvec3 outward = egg_normal_cross(u, v) * (u < 0.5 ? 1.0 : -1.0);
+                bool facing = glm::dot(outward, ray.direction) < 0.0;
+                if (!facing || t < ray.t_min || t > ray.t_max) return std::nullopt;
+                return glm::dvec2(u, v);
+            }
+        }
+        return std::nullopt;
+    }
+
     // Where along one axis of the image the samples go: over the egg's projected bounding box only,
     // at every pixel centre when it spans at most kGrid pixels (a small egg is then sampled where the
     // image is), else at kGrid jittered points.
@@ -376,7 +415,7 @@ private:
 
 // The sampled prediction lands within about 10 % of the measured mean: aim that far below the target
 // so that the N it picks meets it when measured.
-constexpr double kShadingMargin = 0.9;
+constexpr double kShadingMargin = 0.85;
 
 int even_at_least(double n) {
     double clamped =
