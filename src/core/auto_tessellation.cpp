@@ -164,33 +164,42 @@ std::vector<SilhouettePiece> silhouette_pieces(const Scene& scene, int width, in
             pieces.push_back(
                 {(a ? a : b)->deviation, view.outside((a ? a : b)->window, (a ? a : b)->window)});
     };
-    constexpr int kRows = 1024, kAround = 32;
-    std::optional<Point> previous[2];
-    double previous_cosine = NAN;
+    constexpr int kRows = 1024, kAround = 64;
+    std::vector<Meridian> rows;
+    std::vector<bool> crossing;  // the row's circle of latitude holds silhouette points
+    std::vector<double> cosines;
     for (int k = 0; k < kRows; ++k) {
-        Meridian m = meridian_at(0.5 * (k + 0.5) / kRows);
-        double cosine = silhouette_cosine(m, eye);
-        if (std::abs(cosine) <= 1.0) {
-            double spread = std::acos(cosine);
+        rows.push_back(meridian_at(0.5 * (k + 0.5) / kRows));
+        cosines.push_back(silhouette_cosine(rows.back(), eye));
+        crossing.push_back(std::abs(cosines.back()) <= 1.0);
+    }
+    std::optional<Point> previous[2];
+    for (int k = 0; k < kRows; ++k) {
+        const Meridian& m = rows[k];
+        if (crossing[k]) {
+            double spread = std::acos(cosines[k]);
+            std::optional<Point> points[2];
             for (int branch = 0; branch < 2; ++branch) {
-                std::optional<Point> point = point_at(m, azimuth + (branch ? spread : -spread));
-                join(previous[branch], point);
-                previous[branch] = point;
+                points[branch] = point_at(m, azimuth + (branch ? spread : -spread));
+                join(previous[branch], points[branch]);
+                previous[branch] = points[branch];
             }
+            // Where a run of rows begins or ends, the two branches close over the arc between them,
+            // which coarse rows (the eye near the axis) leave wide: join them there.
+            if (k == 0 || !crossing[k - 1] || k + 1 == kRows || !crossing[k + 1]) join(points[0], points[1]);
         } else {
-            if (k > 0 && !(std::abs(previous_cosine) <= 1.0) && (cosine > 0.0) != (previous_cosine > 0.0)) {
-                // Jumped over [−1, 1] between two rows (the eye near the axis): the silhouette is a
-                // whole circle of latitude there.
-                std::optional<Point> first = point_at(m, 0.0), last = first;
+            previous[0] = previous[1] = std::nullopt;
+            if (k > 0 && !crossing[k - 1] && (cosines[k] > 0.0) != (cosines[k - 1] > 0.0)) {
+                // Jumped over [−1, 1] between two rows (the eye on the axis, or nearly): the
+                // silhouette is a whole circle of latitude there.
+                std::optional<Point> last = point_at(m, 0.0);
                 for (int a = 1; a <= kAround; ++a) {
                     std::optional<Point> point = point_at(m, 2.0 * kPi * a / kAround);
                     join(last, point);
                     last = point;
                 }
             }
-            previous[0] = previous[1] = std::nullopt;
         }
-        previous_cosine = cosine;
     }
     return pieces;
 }
