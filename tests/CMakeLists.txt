@@ -57,6 +57,9 @@ foreach(section bad-input gl-faults saving no-lights depth-ties)
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli)
 endforeach()
 
+add_test(NAME "cli: verify" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_test.sh $<TARGET_FILE:phonglab>)
+set_tests_properties("cli: verify" PROPERTIES LABELS cli)
+
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/controller_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)

@@ -95,6 +95,11 @@ int verify_command(const VerifyOptions& options) {
                     worst_outline->result.n, describe_case(worst_outline->sweep_case).c_str());
     std::printf("auto estimate at 1024x1024: median %.2f ms over the egg views\n", median_estimate_ms(rows));
 
+    for (const Row& row : rows)
+        if (row.result.egg && !row.result.target_predicted)
+            std::printf("out of reach (predicted) case %d: %s; N = %d; outline %.3f px, mean %.3f/255\n",
+                        row.index, describe_case(row.sweep_case).c_str(), row.result.n,
+                        row.result.error.silhouette_max.value_or(0.0), row.result.error.mean);
     bool failed = false;
     for (const Row& row : rows) {
         const SweepResult& r = row.result;
