@@ -21,6 +21,7 @@ add_executable(phonglab_core_tests
   core/exact_renderer_test.cpp
   core/render_error_test.cpp
   core/auto_tessellation_test.cpp
+  core/verification_sweep_test.cpp
   core/triangle_clusters_test.cpp
   core/scene_file_doc_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
@@ -41,10 +42,13 @@ add_executable(phonglab_gpu_tests
   gpu/renderer_test.cpp
   gpu/no_lights_test.cpp
   gpu/auto_tessellation_gpu_test.cpp
+  gpu/verification_sweep_gpu_test.cpp
+  gpu/regression_scenes_test.cpp
   gpu/draw_options_test.cpp
   gpu/rasterizer_calibration_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
+  PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
 set(gpu_contexts)
@@ -82,6 +86,9 @@ foreach(section bad-input gl-faults saving no-lights depth-ties)
                    "${gpu_context_words}")
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endforeach()
+
+add_test(NAME "cli: verify" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_test.sh $<TARGET_FILE:phonglab>)
+set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp)

@@ -8,6 +8,7 @@
 #include "phonglab/app/light_drag.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
+#include "phonglab/core/camera_clearance.h"
 
 namespace phonglab::app {
 namespace {
@@ -254,11 +255,17 @@ void on_scroll(Update& u, const ScrollEvent& e) {
     ViewerState& s = u.state;
     if (e.dy == 0.0) return;
     double before = s.camera.radius;
-    s.camera.radius =
-        std::clamp(s.camera.radius * std::pow(kScrollFactor, e.dy), kMinCameraDistance, kMaxCameraDistance);
+    // Never into the object or so close that the near plane cuts it: the closest point from this side.
+    double aspect = s.window_height > 0 ? static_cast<double>(s.window_width) / s.window_height : 1.0;
+    double closest =
+        std::max(kMinCameraDistance, closest_camera_distance(s.scene, s.scene.camera.target,
+                                                             glm::normalize(orbit_offset(s.camera)), aspect));
+    double wanted = s.camera.radius * std::pow(kScrollFactor, e.dy);
+    double lowest = std::min(closest, s.camera.radius);  // a camera already closer is not pushed out
+    s.camera.radius = std::clamp(wanted, lowest, std::max(closest, kMaxCameraDistance));
     if (s.camera.radius == before) return;
     s.scene.camera = orbit_camera(s.scene.camera, s.camera);
-    bool at_limit = s.camera.radius == kMinCameraDistance || s.camera.radius == kMaxCameraDistance;
+    bool at_limit = s.camera.radius == lowest || s.camera.radius == kMaxCameraDistance;
     say(u, "camera distance " + fixed2(s.camera.radius) + (at_limit ? " (the limit)" : ""));
 }
 

@@ -5,6 +5,7 @@
 
 #include "bench.h"
 #include "commands.h"
+#include "verify.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
@@ -39,6 +40,15 @@ int main(int argc, char** argv) {
     bench_cli->add_option("--context", bench.context, "the headless context of the GPU frames: egl (default) or osmesa")
         ->check(CLI::IsMember({"egl", "osmesa"}));
 
+    VerifyOptions verify;
+    CLI::App* verify_cli =
+        cli.add_subcommand("verify", "the seeded sweep: GPU vs reference and auto N vs exact over random scenes and views");
+    verify_cli->add_option("--count", verify.count, "views to try (default 60)")->check(CLI::Range(1, 1000000));
+    verify_cli->add_option("--seed", verify.seed, "the sweep's seed (default 1)");
+    verify_cli->add_option("--max-side", verify.max_side, "largest width or height (default 1024)")
+        ->check(CLI::Range(64, 4096));
+    verify_cli->add_option("--out", verify.out_dir, "folder for the failing cases' scene files");
+
     CompareOptions compare;
     CLI::App* compare_cli = cli.add_subcommand("compare", "check two renders of one scene against each other");
     compare_cli->add_option("A", compare.a, "first PNG (e.g. the GPU render)")->required();
@@ -70,6 +80,7 @@ int main(int argc, char** argv) {
     }
     if (*compare_cli) return compare_command(compare);
     if (*bench_cli) return bench_command(bench);
+    if (*verify_cli) return verify_command(verify);
     if (*scene_cli) return print_default_scene_command();
     return viewer_command(viewer);
 }

@@ -11,6 +11,7 @@
 #include "glfw_window.h"
 #include "phonglab/app/controller.h"
 #include "phonglab/app/help_layout.h"
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
@@ -84,6 +85,8 @@ public:
         std::string hint = no_lights_hint(state_);
         std::replace(hint.begin(), hint.end(), '\n', ' ');
         print_line(state_.scene.lights.empty() ? hint : colour_line(state_));
+        if (camera_inside_object(state_.scene))
+            print_line("the camera is inside the object: GL draws what the inside shows (scroll out to see it)");
         while (!window_.should_close()) {
             std::vector<Effect> effects;
             bool changed = apply(window_.wait_events(), effects);
