@@ -98,21 +98,23 @@ struct Interval {
     bool integer = false, three = false;
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
     bool lo_open = false, hi_open = false;
+    bool or_zero = false;  // "0 or number in [a, b]": 0 allowed too, the gap up to a not
 };
 
 std::optional<Interval> interval_of(const std::string& allowed) {
     static const std::regex closed(
-        R"(^(?:"auto" or )?(number|integer|3 numbers) in ([\[(])([-0-9.e+]+), ([-0-9.e+]+)([\])]))");
+        R"(^(?:"auto" or |(0) or )?(number|integer|3 numbers) in ([\[(])([-0-9.e+]+), ([-0-9.e+]+)([\])]))");
     static const std::regex lower(R"(^(number|integer) (≥|>) ([-0-9.e+]+))");
     std::smatch m;
     Interval interval;
     if (std::regex_search(allowed, m, closed)) {
-        interval.integer = m[1] == "integer";
-        interval.three = m[1] == "3 numbers";
-        interval.lo_open = m[2] == "(";
-        interval.lo = std::stod(m[3]);
-        interval.hi = std::stod(m[4]);
-        interval.hi_open = m[5] == ")";
+        interval.or_zero = m[1].matched;
+        interval.integer = m[2] == "integer";
+        interval.three = m[2] == "3 numbers";
+        interval.lo_open = m[3] == "(";
+        interval.lo = std::stod(m[4]);
+        interval.hi = std::stod(m[5]);
+        interval.hi_open = m[6] == ")";
         return interval;
     }
     if (std::regex_search(allowed, m, lower)) {
@@ -182,6 +184,7 @@ TEST_CASE("docs/scene-file.md's ranges, names and booleans are the ones the vali
         if (std::optional<Interval> interval = interval_of(row.allowed)) {
             ++intervals;
             check_end(row, *interval, interval->lo, interval->lo_open, -1.0);
+            if (interval->or_zero) CHECK(error_with(row.key, std::nullopt, 0.0) == "");
             check_end(row, *interval, interval->hi, interval->hi_open, +1.0);
         } else if (row.allowed.rfind("one of ", 0) == 0) {
             ++enumerations;
