@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <initializer_list>
 
-#include "mesh_build_timing.h"
+#include "phonglab/bench/mesh_build_timing.h"
 
 namespace {
 

@@ -1,4 +1,5 @@
-# core <- gl <- app (and headless beside app). Each library lists its files; no globbing.
+# core <- gl <- headless <- bench <- app; bench/'s executables beside the app, on the bench library.
+# Each library lists its files; no globbing.
 
 add_library(phonglab_core STATIC
   core/egg.cpp
@@ -46,7 +47,7 @@ foreach(shader ${SHADER_FILES})
   list(APPEND EMBEDDED_HEADERS ${header})
 endforeach()
 
-add_library(phonglab_gl STATIC gl/renderer.cpp gl/shader_program.cpp gl/text_overlay.cpp ${EMBEDDED_HEADERS})
+add_library(phonglab_gl STATIC gl/renderer.cpp gl/draw_pieces.cpp gl/shader_program.cpp gl/text_overlay.cpp ${EMBEDDED_HEADERS})
 target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
 target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PRIVATE glad)
@@ -56,13 +57,19 @@ add_library(phonglab_headless STATIC headless/headless_renderer.cpp)
 target_link_libraries(phonglab_headless PUBLIC phonglab_gl PRIVATE PkgConfig::OSMesa)
 phonglab_target_defaults(phonglab_headless)
 
+# What `phonglab bench` and bench/'s executables share: the comparison renderers, built from the gl
+# library's pieces, and the mesh build timing.
+add_library(phonglab_bench STATIC bench/comparison_renderer.cpp bench/mesh_build_timing.cpp)
+target_link_libraries(phonglab_bench PUBLIC phonglab_headless)
+phonglab_target_defaults(phonglab_bench)
+
 # The viewer's input handling, GL-free so that its tests need no window.
 add_library(phonglab_controller STATIC app/controller.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-add_executable(phonglab app/main.cpp app/commands.cpp app/viewer.cpp app/glfw_window.cpp)
-target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_headless phonglab_mesh_timing glfw CLI11::CLI11)
+add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/viewer.cpp app/glfw_window.cpp)
+target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench glfw CLI11::CLI11)
 
 # `phonglab bench`, with scripts/plot_bench.gp embedded like the shaders so that it plots from any directory.
 set(PLOT_SCRIPT_HEADER ${EMBEDDED_DIR}/scripts/plot_bench_gp.h)

@@ -37,7 +37,6 @@ add_executable(phonglab_gpu_tests
   gpu/renderer_test.cpp
   gpu/no_lights_test.cpp
   gpu/auto_tessellation_gpu_test.cpp
-  gpu/draw_options_test.cpp
   gpu/rasterizer_calibration_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
@@ -46,8 +45,18 @@ phonglab_target_defaults(phonglab_gpu_tests)
 catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
                      PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 
+# [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
+add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
+target_include_directories(phonglab_bench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)
+target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench glad Catch2::Catch2WithMain)
+target_compile_definitions(phonglab_bench_tests PRIVATE
+  PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-failures")
+phonglab_target_defaults(phonglab_bench_tests)
+catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench: "
+                     PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
-foreach(section bad-input gl-faults saving no-lights depth-ties)
+foreach(section bad-input command-line gl-faults saving no-lights depth-ties)
   add_test(NAME "cli: ${section}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section})
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli)

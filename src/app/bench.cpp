@@ -6,16 +6,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
-#include "mesh_build_timing.h"
+#include "phonglab/bench/comparison_renderer.h"
+#include "phonglab/bench/mesh_build_timing.h"
+#include "phonglab/core/atomic_file.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/frame.h"
@@ -87,6 +89,26 @@ Scene study_scene(const Scene& base, const Setting& setting, int n) {
 
 using bench::escape;
 
+// What the bench prints on stdout, kept to be written to bench.txt as well.
+std::string& transcript() {
+    static std::string text;
+    return text;
+}
+
+// printf to stdout and to the transcript.
+[[gnu::format(printf, 1, 2)]] void print(const char* format, ...) {
+    std::va_list arguments;
+    va_start(arguments, format);
+    std::va_list again;
+    va_copy(again, arguments);
+    std::vector<char> text(static_cast<std::size_t>(std::vsnprintf(nullptr, 0, format, arguments)) + 1);
+    va_end(arguments);
+    std::vsnprintf(text.data(), text.size(), format, again);
+    va_end(again);
+    std::fputs(text.data(), stdout);
+    transcript() += text.data();
+}
+
 class Progress {
 public:
     explicit Progress(int total) : total_(total), terminal_(isatty(STDERR_FILENO) != 0) {}
@@ -115,23 +137,30 @@ double gpu_frame_ms(HeadlessRenderer& gpu, const Scene& scene, int width, int he
     return median_ms(std::min(frames, 2000), [&] { gpu.draw(scene, width, height); });
 }
 
-// What one timed frame draws.
+// What one timed frame draws: with the default options phonglab's own renderer, else the bench's
+// comparison renderer.
 struct Variant {
     Scene scene;
-    gl::DrawOptions options;
+    bench::DrawOptions options;
     int size;
+};
+
+struct Renderers {
+    HeadlessRenderer& phonglab;
+    bench::ComparisonRenderer& comparison;
 };
 
 // Each variant's median frame time, measured in turns of kTurn frames (the first of each turn
 // untimed: it may upload the variant's mesh), so that all of them see the same machine load: on a
 // shared machine the load drifts between settings measured one after the other.
-std::vector<double> frame_ms_in_turns(HeadlessRenderer& gpu, const std::vector<Variant>& variants,
-                                      const Plan& plan) {
+std::vector<double> frame_ms_in_turns(Renderers gpu, const std::vector<Variant>& variants, const Plan& plan) {
     constexpr int kTurn = 5;
     constexpr double kMinTimedMs = 250.0;
     auto draw = [&](const Variant& v) {
-        gpu.renderer().set_draw_options(v.options);
-        return time_ms([&] { gpu.draw(v.scene, v.size, v.size); });
+        if (v.options == bench::DrawOptions{})
+            return time_ms([&] { gpu.phonglab.draw(v.scene, v.size, v.size); });
+        gpu.comparison.set_draw_options(v.options);
+        return time_ms([&] { gpu.comparison.draw(v.scene, v.size, v.size); });
     };
     double slowest = 0.01;
     for (const Variant& v : variants) {
@@ -146,7 +175,6 @@ std::vector<double> frame_ms_in_turns(HeadlessRenderer& gpu, const std::vector<V
             draw(variants[i]);
             for (int k = 1; k < kTurn; ++k) ms[i].push_back(draw(variants[i]));
         }
-    gpu.renderer().set_draw_options({});
     std::vector<double> medians;
     for (std::vector<double>& times : ms) {
         auto middle = times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2);
@@ -180,17 +208,16 @@ Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, c
 // sil mean: mismatched pixels over the silhouette's length; sil max: the farthest mismatched pixel
 // centre from the true outline (8 means 8 or more).
 void print_header() {
-    std::printf("%7s %9s %8s %8s %8s %8s %8s %8s %7s %7s %4s %4s %s\n", "N", "triangles", "build ms",
-                "gpu ms", "ref ms", "exact ms", "mismatch", "sil mean", "sil max", "mean", "p99", "max",
-                "target");
+    print("%7s %9s %8s %8s %8s %8s %8s %8s %7s %7s %4s %4s %s\n", "N", "triangles", "build ms", "gpu ms",
+          "ref ms", "exact ms", "mismatch", "sil mean", "sil max", "mean", "p99", "max", "target");
 }
 
 void print_row(const Row& r) {
     std::string n = r.is_auto ? "auto " + std::to_string(r.n) : std::to_string(r.n);
-    std::printf("%7s %9zu %8.2f %8.2f %8.1f %8.1f %8zu %8.3f %7.3f %7.3f %4d %4d %s\n", n.c_str(),
-                r.triangles, r.build_ms, r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch,
-                r.error.silhouette_deviation(), r.error.silhouette_max.value_or(-1.0), r.error.mean,
-                r.error.p99, r.error.max, meets(r.error) ? "meets" : "-");
+    print("%7s %9zu %8.2f %8.2f %8.1f %8.1f %8zu %8.3f %7.3f %7.3f %4d %4d %s\n", n.c_str(), r.triangles,
+          r.build_ms, r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch,
+          r.error.silhouette_deviation(), r.error.silhouette_max.value_or(-1.0), r.error.mean, r.error.p99,
+          r.error.max, meets(r.error) ? "meets" : "-");
 }
 
 std::string csv_of(const std::vector<Row>& rows) {
@@ -215,7 +242,7 @@ const char* verdict(bool met) {
 
 // The auto row against the fastest fixed N of the same setting that meets the error target, the two
 // timed again in turns.
-void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row>& rows, const Row& automatic,
+void report_auto(Renderers gpu, const Scene& base, const std::vector<Row>& rows, const Row& automatic,
                  const Plan& plan, Progress& progress) {
     const Row* fastest = nullptr;
     for (const Row& r : rows) {
@@ -223,12 +250,11 @@ void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row
                     r.setting.rate == automatic.setting.rate;
         if (same && !r.is_auto && meets(r.error) && (!fastest || r.gpu_ms < fastest->gpu_ms)) fastest = &r;
     }
-    std::printf("  auto, %s: N = %d, silhouette within %.3f px, mean %.3f/255: %s the error target",
-                setting_name(automatic.setting).c_str(), automatic.n,
-                automatic.error.silhouette_max.value_or(-1.0), automatic.error.mean,
-                meets(automatic.error) ? "meets" : "does NOT meet");
+    print("  auto, %s: N = %d, silhouette within %.3f px, mean %.3f/255: %s the error target",
+          setting_name(automatic.setting).c_str(), automatic.n, automatic.error.silhouette_max.value_or(-1.0),
+          automatic.error.mean, meets(automatic.error) ? "meets" : "does NOT meet");
     if (!fastest) {
-        std::printf("; no fixed N measured meets it\n");
+        print("; no fixed N measured meets it\n");
         return;
     }
     const Setting& s = automatic.setting;
@@ -238,7 +264,7 @@ void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row
         {{study_scene(base, s, automatic.n), {}, s.size}, {study_scene(base, s, fastest->n), {}, s.size}},
         plan);
     double ratio = ms[0] / ms[1];
-    std::printf(
+    print(
         "; %.2f ms = %.2fx the fastest N that meets it (N = %d, %.2f ms; timed in turns) [target <= 1.1x: "
         "%s]\n",
         ms[0], ratio, fastest->n, ms[1], verdict(meets(automatic.error) && ratio <= 1.1));
@@ -249,7 +275,7 @@ void report_auto(HeadlessRenderer& gpu, const Scene& base, const std::vector<Row
 // timed in turns, so that each ratio is measured under one machine load.
 struct FramePart {
     const char* name;
-    gl::DrawOptions options;
+    bench::DrawOptions options;
 };
 
 struct FrameParts {
@@ -260,8 +286,8 @@ struct FrameParts {
 constexpr int kFramePartsSize = 800;  // `phonglab render`'s default size, the issue's figures' size
 
 std::vector<FramePart> frame_parts() {
-    const gl::DrawOptions plain = gl::DrawOptions::plain();
-    gl::DrawOptions plain_flat = plain;
+    const bench::DrawOptions plain = bench::DrawOptions::plain();
+    bench::DrawOptions plain_flat = plain;
     plain_flat.flat_colour = true;
     return {
         {"phonglab's frame", {}},
@@ -276,7 +302,7 @@ std::vector<FramePart> frame_parts() {
     };
 }
 
-FrameParts measure_frame_parts(HeadlessRenderer& gpu, const Scene& base, const Plan& plan, Progress& progress) {
+FrameParts measure_frame_parts(Renderers gpu, const Scene& base, const Plan& plan, Progress& progress) {
     FrameParts result{{64, 256}, {}};
     for (int n : result.tessellations) {
         progress.show("frame parts at N = " + std::to_string(n));
@@ -295,15 +321,15 @@ void print_frame_parts(const FrameParts& measured) {
     const std::vector<int>& tessellations = measured.tessellations;
     const std::vector<std::vector<double>>& ms = measured.ms;
     constexpr int kSize = kFramePartsSize;
-    std::printf("\nframe parts, the default scene at %dx%d (medians; ratio to phonglab's frame)\n", kSize, kSize);
-    std::printf("%-72s", "");
-    for (int n : tessellations) std::printf("   N = %-4d ratio", n);
-    std::printf("\n");
+    print("\nframe parts, the default scene at %dx%d (medians; ratio to phonglab's frame)\n", kSize, kSize);
+    print("%-72s", "");
+    for (int n : tessellations) print("   N = %-4d ratio", n);
+    print("\n");
     for (std::size_t p = 0; p < parts.size(); ++p) {
-        std::printf("%-72s", parts[p].name);
+        print("%-72s", parts[p].name);
         for (std::size_t t = 0; t < tessellations.size(); ++t)
-            std::printf(" %7.2f ms %5.2f", ms[t][p], ms[t][p] / ms[t][0]);
-        std::printf("\n");
+            print(" %7.2f ms %5.2f", ms[t][p], ms[t][p] / ms[t][0]);
+        print("\n");
     }
 }
 
@@ -312,11 +338,11 @@ void report_frame_targets(const FrameParts& measured) {
         const std::vector<double>& m = measured.ms[t];
         double frame = m[0], unculled = m[2], plain_ms = m[6], flat = m[7], plain_flat_ms = m[8];
         int n = measured.tessellations[t];
-        std::printf(
+        print(
             "  culling, N = %d: %.2f ms against the plain renderer's %.2f ms: %.2f of the time [target <= 0.33: "
             "%s]; culling alone: %.2f of the same frame with back faces drawn (README: why not a third)\n",
             n, frame, plain_ms, frame / plain_ms, verdict(frame <= plain_ms / 3.0), frame / unculled);
-        std::printf(
+        print(
             "  flat colour, N = %d: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]; the plain "
             "renderer: %.2fx\n",
             n, frame, flat, frame / flat, verdict(frame <= 2.0 * flat), plain_ms / plain_flat_ms);
@@ -350,6 +376,8 @@ bool plot(const std::filesystem::path& csv, const std::filesystem::path& png, co
             std::cerr << "phonglab bench: not plotting: the path " << path << " holds a quote\n";
             return false;
         }
+    // gnuplot writes beside the PNG, renamed over it once complete: no torn bench.png.
+    const std::filesystem::path partial = png.string() + ".partial";
     std::FILE* gnuplot = popen("gnuplot", "w");
     if (!gnuplot) return false;
     std::string size_words;
@@ -357,15 +385,14 @@ bool plot(const std::filesystem::path& csv, const std::filesystem::path& png, co
         if (!size_words.empty()) size_words += ' ';
         size_words += std::to_string(size);
     }
-    std::fprintf(gnuplot, "csv = '%s'\npng = '%s'\nsizes = '%s'\n%s", csv.c_str(), png.c_str(),
+    std::fprintf(gnuplot, "csv = '%s'\npng = '%s'\nsizes = '%s'\n%s", csv.c_str(), partial.c_str(),
                  size_words.c_str(), plot_bench_gp_source);
-    return pclose(gnuplot) == 0;
-}
-
-bool write_text(const std::filesystem::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    return static_cast<bool>(out.flush());
+    bool plotted = pclose(gnuplot) == 0;
+    std::error_code error;
+    if (plotted) std::filesystem::rename(partial, png, error);
+    if (plotted && !error) return true;
+    std::filesystem::remove(partial, error);
+    return false;
 }
 
 }  // namespace
@@ -394,6 +421,8 @@ int bench_command(const BenchOptions& options) {
     const std::string mesh_build = report_mesh_build(plan, progress);
     try {
         HeadlessRenderer gpu;
+        bench::ComparisonRenderer comparison(gpu);
+        Renderers renderers{gpu, comparison};
         for (int size : plan.sizes)
             for (LightingModel model : {LightingModel::phong, LightingModel::fixed_function})
                 for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex}) {
@@ -405,7 +434,7 @@ int bench_command(const BenchOptions& options) {
                         time_ms([&] { exact = render_exact(study_scene(base, setting, 0), size, size); });
                     exact_times.push_back({size, exact_ms});
                     progress.step();
-                    std::printf("\n%s (exact image %.0f ms)\n", name.c_str(), exact_ms);
+                    print("\n%s (exact image %.0f ms)\n", name.c_str(), exact_ms);
                     print_header();
                     for (int n : plan.tessellations) {
                         progress.show(name + ": N = " + std::to_string(n));
@@ -425,33 +454,37 @@ int bench_command(const BenchOptions& options) {
                     print_row(rows.back());
                     progress.step();
                 }
-        const FrameParts parts = measure_frame_parts(gpu, base, plan, progress);
+        const FrameParts parts = measure_frame_parts(renderers, base, plan, progress);
         print_frame_parts(parts);
-        std::printf(
+        print(
             "\ntargets (issue 5; error target: silhouette within 0.5 px (sil max) and mean error <= "
             "1/255)\n");
-        for (const Row& r : auto_rows) report_auto(gpu, base, rows, r, plan, progress);
+        for (const Row& r : auto_rows) report_auto(renderers, base, rows, r, plan, progress);
         report_frame_targets(parts);
     } catch (const std::exception& failure) {
         progress.finish();
         std::cerr << "phonglab bench: " << failure.what() << "\n";
         return kExitFailure;
     }
-    std::fputs(mesh_build.c_str(), stdout);
+    print("%s", mesh_build.c_str());
     for (auto [size, ms] : exact_times)
         if (size == 512) {
-            std::printf("  exact image, 512x512, one core: %.0f ms [target <= 2000 ms: %s]\n", ms,
-                        verdict(ms <= 2000.0));
+            print("  exact image, 512x512, one core: %.0f ms [target <= 2000 ms: %s]\n", ms,
+                  verdict(ms <= 2000.0));
             break;
         }
     progress.finish();
 
-    std::filesystem::path csv = out_dir / "bench.csv", png = out_dir / "bench.png";
-    if (!write_text(csv, csv_of(rows))) {
-        std::cerr << "phonglab bench: cannot write " << csv << "\n";
+    std::filesystem::path csv = out_dir / "bench.csv", txt = out_dir / "bench.txt",
+                          png = out_dir / "bench.png";
+    try {
+        write_file_atomically(csv, csv_of(rows));
+        write_file_atomically(txt, transcript());
+    } catch (const std::exception& failure) {
+        std::cerr << "phonglab bench: " << failure.what() << "\n";
         return kExitFailure;
     }
-    std::printf("\nCSV: %s\n", csv.c_str());
+    std::printf("\nthe tables: %s\nCSV: %s\n", txt.c_str(), csv.c_str());
     if (plot(csv, png, plan.sizes))
         std::printf("plot: %s\n", png.c_str());
     else

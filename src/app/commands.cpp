@@ -69,7 +69,12 @@ std::optional<std::pair<int, int>> parse_size(const std::string& text) {
     return std::pair{width, height};
 }
 
+std::string default_output(const std::string& backend) {
+    return "phonglab-" + backend + ".png";
+}
+
 int render_command(const RenderOptions& options) {
+    const std::string output = options.output.value_or(default_output(options.backend));
     Scene scene;
     try {
         scene = scene_of(options.scene_file);
@@ -87,23 +92,25 @@ int render_command(const RenderOptions& options) {
     }
     // An output that cannot be written is bad input (the path is the user's), and the old file is intact.
     try {
-        save_png(options.output, image);
-        if (ties.width > 0 && ties != image) save_png(ties_path(options.output), ties);
+        save_png(output, image);
+        if (ties.width > 0 && ties != image) save_png(ties_path(output), ties);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: not saved: " << error.what() << "\n";
         return kExitBadInput;
     }
-    std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the " << options.backend
-              << " backend at " << options.width << "x" << options.height << " to " << options.output << "\n";
+    std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the "
+              << options.backend << " backend at " << options.width << "x" << options.height << " to "
+              << output << "\n";
     if (scene.object.shape == Shape::egg && options.backend != "exact")
         std::cout << "egg tessellation: N = " << resolved_object(scene, options.width, options.height).tessellation
                   << (scene.object.tessellation == kAutoTessellation ? " (auto)" : "") << "\n";
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))
         std::cout << "the exact image is the object alone: light markers and normal lines are not drawn\n";
     if (ties.width > 0 && ties != image)
-        std::cout << "depth ties (a line's first fragment on the surface: GL may draw either): their other outcome is in "
-                  << ties_path(options.output) << "; phonglab compare GPU.png " << options.output << " --ties "
-                  << ties_path(options.output) << "\n";
+        std::cout << "depth ties (a line's first fragment on the surface: GL may draw either): their other "
+                     "outcome is in "
+                  << ties_path(output) << "; phonglab compare GPU.png " << output << " --ties "
+                  << ties_path(output) << "\n";
     if (options.frames > 0)
         std::cout << "median frame time of " << options.frames << " frames after " << kWarmupFrames
                   << " warm-up: " << frame_ms << " ms\n";
@@ -153,8 +160,13 @@ int compare_command(const CompareOptions& options) {
     return comparison.matches() ? kExitOk : kExitFailure;
 }
 
-int print_default_scene_command() {
-    std::cout << scene_to_json(default_scene());
+int scene_command(const SceneOptions& options) {
+    try {
+        std::cout << scene_to_json(scene_of(options.scene_file));
+    } catch (const SceneError& error) {
+        std::cerr << error.what() << "\n";
+        return kExitBadInput;
+    }
     return kExitOk;
 }
 

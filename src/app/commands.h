@@ -15,10 +15,14 @@ struct RenderOptions {
     std::string backend = "gl";             // gl | reference | exact (the object only: no overlays)
     int width = 800;
     int height = 800;
-    std::string output = "phonglab.png";
-    int frames = 0;  // > 0: also print the median time of that many frames after a warm-up
+    std::optional<std::string> output;  // default_output(backend) when empty
+    int frames = 0;                     // > 0: also print the median time of that many frames after a warm-up
 };
 int render_command(const RenderOptions& options);
+
+// What render writes without -o: phonglab-gl.png, phonglab-reference.png, phonglab-exact.png, so that
+// renders of two backends do not overwrite each other.
+std::string default_output(const std::string& backend);
 
 struct CompareOptions {
     std::string a, b;
@@ -27,7 +31,12 @@ struct CompareOptions {
 };
 int compare_command(const CompareOptions& options);
 
-int print_default_scene_command();
+struct SceneOptions {
+    std::optional<std::string>
+        scene_file;              // printed with every default filled in; the default scene when empty
+    bool default_scene = false;  // --default: the default scene (the same as no --scene)
+};
+int scene_command(const SceneOptions& options);
 
 // "WxH" → width, height in [1, 16384]; nullopt for anything else.
 std::optional<std::pair<int, int>> parse_size(const std::string& text);

@@ -1,57 +1,88 @@
-// phonglab: the viewer, and the render / compare / scene subcommands (DESIGN.md "Command line").
+// phonglab: the viewer, and the render / compare / bench / scene subcommands. One block per command:
+// its options struct, its CLI11 subcommand with one line per option, and its call at the end. Every
+// option belongs to one command and stands after it (the viewer's stand before any command), so each
+// command's --help lists all of its options; one out of place is an error saying where it belongs.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "bench.h"
+#include "command_line.h"
 #include "commands.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
     using namespace phonglab::app;
-    CLI::App cli{"phonglab: Phong lighting on the lab's egg, with every GPU image checked against a CPU reference"};
+    CLI::App cli{
+        "phonglab: Phong lighting on the lab's egg, with every GPU image checked against a CPU reference"};
     cli.require_subcommand(0, 1);
+    cli.option_defaults()->always_capture_default();  // every --help shows each option's default
+    cli.allow_extras();  // inherited by the commands: misplaced_argument() reports what no one took
 
+    // The viewer: phonglab with no command.
     ViewerOptions viewer;
-    cli.add_option("--scene", viewer.scene_file, "scene file (JSON) for the viewer")->check(CLI::ExistingFile);
+    cli.add_option("--scene", viewer.scene_file, "scene file (JSON) for the viewer")
+        ->check(CLI::ExistingFile)
+        ->default_str("the default scene");
 
     RenderOptions render;
     std::string size = "800x800";
     CLI::App* render_cli = cli.add_subcommand("render", "render a scene to a PNG file without a window");
-    render_cli->add_option("--scene", render.scene_file, "scene file (JSON); the default scene when left out");
-    render_cli->add_option("--backend", render.backend,
-                           "gl (OSMesa), reference (CPU rasterizer), exact (ray-cast analytic surface, object only)")
+    render_cli->add_option("--scene", render.scene_file, "scene file (JSON)")
+        ->default_str("the default scene");
+    render_cli
+        ->add_option(
+            "--backend", render.backend,
+            "gl (OSMesa), reference (CPU rasterizer), exact (ray-cast analytic surface, object only)")
         ->check(CLI::IsMember({"gl", "reference", "exact"}));
-    render_cli->add_option("--size", size, "WxH, e.g. 800x800");
-    render_cli->add_option("-o,--output", render.output, "the PNG to write");
-    render_cli->add_option("--frames", render.frames, "also print the median time of K frames after a warm-up")
-        ->check(CLI::Range(1, 100000));
+    render_cli->add_option("--size", size, "WxH, each in [1, 16384]");
+    render_cli->add_option("-o,--output", render.output, "the PNG to write; alpha is coverage")
+        ->default_str(default_output("BACKEND"));
+    render_cli
+        ->add_option("--frames", render.frames,
+                     "also print the median time of K frames after a warm-up (0: none)")
+        ->check(CLI::Range(0, 100000));
 
     BenchOptions bench;
-    CLI::App* bench_cli = cli.add_subcommand("bench", "the speed/accuracy study: time and error for each N, rate, model, size");
-    bench_cli->add_flag("--quick", bench.quick, "fewer N, one size, fewer frames (within 2 minutes on 2 cores)");
-    bench_cli->add_option("--scene", bench.scene_file, "scene file (JSON); the default scene when left out");
-    bench_cli->add_option("--out", bench.out_dir, "folder for bench.csv and bench.png (default bench-results)");
-    bench_cli->add_option("--frames", bench.frames, "timed GPU frames per setting (default 15, 5 with --quick)")
-        ->check(CLI::Range(1, 100000));
+    CLI::App* bench_cli =
+        cli.add_subcommand("bench", "the speed/accuracy study: time and error for each N, rate, model, size");
+    bench_cli->add_flag("--quick", bench.quick,
+                        "fewer N, one size, fewer frames (within 2 minutes on 2 cores)");
+    bench_cli->add_option("--scene", bench.scene_file, "scene file (JSON)")->default_str("the default scene");
+    bench_cli->add_option("--out", bench.out_dir, "folder for bench.txt, bench.csv and bench.png");
+    bench_cli->add_option("--frames", bench.frames, "timed GPU frames per setting")
+        ->check(CLI::Range(1, 100000))
+        ->default_str("15, 5 with --quick");
 
     CompareOptions compare;
-    CLI::App* compare_cli = cli.add_subcommand("compare", "check two renders of one scene against each other");
+    CLI::App* compare_cli =
+        cli.add_subcommand("compare", "check two renders of one scene against each other");
     compare_cli->add_option("A", compare.a, "first PNG (e.g. the GPU render)")->required();
     compare_cli->add_option("B", compare.b, "second PNG (e.g. the reference render)")->required();
-    compare_cli->add_option("--heatmap", compare.heatmap, "write a PNG of the differences");
-    compare_cli->add_option("--ties", compare.ties,
-                            "B's depth ties decided the other way (the .ties.png render --backend reference wrote)");
+    compare_cli->add_option("--heatmap", compare.heatmap, "write a PNG of the differences")
+        ->default_str("none");
+    compare_cli
+        ->add_option("--ties", compare.ties,
+                     "B's depth ties decided the other way (the .ties.png render --backend reference wrote)")
+        ->default_str("none");
 
-    bool print_default = false;
-    CLI::App* scene_cli = cli.add_subcommand("scene", "print a scene as JSON");
-    scene_cli->add_flag("--default", print_default, "the default scene")->required();
+    SceneOptions scene;
+    CLI::App* scene_cli = cli.add_subcommand("scene", "print a scene as JSON, every key given");
+    CLI::Option* scene_file = scene_cli
+                                  ->add_option("--scene", scene.scene_file,
+                                               "scene file (JSON): printed with its defaults filled in")
+                                  ->default_str("the default scene");
+    scene_cli->add_flag("--default", scene.default_scene, "the default scene")->excludes(scene_file);
 
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
         int status = cli.exit(error);
         return status == 0 ? kExitOk : kExitBadInput;
+    }
+    if (auto misplaced = misplaced_argument(cli, {render_cli, bench_cli, compare_cli, scene_cli})) {
+        std::cerr << *misplaced << "\n";
+        return kExitBadInput;
     }
 
     if (*render_cli) {
@@ -64,8 +95,8 @@ int main(int argc, char** argv) {
         render.height = parsed->second;
         return render_command(render);
     }
-    if (*compare_cli) return compare_command(compare);
     if (*bench_cli) return bench_command(bench);
-    if (*scene_cli) return print_default_scene_command();
+    if (*compare_cli) return compare_command(compare);
+    if (*scene_cli) return scene_command(scene);
     return viewer_command(viewer);
 }

@@ -37,10 +37,17 @@ std::filesystem::path screenshot_path() {
     return path;
 }
 
+// What the window shows: opaque, the background where nothing was drawn (the framebuffer's alpha is
+// coverage, which render's output keeps for compare; the window ignores it).
+Image as_the_window_shows(Image image) {
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+    return image;
+}
+
 int render_headlessly(const Scene& scene, const std::string& why) {
     try {
         HeadlessRenderer renderer;
-        save_png(kHeadlessImage, renderer.render(scene, kWindowSize, kWindowSize));
+        save_png(kHeadlessImage, as_the_window_shows(renderer.render(scene, kWindowSize, kWindowSize)));
     } catch (const std::exception& error) {
         std::cerr << "phonglab: no display (" << why
                   << "), and rendering without one failed too: " << error.what() << "\n";
@@ -109,10 +116,7 @@ private:
     void save_screenshot(glm::ivec2 size) {
         std::filesystem::path path = screenshot_path();
         try {
-            Image shot = renderer_.read_pixels(size.x, size.y);
-            // What the window shows: opaque. (Alpha as coverage is for render output, which compare reads.)
-            for (std::size_t i = 3; i < shot.rgba.size(); i += 4) shot.rgba[i] = 255;
-            save_png(path, shot);
+            save_png(path, as_the_window_shows(renderer_.read_pixels(size.x, size.y)));
             print_line("saved screenshot " + path.string());
         } catch (const std::exception& error) {
             print_line(std::string("cannot save the screenshot: ") + error.what());

@@ -31,6 +31,12 @@ env -u DISPLAY -u WAYLAND_DISPLAY "$phonglab" --scene scene.json > headless.txt 
 grep -q "^no display .*rendered the scene to phonglab.png; run phonglab on a desktop (or under xvfb-run)" headless.txt ||
     fail "headless fallback said: $(cat headless.txt)"
 [ -s phonglab.png ] || fail "headless fallback wrote no phonglab.png"
+# ... and the image looks like the window: opaque everywhere, on the scene's black background
+# (render's output keeps alpha as coverage: there the background pixels have alpha 0).
+stats=$(python3 "$pixels" phonglab.png 0 0 0)
+[[ "$stats" == *"covered=640000 "* ]] || fail "phonglab.png is not opaque everywhere: $stats"
+black=$(sed -n 's/.*matching=\([0-9]*\).*/\1/p' <<<"$stats")
+[ "$black" -gt 200000 ] || fail "phonglab.png has $black black pixels, not the scene's background around the egg: $stats"
 
 # A bad scene file is refused with its JSON pointer, exit status 2, before any window.
 echo '{"lights": [{"diffuse": [0.5, 0.5, 1.5]}]}' > bad.json

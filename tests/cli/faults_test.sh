@@ -4,8 +4,8 @@
 # file as it was: out.png is created beforehand with known bytes and must keep them, and no file may
 # appear (no new output, no temporary file); each refusal with -o out.png is also tried with -o
 # new.png, which must not appear.
-# Usage: faults_test.sh PHONGLAB SECTION, SECTION one of bad-input, gl-faults, saving, no-lights,
-# depth-ties.
+# Usage: faults_test.sh PHONGLAB SECTION, SECTION one of bad-input, command-line, gl-faults, saving,
+# no-lights, depth-ties.
 set -uo pipefail
 
 phonglab="$(realpath "$1")"
@@ -171,6 +171,88 @@ bad_input() {
     "$phonglab" compare missing.png missing.png
 }
 
+# The command line explains itself: options out of place say where they belong (exit 2, nothing
+# rendered), --help shows the defaults, render's default name carries the backend, and `scene`
+# prints a file's scene with every default filled in.
+command_line() {
+  new_case "misplaced: the viewer's --scene before render"
+  printf '%s' '{"material": {"shininess": 42}}' >scene.json
+  refused 2 'phonglab: --scene before `render` is the viewer'"'"'s; put it after `render`' \
+    "$phonglab" --scene scene.json render --size 32x32 -o out.png
+  new_case "misplaced: the viewer's --scene before compare, which has none"
+  printf '%s' '{}' >scene.json
+  refused 2 'phonglab: --scene before `compare` is the viewer'"'"'s, and `compare` has no --scene' \
+    "$phonglab" --scene scene.json compare out.png out.png
+  new_case "misplaced: render's --size before render"
+  refused 2 'phonglab: --size before `render` is `render`'"'"'s; put it after `render`' \
+    "$phonglab" --size 32x32 render -o out.png
+  new_case "misplaced: render's --backend on the viewer"
+  refused 2 'phonglab: --backend is not the viewer'"'"'s; it is `render`'"'"'s (phonglab render --backend)' \
+    env -u DISPLAY "$phonglab" --backend exact
+  new_case "misplaced: compare's --heatmap on render"
+  refused 2 'phonglab render: --heatmap is not `render`'"'"'s; it is `compare`'"'"'s (phonglab compare --heatmap)' \
+    "$phonglab" render --size 32x32 --heatmap heat.png -o out.png
+  new_case "misplaced: bench's --quick on render, as --quick=1"
+  refused 2 'phonglab render: --quick is not `render`'"'"'s; it is `bench`'"'"'s (phonglab bench --quick)' \
+    "$phonglab" render --size 32x32 --quick=1 -o out.png
+  new_case "misplaced: --scene on compare belongs to four others"
+  refused 2 'phonglab compare: --scene is not `compare`'"'"'s; it is the viewer'"'"'s (phonglab --scene), `render`'"'"'s (phonglab render --scene), `bench`'"'"'s (phonglab bench --scene) or `scene`'"'"'s (phonglab scene --scene)' \
+    "$phonglab" compare out.png out.png --scene x.json
+  new_case "misplaced: an option no command has"
+  refused 2 'phonglab render: --colour is no option of phonglab'"'"'s (phonglab render --help lists `render`'"'"'s)' \
+    "$phonglab" render --colour red -o out.png
+  new_case "misplaced: a stray argument after render"
+  refused 2 'phonglab render: unexpected argument `out.png` (phonglab render --help)' \
+    "$phonglab" render --size 32x32 out.png
+  new_case "misplaced: a command misspelt"
+  refused 2 'phonglab: `rendr` is not a command (the commands: render, bench, compare, scene)' \
+    env -u DISPLAY "$phonglab" rendr -o out.png
+  new_case "scene: --default and --scene together"
+  refused 2 "--scene excludes --default" "$phonglab" scene --default --scene out.png
+
+  new_case "--help shows the defaults"
+  run "$phonglab" render --help
+  [ "$status" -eq 0 ] || fail "render --help: exit status $status"
+  for want in '=gl' '=800x800' '=phonglab-BACKEND.png' '=the default scene' '=0'; do
+    grep -qF -- "$want" <<<"$out" || fail "render --help does not show $want: $out"
+  done
+  run "$phonglab" bench --help
+  for want in '=bench-results' '=15, 5 with --quick' '=the default scene'; do
+    grep -qF -- "$want" <<<"$out" || fail "bench --help does not show $want: $out"
+  done
+  run "$phonglab" --help
+  grep -qF -- '=the default scene' <<<"$out" || fail "--help does not show the viewer's default scene: $out"
+
+  new_case "render without -o: the name carries the backend"
+  rm out.png
+  for backend in gl reference exact; do
+    run "$phonglab" render --backend "$backend" --size 48x32
+    [ "$status" -eq 0 ] || fail "$backend: exit status $status: $err"
+    [ -s "phonglab-$backend.png" ] || fail "$backend: no phonglab-$backend.png: $(ls -A)"
+    grep -q "^rendered the default scene with the $backend backend at 48x32 to phonglab-$backend.png$" <<<"$out" ||
+      fail "$backend: stdout does not name phonglab-$backend.png: $out"
+  done
+  [ ! -e phonglab.png ] || fail "phonglab.png appeared"
+
+  new_case "scene: the default scene, with or without --default"
+  run "$phonglab" scene
+  [ "$status" -eq 0 ] || fail "scene: exit status $status: $err"
+  local plain="$out"
+  run "$phonglab" scene --default
+  [ "$out" = "$plain" ] || fail "scene and scene --default differ"
+  grep -q '"shininess": 20' <<<"$plain" || fail "the default scene has no shininess 20: $plain"
+  new_case "scene --scene FILE: the file's scene with every default filled in"
+  "$phonglab" scene >default.json
+  printf '%s' '{"material": {"shininess": 42}}' >scene.json
+  run "$phonglab" scene --scene scene.json
+  [ "$status" -eq 0 ] || fail "exit status $status: $err"
+  [ "$out" = "$(sed 's/"shininess": 20/"shininess": 42/' default.json)" ] ||
+    fail "not the default scene with shininess 42: $(diff <(echo "$out") default.json)"
+  new_case "scene --scene FILE: a bad file is refused like render refuses it"
+  printf '%s' '{"background": [-0.1, 0, 0]}' >scene.json
+  refused 2 'scene.json: /background/0: -0.1 is outside [0, 1]' "$phonglab" scene --scene scene.json
+}
+
 gl_faults() {
   new_case "no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
   refused 1 "phonglab render: cannot create an OSMesa OpenGL 3.3 core context (MESA_GL_VERSION_OVERRIDE=3.2 is set; unset it)" \
@@ -289,6 +371,7 @@ depth_ties() {
 case "$section" in
   depth-ties) depth_ties ;;
   bad-input) bad_input ;;
+  command-line) command_line ;;
   gl-faults) gl_faults ;;
   saving) saving ;;
   no-lights) no_lights ;;

@@ -1,5 +1,6 @@
-// Draws a scene with OpenGL 3.3 core through glad. Needs a context that is already current; never
-// sees the window system (GLFW, OSMesa): whoever made the context hands over its loader.
+// Draws phonglab's frame with OpenGL 3.3 core through glad, and nothing else (the bench's comparison
+// renderers are built from the same pieces, draw_pieces.h). Needs a context that is already current;
+// never sees the window system (GLFW, OSMesa): whoever made the context hands over its loader.
 #pragma once
 
 #include <cstddef>
@@ -20,24 +21,6 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// How a frame is drawn, for measuring what its parts cost (phonglab bench); the defaults are what
-// every other frame uses. Every choice but flat_colour draws the same image.
-struct DrawOptions {
-    bool cull_back_faces = true;      // false: back faces rasterised too, as a renderer without culling does
-    bool cull_clusters = true;        // with cull_back_faces: runs of triangles that all face away are not
-                                      // sent at all (triangle_clusters.h); false: GL's culling alone
-    bool flat_colour = false;         // true: the object in its material's diffuse colour, unlit (the floor
-                                      // a lit frame is measured against)
-    bool indexed = true;              // false: one vertex buffer of the triangles' corners, glDrawArrays
-    bool one_program = false;         // true: one program for every scene, the lighting model chosen and
-                                      // the lights looped over at run time
-    bool upload_every_frame = false;  // true: the object's mesh sent again before every frame
-    bool operator==(const DrawOptions&) const = default;
-
-    // The "plain VBO renderer": one unindexed buffer, one program, no culling.
-    static DrawOptions plain() { return {.cull_back_faces = false, .indexed = false, .one_program = true}; }
-};
-
 class Renderer {
 public:
     // Loads GL through `loader`, checks for 3.3 core, compiles and links the default scene's programs
@@ -51,10 +34,8 @@ public:
 
     // Draws the scene into the bound framebuffer over (0, 0, width, height). "auto" tessellation is
     // resolved for width×height (auto_tessellation.h). Meshes are uploaded only when the resolved
-    // object or the normal length changed since the last frame.
+    // object or the normal length changed since the last frame. Back faces are culled.
     void draw(const Scene& scene, int width, int height);
-
-    void set_draw_options(const DrawOptions& options);
 
     // The egg's N in the last frame drawn (what "auto" resolved to); 0 before the first frame.
     int drawn_tessellation() const;
@@ -68,8 +49,8 @@ public:
     // How many times a mesh has been uploaded: a frame that changes nothing uploads nothing.
     std::size_t mesh_uploads() const;
 
-    // How many of the object's indices (unindexed: corners) the last frame sent to GL: with cluster
-    // culling, fewer than the mesh has.
+    // How many of the object's indices the last frame sent to GL: runs of triangles that all face
+    // away (triangle_clusters.h) are not sent, so fewer than the mesh has.
     std::size_t object_indices_sent() const;
 
     // GL_MAX_VIEWPORT_DIMS and GL_MAX_RENDERBUFFER_SIZE, the larger a target may be.

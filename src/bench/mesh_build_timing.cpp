@@ -1,4 +1,4 @@
-#include "mesh_build_timing.h"
+#include "phonglab/bench/mesh_build_timing.h"
 
 #include <malloc.h>
 #include <sys/resource.h>

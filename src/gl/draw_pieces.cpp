@@ -1,0 +1,327 @@
+#include "phonglab/gl/draw_pieces.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+
+#include <glad/gl.h>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "phonglab/core/lines.h"
+#include "shader_program.h"
+#include "shaders/lighting_glsl.h"
+#include "shaders/line_frag.h"
+#include "shaders/line_vert.h"
+#include "shaders/object_frag.h"
+#include "shaders/object_vert.h"
+
+namespace phonglab::gl {
+namespace {
+
+void set_vec3(GLint location, glm::dvec3 v) {
+    glUniform3fv(location, 1, glm::value_ptr(glm::vec3(v)));
+}
+
+// Uniform locations of one lit-object program, looked up once after linking.
+struct ObjectUniforms {
+    struct Light {
+        GLint position, ambient, diffuse, specular, constant, linear, quadratic;
+    };
+    GLint model_view, normal_matrix, projection;
+    GLint material_ambient, material_diffuse, material_specular, material_shininess;
+    GLint light_count;
+    Light lights[kMaxLights];
+    GLint model, attenuation_distance, global_ambient;
+
+    explicit ObjectUniforms(GLuint program) {
+        auto at = [program](const std::string& name) { return uniform_location(program, name); };
+        model_view = at("model_view");
+        normal_matrix = at("normal_matrix");
+        projection = at("projection");
+        material_ambient = at("material.ambient");
+        material_diffuse = at("material.diffuse");
+        material_specular = at("material.specular");
+        material_shininess = at("material.shininess");
+        light_count = at("light_count");
+        for (int i = 0; i < kMaxLights; ++i) {
+            std::string light = "lights[" + std::to_string(i) + "].";
+            lights[i] = {at(light + "position"),
+                         at(light + "ambient"),
+                         at(light + "diffuse"),
+                         at(light + "specular"),
+                         at(light + "attenuation.constant"),
+                         at(light + "attenuation.linear"),
+                         at(light + "attenuation.quadratic")};
+        }
+        model = at("lighting.model");
+        attenuation_distance = at("lighting.attenuation_distance");
+        global_ambient = at("lighting.global_ambient");
+    }
+};
+
+struct ObjectProgram {
+    GLuint id = 0;
+    ObjectUniforms uniforms;
+    explicit ObjectProgram(GLuint program) : id(program), uniforms(program) {}
+};
+
+std::size_t index_of(const ProgramKey& key) {
+    std::size_t by_rate = key.rate == ShadingRate::vertex ? 1u : 0u;
+    if (key.generic) return 4 * (kMaxLights + 1) + by_rate;
+    return (2 * by_rate + (key.model == LightingModel::phong ? 0u : 1u)) * (kMaxLights + 1) +
+           static_cast<std::size_t>(key.lights);
+}
+constexpr std::size_t kObjectPrograms = 4 * (kMaxLights + 1) + 2;
+
+GLuint link_object_program(const ProgramKey& key) {
+    bool per_vertex = key.rate == ShadingRate::vertex, phong = key.model == LightingModel::phong;
+    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0")};
+    std::string name = std::string("object, per ") + (per_vertex ? "vertex, " : "fragment, ");
+    if (key.generic) {
+        name += "any model, any number of lights";
+    } else {
+        defines.push_back(std::string("ONLY_LIGHTING_MODEL ") + (phong ? "0" : "1"));
+        defines.push_back("LIGHT_COUNT " + std::to_string(key.lights));
+        name += (phong ? "phong, " : "fixed-function, ") + std::to_string(key.lights) + " lights";
+    }
+    return link_program(name.c_str(), shader_source(defines, {lighting_glsl_source, object_vert_source}),
+                        shader_source(defines, {lighting_glsl_source, object_frag_source}));
+}
+
+void set_vertex_layout() {
+    glEnableVertexAttribArray(kPositionLocation);
+    glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(kNormalLocation);
+    glVertexAttribPointer(kNormalLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, normal)));
+}
+
+}  // namespace
+
+void load_gl(GlLoader loader) {
+    int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
+    if (version == 0) throw GlError("cannot load OpenGL: the context offers no usable GL entry points");
+    if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
+        const char* offered = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+        throw GlError(std::string("OpenGL 3.3 core is required; this context offers ") +
+                      (offered ? offered : "an unknown version"));
+    }
+}
+
+// ---- GpuMesh ----
+
+GpuMesh::GpuMesh() {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glGenBuffers(1, &ebo_);
+}
+
+GpuMesh::~GpuMesh() {
+    glDeleteBuffers(1, &ebo_);
+    glDeleteBuffers(1, &vbo_);
+    glDeleteVertexArrays(1, &vao_);
+}
+
+void GpuMesh::upload(const Mesh& mesh) {
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
+                 mesh.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
+                 GL_STATIC_DRAW);
+    set_vertex_layout();
+    count_ = static_cast<GLsizei>(mesh.indices.size());
+    indexed_ = true;
+}
+
+void GpuMesh::upload_corners(const std::vector<Vertex>& corners) {
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(corners.size() * sizeof(Vertex)), corners.data(),
+                 GL_STATIC_DRAW);
+    set_vertex_layout();
+    count_ = static_cast<GLsizei>(corners.size());
+    indexed_ = false;
+}
+
+void GpuMesh::upload_lines(const std::vector<glm::vec3>& points) {
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(glm::vec3)), points.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(kPositionLocation);
+    glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    count_ = static_cast<GLsizei>(points.size());
+    indexed_ = false;
+}
+
+void GpuMesh::draw_triangles() const {
+    glBindVertexArray(vao_);
+    if (indexed_)
+        glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+    else
+        glDrawArrays(GL_TRIANGLES, 0, count_);
+}
+
+void GpuMesh::draw_ranges(const std::vector<IndexRange>& ranges) const {
+    std::vector<GLsizei> counts;
+    std::vector<const void*> offsets;
+    for (const IndexRange& range : ranges) {
+        counts.push_back(static_cast<GLsizei>(range.index_count));
+        offsets.push_back(
+            reinterpret_cast<const void*>(std::uintptr_t{range.first_index} * sizeof(std::uint32_t)));
+    }
+    glBindVertexArray(vao_);
+    glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                        static_cast<GLsizei>(ranges.size()));
+}
+
+void GpuMesh::draw_lines() const {
+    glBindVertexArray(vao_);
+    glDrawArrays(GL_LINES, 0, count_);
+}
+
+// ---- ObjectPrograms ----
+
+struct ObjectPrograms::Programs {
+    std::vector<std::optional<ObjectProgram>> by_key{kObjectPrograms};  // by index_of(key)
+
+    const ObjectProgram& get(const ProgramKey& key) {
+        std::optional<ObjectProgram>& program = by_key[index_of(key)];
+        if (!program) program.emplace(link_object_program(key));
+        return *program;
+    }
+};
+
+ObjectPrograms::ObjectPrograms(const std::vector<ProgramKey>& now) : programs_(std::make_unique<Programs>()) {
+    for (const ProgramKey& key : now) programs_->get(key);
+}
+
+ObjectPrograms::~ObjectPrograms() {
+    for (const std::optional<ObjectProgram>& program : programs_->by_key)
+        if (program) glDeleteProgram(program->id);
+}
+
+void ObjectPrograms::use(const ProgramKey& key, const Scene& scene, const FrameSetup& frame) {
+    const ObjectProgram& program = programs_->get(key);
+    const ObjectUniforms& u = program.uniforms;
+    glUseProgram(program.id);
+    glUniformMatrix4fv(u.model_view, 1, GL_FALSE, glm::value_ptr(glm::mat4(frame.view)));
+    glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(glm::mat3(glm::dmat3(frame.view))));
+    glUniformMatrix4fv(u.projection, 1, GL_FALSE, glm::value_ptr(glm::mat4(frame.projection)));
+    const Material& m = scene.material;
+    set_vec3(u.material_ambient, m.ambient);
+    set_vec3(u.material_diffuse, m.diffuse);
+    set_vec3(u.material_specular, m.specular);
+    glUniform1f(u.material_shininess, static_cast<float>(m.shininess));
+    glUniform1i(u.light_count, static_cast<GLint>(frame.lights.size()));
+    for (std::size_t i = 0; i < frame.lights.size(); ++i) {
+        const PointLight& light = frame.lights[i];
+        const ObjectUniforms::Light& at = u.lights[i];
+        set_vec3(at.position, light.position);
+        set_vec3(at.ambient, light.ambient);
+        set_vec3(at.diffuse, light.diffuse);
+        set_vec3(at.specular, light.specular);
+        glUniform1f(at.constant, static_cast<float>(light.attenuation.constant));
+        glUniform1f(at.linear, static_cast<float>(light.attenuation.linear));
+        glUniform1f(at.quadratic, static_cast<float>(light.attenuation.quadratic));
+    }
+    const LightingModelSettings& settings = scene.lighting.model;
+    glUniform1i(u.model, settings.model == LightingModel::phong ? 0 : 1);
+    glUniform1i(u.attenuation_distance, settings.attenuation_distance == AttenuationDistance::light ? 0 : 1);
+    set_vec3(u.global_ambient, settings.global_ambient);
+}
+
+// ---- LineProgram ----
+
+LineProgram::LineProgram() {
+    program_ =
+        link_program("lines", shader_source({}, {line_vert_source}), shader_source({}, {line_frag_source}));
+    model_view_projection_ = uniform_location(program_, "model_view_projection");
+    colour_ = uniform_location(program_, "colour");
+}
+
+LineProgram::~LineProgram() {
+    glDeleteProgram(program_);
+}
+
+void LineProgram::use(const glm::dmat4& model_view_projection, glm::dvec3 colour) const {
+    glUseProgram(program_);
+    glUniformMatrix4fv(model_view_projection_, 1, GL_FALSE, glm::value_ptr(glm::mat4(model_view_projection)));
+    set_vec3(colour_, colour);
+}
+
+// ---- Overlays ----
+
+Overlays::Overlays() {
+    marker_.upload_lines(wire_sphere_lines(kMarkerRadius, kMarkerSlices, kMarkerStacks));
+}
+
+bool Overlays::update(const Scene& scene, const Mesh& mesh, bool mesh_changed) {
+    if (scene.overlays.normals && (mesh_changed || uploaded_normal_length_ != scene.overlays.normal_length)) {
+        normal_lines_.upload_lines(normal_lines(mesh, static_cast<float>(scene.overlays.normal_length)));
+        uploaded_normal_length_ = scene.overlays.normal_length;
+        return true;
+    }
+    if (mesh_changed) uploaded_normal_length_ = -1.0;  // stale: rebuilt when the lines are next shown
+    return false;
+}
+
+void Overlays::draw(const LineProgram& lines, const Scene& scene, const FrameSetup& frame) const {
+    glm::dmat4 view_projection = frame.projection * frame.view;
+    if (scene.overlays.normals) {
+        lines.use(view_projection, kNormalLineColour);
+        normal_lines_.draw_lines();
+    }
+    if (scene.overlays.light_markers)
+        for (std::size_t i = 0; i < frame.marker_centres.size(); ++i) {
+            lines.use(view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
+                      frame.marker_colours[i]);
+            marker_.draw_lines();
+        }
+    glBindVertexArray(0);
+}
+
+// ---- the frame ----
+
+void begin_frame(const Scene& scene, int width, int height) {
+    glViewport(0, 0, width, height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glm::vec3 background(scene.background);
+    glClearColor(background.x, background.y, background.z, 0.0f);  // alpha 0: not covered
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void cull_back_faces(bool on) {
+    if (on)
+        glEnable(GL_CULL_FACE);
+    else
+        glDisable(GL_CULL_FACE);
+}
+
+// Up to kClusters runs of at least kMinTriangles: small patches cull close to what GL's own test
+// would (at N = 256, 43 % of the indices are sent, against 36 % front-facing), while testing them
+// all stays near 0.1 ms a frame.
+std::size_t cluster_size(const Mesh& mesh) {
+    constexpr std::size_t kClusters = 1024, kMinTriangles = 32;
+    return std::max((mesh.triangle_count() + kClusters - 1) / kClusters, kMinTriangles);
+}
+
+Image read_pixels(int width, int height) {
+    Image image(width, height);
+    std::vector<std::uint8_t> bottom_up(image.rgba.size());
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+    std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y)  // GL's rows run bottom to top; images run top to bottom
+        std::copy_n(bottom_up.data() + (height - 1 - y) * row, row, image.rgba.data() + y * row);
+    return image;
+}
+
+}  // namespace phonglab::gl
