@@ -48,7 +48,7 @@ catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
 # [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
 add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
 target_include_directories(phonglab_bench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)
-target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench glad Catch2::Catch2WithMain)
+target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_bench_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-failures")
 phonglab_target_defaults(phonglab_bench_tests)
