@@ -16,7 +16,8 @@ std::string quoted(const std::string& command) {
     return "`" + command + "`";
 }
 
-// Where `option` belongs: "the viewer's (before any command)", "`compare`'s", "`render`'s and `bench`'s".
+// Who else has `option`, with how to write it: "`compare`'s (phonglab compare --heatmap)", or
+// several joined by ", " and " or "; nullopt when no one has it.
 std::optional<std::string> owners_of(const std::string& option, const CLI::App& cli,
                                      const std::vector<const CLI::App*>& commands, const CLI::App* except) {
     std::vector<std::string> owners;

@@ -28,19 +28,18 @@ void ComparisonRenderer::set_draw_options(const DrawOptions& options) {
 }
 
 void ComparisonRenderer::draw(const Scene& scene, int width, int height) {
-    context_.draw_frame(width, height, [&] { draw_in_context(scene, width, height); });
-}
-
-Image ComparisonRenderer::render(const Scene& scene, int width, int height) {
-    return context_.render_frame(width, height, [&] { draw_in_context(scene, width, height); });
-}
-
-void ComparisonRenderer::draw_in_context(const Scene& scene, int width, int height) {
+    context_.make_current(width, height);
     update_meshes(scene, width, height);
     FrameSetup frame = frame_setup(scene, width, height);
     gl::begin_frame(scene, width, height);
     draw_object(scene, frame);
     overlays_.draw(lines_, scene, frame);
+    gl::finish();
+}
+
+Image ComparisonRenderer::render(const Scene& scene, int width, int height) {
+    draw(scene, width, height);
+    return gl::read_pixels(width, height);
 }
 
 // As gl::Renderer: only what the scene changed, except that with upload_every_frame the object's

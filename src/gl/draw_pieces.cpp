@@ -312,6 +312,8 @@ std::size_t cluster_size(const Mesh& mesh) {
     return std::max((mesh.triangle_count() + kClusters - 1) / kClusters, kMinTriangles);
 }
 
+void finish() { glFinish(); }
+
 Image read_pixels(int width, int height) {
     Image image(width, height);
     std::vector<std::uint8_t> bottom_up(image.rgba.size());

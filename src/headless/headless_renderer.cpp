@@ -86,30 +86,24 @@ HeadlessRenderer::~HeadlessRenderer() {
 
 int HeadlessRenderer::max_size() const { return max_size_; }
 
-void HeadlessRenderer::draw_frame(int width, int height, const std::function<void()>& frame) {
+void HeadlessRenderer::make_current(int width, int height) {
     if (width < 1 || height < 1 || width > max_size_ || height > max_size_)
         throw gl::GlError("cannot render " + std::to_string(width) + "x" + std::to_string(height) +
                           ": each side must be in [1, " + std::to_string(max_size_) + "]");
     context_->make_current(width, height);
-    frame();
-    renderer_->finish();
-}
-
-Image HeadlessRenderer::render_frame(int width, int height, const std::function<void()>& frame) {
-    draw_frame(width, height, frame);
-    return renderer_->read_pixels(width, height);
 }
 
 void HeadlessRenderer::draw(const Scene& scene, int width, int height) {
-    draw_frame(width, height, [&] { renderer_->draw(scene, width, height); });
+    make_current(width, height);
+    renderer_->draw(scene, width, height);
+    renderer_->finish();
 }
 
 Image HeadlessRenderer::render(const Scene& scene, int width, int height) {
-    return render_frame(width, height, [&] { renderer_->draw(scene, width, height); });
+    draw(scene, width, height);
+    return renderer_->read_pixels(width, height);
 }
 
-gl::Renderer& HeadlessRenderer::renderer() {
-    return *renderer_;
-}
+gl::Renderer& HeadlessRenderer::renderer() { return *renderer_; }
 
 }  // namespace phonglab

@@ -57,7 +57,6 @@ public:
     std::size_t object_indices_sent() const { return sent_indices_; }  // indices, or corners, last frame
 
 private:
-    void draw_in_context(const Scene& scene, int width, int height);
     void update_meshes(const Scene& scene, int width, int height);
     void draw_object(const Scene& scene, const FrameSetup& frame);
 

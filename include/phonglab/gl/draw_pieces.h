@@ -113,6 +113,9 @@ void cull_back_faces(bool on);
 // The runs of triangles gl::Renderer culls by for `mesh` (triangle_clusters.h).
 std::size_t cluster_size(const Mesh& mesh);
 
+// Waits until every command so far has finished (for timing frames).
+void finish();
+
 // The bound framebuffer's pixels, top row first (glFinish first).
 Image read_pixels(int width, int height);
 

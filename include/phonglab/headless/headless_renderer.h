@@ -1,7 +1,6 @@
 // Rendering without a window: an OSMesa core-profile context (llvmpipe) with the GL renderer on it.
 #pragma once
 
-#include <functional>
 #include <memory>
 
 #include "phonglab/core/image.h"
@@ -25,11 +24,10 @@ public:
     // Draws without reading back, for timing frames (glFinish included).
     void draw(const Scene& scene, int width, int height);
 
-    // Makes the context current at width×height (the same size check as draw), runs `frame` in it,
-    // then glFinish: for another renderer built on the gl library's pieces (the bench's comparison
-    // renderers), which shares this context and its loaded GL. render_frame also reads it back.
-    void draw_frame(int width, int height, const std::function<void()>& frame);
-    Image render_frame(int width, int height, const std::function<void()>& frame);
+    // Makes the context current with a width×height buffer (throws gl::GlError for a size outside
+    // [1, max_size()]): for another renderer built on the gl library's pieces (the bench's comparison
+    // renderers), which draws in this context with its loaded GL.
+    void make_current(int width, int height);
 
     int max_size() const;
     gl::Renderer& renderer();
