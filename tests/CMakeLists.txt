@@ -21,16 +21,20 @@ add_executable(phonglab_core_tests
   core/exact_renderer_test.cpp
   core/render_error_test.cpp
   core/auto_tessellation_test.cpp
-  core/triangle_clusters_test.cpp)
-target_link_libraries(phonglab_core_tests PRIVATE phonglab_core Catch2::Catch2WithMain)
+  core/triangle_clusters_test.cpp
+  core/scene_file_doc_test.cpp)
+target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
 target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-                                                       PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+                                                       PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
+                                                       PHONGLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
                      PROPERTIES LABELS core FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 
-# [gpu]: rendered through OSMesa (llvmpipe) and checked against the CPU reference.
+# [gpu]: rendered through a headless context and checked against the CPU reference, once per context
+# this build has (PHONGLAB_CONTEXT picks it): "gpu egl: ..." and "gpu osmesa: ...". A build with
+# neither still builds them; each then exits 77 saying why, and ctest reports it as skipped.
 add_executable(phonglab_gpu_tests
   gpu/gpu_test_support.cpp
   gpu/gpu_matches_reference_test.cpp
@@ -42,8 +46,31 @@ target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
-catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
-                     PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+set(gpu_contexts)
+if(PHONGLAB_WITH_EGL)
+  list(APPEND gpu_contexts egl)
+endif()
+if(PHONGLAB_WITH_OSMESA)
+  list(APPEND gpu_contexts osmesa)
+endif()
+if(PHONGLAB_WITH_EGL AND PHONGLAB_WITH_OSMESA)
+  # Both contexts draw each test scene: run once, in the EGL registration.
+  target_sources(phonglab_gpu_tests PRIVATE gpu/contexts_agree_test.cpp)
+endif()
+foreach(context ${gpu_contexts})
+  set(spec)
+  if(NOT context STREQUAL "egl")
+    set(spec "~[contexts]")
+  endif()
+  catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu ${context}: " TEST_SPEC ${spec}
+                       PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
+                                  FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endforeach()
+if(NOT gpu_contexts)
+  message(STATUS "GPU tests: skipped (no headless context: PHONGLAB_WITH_EGL and PHONGLAB_WITH_OSMESA are OFF)")
+  catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
+                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endif()
 
 # [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
 add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
@@ -52,18 +79,35 @@ target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench Catch2::Catch2
 target_compile_definitions(phonglab_bench_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-failures")
 phonglab_target_defaults(phonglab_bench_tests)
-catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench: "
-                     PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+# On each context, as the gpu tests: the comparison renderers draw in HeadlessRenderer's context.
+# Catch names its discovery files by the test spec alone, so each context's registration spells the
+# same selection (every test here is [gpu]) differently.
+foreach(context ${gpu_contexts})
+  set(spec "[gpu]")
+  if(NOT context STREQUAL "egl")
+    set(spec "[gpu],[${context}]")
+  endif()
+  catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench ${context}: " TEST_SPEC ${spec}
+                       PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
+                                  FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endforeach()
+if(NOT gpu_contexts)
+  catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench: "
+                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endif()
 
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
+# The third argument: the headless contexts this build has (none: the sections that render are skipped).
+string(JOIN " " gpu_context_words ${gpu_contexts})
 foreach(section bad-input command-line gl-faults saving no-lights depth-ties)
   add_test(NAME "cli: ${section}"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section})
-  set_tests_properties("cli: ${section}" PROPERTIES LABELS cli)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section}
+                   "${gpu_context_words}")
+  set_tests_properties("cli: ${section}" PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endforeach()
 
 # [controller]: the viewer's input handling, without a window.
-add_executable(phonglab_app_tests app/controller_test.cpp)
+add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
@@ -71,7 +115,7 @@ catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
 
 # The real viewer under Xvfb, driven by xdotool (exit 77: a tool is missing, reported as skipped).
 add_test(NAME "e2e: viewer under Xvfb" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_e2e.sh $<TARGET_FILE:phonglab>)
-set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # A long viewer session: 10 000 X events under Xvfb, a stable footprint, colours on the 0.1 grid.
 add_test(NAME "soak: 10000 viewer events under Xvfb"

@@ -9,6 +9,7 @@
 #include "bench.h"
 #include "command_line.h"
 #include "commands.h"
+#include "phonglab/headless/headless_renderer.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
@@ -25,16 +26,24 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile)
         ->default_str("the default scene");
 
+    // --context's default (commands.cpp): PHONGLAB_CONTEXT where set, else EGL where built, else OSMesa.
+    const std::optional<phonglab::HeadlessContext> built = phonglab::default_context();
+    const std::string default_context =
+        "PHONGLAB_CONTEXT, else " + (built ? phonglab::context_name(*built) : std::string("none built"));
+
     RenderOptions render;
     std::string size = "800x800";
     CLI::App* render_cli = cli.add_subcommand("render", "render a scene to a PNG file without a window");
     render_cli->add_option("--scene", render.scene_file, "scene file (JSON)")
         ->default_str("the default scene");
     render_cli
-        ->add_option(
-            "--backend", render.backend,
-            "gl (OSMesa), reference (CPU rasterizer), exact (ray-cast analytic surface, object only)")
+        ->add_option("--backend", render.backend,
+                     "gl (GL shaders, headless), reference (CPU rasterizer), exact (ray-cast analytic "
+                     "surface, object only)")
         ->check(CLI::IsMember({"gl", "reference", "exact"}));
+    render_cli->add_option("--context", render.context, "the gl backend's headless context: egl or osmesa")
+        ->check(CLI::IsMember({"egl", "osmesa"}))
+        ->default_str(default_context);
     render_cli->add_option("--size", size, "WxH, each in [1, 16384]");
     render_cli->add_option("-o,--output", render.output, "the PNG to write; alpha is coverage")
         ->default_str(default_output("BACKEND"));
@@ -53,6 +62,9 @@ int main(int argc, char** argv) {
     bench_cli->add_option("--frames", bench.frames, "timed GPU frames per setting")
         ->check(CLI::Range(1, 100000))
         ->default_str("15, 5 with --quick");
+    bench_cli->add_option("--context", bench.context, "the headless context of the GPU frames: egl or osmesa")
+        ->check(CLI::IsMember({"egl", "osmesa"}))
+        ->default_str(default_context);
 
     CompareOptions compare;
     CLI::App* compare_cli =

@@ -33,7 +33,7 @@ void ComparisonRenderer::draw(const Scene& scene, int width, int height) {
     FrameSetup frame = frame_setup(scene, width, height);
     gl::begin_frame(scene, width, height);
     draw_object(scene, frame);
-    overlays_.draw(lines_, scene, frame);
+    overlays_.draw(lines_, scene, frame, width, height);  // plain markers, as every rendered image
     gl::finish();
 }
 

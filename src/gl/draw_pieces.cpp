@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include <glad/gl.h>
@@ -271,19 +272,49 @@ bool Overlays::update(const Scene& scene, const Mesh& mesh, bool mesh_changed) {
     return false;
 }
 
-void Overlays::draw(const LineProgram& lines, const Scene& scene, const FrameSetup& frame) const {
+void Overlays::draw(const LineProgram& lines, const Scene& scene, const FrameSetup& frame, int width,
+                    int height, const MarkerStyle& style) const {
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals) {
         lines.use(view_projection, kNormalLineColour);
         normal_lines_.draw_lines();
     }
     if (scene.overlays.light_markers)
-        for (std::size_t i = 0; i < frame.marker_centres.size(); ++i) {
-            lines.use(view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
-                      frame.marker_colours[i]);
-            marker_.draw_lines();
-        }
+        for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
+            draw_marker(lines, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
+                        frame.marker_colours[i], scene.background, static_cast<int>(i) == style.selected,
+                        style, {width, height});
     glBindVertexArray(0);
+}
+
+// A light marker; for the viewer drawn again shifted by whole pixels (a shift of dx pixels is
+// clip x += dx · 2/width · w): first the outline, without writing depth, then the marker itself,
+// three pixels thick when selected.
+void Overlays::draw_marker(const LineProgram& lines, const glm::dmat4& model_view_projection,
+                           glm::dvec3 colour, glm::dvec3 background, bool selected, const MarkerStyle& style,
+                           glm::ivec2 size) const {
+    auto draw_at = [&](const glm::dmat4& mvp, glm::dvec3 c) {
+        lines.use(mvp, c);
+        marker_.draw_lines();
+    };
+    bool faint = glm::length(colour - background) < 0.25;  // hard to tell from the background
+    if (!style.for_viewer || (!selected && !faint)) return draw_at(model_view_projection, colour);
+    auto shifted = [&](int dx, int dy) {
+        glm::dmat4 shift(1.0);
+        shift[3][0] = 2.0 * dx / size.x;
+        shift[3][1] = 2.0 * dy / size.y;
+        return shift * model_view_projection;
+    };
+    int core = selected ? 1 : 0, rim = core + 1;
+    double luminance = glm::dot(colour, glm::dvec3(0.2126, 0.7152, 0.0722));
+    glm::dvec3 outline(luminance > 0.5 ? 0.0 : 1.0);
+    glDepthMask(GL_FALSE);
+    for (int dy = -rim; dy <= rim; ++dy)
+        for (int dx = -rim; dx <= rim; ++dx) draw_at(shifted(dx, dy), outline);
+    glDepthMask(GL_TRUE);
+    for (int dy = -core; dy <= core; ++dy)
+        for (int dx = -core; dx <= core; ++dx)
+            if (std::abs(dx) + std::abs(dy) <= core) draw_at(shifted(dx, dy), colour);
 }
 
 // ---- the frame ----
@@ -312,7 +343,9 @@ std::size_t cluster_size(const Mesh& mesh) {
     return std::max((mesh.triangle_count() + kClusters - 1) / kClusters, kMinTriangles);
 }
 
-void finish() { glFinish(); }
+void finish() {
+    glFinish();
+}
 
 Image read_pixels(int width, int height) {
     Image image(width, height);

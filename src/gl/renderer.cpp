@@ -34,7 +34,8 @@ struct Renderer::State {
     bool has_mesh = false;
     TessellationResolver resolver;
     ObjectSettings uploaded_object;  // resolved: never "auto"
-    Mesh mesh;                       // kept for rebuilding the normal lines when only their length changes
+    MarkerStyle marker_style;
+    Mesh mesh;  // kept for rebuilding the normal lines when only their length changes
     std::size_t uploads = 0;
     std::size_t sent_indices = 0;  // the object's indices sent in the last frame
 
@@ -82,7 +83,7 @@ void Renderer::draw(const Scene& scene, int width, int height) {
     FrameSetup frame = frame_setup(scene, width, height);
     begin_frame(scene, width, height);
     s.draw_object(scene, frame);
-    s.overlays.draw(s.lines, scene, frame);
+    s.overlays.draw(s.lines, scene, frame, width, height, s.marker_style);
 }
 
 Image Renderer::read_pixels(int width, int height) const {
@@ -95,6 +96,10 @@ void Renderer::finish() const {
 
 int Renderer::drawn_tessellation() const {
     return state_->has_mesh ? state_->uploaded_object.tessellation : 0;
+}
+
+void Renderer::set_marker_style(const MarkerStyle& style) {
+    state_->marker_style = style;
 }
 
 std::size_t Renderer::mesh_uploads() const {

@@ -4,14 +4,21 @@
 # file as it was: out.png is created beforehand with known bytes and must keep them, and no file may
 # appear (no new output, no temporary file); each refusal with -o out.png is also tried with -o
 # new.png, which must not appear.
-# Usage: faults_test.sh PHONGLAB SECTION, SECTION one of bad-input, command-line, gl-faults, saving,
-# no-lights, depth-ties.
+# Usage: faults_test.sh PHONGLAB SECTION [CONTEXTS], SECTION one of bad-input, command-line,
+# gl-faults, saving, no-lights, depth-ties; CONTEXTS the headless contexts the build has ("egl
+# osmesa"; where empty, every section but bad-input and command-line exits 77: skipped, and
+# command-line leaves out the gl backend's render).
 set -uo pipefail
 
 phonglab="$(realpath "$1")"
 # An ASan build reports Mesa's own leaks at exit; the asan preset suppresses them, and so does a run by hand.
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(dirname "$(realpath "$0")")/../sanitizers/lsan-mesa.supp}"
 section="$2"
+contexts=" ${3-egl osmesa} "
+if [ "$contexts" = "  " ] && [ "$section" != bad-input ] && [ "$section" != command-line ]; then
+  echo "skipped: this build has no headless context (PHONGLAB_WITH_EGL and PHONGLAB_WITH_OSMESA are OFF)"
+  exit 77
+fi
 work="$(mktemp -d "${TMPDIR:-/tmp}/phonglab-faults.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -55,7 +62,10 @@ refused() {
   before="$(snapshot)"
   run "$@"
   [ "$status" -eq "$want_status" ] || fail "exit status $status, want $want_status; stderr: $err"
-  [ "$(head -n 1 <<<"$err")" = "$want_line" ] || fail "stderr's first line is '$(head -n 1 <<<"$err")', want '$want_line'"
+  # Mesa's own warnings ("libEGL warning: ...") may come before phonglab's message.
+  local first
+  first="$(grep -v '^libEGL warning: ' <<<"$err" | head -n 1)"
+  [ "$first" = "$want_line" ] || fail "stderr's first line is '$first', want '$want_line'"
   case "$err" in *Sanitizer* | *"runtime error"*) fail "a sanitizer report: $err" ;; esac
   case "$out" in *rendered*) fail "stdout says it rendered: $out" ;; esac
   [ "$(snapshot)" = "$before" ] || fail "files changed: before
@@ -74,6 +84,12 @@ $(snapshot)"
     [ ! -e new.png ] || fail "with -o new.png: new.png appeared"
     [ "$(snapshot)" = "$before" ] || fail "with -o new.png: files changed"
   fi
+}
+
+# egl_says LINE...: each line is one of the last refusal's stderr (which platform failed, and why).
+egl_says() {
+  local line
+  for line in "$@"; do grep -qxF -- "$line" <<<"$err" || fail "stderr lacks the line '$line': $err"; done
 }
 
 # bad_scene NAME JSON "MESSAGE": render refuses the scene file with exit status 2 and the message.
@@ -122,12 +138,12 @@ bad_input() {
   bad_scene "negative attenuation" '{"lights": [{}, {"attenuation": {"linear": -0.5}}]}' \
     'scene.json: /lights/1/attenuation/linear: -0.5 is negative'
   bad_scene "degenerate camera: the eye on the target" '{"camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}}' \
-    'scene.json: /camera: the eye is on the target'
+    'scene.json: /camera/eye: the eye is on the target'
   bad_scene "degenerate camera: up along the view" '{"camera": {"up": [0, 0, -2]}}' \
-    'scene.json: /camera: up is parallel to the view direction'
-  bad_scene "degenerate camera: near 0" '{"camera": {"near": 0}}' 'scene.json: /camera: near must be > 0'
+    'scene.json: /camera/up: up is parallel to the view direction'
+  bad_scene "degenerate camera: near 0" '{"camera": {"near": 0}}' 'scene.json: /camera/near: 0 is not > 0'
   bad_scene "degenerate camera: fovy 180" '{"camera": {"fovy_deg": 180}}' \
-    'scene.json: /camera: fovy_deg must be in (0, 180)'
+    'scene.json: /camera/fovy_deg: 180 is outside (0, 180)'
   bad_scene "9 lights" '{"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}]}' 'scene.json: /lights: 9 lights, at most 8'
   local cap="(the memory cap: the mesh is about 200 MB at 2048)"
   bad_scene "tessellation 0" '{"object": {"tessellation": 0}}' \
@@ -198,6 +214,12 @@ command_line() {
   new_case "misplaced: --scene on compare belongs to four others"
   refused 2 'phonglab compare: --scene is not `compare`'"'"'s; it is the viewer'"'"'s (phonglab --scene), `render`'"'"'s (phonglab render --scene), `bench`'"'"'s (phonglab bench --scene) or `scene`'"'"'s (phonglab scene --scene)' \
     "$phonglab" compare out.png out.png --scene x.json
+  new_case "misplaced: render's --context before render"
+  refused 2 'phonglab: --context before `render` is `render`'"'"'s; put it after `render`' \
+    "$phonglab" --context osmesa render --size 32x32 -o out.png
+  new_case "misplaced: --context on compare belongs to render and bench"
+  refused 2 'phonglab compare: --context is not `compare`'"'"'s; it is `render`'"'"'s (phonglab render --context) or `bench`'"'"'s (phonglab bench --context)' \
+    "$phonglab" compare out.png out.png --context egl
   new_case "misplaced: an option no command has"
   refused 2 'phonglab render: --colour is no option of phonglab'"'"'s (phonglab render --help lists `render`'"'"'s)' \
     "$phonglab" render --colour red -o out.png
@@ -213,11 +235,11 @@ command_line() {
   new_case "--help shows the defaults"
   run "$phonglab" render --help
   [ "$status" -eq 0 ] || fail "render --help: exit status $status"
-  for want in '=gl' '=800x800' '=phonglab-BACKEND.png' '=the default scene' '=0'; do
+  for want in '=gl' '=800x800' '=phonglab-BACKEND.png' '=the default scene' '=0' '=PHONGLAB_CONTEXT, else '; do
     grep -qF -- "$want" <<<"$out" || fail "render --help does not show $want: $out"
   done
   run "$phonglab" bench --help
-  for want in '=bench-results' '=15, 5 with --quick' '=the default scene'; do
+  for want in '=bench-results' '=15, 5 with --quick' '=the default scene' '=PHONGLAB_CONTEXT, else '; do
     grep -qF -- "$want" <<<"$out" || fail "bench --help does not show $want: $out"
   done
   run "$phonglab" --help
@@ -225,7 +247,9 @@ command_line() {
 
   new_case "render without -o: the name carries the backend"
   rm out.png
-  for backend in gl reference exact; do
+  local backends="reference exact"
+  [ "$contexts" = "  " ] || backends="gl $backends"
+  for backend in $backends; do
     run "$phonglab" render --backend "$backend" --size 48x32
     [ "$status" -eq 0 ] || fail "$backend: exit status $status: $err"
     [ -s "phonglab-$backend.png" ] || fail "$backend: no phonglab-$backend.png: $(ls -A)"
@@ -254,17 +278,45 @@ command_line() {
 }
 
 gl_faults() {
-  new_case "no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
-  refused 1 "phonglab render: cannot create an OSMesa OpenGL 3.3 core context (MESA_GL_VERSION_OVERRIDE=3.2 is set; unset it)" \
-    env MESA_GL_VERSION_OVERRIDE=3.2 "$phonglab" render --size 64x64 -o out.png
-  new_case "no context: a driver OSMesa does not have (Mesa would crash)"
-  refused 1 "phonglab render: cannot create an OSMesa context: GALLIUM_DRIVER=bogus: OSMesa renders only with llvmpipe or softpipe; unset it" \
-    env GALLIUM_DRIVER=bogus "$phonglab" render --size 64x64 -o out.png
-  new_case "no context: GLSL 1.30 (Mesa would crash)"
-  refused 1 "phonglab render: cannot create an OSMesa context: MESA_GLSL_VERSION_OVERRIDE=130: phonglab's shaders need GLSL 3.30; unset it" \
-    env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --size 64x64 -o out.png
+  case "$contexts" in *" egl "*)
+    local egl_failed="phonglab render: cannot create an EGL OpenGL 3.3 core context:"
+    new_case "EGL: no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
+    refused 1 "$egl_failed" env MESA_GL_VERSION_OVERRIDE=3.2 "$phonglab" render --context egl --size 64x64 -o out.png
+    egl_says "  EGL surfaceless platform: no OpenGL 3.3 core context (eglCreateContext: EGL_BAD_MATCH)" \
+      "  (MESA_GL_VERSION_OVERRIDE=3.2 is set: unset it)"
+    new_case "EGL: no driver: GALLIUM_DRIVER=bogus"
+    refused 1 "$egl_failed" env GALLIUM_DRIVER=bogus "$phonglab" render --size 64x64 -o out.png
+    egl_says "  EGL surfaceless platform: eglInitialize failed (EGL_NOT_INITIALIZED)" \
+      "  (GALLIUM_DRIVER=bogus is set: unset it)"
+    new_case "EGL: GLSL 1.30"
+    refused 1 "$egl_failed" env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --size 64x64 -o out.png
+    egl_says "  (MESA_GLSL_VERSION_OVERRIDE=130 is set: unset it)"
+    new_case "EGL: an unknown PHONGLAB_EGL_PLATFORM"
+    refused 1 "phonglab render: PHONGLAB_EGL_PLATFORM=x11: expected device or surfaceless (or unset: both)" \
+      env PHONGLAB_EGL_PLATFORM=x11 "$phonglab" render --size 64x64 -o out.png
+    ;;
+  esac
+  case "$contexts" in *" osmesa "*)
+    new_case "OSMesa: no 3.3 core context: MESA_GL_VERSION_OVERRIDE=3.2"
+    refused 1 "phonglab render: cannot create an OSMesa OpenGL 3.3 core context (MESA_GL_VERSION_OVERRIDE=3.2 is set; unset it)" \
+      env MESA_GL_VERSION_OVERRIDE=3.2 "$phonglab" render --context osmesa --size 64x64 -o out.png
+    new_case "OSMesa: a driver OSMesa does not have (Mesa would crash)"
+    refused 1 "phonglab render: cannot create an OSMesa context: GALLIUM_DRIVER=bogus: OSMesa renders only with llvmpipe or softpipe; unset it" \
+      env GALLIUM_DRIVER=bogus "$phonglab" render --context osmesa --size 64x64 -o out.png
+    new_case "OSMesa: GLSL 1.30 (Mesa would crash)"
+    refused 1 "phonglab render: cannot create an OSMesa context: MESA_GLSL_VERSION_OVERRIDE=130: phonglab's shaders need GLSL 3.30; unset it" \
+      env MESA_GLSL_VERSION_OVERRIDE=130 "$phonglab" render --context osmesa --size 64x64 -o out.png
+    ;;
+  *)
+    new_case "a context this build lacks: --context osmesa"
+    refused 1 "phonglab render: this build has no osmesa context (configured with PHONGLAB_WITH_OSMESA=OFF, or its library was not found)" \
+      "$phonglab" render --context osmesa --size 64x64 -o out.png
+    ;;
+  esac
+  new_case "an unknown --context"
+  refused 2 "--context: vulkan not in {egl,osmesa}" "$phonglab" render --context vulkan -o out.png
 
-  # OSMesa's limit (OSMESA_MAX_WIDTH, GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE) is 16384, the
+  # The context's limit (GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE; OSMesa's OSMESA_MAX_WIDTH) is 16384, the
   # same as --size's: 16385 is refused as bad input above, 16384 itself renders.
   new_case "a size at the context's limit renders"
   run "$phonglab" render --size 16384x16 -o out.png

@@ -96,9 +96,14 @@ public:
     // Rebuilds the normal lines of `mesh` where they are shown and the mesh or their length changed
     // since the last update; true when it uploaded.
     bool update(const Scene& scene, const Mesh& mesh, bool mesh_changed);
-    void draw(const LineProgram& lines, const Scene& scene, const FrameSetup& frame) const;
+    // Over a width×height target; `style` the viewer's markers (renderer.h), plain by default.
+    void draw(const LineProgram& lines, const Scene& scene, const FrameSetup& frame, int width, int height,
+              const MarkerStyle& style = {}) const;
 
 private:
+    void draw_marker(const LineProgram& lines, const glm::dmat4& model_view_projection, glm::dvec3 colour,
+                     glm::dvec3 background, bool selected, const MarkerStyle& style, glm::ivec2 size) const;
+
     GpuMesh normal_lines_, marker_;
     double uploaded_normal_length_ = -1.0;  // -1: none uploaded, or stale
 };
