@@ -44,7 +44,6 @@ add_executable(phonglab_gpu_tests
   gpu/auto_tessellation_gpu_test.cpp
   gpu/verification_sweep_gpu_test.cpp
   gpu/regression_scenes_test.cpp
-  gpu/draw_options_test.cpp
   gpu/rasterizer_calibration_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
@@ -77,10 +76,34 @@ if(NOT gpu_contexts)
                        PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 endif()
 
+# [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
+add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
+target_include_directories(phonglab_bench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)
+target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench Catch2::Catch2WithMain)
+target_compile_definitions(phonglab_bench_tests PRIVATE
+  PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-failures")
+phonglab_target_defaults(phonglab_bench_tests)
+# On each context, as the gpu tests: the comparison renderers draw in HeadlessRenderer's context.
+# Catch names its discovery files by the test spec alone, so each context's registration spells the
+# same selection (every test here is [gpu]) differently.
+foreach(context ${gpu_contexts})
+  set(spec "[gpu]")
+  if(NOT context STREQUAL "egl")
+    set(spec "[gpu],[${context}]")
+  endif()
+  catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench ${context}: " TEST_SPEC ${spec}
+                       PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
+                                  FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endforeach()
+if(NOT gpu_contexts)
+  catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench: "
+                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+endif()
+
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
 # The third argument: the headless contexts this build has (none: the sections that render are skipped).
 string(JOIN " " gpu_context_words ${gpu_contexts})
-foreach(section bad-input gl-faults saving no-lights depth-ties)
+foreach(section bad-input command-line gl-faults saving no-lights depth-ties)
   add_test(NAME "cli: ${section}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section}
                    "${gpu_context_words}")

@@ -100,12 +100,16 @@ int HeadlessRenderer::max_size() const {
     return max_size_;
 }
 
-void HeadlessRenderer::draw(const Scene& scene, int width, int height) {
+void HeadlessRenderer::make_current(int width, int height) {
     if (width < 1 || height < 1 || width > max_size_ || height > max_size_)
         throw gl::GlError("cannot render " + std::to_string(width) + "x" + std::to_string(height) +
                           ": each side must be in [1, " + std::to_string(max_size_) + "]");
     make_current();
     context_->bind_target(width, height);
+}
+
+void HeadlessRenderer::draw(const Scene& scene, int width, int height) {
+    make_current(width, height);
     renderer_->draw(scene, width, height);
     renderer_->finish();
 }

@@ -45,6 +45,11 @@ public:
     // Draws without reading back, for timing frames (glFinish included).
     void draw(const Scene& scene, int width, int height);
 
+    // Makes the context current with a width×height target, EGL's pbuffer or OSMesa's buffer (throws
+    // gl::GlError for a size outside [1, max_size()]): for another renderer built on the gl library's pieces
+    // (the bench's comparison renderers), which draws in this context with its loaded GL.
+    void make_current(int width, int height);
+
     int max_size() const;
     gl::Renderer& renderer();
 
