@@ -344,8 +344,9 @@ LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dv
     return {{ax - kHalfPixel, bx - kHalfPixel, bx + kHalfPixel, ax + kHalfPixel}, {ay, by, by, ay}};
 }
 
-void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state,
-                      const FragmentShader& shader) {
+// Calls visit(x, y) for each pixel the segment a–b covers.
+template <class Visit>
+void cover_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state, Visit&& visit) {
     // Into the driver's y-down coordinates, and the corners back: rows are mirrored, columns not.
     glm::dvec2 p1{a.x, state.height - a.y}, p2{b.x, state.height - b.y};
     if (p1 == p2) return;  // a zero-length segment leaves no diamond
@@ -364,9 +365,54 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         std::int64_t area = doubled_area(half);
         if (area == 0) continue;
         if (area < 0) std::swap(half[1], half[2]);
-        scan_ccw_triangle(half, state, [&](int x, int y, const std::array<std::int64_t, 3>&) {
-            shader(line_fragment(a, b, x, y, x_major, state.varying_count));
-        });
+        scan_ccw_triangle(half, state,
+                          [&](int x, int y, const std::array<std::int64_t, 3>&) { visit(x, y); });
+    }
+}
+
+bool x_major(const LineEnd& a, const LineEnd& b) {
+    return std::abs(a.x - b.x) >= std::abs(a.y - b.y);
+}
+
+void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state,
+                      const FragmentShader& shader) {
+    bool major_x = x_major(a, b);
+    auto emit = [&](int x, int y, CoverageTie tie) {
+        Fragment f = line_fragment(a, b, x, y, major_x, state.varying_count);
+        f.coverage_tie = tie;
+        shader(f);
+    };
+    if (!state.line_ties) {
+        cover_window_line(a, b, state, [&](int x, int y) { emit(x, y, CoverageTie::none); });
+        return;
+    }
+    // Each pixel's count of placements that cover it: bit 0 here, bits 1–4 the moved placements.
+    std::vector<std::pair<std::int64_t, unsigned>> covered;
+    auto key = [&](int x, int y) { return static_cast<std::int64_t>(y) * state.width + x; };
+    cover_window_line(a, b, state, [&](int x, int y) { covered.emplace_back(key(x, y), 1u); });
+    constexpr double kMoves[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+    for (int m = 0; m < 4; ++m) {
+        LineEnd moved_a = a, moved_b = b;
+        for (LineEnd* end : {&moved_a, &moved_b}) {
+            end->x += kMoves[m][0] * kLineTieDistance;
+            end->y += kMoves[m][1] * kLineTieDistance;
+        }
+        cover_window_line(moved_a, moved_b, state,
+                          [&](int x, int y) { covered.emplace_back(key(x, y), 2u << m); });
+    }
+    std::sort(covered.begin(), covered.end());
+    for (std::size_t i = 0; i < covered.size();) {
+        unsigned placements = 0;
+        std::size_t j = i;
+        for (; j < covered.size() && covered[j].first == covered[i].first; ++j)
+            placements |= covered[j].second;
+        int x = static_cast<int>(covered[i].first % state.width),
+            y = static_cast<int>(covered[i].first / state.width);
+        if (placements == 0x1f)
+            emit(x, y, CoverageTie::none);
+        else
+            emit(x, y, placements & 1u ? CoverageTie::drawn : CoverageTie::undrawn);
+        i = j;
     }
 }
 

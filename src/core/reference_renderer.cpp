@@ -3,6 +3,7 @@
 #include "phonglab/core/reference_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -43,7 +44,7 @@ public:
 
     struct DepthResult {
         bool passes = false;
-        bool tie = false;  // the GPU may decide the other way
+        bool tie = false;                             // the GPU may decide the other way
         bool drawn() const { return passes || tie; }  // the fragment's colour is needed
     };
 
@@ -56,16 +57,33 @@ public:
         return result;
     }
 
+    // A line's fragment: a coverage tie (rasterizer.h's CoverageTie) has the other outcome, not
+    // drawn or drawn, in the alternative image, where the depth test lets the line be seen.
+    void draw_line(const Fragment& fragment, glm::dvec3 colour) {
+        if (fragment.coverage_tie == CoverageTie::undrawn) {
+            float stored = depth_.at(fragment.x, fragment.y);
+            auto incoming = static_cast<float>(fragment.depth);
+            if (incoming < stored || std::abs(double{incoming} - stored) <= kDepthTie)
+                set_other_outcome(fragment.x, image_.height - 1 - fragment.y, colour);
+            return;
+        }
+        DepthResult result = depth_test(fragment);
+        if (fragment.coverage_tie == CoverageTie::drawn && result.passes) result.tie = true;
+        draw(fragment, colour, result);
+    }
+
     // The colour, alpha 255, where the test passed; at a tie the other outcome goes to the
     // alternative image: the old colour where it passed, the new one where it did not.
     void draw(const Fragment& fragment, glm::dvec3 colour, DepthResult result) {
         int row = image_.height - 1 - fragment.y;
         if (result.tie) {
             if (result.passes) {
-                std::copy_n(image_.pixel(fragment.x, row), 4, alternative_.pixel(fragment.x, row));
+                std::array<std::uint8_t, 4> old;
+                std::copy_n(image_.pixel(fragment.x, row), 4, old.begin());
                 set(image_, fragment.x, row, colour, 255);
+                set_other_outcome(fragment.x, row, old);
             } else {
-                set(alternative_, fragment.x, row, colour, 255);
+                set_other_outcome(fragment.x, row, colour);
             }
         } else if (result.passes) {
             set(image_, fragment.x, row, colour, 255);
@@ -84,6 +102,16 @@ public:
     }
 
 private:
+    // A tie's other outcome, unless it is the image's own pixel: then an earlier tie's other
+    // outcome there stays (the seam's coincident normal lines tie twice at one pixel).
+    void set_other_outcome(int x, int row, const std::array<std::uint8_t, 4>& other) {
+        if (!std::equal(other.begin(), other.end(), image_.pixel(x, row)))
+            std::copy(other.begin(), other.end(), alternative_.pixel(x, row));
+    }
+    void set_other_outcome(int x, int row, glm::dvec3 colour) {
+        set_other_outcome(x, row, {unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255});
+    }
+
     static void set(Image& image, int x, int row, glm::dvec3 colour, std::uint8_t alpha) {
         std::uint8_t* p = image.pixel(x, row);
         p[0] = unorm8(colour.r);
@@ -140,10 +168,8 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
 // GL_LINES, width 1, unlit, depth-tested against what is already drawn.
 void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection,
                 glm::dvec3 colour, Framebuffer& framebuffer, int width, int height) {
-    RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0};
-    auto fragment_shader = [&](const Fragment& f) {
-        framebuffer.draw(f, colour, framebuffer.depth_test(f));
-    };
+    RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true};
+    auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_line(f, colour); };
     for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
         RasterVertex a, b;
         a.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i]), 1.0);
@@ -180,7 +206,8 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
 std::size_t ReferenceRender::depth_ties() const {
     std::size_t ties = 0;
     for (std::size_t i = 0; i < image.rgba.size(); i += 4)
-        if (!std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, alternative.rgba.begin() + i)) ++ties;
+        if (!std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, alternative.rgba.begin() + i))
+            ++ties;
     return ties;
 }
 

@@ -34,11 +34,24 @@ struct RasterVertex {
     Varyings varyings{};                  // interpolated perspective-correctly (GLSL's `smooth`)
 };
 
+// Whether a line covers a pixel for every placement of its ends within kLineTieDistance of where
+// the reference puts them (none), or only for some: drawn here but not by some (drawn), drawn by
+// some but not here (undrawn). Triangles' fragments are always none.
+enum class CoverageTie { none, drawn, undrawn };
+
+// How far (window pixels, each axis) a line's ends may lie from the reference's double-precision
+// ends in the GPU's float pipeline (vertex shader, perspective division, viewport, line setup):
+// 8 float ulps of a window coordinate below 1024 px. Measured on 40 random views at 800x800 with
+// normal lines (tests/gpu/normal_lines_views_test.cpp): 28 match with no line ties, all 40 with any
+// distance from 2^-14 px to 2^-10 px.
+inline constexpr double kLineTieDistance = 1.0 / 2048.0;
+
 struct Fragment {
     int x = 0, y = 0;    // GL window coordinates: centre at (x + ½, y + ½), y up from the bottom row
     double depth = 0.0;  // gl_FragCoord.z: window-space depth, (z_ndc + 1) / 2
     Varyings varyings{};
     bool front_facing = true;  // gl_FrontFacing (lines: always true)
+    CoverageTie coverage_tie = CoverageTie::none;
 };
 
 enum class CullFace { none, back };  // front faces are counter-clockwise in window space (GL_CCW)
@@ -48,6 +61,7 @@ struct RasterState {
     CullFace cull = CullFace::back;
     HorizontalEdgeRule horizontal_edges = kLlvmpipeHorizontalEdgeRule;
     int varying_count = kMaxVaryings;  // only the first varying_count are clipped and interpolated
+    bool line_ties = false;  // lines also report their coverage ties (CoverageTie), undrawn ones too
 };
 
 // Called once per covered pixel centre, in no promised order.
@@ -63,6 +77,9 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
 // pixel per column of an x-major line (per row of a y-major one), a parallelogram one pixel across
 // whose ends a diamond test moves; in general the first endpoint's pixel is drawn, the last one's
 // not. Depth and varyings vary along the major axis only (llvmpipe's wide-line formula).
+// With state.line_ties, the line is also set up with both ends moved by (±kLineTieDistance,
+// ±kLineTieDistance): a pixel that one of these placements decides otherwise is a coverage tie,
+// reported with CoverageTie::drawn or, not drawn here, CoverageTie::undrawn.
 void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state,
                     const FragmentShader& shader);
 
