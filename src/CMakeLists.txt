@@ -17,6 +17,7 @@ add_library(phonglab_core STATIC
   core/atomic_file.cpp
   core/image.cpp
   core/image_compare.cpp
+  core/image_compare_ties.cpp
   core/rasterizer.cpp
   core/reference_renderer.cpp
   core/exact_renderer.cpp

@@ -8,6 +8,7 @@
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/image_compare.h"
+#include "phonglab/core/image_compare_ties.h"
 #include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/headless/headless_renderer.h"
@@ -16,7 +17,9 @@
 namespace phonglab::app {
 namespace {
 
-Scene scene_of(const std::optional<std::string>& file) { return file ? load_scene(*file) : default_scene(); }
+Scene scene_of(const std::optional<std::string>& file) {
+    return file ? load_scene(*file) : default_scene();
+}
 
 constexpr int kWarmupFrames = 3;
 
@@ -36,17 +39,22 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
     const int w = options.width, h = options.height;
     if (options.backend == "reference") {
         ReferenceRender reference;
-        render_and_time(options, [&] { reference = render_reference(scene, w, h); return Image{}; },
-                        [&] { render_reference(scene, w, h); }, frame_ms);
+        render_and_time(
+            options,
+            [&] {
+                reference = render_reference(scene, w, h);
+                return Image{};
+            },
+            [&] { render_reference(scene, w, h); }, frame_ms);
         ties = std::move(reference.alternative);
         return std::move(reference.image);
     }
     if (options.backend == "exact")
-        return render_and_time(options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); },
-                               frame_ms);
+        return render_and_time(
+            options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); }, frame_ms);
     HeadlessRenderer renderer;
-    return render_and_time(options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); },
-                           frame_ms);
+    return render_and_time(
+        options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); }, frame_ms);
 }
 
 // out.png → out.ties.png: where the reference's depth ties, decided the other way, are written.
@@ -64,7 +72,8 @@ std::optional<std::pair<int, int>> parse_size(const std::string& text) {
     const char* end = text.data() + text.size();
     auto [w_end, w_error] = std::from_chars(text.data(), text.data() + x, width);
     auto [h_end, h_error] = std::from_chars(text.data() + x + 1, end, height);
-    if (w_error != std::errc() || h_error != std::errc() || w_end != text.data() + x || h_end != end) return std::nullopt;
+    if (w_error != std::errc() || h_error != std::errc() || w_end != text.data() + x || h_end != end)
+        return std::nullopt;
     if (width < 1 || height < 1 || width > 16384 || height > 16384) return std::nullopt;
     return std::pair{width, height};
 }
@@ -86,24 +95,35 @@ int render_command(const RenderOptions& options) {
         return kExitFailure;
     }
     // An output that cannot be written is bad input (the path is the user's), and the old file is intact.
+    // The ties file beside it belonged to the old image: it goes first, and comes back only with
+    // this image's own ties, bound to it by its fingerprint.
+    const std::string ties_file = ties_path(options.output);
+    const bool has_ties = ties.width > 0 && ties != image;
+    bool removed_stale = false;
     try {
         save_png(options.output, image);
-        if (ties.width > 0 && ties != image) save_png(ties_path(options.output), ties);
+        std::error_code ignored;
+        removed_stale = std::filesystem::remove(ties_file, ignored) && !has_ties;
+        if (has_ties) save_ties_png(ties_file, image, ties);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: not saved: " << error.what() << "\n";
         return kExitBadInput;
     }
-    std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the " << options.backend
-              << " backend at " << options.width << "x" << options.height << " to " << options.output << "\n";
+    std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the "
+              << options.backend << " backend at " << options.width << "x" << options.height << " to "
+              << options.output << "\n";
     if (scene.object.shape == Shape::egg && options.backend != "exact")
-        std::cout << "egg tessellation: N = " << resolved_object(scene, options.width, options.height).tessellation
+        std::cout << "egg tessellation: N = "
+                  << resolved_object(scene, options.width, options.height).tessellation
                   << (scene.object.tessellation == kAutoTessellation ? " (auto)" : "") << "\n";
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))
         std::cout << "the exact image is the object alone: light markers and normal lines are not drawn\n";
-    if (ties.width > 0 && ties != image)
-        std::cout << "depth ties (a line's first fragment on the surface: GL may draw either): their other outcome is in "
-                  << ties_path(options.output) << "; phonglab compare GPU.png " << options.output << " --ties "
-                  << ties_path(options.output) << "\n";
+    if (has_ties)
+        std::cout << "depth ties and line ties (GL may draw either): " << count_ties(image, ties)
+                  << " pixels, their other outcome in " << ties_file << "; phonglab compare GPU.png "
+                  << options.output << " --ties " << ties_file << "\n";
+    else if (removed_stale)
+        std::cout << "no ties: removed " << ties_file << ", the previous image's\n";
     if (options.frames > 0)
         std::cout << "median frame time of " << options.frames << " frames after " << kWarmupFrames
                   << " warm-up: " << frame_ms << " ms\n";
@@ -120,19 +140,29 @@ int compare_command(const CompareOptions& options) {
         return kExitBadInput;
     }
     if (a.width != b.width || a.height != b.height) {
-        std::cerr << "phonglab compare: " << options.a << " is " << a.width << "x" << a.height << " but " << options.b
-                  << " is " << b.width << "x" << b.height << "\n";
+        std::cerr << "phonglab compare: " << options.a << " is " << a.width << "x" << a.height << " but "
+                  << options.b << " is " << b.width << "x" << b.height << "\n";
         return kExitBadInput;
     }
     if (options.ties) {
+        // The ties vouch only for the image they were written with, whichever side it is given on.
         try {
-            Image ties = load_png(*options.ties);
-            if (ties.width != b.width || ties.height != b.height) {
-                std::cerr << "phonglab compare: " << *options.ties << " is " << ties.width << "x" << ties.height
-                          << " but " << options.b << " is " << b.width << "x" << b.height << "\n";
+            TiesFile ties = load_ties_png(*options.ties);
+            std::string why_not_b, why_not_a;
+            bool for_b = ties_belong_to(ties, b, &why_not_b),
+                 for_a = !for_b && ties_belong_to(ties, a, &why_not_a);
+            if (!for_b && !for_a) {
+                std::cerr << "phonglab compare: " << *options.ties << " belongs to neither image: to "
+                          << options.b << ": " << why_not_b << "; to " << options.a << ": " << why_not_a
+                          << "\n";
                 return kExitBadInput;
             }
-            b = resolve_ties(a, b, ties);
+            Image& reference = for_b ? b : a;
+            TieResolution resolved = resolve_ties(for_b ? a : b, reference, ties.other);
+            reference = std::move(resolved.image);
+            std::cout << "ties:       " << resolved.marked << " pixels of " << (for_b ? options.b : options.a)
+                      << " marked in " << *options.ties << ", " << resolved.used
+                      << " decided the other way\n";
         } catch (const std::exception& error) {
             std::cerr << "phonglab compare: " << error.what() << "\n";
             return kExitBadInput;
@@ -149,7 +179,7 @@ int compare_command(const CompareOptions& options) {
         }
         std::cout << "heat map: " << *options.heatmap << "\n";
     }
-    std::cout << (comparison.matches() ? "match" : "differ") << "\n";
+    std::cout << (comparison.matches() ? "match" : comparison.both_empty() ? "empty" : "differ") << "\n";
     return comparison.matches() ? kExitOk : kExitFailure;
 }
 

@@ -1,5 +1,6 @@
-// DESIGN.md's image match: coverage up to the silhouette, a tight interior, an edge band that may
-// shift by one pixel, an identical background; and the heat map that shows where they differ.
+// The image match (docs/image-match.md): something drawn, coverage up to the shorter silhouette, a
+// tight interior, an edge band that may shift by one pixel, an identical background; the reference's
+// ties decided as the GPU decided them; and the heat map that shows where two images differ.
 #include "phonglab/core/image_compare.h"
 
 #include <algorithm>
@@ -87,14 +88,18 @@ void heat_colour(int difference, std::uint8_t* out) {
 
 }  // namespace
 
-Image resolve_ties(const Image& gpu, const Image& reference, const Image& alternative) {
+TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative) {
     require_same_size(gpu, reference, "resolve_ties");
     require_same_size(alternative, reference, "resolve_ties");
-    Image resolved = reference;
-    for (std::size_t i = 0; i < resolved.rgba.size(); i += 4) {
-        const std::uint8_t *g = &gpu.rgba[i], *a = &alternative.rgba[i];
-        if (channel_difference(g, a, 4) < channel_difference(g, &reference.rgba[i], 4))
-            std::copy_n(a, 4, &resolved.rgba[i]);
+    TieResolution resolved{reference};
+    for (std::size_t i = 0; i < reference.rgba.size(); i += 4) {
+        const std::uint8_t *g = &gpu.rgba[i], *a = &alternative.rgba[i], *r = &reference.rgba[i];
+        if (channel_difference(a, r, 4) == 0) continue;  // not a tie: the reference's pixel stands
+        ++resolved.marked;
+        if (channel_difference(g, a, 4) < channel_difference(g, r, 4)) {
+            std::copy_n(a, 4, &resolved.image.rgba[i]);
+            ++resolved.used;
+        }
     }
     return resolved;
 }
@@ -103,11 +108,15 @@ Comparison compare_images(const Image& a, const Image& b, const CompareTolerance
     require_same_size(a, b, "compare_images");
     Comparison c;
     double interior_total = 0.0;
+    std::size_t silhouette_a = 0, silhouette_b = 0;
     for (int y = 0; y < a.height; ++y) {
         for (int x = 0; x < a.width; ++x) {
             bool in_a = covered(a, x, y), in_b = covered(b, x, y);
             const std::uint8_t *pa = a.pixel(x, y), *pb = b.pixel(x, y);
-            if (on_silhouette(b, x, y)) ++c.silhouette_pixels;
+            if (on_silhouette(a, x, y)) ++silhouette_a;
+            if (on_silhouette(b, x, y)) ++silhouette_b;
+            c.covered_a += in_a;
+            c.covered_b += in_b;
             if (in_a != in_b) ++c.coverage_mismatch;
             if (!in_a && !in_b) {
                 if (rgb_difference(pa, pb) != 0) ++c.background_mismatch;
@@ -129,14 +138,21 @@ Comparison compare_images(const Image& a, const Image& b, const CompareTolerance
             }
         }
     }
+    c.silhouette_pixels = std::min(silhouette_a, silhouette_b);
     judge(c, interior_total, tolerances);
     return c;
 }
 
 std::string describe(const Comparison& c, const CompareTolerances& tolerances) {
-    char line[4][256];
+    char drawn[160], line[4][256];
+    if (c.both_empty())
+        std::snprintf(drawn, sizeof drawn,
+                      "drawn:      both images are empty (no covered pixel): nothing to compare: FAIL");
+    else
+        std::snprintf(drawn, sizeof drawn, "drawn:      %zu and %zu pixels covered: PASS", c.covered_a,
+                      c.covered_b);
     std::snprintf(line[0], sizeof line[0],
-                  "coverage:   %zu pixels covered in one image only, allowed %zu (silhouette): %s",
+                  "coverage:   %zu pixels covered in one image only, allowed %zu (the shorter silhouette): %s",
                   c.coverage_mismatch, c.silhouette_pixels, verdict(c.coverage_ok));
     if (c.interior_pixels > 0)
         std::snprintf(line[1], sizeof line[1],
@@ -155,7 +171,7 @@ std::string describe(const Comparison& c, const CompareTolerances& tolerances) {
                   verdict(c.edge_ok));
     std::snprintf(line[3], sizeof line[3], "background: %zu pixels differ, allowed 0: %s",
                   c.background_mismatch, verdict(c.background_ok));
-    return std::string(line[0]) + "\n" + line[1] + "\n" + line[2] + "\n" + line[3] + "\n";
+    return std::string(drawn) + "\n" + line[0] + "\n" + line[1] + "\n" + line[2] + "\n" + line[3] + "\n";
 }
 
 Image difference_heatmap(const Image& a, const Image& b) {

@@ -261,8 +261,9 @@ no_lights() {
   done
 }
 
-# The reference's depth ties through the binary: render --backend reference writes R.ties.png and
-# says so, compare --ties accepts either outcome there, and a wrong ties file is bad input.
+# The reference's ties through the binary: render --backend reference writes R.ties.png and says
+# so, compare --ties accepts either outcome there and says how many it used, and a ties file that is
+# not this image's (a plain image, a stale one, a missing one) is bad input.
 depth_ties() {
   new_case "depth ties: the scene where they decide the match"
   "$phonglab" scene --default | sed -e 's/"tessellation": "auto"/"tessellation": 56/' \
@@ -272,17 +273,36 @@ depth_ties() {
   run "$phonglab" render --scene ties.json --size 301x199 --backend reference -o reference.png
   [ "$status" -eq 0 ] || fail "reference: exit status $status: $err"
   [ -s reference.ties.png ] || fail "no reference.ties.png"
-  grep -q "^depth ties .* reference.ties.png" <<<"$out" || fail "render did not name the ties file: $out"
+  grep -q "^depth ties and line ties .* reference.ties.png" <<<"$out" || fail "render did not name the ties file: $out"
   run "$phonglab" compare gl.png reference.png --ties reference.ties.png
   [ "$status" -eq 0 ] || fail "with the ties the two backends differ: $out"
-  run "$phonglab" render --scene ties.json --size 96x64 --backend reference -o small.png
+  grep -q "^ties: .* marked in reference.ties.png, [0-9]* decided the other way" <<<"$out" ||
+    fail "compare did not say how many ties it used: $out"
+  run "$phonglab" compare reference.png gl.png --ties reference.ties.png
+  [ "$status" -eq 0 ] || fail "the images swapped, the ties are not honoured: $out"
+  cp reference.ties.png stale.ties.png
+  run "$phonglab" render --size 301x199 --backend reference -o reference.png
+  [ ! -e reference.ties.png ] || fail "a render without ties left the previous image's reference.ties.png"
+  grep -q "^no ties: removed reference.ties.png" <<<"$out" || fail "render did not say it removed the ties: $out"
+  run "$phonglab" render --size 301x199 --backend reference -o other.png
+  dir="$case_dir"
+
+  new_case "compare: an image given as its own ties file"
+  cp "$dir/gl.png" "$dir/other.png" .
+  refused 2 "phonglab compare: other.png: not a ties file (no \"phonglab-ties\" record); \`phonglab render --backend reference -o OUT.png\` writes the ties of OUT.png as OUT.ties.png" \
+    "$phonglab" compare other.png gl.png --ties other.png
+  new_case "compare: a stale ties file, from the image rendered before"
+  cp "$dir/gl.png" "$dir/reference.png" "$dir/stale.ties.png" .
+  refused 2 "phonglab compare: stale.ties.png belongs to neither image: to reference.png: it records another image's fingerprint (the image was rendered again, or is another one); to gl.png: it records another image's fingerprint (the image was rendered again, or is another one)" \
+    "$phonglab" compare gl.png reference.png --ties stale.ties.png
   new_case "compare: a ties file of another size"
-  cp ../case-$((cases - 1))/gl.png ../case-$((cases - 1))/reference.png ../case-$((cases - 1))/small.png .
-  refused 2 "phonglab compare: small.png is 96x64 but reference.png is 301x199" \
-    "$phonglab" compare gl.png reference.png --ties small.png
+  cp "$dir/gl.png" "$dir/stale.ties.png" .
+  "$phonglab" render --scene "$dir/ties.json" --size 96x64 -o small.png >/dev/null
+  refused 2 "phonglab compare: stale.ties.png belongs to neither image: to small.png: it records a 301x199 image, this one is 96x64; to small.png: it records a 301x199 image, this one is 96x64" \
+    "$phonglab" compare small.png small.png --ties stale.ties.png
   new_case "compare: a missing ties file"
-  cp ../case-$((cases - 2))/gl.png ../case-$((cases - 2))/reference.png .
-  refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
+  cp "$dir/gl.png" "$dir/reference.png" .
+  refused 2 "phonglab compare: missing.png: cannot open: No such file or directory" \
     "$phonglab" compare gl.png reference.png --ties missing.png
 }
 

@@ -102,11 +102,12 @@ TEST_CASE("a coverage change beyond the silhouette fails the coverage check", "[
     Comparison thin = compare_images(rectangle(10, 30, 10, 31), square());
     CHECK(thin.coverage_mismatch == 20);
     CHECK(thin.coverage_ok);
-    // The allowance is the reference's silhouette: a single covered pixel allows one.
+    // The allowance is the shorter silhouette, whichever side it is on: a single covered pixel allows one.
     Comparison dot = compare_images(rectangle(30, 32, 30, 31), rectangle(30, 31, 30, 31));
     CHECK(dot.silhouette_pixels == 1);
     CHECK(dot.coverage_mismatch == 1);
     CHECK(dot.coverage_ok);
+    CHECK(compare_images(rectangle(30, 31, 30, 31), rectangle(30, 32, 30, 31)).silhouette_pixels == 1);
 }
 
 TEST_CASE("the edge band fails when edge pixels differ beyond a one-pixel shift", "[compare]") {
@@ -129,9 +130,9 @@ TEST_CASE("the edge band fails when edge pixels differ beyond a one-pixel shift"
 }
 
 TEST_CASE("the silhouette includes covered pixels on the image border", "[compare]") {
-    Comparison corner = compare_images(square(), rectangle(0, 10, 0, 10));
+    Comparison corner = compare_images(rectangle(0, 10, 0, 10), rectangle(0, 10, 0, 10));
     CHECK(corner.silhouette_pixels == 36);  // the 10×10 block's rim, two sides of it on the border
-    Comparison full = compare_images(square(), rectangle(0, kSize, 0, kSize));
+    Comparison full = compare_images(rectangle(0, kSize, 0, kSize), rectangle(0, kSize, 0, kSize));
     CHECK(full.silhouette_pixels == 4 * kSize - 4);  // only the border: no pixel inside lacks a neighbour
 }
 
@@ -183,8 +184,8 @@ TEST_CASE("describe prints one line a check with its verdict", "[compare]") {
     add(gpu, 20, 15, 1, 3);
     std::string text = describe(compare_images(gpu, square()));
     INFO(text);
-    CHECK(std::count(text.begin(), text.end(), '\n') == 4);
-    CHECK(text.find("coverage:   0 pixels covered in one image only, allowed 76 (silhouette): PASS") !=
+    CHECK(std::count(text.begin(), text.end(), '\n') == 5);
+    CHECK(text.find("coverage:   0 pixels covered in one image only, allowed 76 (the shorter silhouette): PASS") !=
           std::string::npos);
     CHECK(text.find("interior:   324 pixels, max 3/255 at (20, 15)") != std::string::npos);
     CHECK(text.find("allowed 2/255: FAIL") != std::string::npos);
@@ -216,15 +217,18 @@ TEST_CASE("the heat map: black where equal, red to yellow with the difference, b
 
 TEST_CASE("resolve_ties takes, per tie, the outcome nearer the GPU's pixel", "[compare]") {
     Image reference(2, 1), alternative(2, 1), gpu(2, 1);
-    for (Image* image : {&reference, &alternative, &gpu}) std::fill(image->rgba.begin(), image->rgba.end(), 255);
-    reference.pixel(0, 0)[0] = 10;    // a tie: the GPU drew the alternative (200)
+    for (Image* image : {&reference, &alternative, &gpu})
+        std::fill(image->rgba.begin(), image->rgba.end(), 255);
+    reference.pixel(0, 0)[0] = 10;  // a tie: the GPU drew the alternative (200)
     alternative.pixel(0, 0)[0] = 200;
     gpu.pixel(0, 0)[0] = 199;
-    reference.pixel(1, 0)[1] = 40;    // a tie: the GPU drew the reference's outcome (40)
+    reference.pixel(1, 0)[1] = 40;  // a tie: the GPU drew the reference's outcome (40)
     alternative.pixel(1, 0)[1] = 90;
     gpu.pixel(1, 0)[1] = 41;
-    Image resolved = resolve_ties(gpu, reference, alternative);
-    CHECK(int{resolved.pixel(0, 0)[0]} == 200);
-    CHECK(int{resolved.pixel(1, 0)[1]} == 40);
+    TieResolution resolved = resolve_ties(gpu, reference, alternative);
+    CHECK(int{resolved.image.pixel(0, 0)[0]} == 200);
+    CHECK(int{resolved.image.pixel(1, 0)[1]} == 40);
+    CHECK(resolved.marked == 2);
+    CHECK(resolved.used == 1);
     CHECK_THROWS_AS(resolve_ties(Image(3, 1), reference, alternative), std::invalid_argument);
 }

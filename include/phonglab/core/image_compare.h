@@ -16,7 +16,10 @@ struct CompareTolerances {
 };
 
 struct Comparison {
-    // 1. coverage (alpha > 0): pixels covered in one image only, allowed up to the silhouette length
+    // 0. something drawn: two images with no covered pixel prove nothing, and do not match
+    std::size_t covered_a = 0, covered_b = 0;
+    // 1. coverage (alpha > 0): pixels covered in one image only, allowed up to the shorter of the two
+    //    silhouettes (a with b and b with a agree, and a wrong image cannot widen its own allowance)
     std::size_t coverage_mismatch = 0;
     std::size_t silhouette_pixels = 0;
     // 2. interior: all 8 neighbours covered in both images
@@ -31,14 +34,22 @@ struct Comparison {
     std::size_t background_mismatch = 0;
 
     bool coverage_ok = false, interior_ok = false, edge_ok = false, background_ok = false;
-    bool matches() const { return coverage_ok && interior_ok && edge_ok && background_ok; }
+    bool both_empty() const { return covered_a == 0 && covered_b == 0; }
+    bool matches() const { return !both_empty() && coverage_ok && interior_ok && edge_ok && background_ok; }
 };
 
-// The reference as the GPU decided its depth ties: at each pixel where `alternative` differs from
-// `reference`, whichever of the two is closer to `gpu`. A tie is a depth test between depths closer
-// than float arithmetic can order (a normal line's first fragment on the surface it leaves): GL
-// allows either outcome, so the match accepts either. Throws std::invalid_argument when the sizes differ.
-Image resolve_ties(const Image& gpu, const Image& reference, const Image& alternative);
+// The reference as the GPU decided its ties: at each pixel where `alternative` differs from
+// `reference` (a marked tie), whichever of the two is closer to `gpu`; every other pixel is the
+// reference's. A tie is a depth test between depths closer than float arithmetic can order (a
+// normal line's first fragment on the surface it leaves), or a line pixel that the line's ends,
+// moved by float rounding, would decide otherwise (rasterizer.h's CoverageTie): GL allows either
+// outcome, so the match accepts either. Throws std::invalid_argument when the sizes differ.
+struct TieResolution {
+    Image image;
+    std::size_t marked = 0;  // pixels where the alternative differs from the reference
+    std::size_t used = 0;    // of those, where the alternative was taken
+};
+TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative);
 
 // Throws std::invalid_argument when the sizes differ.
 Comparison compare_images(const Image& a, const Image& b, const CompareTolerances& tolerances = {});
