@@ -2,10 +2,14 @@
 // and one built in code meet the same ones.
 #include "scene_check.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "phonglab/core/camera.h"
@@ -115,6 +119,34 @@ void check_camera(const Pointer& at, const Camera& camera) {
     if (const char* problem = camera_problem(camera)) fail(at, problem);
 }
 
+// Every point of the egg lies within 5.01 of the origin (the largest √(f² + g²) is 5.0094), every
+// point of the sphere within its radius; both, since the viewer may switch shapes.
+double object_bounding_radius(const ObjectSettings& object) {
+    return std::max(5.01, object.radius);
+}
+
+// The depth buffer's precision: window depth is about 1 − near/d at distance d, so where near is a
+// tiny share of the distance to the object, the object's depths crowd against 1 (the cleared
+// depth) and GL's 24-bit buffer, the reference's float one and the exact renderer part ways
+// (measured: near 1e-6 at distance 15 drew 10263, 12048 and 12106 pixels). near ≥ 2^-16 of the
+// object's far side keeps 256 steps of a 24-bit buffer there, and 2.5 between depths 1 % apart.
+void check_near_precision(const Pointer& at, const Scene& scene) {
+    double far_side =
+        std::min(glm::length(scene.camera.eye) + object_bounding_radius(scene.object), scene.camera.far);
+    double lowest = far_side * std::ldexp(1.0, -16);
+    double digit = std::pow(10.0, std::floor(std::log10(lowest)) - 2.0);
+    char rounded[32];  // rounded up to 3 digits, so that the bound shown is the bound checked
+    std::snprintf(rounded, sizeof rounded, "%.2e", std::ceil(lowest / digit) * digit);
+    Range range{std::strtod(rounded, nullptr), scene.camera.far};
+    if (!range.contains(scene.camera.near)) {
+        char distance[32];
+        std::snprintf(distance, sizeof distance, "%.4g", far_side);
+        fail(at, number_text(scene.camera.near) + " is outside " + range.shown() +
+                     " (the depth buffer's precision: at least 2^-16 of the object's far side, " + distance +
+                     " from the eye)");
+    }
+}
+
 // Both shapes' settings are checked whatever the shape: the viewer may switch to the other one.
 void check_object(const Pointer& at, const ObjectSettings& object) {
     check_enum<Shape>(at / "shape", object.shape, kShapeNames);
@@ -186,6 +218,8 @@ void check_overlays(const Pointer& at, const Overlays& overlays) {
 void check_scene(const Scene& scene) {
     Pointer root;
     check_camera(root / "camera", scene.camera);
+    check_range(root / "object" / "radius", scene.object.radius, kSphereRadiusRange);
+    check_near_precision(root / "camera" / "near", scene);
     check_colour(root / "background", scene.background);
     check_object(root / "object", scene.object);
     check_material(root / "material", scene.material, scene.lighting.model.model);

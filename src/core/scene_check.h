@@ -57,8 +57,10 @@ inline constexpr Range kOrbitRadiusRange{0.0, 1e6, true};
 inline constexpr Range kTessellationRange{kMinTessellation, kMaxTessellation, false,
                                           "the memory cap: the mesh is about 200 MB at 2048"};
 inline constexpr Range kSphereRadiusRange{0.0, 1e3, true};
-inline constexpr Range kSlicesRange{3.0, 1024.0};
-inline constexpr Range kStacksRange{2.0, 1024.0};
+// gluSphere clamps slices and stacks to its CACHE_SIZE − 1 = 239 (glu_sphere_tables.h): a larger
+// value would be drawn at 239, so it is refused instead.
+inline constexpr Range kSlicesRange{3.0, 239.0, false, "gluSphere draws at most 239"};
+inline constexpr Range kStacksRange{2.0, 239.0, false, "gluSphere draws at most 239"};
 inline constexpr Range kNormalLengthRange{0.0, 100.0, true};
 
 // A number as a user would write it: "2", "1.5", "1e+300", "nan".

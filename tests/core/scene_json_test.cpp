@@ -46,15 +46,15 @@ public:
         Scene scene;
         do {
             scene.camera = {
-                point(), point(), point(), uniform(1.0, 179.0), uniform(0.01, 1.0), uniform(2.0, 1000.0)};
+                point(), point(), point(), uniform(1.0, 179.0), uniform(0.02, 1.0), uniform(2.0, 1000.0)};
         } while (camera_problem(scene.camera));
         scene.background = colour();
         scene.object = {coin() ? Shape::egg : Shape::sphere,
                         integer(kMinTessellation, kMaxTessellation),
                         coin() ? NormalMode::raw : NormalMode::fixed,
                         uniform(1e-3, 1e3),
-                        integer(3, 1024),
-                        integer(2, 1024)};
+                        integer(3, 239),
+                        integer(2, 239)};
         scene.lighting.model = {coin() ? LightingModel::phong : LightingModel::fixed_function,
                                 coin() ? AttenuationDistance::light : AttenuationDistance::viewer, colour()};
         scene.lighting.shading = coin() ? ShadingRate::fragment : ShadingRate::vertex;
@@ -126,7 +126,8 @@ TEST_CASE("light_position is the light's orbit around the origin, in world space
 
 // ---- Round trips ----
 
-TEST_CASE("the default scene round-trips: to JSON, parse, equal, and to JSON again the same text", "[scene]") {
+TEST_CASE("the default scene round-trips: to JSON, parse, equal, and to JSON again the same text",
+          "[scene]") {
     const std::string text = scene_to_json(default_scene());
     const Scene parsed = parse_scene(text, "default");
     CHECK(parsed == default_scene());
@@ -217,7 +218,8 @@ TEST_CASE("values at the ends of their ranges are accepted", "[scene]") {
              R"({"background": [0, 1, -0.0]})",
              R"({"object": {"tessellation": 2}})",
              R"({"object": {"tessellation": 2048}})",
-             R"({"object": {"radius": 1000, "slices": 1024, "stacks": 1024}})",
+             R"({"object": {"radius": 1000, "slices": 239, "stacks": 239}})",
+             R"({"camera": {"near": 0.000382}})",
              R"({"lights": [{"orbit": {"radius": 1e6}}, {"attenuation": {"constant": 0, "linear": 0}}]})",
              R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}]})",
              R"({"overlays": {"normal_length": 100}})",
@@ -370,8 +372,22 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
         {R"({"object": {"tessellation": 18446744073709551615}})",
          "scene.json: /object/tessellation: 18446744073709551615 is outside [2, 2048] (the memory cap: the "
          "mesh is about 200 MB at 2048)"},
-        {R"({"object": {"slices": 2}})", "scene.json: /object/slices: 2 is outside [3, 1024]"},
-        {R"({"object": {"stacks": 1}})", "scene.json: /object/stacks: 1 is outside [2, 1024]"},
+        {R"({"object": {"slices": 2}})",
+         "scene.json: /object/slices: 2 is outside [3, 239] (gluSphere draws at most 239)"},
+        {R"({"object": {"stacks": 1}})",
+         "scene.json: /object/stacks: 1 is outside [2, 239] (gluSphere draws at most 239)"},
+        {R"({"camera": {"near": 1e-6}})",
+         "scene.json: /camera/near: 1e-06 is outside [0.000382, 300] (the depth buffer's precision: at least "
+         "2^-16 "
+         "of the object's far side, 25.01 from the eye)"},
+        {R"({"camera": {"near": 1e-3, "far": 1e6, "eye": [0, 0, 2e5]}})",
+         "scene.json: /camera/near: 0.001 is outside [3.06, 1000000] (the depth buffer's precision: at least "
+         "2^-16 "
+         "of the object's far side, 2e+05 from the eye)"},
+        {R"({"object": {"slices": 240}})",
+         "scene.json: /object/slices: 240 is outside [3, 239] (gluSphere draws at most 239)"},
+        {R"({"object": {"stacks": 1024}})",
+         "scene.json: /object/stacks: 1024 is outside [2, 239] (gluSphere draws at most 239)"},
         {R"({"object": {"radius": 0}})", "scene.json: /object/radius: 0 is outside (0, 1000]"},
         {R"({"object": {"shape": "egg", "radius": 1001}})",
          "scene.json: /object/radius: 1001 is outside (0, 1000]"},
@@ -486,7 +502,8 @@ TEST_CASE("load_scene's messages name the file as their source", "[scene]") {
         Catch::StartsWith((dir / "syntax.json").string() + ": syntax error at line 3, column 3: "));
 }
 
-TEST_CASE("save_scene then load_scene gives the scene back, and the file is scene_to_json's text", "[scene]") {
+TEST_CASE("save_scene then load_scene gives the scene back, and the file is scene_to_json's text",
+          "[scene]") {
     TempDir dir;
     Scene scene = RandomScene(5).next();
     save_scene(dir / "saved.json", scene);
