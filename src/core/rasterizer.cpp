@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <utility>
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
 namespace phonglab {
@@ -163,8 +164,15 @@ void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& 
     }
 }
 
-// Screen-space barycentrics from the unsnapped vertices. A sliver whose unsnapped area has
-// vanished (or flipped) falls back on the snapped edge functions.
+// Screen-space barycentrics from the unsnapped vertices, as llvmpipe's attribute planes are; for a
+// sliver, from the snapped edge functions. The criterion: a covered pixel centre lies inside the
+// snapped triangle, and snapping moves each vertex by at most √2/512 px, so vertex i's unsnapped
+// barycentric there is at least −(√2/512)/hᵢ, hᵢ the unsnapped height over the edge opposite it.
+// With every height ≥ kSliverHeight that keeps them all within [−1/90, 1 + 1/45]; a lower
+// triangle (a sliver: edge-on at a silhouette, or nearly collinear) would extrapolate without
+// bound, so it takes the snapped barycentrics, which a covered centre keeps within [0, 1].
+constexpr double kSliverHeight = 0.25;  // pixels
+
 class BarycentricPlane {
 public:
     BarycentricPlane(const std::array<WindowVertex, 3>& v, std::int64_t snapped_area)
@@ -172,10 +180,13 @@ public:
           a_(v[1].position - v[0].position),
           b_(v[2].position - v[0].position),
           area_(a_.x * b_.y - b_.x * a_.y),
-          inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {}
+          inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {
+        double longest = std::max({glm::length(a_), glm::length(b_), glm::length(b_ - a_)});
+        unsnapped_ = area_ > 0.0 && area_ >= kSliverHeight * longest;  // the lowest height is area / longest
+    }
 
     std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
-        if (!(area_ > 0.0))
+        if (!unsnapped_)
             return {static_cast<double>(edges[0]) * inv_snapped_area_,
                     static_cast<double>(edges[1]) * inv_snapped_area_,
                     static_cast<double>(edges[2]) * inv_snapped_area_};
@@ -187,6 +198,7 @@ public:
 private:
     glm::dvec2 origin_, a_, b_;
     double area_, inv_snapped_area_;
+    bool unsnapped_ = false;
 };
 
 void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
 #include "phonglab/core/rasterizer.h"
@@ -469,4 +470,38 @@ TEST_CASE("1x1 and 4096x64 targets", "[raster]") {
         REQUIRE(line.size() == static_cast<std::size_t>(kWidth));
         CHECK(std::all_of(line.begin(), line.end(), [](const Pixel& p) { return p.second == 31; }));
     }
+}
+
+// Slivers: nearly collinear triangles, whose unsnapped area is tiny (or flipped) while the snapped
+// one covers pixels. Vertex i carries varying i = 1 (w = 1: the varyings are the screen-space
+// barycentrics), which must stay within the bound rasterizer.cpp states for its fallback criterion.
+TEST_CASE("a sliver's barycentrics stay within its triangle", "[raster]") {
+    constexpr int kW = 64, kH = 64;
+    std::mt19937 random(20261216);
+    std::uniform_real_distribution<double> coordinate(-8.0, kW + 8.0), offset(-0.05, 0.05), along(0.0, 1.0);
+    int slivers_drawn = 0, fragments = 0;
+    double lowest = 1.0, highest = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+        glm::dvec2 a{coordinate(random), coordinate(random)}, b{coordinate(random), coordinate(random)};
+        glm::dvec2 normal = glm::dvec2(-(b - a).y, (b - a).x) / std::max(1e-9, glm::length(b - a));
+        glm::dvec2 c = a + along(random) * (b - a) + offset(random) * normal;  // within 0.05 px of a–b
+        if (k % 3 == 0) c = a + along(random) * (b - a);                       // collinear before snapping
+        std::array<RasterVertex, 3> triangle = {at_window(a.x, a.y, kW, kH), at_window(b.x, b.y, kW, kH),
+                                                at_window(c.x, c.y, kW, kH)};
+        for (int i = 0; i < 3; ++i) triangle[i].varyings[i] = 1.0;
+        bool drew = false;
+        rasterize_triangle(triangle, state_of(kW, kH, CullFace::none), [&](const Fragment& f) {
+            drew = true;
+            ++fragments;
+            for (int i = 0; i < 3; ++i) {
+                lowest = std::min(lowest, f.varyings[i]);
+                highest = std::max(highest, f.varyings[i]);
+            }
+        });
+        slivers_drawn += drew;
+    }
+    CAPTURE(slivers_drawn, fragments, lowest, highest);
+    CHECK(slivers_drawn > 1000);  // snapping left many of them covering pixels
+    CHECK(lowest >= -1.0 / 90.0);
+    CHECK(highest <= 1.0 + 1.0 / 45.0);
 }
