@@ -40,7 +40,8 @@ add_executable(phonglab_gpu_tests
   gpu/auto_tessellation_gpu_test.cpp
   gpu/draw_options_test.cpp
   gpu/rasterizer_calibration_test.cpp
-  gpu/normal_lines_views_test.cpp)
+  gpu/normal_lines_views_test.cpp
+  gpu/scene_space_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
