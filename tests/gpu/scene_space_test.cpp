@@ -123,13 +123,13 @@ TEST_CASE("scene space: the checks refuse a wrong image", "[gpu][scene-space]") 
         own.other = reference.alternative;
         CHECK(ties_belong_to(own, reference.image));
     }
-    SECTION("a foreign ties file: the GPU image given as the reference's ties") {
-        // Taken as ties, it would excuse every pixel; as a file it has no record, and a record made
-        // for it names the GPU image, not the reference.
-        CHECK(compare_images(gpu, resolve_ties(gpu, reference.image, gpu).image).matches());
-        CHECK_THROWS_AS(decode_ties_png(encode_png(gpu), "gpu.png"), TiesError);
-        TiesFile foreign = decode_ties_png(encode_ties_png(gpu, gpu), "gpu.ties.png");
-        foreign.other = gpu;
+    SECTION("a foreign ties file: one written for another image, or an image that is no ties file") {
+        CHECK_THROWS_AS(decode_ties_png(encode_png(gpu), "gpu.png"), TiesError);  // no record
+        Image another = reference.image;
+        another.pixel(kSize / 2, kSize / 2)[0] ^= 1;  // one bit of one pixel: another image
+        TiesFile foreign =
+            decode_ties_png(encode_ties_png(another, reference.alternative), "another.ties.png");
+        foreign.other = reference.alternative;
         CHECK_FALSE(ties_belong_to(foreign, reference.image));
     }
     SECTION("one normal line moved a pixel") {
