@@ -12,12 +12,15 @@
 #include <glad/gl.h>
 
 #include "gpu_test_support.h"
+#include "phonglab/core/frame.h"
+#include "phonglab/core/lines.h"
 #include "phonglab/core/rasterizer.h"
 
 namespace phonglab {
 namespace {
 
-constexpr int kWidth = 64, kHeight = 32;  // powers of two: lattice points are exact in NDC, in float and double alike
+constexpr int kWidth = 64,
+              kHeight = 32;  // powers of two: lattice points are exact in NDC, in float and double alike
 
 GLuint compile(GLenum stage, const char* source) {
     GLuint shader = glCreateShader(stage);
@@ -33,8 +36,9 @@ GLuint compile(GLenum stage, const char* source) {
 struct ClipSpaceProgram {
     GLuint program = 0, vao = 0, vbo = 0;
     ClipSpaceProgram() {
-        GLuint vs = compile(GL_VERTEX_SHADER,
-                            "#version 330 core\nlayout(location = 0) in vec4 clip;\nvoid main() { gl_Position = clip; }\n");
+        GLuint vs = compile(
+            GL_VERTEX_SHADER,
+            "#version 330 core\nlayout(location = 0) in vec4 clip;\nvoid main() { gl_Position = clip; }\n");
         GLuint fs = compile(GL_FRAGMENT_SHADER,
                             "#version 330 core\nout vec4 colour;\nvoid main() { colour = vec4(1.0); }\n");
         program = glCreateProgram();
@@ -55,8 +59,9 @@ struct ClipSpaceProgram {
     }
 
     // The covered pixels, GL window coordinates (bottom row first), one byte each.
-    std::vector<std::uint8_t> draw(GLenum mode, const std::vector<glm::vec4>& clip, bool cull) {
-        glViewport(0, 0, kWidth, kHeight);
+    std::vector<std::uint8_t> draw(GLenum mode, const std::vector<glm::vec4>& clip, bool cull,
+                                   int width = kWidth, int height = kHeight) {
+        glViewport(0, 0, width, height);
         glDisable(GL_DEPTH_TEST);
         if (cull) glEnable(GL_CULL_FACE);
         glClearColor(0, 0, 0, 0);
@@ -64,15 +69,17 @@ struct ClipSpaceProgram {
         glUseProgram(program);
         glBindVertexArray(vao);
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(clip.size() * sizeof(glm::vec4)), clip.data(), GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(clip.size() * sizeof(glm::vec4)), clip.data(),
+                     GL_STREAM_DRAW);
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
         glDrawArrays(mode, 0, static_cast<GLsizei>(clip.size()));
         glDisable(GL_CULL_FACE);
-        std::vector<std::uint8_t> rgba(kWidth * kHeight * 4), covered(kWidth * kHeight);
+        std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4),
+            covered(static_cast<std::size_t>(width) * height);
         glFinish();
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
         for (std::size_t i = 0; i < covered.size(); ++i) covered[i] = rgba[4 * i] > 127;
         return covered;
     }
@@ -80,7 +87,8 @@ struct ClipSpaceProgram {
 
 std::vector<std::uint8_t> reference_coverage(GLenum mode, const std::vector<glm::vec4>& clip, bool cull) {
     std::vector<std::uint8_t> covered(kWidth * kHeight);
-    RasterState state{kWidth, kHeight, cull ? CullFace::back : CullFace::none, kLlvmpipeHorizontalEdgeRule, 0};
+    RasterState state{kWidth, kHeight, cull ? CullFace::back : CullFace::none, kLlvmpipeHorizontalEdgeRule,
+                      0};
     auto mark = [&](const Fragment& f) { covered[static_cast<std::size_t>(f.y) * kWidth + f.x] = 1; };
     auto vertex = [&](std::size_t i) {
         RasterVertex v;
@@ -96,8 +104,9 @@ std::vector<std::uint8_t> reference_coverage(GLenum mode, const std::vector<glm:
 
 // A window-space point turned into clip space with a random w: perspective division gives it back.
 glm::vec4 clip_of(double x, double y, double z_ndc, double w) {
-    return glm::vec4(static_cast<float>((2.0 * x / kWidth - 1.0) * w), static_cast<float>((2.0 * y / kHeight - 1.0) * w),
-                     static_cast<float>(z_ndc * w), static_cast<float>(w));
+    return glm::vec4(static_cast<float>((2.0 * x / kWidth - 1.0) * w),
+                     static_cast<float>((2.0 * y / kHeight - 1.0) * w), static_cast<float>(z_ndc * w),
+                     static_cast<float>(w));
 }
 
 // count primitives of `corners` vertices: a third of them on the half-pixel lattice, w = 1 (where the
@@ -115,8 +124,8 @@ std::vector<std::vector<glm::vec4>> random_primitives(int count, int corners, st
             if (p % 3 == 0)
                 clip.push_back(clip_of(half_x(random) * 0.5, half_y(random) * 0.5, 0.0, 1.0));
             else
-                clip.push_back(clip_of(cx + s * (x(random) / kWidth - 0.5), cy + s * (y(random) / kHeight - 0.5), z(random),
-                                       w(random)));
+                clip.push_back(clip_of(cx + s * (x(random) / kWidth - 0.5),
+                                       cy + s * (y(random) / kHeight - 0.5), z(random), w(random)));
         }
         primitives.push_back(clip);
     }
@@ -130,7 +139,8 @@ void check_against_llvmpipe(GLenum mode, int corners, std::uint32_t seed) {
     for (const std::vector<glm::vec4>& clip : random_primitives(600, corners, seed)) {
         for (bool cull : {false, true}) {
             if (cull && mode != GL_TRIANGLES) continue;
-            std::vector<std::uint8_t> expected = reference_coverage(mode, clip, cull), got = gpu.draw(mode, clip, cull);
+            std::vector<std::uint8_t> expected = reference_coverage(mode, clip, cull),
+                                      got = gpu.draw(mode, clip, cull);
             ++compared;
             if (std::find(got.begin(), got.end(), 1) != got.end()) ++covering;
             if (got == expected) continue;
@@ -141,8 +151,8 @@ void check_against_llvmpipe(GLenum mode, int corners, std::uint32_t seed) {
                              (got[i] ? " llvmpipe" : " reference");
             std::string corners_text;
             for (const glm::vec4& c : clip)
-                corners_text += " [" + std::to_string(c.x) + " " + std::to_string(c.y) + " " + std::to_string(c.z) + " " +
-                                std::to_string(c.w) + "]";
+                corners_text += " [" + std::to_string(c.x) + " " + std::to_string(c.y) + " " +
+                                std::to_string(c.z) + " " + std::to_string(c.w) + "]";
             FAIL_CHECK("primitive" << corners_text << (cull ? " culled" : "") << " differs at" << where);
         }
     }
@@ -158,6 +168,60 @@ TEST_CASE("calibration: random triangles cover the pixels llvmpipe covers", "[gp
 
 TEST_CASE("calibration: random lines cover the pixels llvmpipe covers", "[gpu][calibration]") {
     check_against_llvmpipe(GL_LINES, 2, 1212);
+}
+
+// The normal lines of the default scene from the views where whole renders once differed from the
+// reference by a line pixel a row off (eyes from normal_lines_views_test.cpp's seeded views), at
+// 800x800, given to both rasterizers as the same float clip coordinates: all of them together must
+// cover the same pixels except at line ties (rasterizer.h's CoverageTie), which are under 1 % of them:
+// llvmpipe sets lines up in float (the diamond test, the end offsets, the slope), the reference in
+// double, and a pixel centre within a float rounding of a line's edge goes either way.
+TEST_CASE("calibration: the normal lines of the views that once differed cover the pixels llvmpipe covers",
+          "[gpu][calibration]") {
+    constexpr int kSize = 800;
+    const glm::dvec3 eyes[] = {{-12.2205, -6.05707, 0.439888},
+                               {3.18074, -17.7161, 0.579077},
+                               {2.62452, -25.2769, 8.12598},
+                               {3.98617, -5.07383, 2.78095},
+                               {19.0589, -18.8954, 5.58679}};
+    test::headless().render(default_scene(), kSize, kSize);  // the context current at this size
+    ClipSpaceProgram gpu;
+    for (const glm::dvec3& eye : eyes) {
+        Scene scene = default_scene();
+        scene.object.tessellation = 64;
+        scene.camera.eye = eye;
+        FrameSetup frame = frame_setup(scene, kSize, kSize);
+        glm::mat4 mvp(frame.projection * frame.view);
+        std::vector<glm::vec4> clip;
+        for (const glm::vec3& p : normal_lines(build_object_mesh(scene.object), 1.0f))
+            clip.push_back(mvp * glm::vec4(p, 1.0f));
+        std::vector<std::uint8_t> expected(kSize * kSize), tie(kSize * kSize);
+        RasterState state{kSize, kSize, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true};
+        for (std::size_t i = 0; i + 1 < clip.size(); i += 2) {
+            RasterVertex a, b;
+            a.clip = glm::dvec4(clip[i]);
+            b.clip = glm::dvec4(clip[i + 1]);
+            rasterize_line({a, b}, state, [&](const Fragment& f) {
+                std::size_t at = static_cast<std::size_t>(f.y) * kSize + f.x;
+                (f.coverage_tie == CoverageTie::none ? expected : tie)[at] = 1;
+            });
+        }
+        std::vector<std::uint8_t> got = gpu.draw(GL_LINES, clip, false, kSize, kSize);
+        std::size_t covered = 0, ties = 0, drawn_at_ties = 0, differing = 0;
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            covered += got[i];
+            if (tie[i] && !expected[i]) {  // a tie of this line, and no other line draws the pixel for sure
+                ++ties;
+                drawn_at_ties += got[i];
+            } else {
+                differing += got[i] != expected[i];
+            }
+        }
+        CAPTURE(eye.x, eye.y, eye.z, clip.size() / 2, covered, ties, drawn_at_ties, differing);
+        CHECK(covered > 10000);
+        CHECK(differing == 0);
+        CHECK(ties * 100 < covered);  // ties are rare: under 1 % of the pixels
+    }
 }
 
 }  // namespace phonglab
