@@ -126,8 +126,7 @@ TEST_CASE("light_position is the light's orbit around the origin, in world space
 
 // ---- Round trips ----
 
-TEST_CASE("the default scene round-trips: to JSON, parse, equal, and to JSON again the same text",
-          "[scene]") {
+TEST_CASE("the default scene round-trips: to JSON, parse, equal, and to JSON again the same text", "[scene]") {
     const std::string text = scene_to_json(default_scene());
     const Scene parsed = parse_scene(text, "default");
     CHECK(parsed == default_scene());
