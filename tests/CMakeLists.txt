@@ -15,6 +15,7 @@ add_executable(phonglab_core_tests
   core/image_test.cpp
   core/rasterizer_test.cpp
   core/image_compare_test.cpp
+  core/image_compare_ties_test.cpp
   core/reference_renderer_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp
@@ -44,7 +45,9 @@ add_executable(phonglab_gpu_tests
   gpu/auto_tessellation_gpu_test.cpp
   gpu/verification_sweep_gpu_test.cpp
   gpu/regression_scenes_test.cpp
-  gpu/rasterizer_calibration_test.cpp)
+  gpu/rasterizer_calibration_test.cpp
+  gpu/normal_lines_views_test.cpp
+  gpu/scene_space_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"

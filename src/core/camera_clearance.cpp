@@ -77,4 +77,16 @@ double closest_camera_distance(const Scene& scene, glm::dvec3 target, glm::dvec3
     return free;
 }
 
+// Every point of the egg lies within kEggFarthestPoint of the origin, every point of the sphere
+// within its radius; both, since the viewer may switch shapes. Window depth is about 1 − near/d at
+// distance d, so where near is a tiny share of the distance to the object its depths crowd against
+// 1 (the cleared depth), and GL's 24-bit buffer, the reference's float one and the exact renderer
+// part ways (measured: near 1e-6 at distance 15 drew 10263, 12048 and 12106 pixels). 2^-16 of the
+// far side keeps 256 steps of a 24-bit buffer there, and 2.5 between depths 1 % apart.
+double lowest_near_plane(const Scene& scene) {
+    double bound = std::max(kEggFarthestPoint, scene.object.radius);
+    double far_side = std::min(glm::length(scene.camera.eye) + bound, scene.camera.far);
+    return std::ldexp(far_side, -16);
+}
+
 }  // namespace phonglab

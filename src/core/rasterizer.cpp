@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <utility>
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
 namespace phonglab {
@@ -163,8 +164,15 @@ void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& 
     }
 }
 
-// Screen-space barycentrics from the unsnapped vertices. A sliver whose unsnapped area has
-// vanished (or flipped) falls back on the snapped edge functions.
+// Screen-space barycentrics from the unsnapped vertices, as llvmpipe's attribute planes are; for a
+// sliver, from the snapped edge functions. The criterion: a covered pixel centre lies inside the
+// snapped triangle, and snapping moves each vertex by at most √2/512 px, so vertex i's unsnapped
+// barycentric there is at least −(√2/512)/hᵢ, hᵢ the unsnapped height over the edge opposite it.
+// With every height ≥ kSliverHeight that keeps them all within [−1/90, 1 + 1/45]; a lower
+// triangle (a sliver: edge-on at a silhouette, or nearly collinear) would extrapolate without
+// bound, so it takes the snapped barycentrics, which a covered centre keeps within [0, 1].
+constexpr double kSliverHeight = 0.25;  // pixels
+
 class BarycentricPlane {
 public:
     BarycentricPlane(const std::array<WindowVertex, 3>& v, std::int64_t snapped_area)
@@ -172,10 +180,13 @@ public:
           a_(v[1].position - v[0].position),
           b_(v[2].position - v[0].position),
           area_(a_.x * b_.y - b_.x * a_.y),
-          inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {}
+          inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {
+        double longest = std::max({glm::length(a_), glm::length(b_), glm::length(b_ - a_)});
+        unsnapped_ = area_ > 0.0 && area_ >= kSliverHeight * longest;  // the lowest height is area / longest
+    }
 
     std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
-        if (!(area_ > 0.0))
+        if (!unsnapped_)
             return {static_cast<double>(edges[0]) * inv_snapped_area_,
                     static_cast<double>(edges[1]) * inv_snapped_area_,
                     static_cast<double>(edges[2]) * inv_snapped_area_};
@@ -187,6 +198,7 @@ public:
 private:
     glm::dvec2 origin_, a_, b_;
     double area_, inv_snapped_area_;
+    bool unsnapped_ = false;
 };
 
 void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state,
@@ -344,8 +356,9 @@ LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dv
     return {{ax - kHalfPixel, bx - kHalfPixel, bx + kHalfPixel, ax + kHalfPixel}, {ay, by, by, ay}};
 }
 
-void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state,
-                      const FragmentShader& shader) {
+// Calls visit(x, y) for each pixel the segment a–b covers.
+template <class Visit>
+void cover_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state, Visit&& visit) {
     // Into the driver's y-down coordinates, and the corners back: rows are mirrored, columns not.
     glm::dvec2 p1{a.x, state.height - a.y}, p2{b.x, state.height - b.y};
     if (p1 == p2) return;  // a zero-length segment leaves no diamond
@@ -364,9 +377,54 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         std::int64_t area = doubled_area(half);
         if (area == 0) continue;
         if (area < 0) std::swap(half[1], half[2]);
-        scan_ccw_triangle(half, state, [&](int x, int y, const std::array<std::int64_t, 3>&) {
-            shader(line_fragment(a, b, x, y, x_major, state.varying_count));
-        });
+        scan_ccw_triangle(half, state,
+                          [&](int x, int y, const std::array<std::int64_t, 3>&) { visit(x, y); });
+    }
+}
+
+bool x_major(const LineEnd& a, const LineEnd& b) {
+    return std::abs(a.x - b.x) >= std::abs(a.y - b.y);
+}
+
+void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state,
+                      const FragmentShader& shader) {
+    bool major_x = x_major(a, b);
+    auto emit = [&](int x, int y, CoverageTie tie) {
+        Fragment f = line_fragment(a, b, x, y, major_x, state.varying_count);
+        f.coverage_tie = tie;
+        shader(f);
+    };
+    if (!state.line_ties) {
+        cover_window_line(a, b, state, [&](int x, int y) { emit(x, y, CoverageTie::none); });
+        return;
+    }
+    // Each pixel's count of placements that cover it: bit 0 here, bits 1–4 the moved placements.
+    std::vector<std::pair<std::int64_t, unsigned>> covered;
+    auto key = [&](int x, int y) { return static_cast<std::int64_t>(y) * state.width + x; };
+    cover_window_line(a, b, state, [&](int x, int y) { covered.emplace_back(key(x, y), 1u); });
+    constexpr double kMoves[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+    for (int m = 0; m < 4; ++m) {
+        LineEnd moved_a = a, moved_b = b;
+        for (LineEnd* end : {&moved_a, &moved_b}) {
+            end->x += kMoves[m][0] * kLineTieDistance;
+            end->y += kMoves[m][1] * kLineTieDistance;
+        }
+        cover_window_line(moved_a, moved_b, state,
+                          [&](int x, int y) { covered.emplace_back(key(x, y), 2u << m); });
+    }
+    std::sort(covered.begin(), covered.end());
+    for (std::size_t i = 0; i < covered.size();) {
+        unsigned placements = 0;
+        std::size_t j = i;
+        for (; j < covered.size() && covered[j].first == covered[i].first; ++j)
+            placements |= covered[j].second;
+        int x = static_cast<int>(covered[i].first % state.width),
+            y = static_cast<int>(covered[i].first / state.width);
+        if (placements == 0x1f)
+            emit(x, y, CoverageTie::none);
+        else
+            emit(x, y, placements & 1u ? CoverageTie::drawn : CoverageTie::undrawn);
+        i = j;
     }
 }
 

@@ -2,13 +2,18 @@
 // and one built in code meet the same ones.
 #include "scene_check.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "phonglab/core/camera.h"
+#include "phonglab/core/camera_clearance.h"
 
 namespace phonglab::scene_check {
 
@@ -87,7 +92,8 @@ void check_range(const Pointer& at, double value, const Range& range, std::optio
 
 void check_zero_or_range(const Pointer& at, double value, const Range& range) {
     if (!std::isfinite(value)) fail(at, number_text(value) + " is not a finite number");
-    if (value != 0.0 && !range.contains(value)) fail(at, number_text(value) + " is outside 0 or " + range.shown());
+    if (value != 0.0 && !range.contains(value))
+        fail(at, number_text(value) + " is outside 0 or " + range.shown());
 }
 
 namespace {
@@ -126,6 +132,23 @@ void check_camera(const Pointer& at, const Camera& camera) {
     if (!std::isfinite(glm::length(camera.target - camera.eye)))
         fail(at / "eye", "the eye's distance to the target is not a finite number");
     if (const char* problem = camera_problem(camera)) fail(at / "up", problem);
+}
+
+// lowest_near_plane() says why: the depth buffer's precision.
+void check_near_precision(const Pointer& at, const Scene& scene) {
+    double lowest = lowest_near_plane(scene);
+    double far_side = std::ldexp(lowest, 16);
+    double digit = std::pow(10.0, std::floor(std::log10(lowest)) - 2.0);
+    char rounded[32];  // rounded up to 3 digits, so that the bound shown is the bound checked
+    std::snprintf(rounded, sizeof rounded, "%.2e", std::ceil(lowest / digit) * digit);
+    Range range{std::strtod(rounded, nullptr), scene.camera.far};
+    if (!range.contains(scene.camera.near)) {
+        char distance[32];
+        std::snprintf(distance, sizeof distance, "%.4g", far_side);
+        fail(at, number_text(scene.camera.near) + " is outside " + range.shown() +
+                     " (the depth buffer's precision: at least 2^-16 of the object's far side, " + distance +
+                     " from the eye)");
+    }
 }
 
 // Both shapes' settings are checked whatever the shape: the viewer may switch to the other one.
@@ -203,6 +226,8 @@ void check_overlays(const Pointer& at, const Overlays& overlays) {
 void check_scene(const Scene& scene) {
     Pointer root;
     check_camera(root / "camera", scene.camera);
+    check_range(root / "object" / "radius", scene.object.radius, kSphereRadiusRange);
+    check_near_precision(root / "camera" / "near", scene);
     check_colour(root / "background", scene.background);
     check_object(root / "object", scene.object);
     check_material(root / "material", scene.material, scene.lighting.model.model);

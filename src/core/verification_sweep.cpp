@@ -95,8 +95,12 @@ Camera random_camera(Random& random, const Scene& scene, double aspect) {
     orbit.radius = std::max(closest, 1e-3) + gap;
     lens.far = orbit.radius + 20.0 +
                (random.chance(0.1) ? -random.uniform(0.0, 15.0) : random.log_uniform(1.0, 1e4));
-    lens.far = std::max(lens.far, 2.0 * lens.near);
-    return orbit_camera(lens, orbit);
+    Camera camera = orbit_camera(lens, orbit);
+    probe.camera = camera;
+    // Above what the depth buffer can hold (the validator refuses less), with room for its rounding.
+    camera.near = std::max(camera.near, 1.02 * lowest_near_plane(probe));
+    camera.far = std::max(camera.far, 2.0 * camera.near);
+    return camera;
 }
 
 std::size_t covered_pixels(const Image& image) {
@@ -151,7 +155,7 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu) {
     Image image = gpu(scene, c.width, c.height);
     ReferenceRender reference = render_reference(scene, c.width, c.height);
     result.gpu_vs_reference =
-        compare_images(image, resolve_ties(image, reference.image, reference.alternative));
+        compare_images(image, resolve_ties(image, reference.image, reference.alternative).image);
     if (result.egg) {
         Image exact = render_exact(scene, c.width, c.height);
         result.exact_covered = covered_pixels(exact);

@@ -24,4 +24,8 @@ double near_plane_reach(const Camera& camera, double aspect);
 // closest a camera orbiting `target` may come from that side.
 double closest_camera_distance(const Scene& scene, glm::dvec3 target, glm::dvec3 direction, double aspect);
 
+// The smallest near plane the depth buffer has the precision for: 2^-16 of the distance from the eye
+// to the object's far side (or to far, where that is nearer). The scene validator refuses less.
+double lowest_near_plane(const Scene& scene);
+
 }  // namespace phonglab
