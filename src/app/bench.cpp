@@ -1,6 +1,6 @@
 // phonglab bench: for each size, lighting model, shading rate and N, the mesh build, the GPU frame
 // (EGL or OSMesa), the CPU reference and the exact image, timed, and the render's error against the exact
-// one; then the auto N, what the parts of a frame cost against the issue's plain renderer, mesh build against memset.
+// one; then the auto N, what the parts of a frame cost against the plain renderer (a straightforward lab solution's), mesh build against memset.
 #include "bench.h"
 #include "bench_sweep.h"
 
@@ -272,7 +272,7 @@ void report_auto(Renderers gpu, const Scene& base, const std::vector<Row>& rows,
 }
 
 // What the parts of the default scene's frame cost: the frame, then the same frame with one thing
-// the scene does not need put back, the issue's plain renderer (all of them), and both flat. All
+// the scene does not need put back, the plain renderer (all of them), and both flat. All
 // timed in turns, so that each ratio is measured under one machine load.
 struct FramePart {
     const char* name;
@@ -284,7 +284,7 @@ struct FrameParts {
     std::vector<std::vector<double>> ms;  // [tessellation][part], the parts in the order of frame_parts()
 };
 
-constexpr int kFramePartsSize = 800;  // `phonglab render`'s default size, the issue's figures' size
+constexpr int kFramePartsSize = 800;  // `phonglab render`'s default size
 
 std::vector<FramePart> frame_parts() {
     const bench::DrawOptions plain = bench::DrawOptions::plain();
@@ -341,7 +341,7 @@ void report_frame_targets(const FrameParts& measured) {
         int n = measured.tessellations[t];
         print(
             "  culling, N = %d: %.2f ms against the plain renderer's %.2f ms: %.2f of the time [target <= 0.33: "
-            "%s]; culling alone: %.2f of the same frame with back faces drawn (README: why not a third)\n",
+            "%s]; culling alone: %.2f of the same frame with back faces drawn (docs/speed-vs-accuracy.md: why not a third)\n",
             n, frame, plain_ms, frame / plain_ms, verdict(frame <= plain_ms / 3.0), frame / unculled);
         print(
             "  flat colour, N = %d: per-fragment %.2f ms, flat %.2f ms: %.2fx [target <= 2x: %s]; the plain "
@@ -488,7 +488,7 @@ int bench_command(const BenchOptions& options) {
         const FrameParts parts = measure_frame_parts(renderers, base, plan, progress);
         print_frame_parts(parts);
         print(
-            "\ntargets (issue 5; error target: silhouette within 0.5 px (sil max) and mean error <= "
+            "\ntargets (docs/speed-vs-accuracy.md; error target: silhouette within 0.5 px (sil max) and mean error <= "
             "1/255)\n");
         for (const Row& r : auto_rows) report_auto(renderers, base, rows, r, plan, progress);
         report_frame_targets(parts);

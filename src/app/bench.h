@@ -1,4 +1,4 @@
-// `phonglab bench`: the speed/accuracy study of issue 5 — every tessellation, shading rate, lighting
+// `phonglab bench`: the speed/accuracy study (docs/speed-vs-accuracy.md) — every tessellation, shading rate, lighting
 // model and size timed and measured against the exact image; a table, a CSV and a plot.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The two lighting models of DESIGN.md in eye space (eye at the origin); shaders/lighting.glsl is the
+// The two lighting models (docs/lab-tasks.md) in eye space (eye at the origin); shaders/lighting.glsl is the
 // same code in GLSL, function for function, so that the two can be read side by side.
 #include "phonglab/core/lighting.h"
 

@@ -1,4 +1,4 @@
-// The scene's rules (DESIGN.md "Scene file"), checked on the Scene itself so that a scene from a file
+// The scene's rules (docs/scene-file.md), checked on the Scene itself so that a scene from a file
 // and one built in code meet the same ones.
 #include "scene_check.h"
 

@@ -84,7 +84,7 @@ TEST_CASE("the colour line has exactly the documented form", "[controller]") {
           "light 1  ambient 0.00 0.00 0.10  diffuse 0.00 0.30 0.80  specular 1.00 1.00 1.00  [specular.B]");
 }
 
-TEST_CASE("Down on diffuse G prints the colour line the issue shows", "[controller]") {
+TEST_CASE("Down on diffuse G prints the colour line the README shows", "[controller]") {
     ViewerState s = pressed(initial_state(two_lights(), 800), Key::c, 4);
     Update u = press(s, Key::down);
     CHECK(only_line(u) ==

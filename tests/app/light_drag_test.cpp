@@ -1,5 +1,5 @@
 // The left drag from the camera's point of view: the marker goes where the mouse goes, from any
-// camera (DESIGN: "the signs that make the light's marker follow the mouse on screen").
+// camera (docs/viewer.md: the marker follows the mouse on screen).
 #include <cmath>
 #include <random>
 

@@ -135,7 +135,7 @@ TEST_CASE("egg_point: the poles, the seam and the size", "[egg]") {
     }
     double widest = 0.0;
     for (double u : grid(10000)) widest = std::max(widest, std::abs(egg_profile(u).f));
-    CHECK(widest == Approx(3.633).margin(5e-4));  // DESIGN.md: height 10, largest radius ≈ 3.633
+    CHECK(widest == Approx(3.633).margin(5e-4));  // docs/lab-tasks.md: height 10, largest radius ≈ 3.633
 }
 
 TEST_CASE("egg_du and egg_dv match central differences of egg_point", "[egg]") {

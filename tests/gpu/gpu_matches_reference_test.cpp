@@ -1,4 +1,4 @@
-// The GPU image (EGL or OSMesa, llvmpipe) against the CPU reference, over DESIGN.md's matrix of scenes,
+// The GPU image (EGL or OSMesa, llvmpipe) against the CPU reference, over a matrix of scenes,
 // and proof that the check fails when the image is wrong.
 #include <catch2/catch.hpp>
 
@@ -98,7 +98,7 @@ TEST_CASE("GPU matches the reference: sphere with fixed-function", "[gpu]") {
     check_matrix(Shape::sphere, LightingModel::fixed_function);
 }
 
-// The scene where ties decided a match (DESIGN's checks alone said "differ" at one pixel of 3902 in
+// The scene where ties decided a match (the three checks alone said "differ" at one pixel of 3902 in
 // the interior): a normal line starting 0.001 px from a pixel centre, 1.6e-7 in front of the
 // surface by the reference's doubles, behind it by llvmpipe's floats.
 TEST_CASE("depth ties: a normal line's first pixel may be the line's or the surface's", "[gpu]") {

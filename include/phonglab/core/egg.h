@@ -1,5 +1,5 @@
 // The lab's parametric egg (labs 3 and 5): surface point, partial derivatives and both kinds of normal.
-// X(u,v) = (f(u)·cos πv, g(u), f(u)·sin πv), u, v ∈ [0, 1]; see DESIGN.md "The egg".
+// X(u,v) = (f(u)·cos πv, g(u), f(u)·sin πv), u, v ∈ [0, 1]; see docs/lab-tasks.md.
 #pragma once
 
 #include <glm/vec3.hpp>

@@ -1,5 +1,5 @@
 // The ground truth: the scene's object ray-cast as the analytic surface in double precision, each pixel
-// centre lit with the exact normal through shade() — no mesh, no interpolation (DESIGN.md "Lighting").
+// centre lit with the exact normal through shade() — no mesh, no interpolation (docs/lab-tasks.md).
 #pragma once
 
 #include <optional>

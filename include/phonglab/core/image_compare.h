@@ -1,4 +1,4 @@
-// Whether two renders of one scene match: DESIGN.md's three checks (coverage, interior, edge band),
+// Whether two renders of one scene match: the checks of docs/image-match.md (coverage, interior, edge band),
 // their figures, and a heat map of the differences.
 #pragma once
 

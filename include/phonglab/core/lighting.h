@@ -1,4 +1,4 @@
-// The lighting equations of DESIGN.md, once in C++: each function has a GLSL twin of the same name,
+// The lighting equations (docs/lab-tasks.md), once in C++: each function has a GLSL twin of the same name,
 // in the same order, in shaders/lighting.glsl. Everything is in eye space: the eye is at the origin.
 #pragma once
 

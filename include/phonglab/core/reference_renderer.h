@@ -1,5 +1,5 @@
 // The CPU reference: draws a scene the way GL does, through the same lighting functions as the
-// shaders, so that a GPU image can be checked pixel by pixel (DESIGN.md "What the GPU image ... means").
+// shaders, so that a GPU image can be checked pixel by pixel (docs/image-match.md).
 #pragma once
 
 #include <cstddef>

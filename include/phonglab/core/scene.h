@@ -1,4 +1,4 @@
-// A scene: everything phonglab draws, as the scene file describes it (DESIGN.md "Scene file").
+// A scene: everything phonglab draws, as the scene file describes it (docs/scene-file.md).
 #pragma once
 
 #include <vector>
