@@ -492,7 +492,7 @@ int bench_command(const BenchOptions& options) {
             "1/255)\n");
         for (const Row& r : auto_rows) report_auto(renderers, base, rows, r, plan, progress);
         report_frame_targets(parts);
-        report_sweep(gpu, options.quick);
+        print("%s", report_sweep(gpu, options.quick).c_str());
     } catch (const std::exception& failure) {
         progress.finish();
         std::cerr << "phonglab bench: " << failure.what() << "\n";

@@ -3,11 +3,13 @@
 // that meets the target in each of those views.
 #pragma once
 
+#include <string>
+
 #include "phonglab/headless/headless_renderer.h"
 
 namespace phonglab::app {
 
-// Prints its section on stdout: 8 views at up to 192² with `quick`, 24 at up to 384² without.
-void report_sweep(HeadlessRenderer& gpu, bool quick);
+// Its section of the bench's tables: 8 views at up to 192² with `quick`, 24 at up to 384² without.
+std::string report_sweep(HeadlessRenderer& gpu, bool quick);
 
 }  // namespace phonglab::app
