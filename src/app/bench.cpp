@@ -26,6 +26,7 @@
 #include "phonglab/core/render_error.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/headless/headless_renderer.h"
+#include "printf_text.h"
 #include "scripts/plot_bench_gp.h"
 #include "timing.h"
 
@@ -100,14 +101,10 @@ std::string& transcript() {
 [[gnu::format(printf, 1, 2)]] void print(const char* format, ...) {
     std::va_list arguments;
     va_start(arguments, format);
-    std::va_list again;
-    va_copy(again, arguments);
-    std::vector<char> text(static_cast<std::size_t>(std::vsnprintf(nullptr, 0, format, arguments)) + 1);
+    std::string text = vprintf_text(format, arguments);
     va_end(arguments);
-    std::vsnprintf(text.data(), text.size(), format, again);
-    va_end(again);
-    std::fputs(text.data(), stdout);
-    transcript() += text.data();
+    std::fputs(text.c_str(), stdout);
+    transcript() += text;
 }
 
 class Progress {

@@ -1,33 +1,15 @@
 #include "bench_sweep.h"
 
-#include <cstdarg>
 #include <cstdio>
 #include <string>
-#include <vector>
 
 #include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/render_error.h"
 #include "phonglab/core/verification_sweep.h"
+#include "printf_text.h"
 #include "timing.h"
 
 namespace phonglab::app {
-namespace {
-
-// printf onto the end of `text`.
-[[gnu::format(printf, 2, 3)]] void append(std::string& text, const char* format, ...) {
-    std::va_list arguments;
-    va_start(arguments, format);
-    std::va_list again;
-    va_copy(again, arguments);
-    std::vector<char> line(static_cast<std::size_t>(std::vsnprintf(nullptr, 0, format, arguments)) + 1);
-    va_end(arguments);
-    std::vsnprintf(line.data(), line.size(), format, again);
-    va_end(again);
-    text += line.data();
-}
-
-}  // namespace
-
 std::string report_sweep(HeadlessRenderer& gpu, bool quick) {
     std::string text;
     const int count = quick ? 8 : 24, max_side = quick ? 192 : 384, frames = quick ? 5 : 15;
@@ -63,21 +45,20 @@ std::string report_sweep(HeadlessRenderer& gpu, bool quick) {
         gpu.draw(fixed, c.width, c.height);
         fastest_ms += median_ms(frames, [&] { gpu.draw(fixed, c.width, c.height); });
     }
-    append(text, "\nthe accuracy sweep (phonglab verify; seed 1, %d egg views of %d, sizes 64 to %d)\n",
-           views, count, max_side);
-    append(text,
-           "  auto meets the outline target (<= 0.5 px) in %d of %d, the mean (<= 1/255) in %d, both in %d\n",
-           outline, views, mean, both);
-    append(text, "  worst: mean %.3f/255, outline %.3f px\n", worst_mean, worst_outline);
+    text +=
+        printf_text("\nthe accuracy sweep (phonglab verify; seed 1, %d egg views of %d, sizes 64 to %d)\n",
+                    views, count, max_side);
+    text += printf_text(
+        "  auto meets the outline target (<= 0.5 px) in %d of %d, the mean (<= 1/255) in %d, both in %d\n",
+        outline, views, mean, both);
+    text += printf_text("  worst: mean %.3f/255, outline %.3f px\n", worst_mean, worst_outline);
     if (views > unmet_by_ladder)
-        append(
-            text,
+        text += printf_text(
             "  frame time summed over the %d views where a fixed N meets it: auto %.2f ms, the fastest fixed "
-            "N "
-            "meeting it (of 8 ... 1024) %.2f ms: %.2fx\n",
+            "N meeting it (of 8 ... 1024) %.2f ms: %.2fx\n",
             views - unmet_by_ladder, auto_ms, fastest_ms, fastest_ms > 0.0 ? auto_ms / fastest_ms : 0.0);
     if (unmet_by_ladder > 0)
-        append(text, "  %d views where no N of 8 ... 1024 meets the target\n", unmet_by_ladder);
+        text += printf_text("  %d views where no N of 8 ... 1024 meets the target\n", unmet_by_ladder);
     return text;
 }
 
