@@ -285,7 +285,11 @@ gl_faults() {
     egl_says "  EGL surfaceless platform: no OpenGL 3.3 core context (eglCreateContext: EGL_BAD_MATCH)" \
       "  (MESA_GL_VERSION_OVERRIDE=3.2 is set: unset it)"
     new_case "EGL: no driver: GALLIUM_DRIVER=bogus"
-    refused 1 "$egl_failed" env GALLIUM_DRIVER=bogus "$phonglab" render --size 64x64 -o out.png
+    # Mesa leaks about 18 KB inside the driver it fails to start and then unloads (dlclose): under
+    # ASan, LeakSanitizer cannot name the unloaded library, so no suppression can match it. Leak
+    # detection is off for this case alone; address errors and UB are still reported.
+    refused 1 "$egl_failed" env GALLIUM_DRIVER=bogus ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" \
+      "$phonglab" render --size 64x64 -o out.png
     egl_says "  EGL surfaceless platform: eglInitialize failed (EGL_NOT_INITIALIZED)" \
       "  (GALLIUM_DRIVER=bogus is set: unset it)"
     new_case "EGL: GLSL 1.30"
