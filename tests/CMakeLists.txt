@@ -64,20 +64,32 @@ if(PHONGLAB_WITH_EGL AND PHONGLAB_WITH_OSMESA)
   # Both contexts draw each test scene: run once, in the EGL registration.
   target_sources(phonglab_gpu_tests PRIVATE gpu/contexts_agree_test.cpp)
 endif()
-foreach(context ${gpu_contexts})
-  set(spec)
-  if(NOT context STREQUAL "egl")
-    set(spec "~[contexts]")
+# Registers a GPU test executable once per headless context this build has (PREFIX "gpu" gives
+# "gpu egl: …", "gpu osmesa: …"), with EGL_SPEC and OTHER_SPEC as Catch's test specs: Catch names
+# its discovery files by the test spec alone, so two registrations must spell theirs differently.
+# With no context, its tests are registered once and report themselves skipped (exit 77).
+function(phonglab_discover_on_contexts target prefix egl_spec other_spec)
+  foreach(context ${gpu_contexts})
+    set(spec "${other_spec}")
+    if(context STREQUAL "egl")
+      set(spec "${egl_spec}")
+    endif()
+    string(REPLACE "CONTEXT" "${context}" spec "${spec}")
+    catch_discover_tests(${target} TEST_PREFIX "${prefix} ${context}: " TEST_SPEC ${spec}
+                         PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
+                                    FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+  endforeach()
+  if(NOT gpu_contexts)
+    catch_discover_tests(${target} TEST_PREFIX "${prefix}: "
+                         PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
   endif()
-  catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu ${context}: " TEST_SPEC ${spec}
-                       PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
-                                  FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
-endforeach()
+endfunction()
+
 if(NOT gpu_contexts)
   message(STATUS "GPU tests: skipped (no headless context: PHONGLAB_WITH_EGL and PHONGLAB_WITH_OSMESA are OFF)")
-  catch_discover_tests(phonglab_gpu_tests TEST_PREFIX "gpu: "
-                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 endif()
+# The contexts-agree test runs once, in the EGL registration.
+phonglab_discover_on_contexts(phonglab_gpu_tests gpu "" "~[contexts]")
 
 # [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
 add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
@@ -86,22 +98,9 @@ target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench Catch2::Catch2
 target_compile_definitions(phonglab_bench_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-failures")
 phonglab_target_defaults(phonglab_bench_tests)
-# On each context, as the gpu tests: the comparison renderers draw in HeadlessRenderer's context.
-# Catch names its discovery files by the test spec alone, so each context's registration spells the
-# same selection (every test here is [gpu]) differently.
-foreach(context ${gpu_contexts})
-  set(spec "[gpu]")
-  if(NOT context STREQUAL "egl")
-    set(spec "[gpu],[${context}]")
-  endif()
-  catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench ${context}: " TEST_SPEC ${spec}
-                       PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
-                                  FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
-endforeach()
-if(NOT gpu_contexts)
-  catch_discover_tests(phonglab_bench_tests TEST_PREFIX "bench: "
-                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
-endif()
+# On each context, as the gpu tests: the comparison renderers draw in HeadlessRenderer's context
+# (every test here is [gpu]; the OSMesa registration spells that selection another way).
+phonglab_discover_on_contexts(phonglab_bench_tests bench "[gpu]" "[gpu],[CONTEXT]")
 
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
 # The third argument: the headless contexts this build has (none: the sections that render are skipped).
