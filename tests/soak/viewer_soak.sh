@@ -29,7 +29,10 @@ echo '{}' >scene.json # the default scene: two lights
 
 start_xvfb
 
-"$phonglab" --scene scene.json >console.txt 2>stderr.txt &
+# Under ASan, Mesa's GLX driver now and then leaks 112 bytes in a module it has unloaded by exit,
+# where LeakSanitizer cannot name it and no suppression can match it: leak detection is off for this
+# run alone (address errors and UB still abort it); the footprint check below measures growth.
+ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" "$phonglab" --scene scene.json >console.txt 2>stderr.txt &
 app_pid=$!
 window=$(timeout 30 xdotool search --sync --onlyvisible --name '^phonglab' | head -1) || fail "no viewer window appeared"
 xdotool windowfocus --sync "$window"
