@@ -91,6 +91,7 @@ int render_command(const RenderOptions& options) {
     Scene scene;
     try {
         scene = scene_of(options.scene_file);
+        if (options.samples) scene.samples = *options.samples;
     } catch (const SceneError& error) {
         std::cerr << error.what() << "\n";
         return kExitBadInput;

@@ -18,6 +18,7 @@ struct RenderOptions {
     std::optional<std::string> output;  // default_output(backend) when empty
     int frames = 0;                     // > 0: also print the median time of that many frames after a warm-up
     std::optional<std::string> context;  // gl: egl | osmesa; empty: PHONGLAB_CONTEXT, else egl
+    std::optional<int> samples;          // samples per pixel, over the scene's "samples"
 };
 int render_command(const RenderOptions& options);
 

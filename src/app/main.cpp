@@ -49,6 +49,11 @@ int main(int argc, char** argv) {
     render_cli->add_option("-o,--output", render.output, "the PNG to write; alpha is coverage")
         ->default_str(default_output("BACKEND"));
     render_cli
+        ->add_option("--samples", render.samples,
+                     "samples per pixel, over the scene's: gl multisamples, exact averages rays")
+        ->check(CLI::Range(1, 256))
+        ->default_str("the scene's, 1 by default");
+    render_cli
         ->add_option("--frames", render.frames,
                      "also print the median time of K frames after a warm-up (0: none)")
         ->check(CLI::Range(0, 100000));
@@ -68,8 +73,8 @@ int main(int argc, char** argv) {
         ->default_str(default_context);
 
     VerifyOptions verify;
-    CLI::App* verify_cli =
-        cli.add_subcommand("verify", "the seeded sweep: GPU vs reference and auto N vs exact over random scenes and views");
+    CLI::App* verify_cli = cli.add_subcommand(
+        "verify", "the seeded sweep: GPU vs reference and auto N vs exact over random scenes and views");
     verify_cli->add_option("--count", verify.count, "views to try")->check(CLI::Range(1, 1000000));
     verify_cli->add_option("--seed", verify.seed, "the sweep's seed");
     verify_cli->add_option("--max-side", verify.max_side, "largest width or height")
@@ -103,7 +108,8 @@ int main(int argc, char** argv) {
         int status = cli.exit(error);
         return status == 0 ? kExitOk : kExitBadInput;
     }
-    if (auto misplaced = misplaced_argument(cli, {render_cli, bench_cli, verify_cli, compare_cli, scene_cli})) {
+    if (auto misplaced =
+            misplaced_argument(cli, {render_cli, bench_cli, verify_cli, compare_cli, scene_cli})) {
         std::cerr << *misplaced << "\n";
         return kExitBadInput;
     }

@@ -234,6 +234,7 @@ void check_scene(const Scene& scene) {
     check_lighting(root / "lighting", scene.lighting);
     check_lights(root / "lights", scene.lights);
     check_overlays(root / "overlays", scene.overlays);
+    check_range(root / "samples", scene.samples, kSamplesRange);
 }
 
 }  // namespace phonglab::scene_check

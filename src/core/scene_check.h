@@ -64,9 +64,12 @@ inline constexpr Range kSphereRadiusRange{0.0, 1e3, true};
 inline constexpr Range kSlicesRange{3.0, 239.0, false, "gluSphere draws at most 239"};
 inline constexpr Range kStacksRange{2.0, 239.0, false, "gluSphere draws at most 239"};
 inline constexpr Range kNormalLengthRange{0.0, 100.0, true};
+// Each backend offers only some of these (the GL context its sample counts, the exact renderer squares).
+inline constexpr Range kSamplesRange{1.0, 256.0};
 // The precision contract (docs/accuracy.md): the GPU computes in float, the reference in double, and
 // a value either takes must draw the same on both. These are allowed as 0 or within the range.
-inline constexpr Range kAttenuationRange{1e-6, 1e6, false, "the GPU's float would under- or overflow beyond it"};
+inline constexpr Range kAttenuationRange{1e-6, 1e6, false,
+                                         "the GPU's float would under- or overflow beyond it"};
 inline constexpr Range kPositiveShininessRange{1e-6, 10000.0, false, "the GPU's float reads less as 0"};
 
 // A number as a user would write it: "2", "1.5", "1e+300", "nan".

@@ -195,7 +195,8 @@ Scene read_scene(const json& document) {
          nested_field("material", scene.material, read_material),
          nested_field("lighting", scene.lighting, read_lighting),
          nested_field("lights", scene.lights, read_lights),
-         nested_field("overlays", scene.overlays, read_overlays)});
+         nested_field("overlays", scene.overlays, read_overlays),
+         int_field("samples", scene.samples, kSamplesRange)});
     return scene;
 }
 
@@ -259,6 +260,7 @@ ordered_json scene_json(const Scene& s) {
          {{"normals", s.overlays.normals},
           {"normal_length", s.overlays.normal_length},
           {"light_markers", s.overlays.light_markers}}},
+        {"samples", s.samples},
     };
 }
 

@@ -117,7 +117,7 @@ bad_input() {
   bad_scene "misspelt key" '{"object": {"tesselation": 64}}' \
     'scene.json: /object/tesselation: unknown key (allowed: shape, tessellation, normals, radius, slices, stacks)'
   bad_scene "an escape sequence in a key stays out of the terminal" '{"\u001b[2J": 1}' \
-    'scene.json: /\u001b[2J: unknown key (allowed: camera, background, object, material, lighting, lights, overlays)'
+    'scene.json: /\u001b[2J: unknown key (allowed: camera, background, object, material, lighting, lights, overlays, samples)'
   bad_scene "1e999" '{"lights": [{}, {"orbit": {"radius": 1e999}}]}' \
     'scene.json: /lights/1/orbit/radius: 1e999 is not a finite number'
   bad_scene "-1e999" '{"background": [0, -1e999, 0]}' \

@@ -297,7 +297,7 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
         // Unknown keys at every depth, and a repeated key (nlohmann would silently keep the last).
         {R"({"colour": [1, 1, 1]})",
          "scene.json: /colour: unknown key (allowed: camera, background, object, material, lighting, lights, "
-         "overlays)"},
+         "overlays, samples)"},
         {R"({"object": {"tesselation": 64}})",
          "scene.json: /object/tesselation: unknown key (allowed: shape, tessellation, normals, radius, "
          "slices, stacks)"},
@@ -312,7 +312,7 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
          "scene.json: /lights/0/attenuation/cubic: unknown key (allowed: constant, linear, quadratic)"},
         {R"({"a/b~c": 1})",  // RFC 6901 escapes in the pointer
          "scene.json: /a~1b~0c: unknown key (allowed: camera, background, object, material, lighting, "
-         "lights, overlays)"},
+         "lights, overlays, samples)"},
         {R"({"camera": {"near": 1, "near": 2}})", "scene.json: /camera/near: duplicate key"},
         // Colours, every one of them, in [0, 1].
         {R"({"lights": [{}, {"diffuse": [0, 1, 1.5]}]})",

@@ -55,7 +55,7 @@ TEST_CASE("fuzz finding: control characters in a key or a value are escaped in t
     CHECK(
         error_of(R"({"\u001b[31mred": 1})") ==
         "scene.json: /\\u001b[31mred: unknown key (allowed: camera, background, object, material, lighting, "
-        "lights, overlays)");
+        "lights, overlays, samples)");
     CHECK(error_of(R"({"lighting": {"model": "\u0085"}})") ==  // NEL, a C1 control, in UTF-8
           "scene.json: /lighting/model: \"\\u0085\" is not one of \"phong\", \"fixed-function\"");
     CHECK(error_of("{\"lighting\": {\"model\": \"\x7f\"}}") ==

@@ -21,9 +21,9 @@ inline constexpr int kAutoTessellation = 0;
 // Both shapes' settings are kept, so switching the shape and back loses nothing.
 struct ObjectSettings {
     Shape shape = Shape::egg;
-    int tessellation = kAutoTessellation;  // egg: N of the (N+1)×(N+1) grid, or kAutoTessellation
+    int tessellation = kAutoTessellation;    // egg: N of the (N+1)×(N+1) grid, or kAutoTessellation
     NormalMode normals = NormalMode::fixed;  // egg: raw (lab 4.5) or fixed (lab 5.0)
-    double radius = 3.0;                   // sphere, gluSphere's parameters
+    double radius = 3.0;                     // sphere, gluSphere's parameters
     int slices = 10;
     int stacks = 10;
 
@@ -65,6 +65,10 @@ struct Scene {
     LightingSettings lighting;
     std::vector<SceneLight> lights;  // at most kMaxLights
     Overlays overlays;
+    // Samples per pixel: on the GPU a multisample framebuffer of that many samples, resolved to one
+    // colour per pixel; on the exact backend that many rays per pixel, averaged. 1: one sample at the
+    // pixel centre. Which counts a backend offers is its own (docs/antialiasing.md).
+    int samples = 1;
 
     bool operator==(const Scene&) const = default;
 };
