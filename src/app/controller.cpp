@@ -133,6 +133,20 @@ void toggle_markers(Update& u) {
     say(u, shown ? "markers: shown" : "markers: hidden");
 }
 
+// The next count of samples per pixel the GL context offers (Shift: the previous), round the ring.
+void next_samples(Update& u, bool backwards) {
+    const std::vector<int>& offered = u.state.offered_samples;
+    int& samples = u.state.scene.samples;
+    if (offered.size() < 2)
+        return say(u, "samples: this GL context offers only " + std::to_string(samples) + " per pixel");
+    auto at = std::find(offered.begin(), offered.end(), samples);
+    std::size_t index = at == offered.end() ? 0 : static_cast<std::size_t>(at - offered.begin());
+    index = (index + (backwards ? offered.size() - 1 : 1)) % offered.size();
+    samples = offered[index];
+    say(u, samples == 1 ? "samples: 1 per pixel (no antialiasing)"
+                        : "samples: " + std::to_string(samples) + " per pixel (multisampled)");
+}
+
 void toggle_help(Update& u) {
     u.state.help = !u.state.help;
     say(u, u.state.help ? "help: shown" : "help: hidden");
@@ -182,6 +196,7 @@ const Binding kBindings[] = {
     {{Key::left_bracket, Key::left_bracket},   "[",      "egg N halved",                     "[ N/2",       false, coarser},
     {{Key::right_bracket, Key::right_bracket}, "]",      "egg N doubled",                    "] N*2",       false, finer},
     {{Key::l, Key::l},                         "L",      "light markers on/off",             "L markers",   false, plain<toggle_markers>},
+    {{Key::a, Key::a},                         "A",      "samples per pixel (Shift: back)" , "A samples",   false, next_samples},
     {{Key::p, Key::p},                         "P",      "save a screenshot",                "P shot",      false, ask_screenshot},
     {{Key::s, Key::s},                         "S",      "save the scene",                   "S save",      false, ask_save_scene},
     {{Key::r, Key::r},                         "R",      "reset scene and selection",        "R reset",     false, plain<reset>},

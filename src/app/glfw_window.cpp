@@ -47,6 +47,7 @@ std::optional<Key> key_of(int glfw_key) {
         {GLFW_KEY_LEFT_BRACKET, Key::left_bracket},
         {GLFW_KEY_RIGHT_BRACKET, Key::right_bracket},
         {GLFW_KEY_L, Key::l},
+        {GLFW_KEY_A, Key::a},
         {GLFW_KEY_P, Key::p},
         {GLFW_KEY_S, Key::s},
         {GLFW_KEY_R, Key::r},

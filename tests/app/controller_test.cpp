@@ -345,11 +345,46 @@ TEST_CASE("P, S, Esc and Q ask the viewer for their effect", "[controller]") {
     CHECK(press(s, Key::p).lines.empty());  // the viewer says what it saved, once it has
 }
 
+TEST_CASE("A cycles the samples per pixel the context offers, Shift+A backwards, and says so",
+          "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    SECTION("with only 1 offered, A says so and changes nothing") {
+        Update u = press(s, Key::a);
+        CHECK(only_line(u) == "samples: this GL context offers only 1 per pixel");
+        CHECK(u.state.scene == s.scene);
+    }
+    SECTION("round the offered counts, forwards and back") {
+        s.offered_samples = {1, 2, 4, 8};
+        std::vector<int> seen;
+        for (int i = 0; i < 5; ++i) {
+            Update u = press(s, Key::a);
+            s = u.state;
+            seen.push_back(s.scene.samples);
+            CHECK(only_line(u) ==
+                  (s.scene.samples == 1
+                       ? std::string("samples: 1 per pixel (no antialiasing)")
+                       : "samples: " + std::to_string(s.scene.samples) + " per pixel (multisampled)"));
+        }
+        CHECK(seen == std::vector{2, 4, 8, 1, 2});
+        s = handle_event(s, KeyEvent{Key::a, false, true}).state;
+        CHECK(s.scene.samples == 1);
+        s = handle_event(s, KeyEvent{Key::a, false, true}).state;
+        CHECK(s.scene.samples == 8);
+        CHECK(help_text(s, {42, 1.0}).status[5] == "shading fragment  model phong  samples 8");
+    }
+    SECTION("a held A does not race round the ring") {
+        s.offered_samples = {1, 4};
+        CHECK(press(s, Key::a, true).state.scene.samples == 1);
+    }
+}
+
 TEST_CASE("R goes back to the scene the viewer started with", "[controller]") {
     ViewerState start = initial_state(two_lights(), 800);
     ViewerState s = start;
-    for (Key key : {Key::up, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket, Key::l})
+    s.offered_samples = {1, 4};
+    for (Key key : {Key::up, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket, Key::l, Key::a})
         s = press(s, key).state;
+    REQUIRE(s.scene.samples == 4);
     s = handle_event(s, ButtonEvent{MouseButton::right, true, {0.0, 0.0}}).state;
     s = handle_event(s, CursorEvent{{100.0, 30.0}}).state;
     s = handle_event(s, ButtonEvent{MouseButton::right, false, {100.0, 30.0}}).state;
@@ -556,13 +591,13 @@ TEST_CASE("the title and the help show the selection, the values, the object, N 
     CHECK(help.status ==
           std::vector<std::string>{"light 1 of 2, diffuse.G selected", "ambient   0.00   0.00   0.10 ",
                                    "diffuse   0.00  [0.30]  0.80 ", "specular  1.00   1.00   1.00 ",
-                                   "egg  N = 42 (auto)  normals fixed", "shading fragment  model phong",
-                                   "last frame 2.3 ms"});
+                                   "egg  N = 42 (auto)  normals fixed",
+                                   "shading fragment  model phong  samples 1", "last frame 2.3 ms"});
     std::string keys;
     for (const std::string& line : help.keys) keys += line + "\n";
     for (const char* key :
-         {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ",    "M ",        "O ",         "[ ",
-          "] ",  "L ", "P ",   "S ",     "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
+         {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ",    "M ",        "O ",         "[ ",    "] ",
+          "L ",  "A ", "P ",   "S ",     "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
         INFO(key);
         CHECK(keys.find(key) != std::string::npos);
     }

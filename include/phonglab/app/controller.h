@@ -16,7 +16,7 @@ namespace phonglab::app {
 // The keys the viewer binds, independent of any window library.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, p, s, r, h, escape, q
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q
 };
 // clang-format on
 enum class MouseButton { left, right };
@@ -24,7 +24,7 @@ enum class MouseButton { left, right };
 struct KeyEvent {
     Key key;
     bool repeat = false;  // the window system's auto-repeat of a held key
-    bool shift = false;   // Shift held: Tab and C go backwards
+    bool shift = false;   // Shift held: Tab, C and A go backwards
 };
 struct ButtonEvent {
     MouseButton button;
@@ -81,7 +81,8 @@ struct ViewerState {
     TessellationSteps steps;
     bool help = false;
     int window_width = 800;
-    int window_height = 800;  // with the width, what "auto" tessellation resolves for
+    int window_height = 800;              // with the width, what "auto" tessellation resolves for
+    std::vector<int> offered_samples{1};  // the window's GL offers these samples per pixel (A cycles them)
 };
 
 struct Update {
