@@ -53,11 +53,12 @@ function(phonglab_target_defaults target)
   endif()
 endfunction()
 
-# glad, generated at build time by Debian's glad (never committed).
+# glad, generated at build time by Debian's glad (never committed). One extension beside 3.3 core:
+# ARB_internalformat_query (core in 4.2), which lists the multisample counts a format offers.
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 add_custom_command(
   OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
-  COMMAND ${GLAD_EXECUTABLE} --quiet --api gl:core=3.3 --extensions= --reproducible --out-path ${GLAD_DIR} c
+  COMMAND ${GLAD_EXECUTABLE} --quiet --api gl:core=3.3 --extensions=GL_ARB_internalformat_query --reproducible --out-path ${GLAD_DIR} c
   COMMENT "Generating glad for OpenGL 3.3 core"
   VERBATIM)
 add_library(glad STATIC ${GLAD_DIR}/src/gl.c)

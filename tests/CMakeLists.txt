@@ -47,7 +47,8 @@ add_executable(phonglab_gpu_tests
   gpu/regression_scenes_test.cpp
   gpu/rasterizer_calibration_test.cpp
   gpu/normal_lines_views_test.cpp
-  gpu/scene_space_test.cpp)
+  gpu/scene_space_test.cpp
+  gpu/multisample_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"

@@ -1,9 +1,12 @@
 #include "commands.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
+#include <vector>
 
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera_clearance.h"
@@ -23,6 +26,25 @@ Scene scene_of(const std::optional<std::string>& file) {
 }
 
 constexpr int kWarmupFrames = 3;
+
+// A sample count the chosen backend cannot draw: bad input, refused before anything is drawn or saved.
+class SamplesRefused : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Throws SamplesRefused unless `offered` has scene.samples, naming where the count came from: the
+// --samples option, else the scene file's /samples.
+void check_samples(const RenderOptions& options, const Scene& scene, const std::vector<int>& offered,
+                   const std::string& backend_offers) {
+    if (std::find(offered.begin(), offered.end(), scene.samples) != offered.end()) return;
+    std::string counts;
+    for (std::size_t i = 0; i < offered.size(); ++i) counts += (i ? ", " : "") + std::to_string(offered[i]);
+    std::string origin = options.samples ? "--samples " + std::to_string(scene.samples)
+                                         : options.scene_file.value_or("the default scene") +
+                                               ": /samples: " + std::to_string(scene.samples);
+    throw SamplesRefused(origin + ": " + backend_offers + " " + counts + " samples per pixel");
+}
 
 // The image, and with frames > 0 the median time of that many more frames after kWarmupFrames.
 template <class Frame, class Render>
@@ -57,6 +79,7 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
                                frame_ms);
     HeadlessRenderer renderer(options.context ? *parse_context(*options.context) : context_from_environment());
     gl_context = renderer.gl_renderer() + " (" + renderer.gl_version() + "), " + renderer.platform();
+    check_samples(options, scene, renderer.offered_sample_counts(), "this GL context offers");
     return render_and_time(options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); },
                            frame_ms);
 }
@@ -101,6 +124,9 @@ int render_command(const RenderOptions& options) {
     std::string gl_context;
     try {
         image = render_with_backend(options, scene, frame_ms, ties, gl_context);
+    } catch (const SamplesRefused& error) {
+        std::cerr << "phonglab render: " << error.what() << "\n";
+        return kExitBadInput;
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitFailure;

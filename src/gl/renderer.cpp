@@ -1,6 +1,7 @@
 #include "phonglab/gl/renderer.h"
 
 #include <algorithm>
+#include <string>
 
 #include <glad/gl.h>
 
@@ -8,6 +9,7 @@
 #include "phonglab/core/frame.h"
 #include "phonglab/core/triangle_clusters.h"
 #include "phonglab/gl/draw_pieces.h"
+#include "phonglab/gl/multisample_target.h"
 
 namespace phonglab::gl {
 
@@ -20,6 +22,12 @@ std::vector<ProgramKey> default_scene_programs() {
     for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex})
         keys.push_back({rate, defaults.lighting.model.model, static_cast<int>(defaults.lights.size())});
     return keys;
+}
+
+std::string counts_text(const std::vector<int>& counts) {
+    std::string text;
+    for (std::size_t i = 0; i < counts.size(); ++i) text += (i ? ", " : "") + std::to_string(counts[i]);
+    return text;
 }
 
 }  // namespace
@@ -37,7 +45,9 @@ struct Renderer::State {
     MarkerStyle marker_style;
     Mesh mesh;  // kept for rebuilding the normal lines when only their length changes
     std::size_t uploads = 0;
-    std::size_t sent_indices = 0;  // the object's indices sent in the last frame
+    std::size_t sent_indices = 0;   // the object's indices sent in the last frame
+    MultisampleTarget multisample;  // drawn into when a scene has samples > 1
+    std::vector<int> offered_samples = gl::offered_sample_counts();  // the context's: they do not change
 
     // Rebuilds and uploads only what the scene changed since the last frame.
     void update_meshes(const Scene& scene, int width, int height) {
@@ -79,11 +89,28 @@ Renderer::~Renderer() = default;
 
 void Renderer::draw(const Scene& scene, int width, int height) {
     State& s = *state_;
+    const bool multisampled = scene.samples > 1;
+    if (multisampled) {
+        if (std::find(s.offered_samples.begin(), s.offered_samples.end(), scene.samples) ==
+            s.offered_samples.end())
+            throw GlError(std::to_string(scene.samples) + " samples per pixel: this GL context offers " +
+                          counts_text(s.offered_samples));
+        s.multisample.bind(width, height, scene.samples);
+    }
     s.update_meshes(scene, width, height);
     FrameSetup frame = frame_setup(scene, width, height);
     begin_frame(scene, width, height);
     s.draw_object(scene, frame);
     s.overlays.draw(s.lines, scene, frame, width, height, s.marker_style);
+    if (multisampled) s.multisample.resolve();
+}
+
+std::vector<int> Renderer::offered_sample_counts() const {
+    return state_->offered_samples;
+}
+
+std::vector<glm::vec2> Renderer::sample_positions(int samples) const {
+    return gl::sample_positions(samples);
 }
 
 Image Renderer::read_pixels(int width, int height) const {

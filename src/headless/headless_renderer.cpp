@@ -123,6 +123,16 @@ gl::Renderer& HeadlessRenderer::renderer() {
     return *renderer_;
 }
 
+std::vector<int> HeadlessRenderer::offered_sample_counts() const {
+    make_current();
+    return renderer_->offered_sample_counts();
+}
+
+std::vector<glm::vec2> HeadlessRenderer::sample_positions(int samples) const {
+    make_current();
+    return renderer_->sample_positions(samples);
+}
+
 HeadlessContext HeadlessRenderer::context() const {
     return kind_;
 }

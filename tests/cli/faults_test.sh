@@ -320,6 +320,18 @@ gl_faults() {
   new_case "an unknown --context"
   refused 2 "--context: vulkan not in {egl,osmesa}" "$phonglab" render --context vulkan -o out.png
 
+  # llvmpipe offers 1 and 4 samples per pixel; a request of 2 would be given 4 and is refused.
+  local context
+  for context in $contexts; do
+    new_case "$context: samples per pixel the context does not offer: --samples 2"
+    refused 2 "phonglab render: --samples 2: this GL context offers 1, 4 samples per pixel" \
+      "$phonglab" render --context "$context" --samples 2 --size 64x64 -o out.png
+    new_case "$context: samples per pixel the context does not offer: the scene's /samples 8"
+    printf '{"samples": 8}' >scene.json
+    refused 2 "phonglab render: scene.json: /samples: 8: this GL context offers 1, 4 samples per pixel" \
+      "$phonglab" render --context "$context" --scene scene.json --size 64x64 -o out.png
+  done
+
   # The context's limit (GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE; OSMesa's OSMESA_MAX_WIDTH) is 16384, the
   # same as --size's: 16385 is refused as bad input above, 16384 itself renders.
   new_case "a size at the context's limit renders"

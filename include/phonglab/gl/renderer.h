@@ -6,6 +6,9 @@
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
+#include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "phonglab/core/image.h"
 #include "phonglab/core/scene.h"
@@ -44,8 +47,16 @@ public:
 
     // Draws the scene into the bound framebuffer over (0, 0, width, height). "auto" tessellation is
     // resolved for width×height (auto_tessellation.h). Meshes are uploaded only when the resolved
-    // object or the normal length changed since the last frame. Back faces are culled.
+    // object or the normal length changed since the last frame. Back faces are culled. With
+    // scene.samples > 1 it draws into its own multisample framebuffer (multisample_target.h) and
+    // resolves that into the bound one; a count offered_sample_counts() lacks throws GlError.
     void draw(const Scene& scene, int width, int height);
+
+    // The samples per pixel this context offers, ascending, 1 first (multisample_target.h).
+    std::vector<int> offered_sample_counts() const;
+
+    // Where the context puts `samples` samples in a pixel, as many as it allocates for that count.
+    std::vector<glm::vec2> sample_positions(int samples) const;
 
     // The markers of the frames drawn from now on (plain until set).
     void set_marker_style(const MarkerStyle& style);

@@ -5,6 +5,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "phonglab/core/image.h"
 #include "phonglab/core/scene.h"
@@ -52,6 +55,10 @@ public:
 
     int max_size() const;
     gl::Renderer& renderer();
+
+    // gl::Renderer's, in this context: the samples per pixel it offers, and where it puts them.
+    std::vector<int> offered_sample_counts() const;
+    std::vector<glm::vec2> sample_positions(int samples) const;
 
     HeadlessContext context() const;
     std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
