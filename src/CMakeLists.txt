@@ -20,6 +20,7 @@ add_library(phonglab_core STATIC
   core/image_compare.cpp
   core/image_compare_ties.cpp
   core/rasterizer.cpp
+  core/sample_pattern.cpp
   core/reference_renderer.cpp
   core/exact_renderer.cpp
   core/render_error.cpp

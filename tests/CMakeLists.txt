@@ -14,6 +14,7 @@ add_executable(phonglab_core_tests
   core/atomic_file_test.cpp
   core/image_test.cpp
   core/rasterizer_test.cpp
+  core/multisample_raster_test.cpp
   core/image_compare_test.cpp
   core/image_compare_ties_test.cpp
   core/reference_renderer_test.cpp
@@ -48,7 +49,8 @@ add_executable(phonglab_gpu_tests
   gpu/rasterizer_calibration_test.cpp
   gpu/normal_lines_views_test.cpp
   gpu/scene_space_test.cpp
-  gpu/multisample_test.cpp)
+  gpu/multisample_test.cpp
+  gpu/sample_pattern_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"

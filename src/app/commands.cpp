@@ -14,6 +14,7 @@
 #include "phonglab/core/image_compare.h"
 #include "phonglab/core/image_compare_ties.h"
 #include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/sample_pattern.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/headless/headless_renderer.h"
 #include "timing.h"
@@ -63,6 +64,7 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
                           std::string& gl_context) {
     const int w = options.width, h = options.height;
     if (options.backend == "reference") {
+        check_samples(options, scene, reference_sample_counts(), "the reference has sample positions for");
         ReferenceRender reference;
         render_and_time(
             options,

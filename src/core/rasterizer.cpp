@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -115,11 +117,13 @@ struct EdgeFunction {
     std::int64_t at(std::int64_t px, std::int64_t py) const { return at_origin + step_x * px + step_y * py; }
 };
 
-// The pixels whose centres k·one + half lie in [lo, hi] (subpixel units), clamped to [0, size).
-std::pair<int, int> pixel_span(std::int64_t lo, std::int64_t hi, int size) {
+// The pixels k with a sample k·one + o in [lo, hi] (subpixel units) for some offset o in
+// [o_lo, o_hi] (the centre alone: both half), clamped to [0, size).
+std::pair<int, int> pixel_span(std::int64_t lo, std::int64_t hi, int size, std::int64_t o_lo = kHalfPixel,
+                               std::int64_t o_hi = kHalfPixel) {
     auto floor_div = [](std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
-    std::int64_t first = -floor_div(-(lo - kHalfPixel), kSubpixelOne);  // ceil
-    std::int64_t last = floor_div(hi - kHalfPixel, kSubpixelOne);
+    std::int64_t first = -floor_div(-(lo - o_hi), kSubpixelOne);  // ceil
+    std::int64_t last = floor_div(hi - o_lo, kSubpixelOne);
     return {static_cast<int>(std::max<std::int64_t>(first, 0)),
             static_cast<int>(std::min<std::int64_t>(last, size - 1))};
 }
@@ -142,24 +146,44 @@ std::int64_t doubled_area(const std::array<WindowVertex, 3>& v) {
     return (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
 }
 
-// Calls visit(x, y, e) for each pixel centre of a counter-clockwise triangle, e its three edge
-// functions there (e[i] / area is vertex i's barycentric).
+// Calls visit(x, y, e, coverage) for each pixel of a counter-clockwise triangle with a covered
+// sample, e its three edge functions at the pixel centre (e[i] / area is vertex i's barycentric),
+// coverage a bit per covered sample. One sample (at the centre) or several, each decided by the
+// same edge functions and fill rule.
 template <class Visit>
 void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& state, Visit&& visit) {
     std::array<EdgeFunction, 3> edges = {EdgeFunction(v[1], v[2], state.horizontal_edges),
                                          EdgeFunction(v[2], v[0], state.horizontal_edges),
                                          EdgeFunction(v[0], v[1], state.horizontal_edges)};
-    auto [x0, x1] =
-        pixel_span(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), state.width);
-    auto [y0, y1] =
-        pixel_span(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}), state.height);
+    auto inside = [&](const std::array<std::int64_t, 3>& e) {
+        return e[0] + edges[0].bias >= 0 && e[1] + edges[1].bias >= 0 && e[2] + edges[2].bias >= 0;
+    };
+    const SampleLayout& samples = state.samples;
+    std::int64_t ox_lo = samples.at[0].x, ox_hi = ox_lo, oy_lo = samples.at[0].y, oy_hi = oy_lo;
+    for (int s = 1; s < samples.count; ++s) {
+        ox_lo = std::min(ox_lo, samples.at[s].x), ox_hi = std::max(ox_hi, samples.at[s].x);
+        oy_lo = std::min(oy_lo, samples.at[s].y), oy_hi = std::max(oy_hi, samples.at[s].y);
+    }
+    auto [x0, x1] = pixel_span(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}),
+                               state.width, ox_lo, ox_hi);
+    auto [y0, y1] = pixel_span(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}),
+                               state.height, oy_lo, oy_hi);
     for (int y = y0; y <= y1; ++y) {
         std::int64_t py = y * kSubpixelOne + kHalfPixel;
         for (int x = x0; x <= x1; ++x) {
             std::int64_t px = x * kSubpixelOne + kHalfPixel;
             std::array<std::int64_t, 3> e = {edges[0].at(px, py), edges[1].at(px, py), edges[2].at(px, py)};
-            if (e[0] + edges[0].bias < 0 || e[1] + edges[1].bias < 0 || e[2] + edges[2].bias < 0) continue;
-            visit(x, y, e);
+            if (samples.count == 1) {  // at the centre: e itself
+                if (inside(e)) visit(x, y, e, 1u);
+                continue;
+            }
+            unsigned coverage = 0;
+            for (int s = 0; s < samples.count; ++s) {
+                std::int64_t sx = x * kSubpixelOne + samples.at[s].x, sy = y * kSubpixelOne + samples.at[s].y;
+                if (inside({edges[0].at(sx, sy), edges[1].at(sx, sy), edges[2].at(sx, sy)}))
+                    coverage |= 1u << s;
+            }
+            if (coverage != 0) visit(x, y, e, coverage);
         }
     }
 }
@@ -183,6 +207,21 @@ public:
           inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {
         double longest = std::max({glm::length(a_), glm::length(b_), glm::length(b_ - a_)});
         unsnapped_ = area_ > 0.0 && area_ >= kSliverHeight * longest;  // the lowest height is area / longest
+    }
+
+    // How the barycentrics change per pixel in x and in y (the plane's gradient), for the depth at a
+    // sample away from the centre; `edges` the snapped triangle's, as at() takes them.
+    std::array<glm::dvec2, 3> slopes(const std::array<EdgeFunction, 3>& edges) const {
+        if (!unsnapped_) {
+            double per_pixel = static_cast<double>(kSubpixelOne) * inv_snapped_area_;
+            std::array<glm::dvec2, 3> d;
+            for (int i = 0; i < 3; ++i)
+                d[i] = {static_cast<double>(edges[i].step_x) * per_pixel,
+                        static_cast<double>(edges[i].step_y) * per_pixel};
+            return d;
+        }
+        glm::dvec2 d1{b_.y / area_, -b_.x / area_}, d2{-a_.y / area_, a_.x / area_};
+        return {-d1 - d2, d1, d2};
     }
 
     std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
@@ -212,11 +251,20 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         area = -area;
     }
     BarycentricPlane plane(v, area);
-    scan_ccw_triangle(v, state, [&](int x, int y, const std::array<std::int64_t, 3>& e) {
+    glm::dvec2 depth_slope{0.0};
+    if (state.samples.count > 1) {
+        std::array<glm::dvec2, 3> d = plane.slopes({EdgeFunction(v[1], v[2], state.horizontal_edges),
+                                                    EdgeFunction(v[2], v[0], state.horizontal_edges),
+                                                    EdgeFunction(v[0], v[1], state.horizontal_edges)});
+        depth_slope = d[0] * v[0].z + d[1] * v[1].z + d[2] * v[2].z;
+    }
+    scan_ccw_triangle(v, state, [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage) {
         Fragment f = interpolate(v, plane.at(x + 0.5, y + 0.5, e), state.varying_count);
         f.x = x;
         f.y = y;
         f.front_facing = front;
+        f.coverage = coverage;
+        f.depth_slope = depth_slope;
         shader(f);
     });
 }
@@ -244,15 +292,21 @@ LineEnd line_end(const RasterVertex& v, const RasterState& state) {
             (v.clip.z * inv_w + 1.0) * 0.5, inv_w, &v.varyings};
 }
 
-// Where a line's fragment sits along it. GL's t projects the pixel centre onto the segment;
-// llvmpipe (the "wide-lines formula" of lp_setup_line.c) takes the major axis alone and does not
-// clamp at the ends, which decides depth ties where a normal line leaves the surface: so this does too.
-Fragment line_fragment(const LineEnd& a, const LineEnd& b, int x, int y, bool x_major, int varying_count) {
-    double t = x_major ? (x + 0.5 - a.x) / (b.x - a.x) : (y + 0.5 - a.y) / (b.y - a.y);
+// Where a line's fragment sits along it. GL's t projects the pixel centre onto the segment, and so
+// does llvmpipe for its rectangular lines (multisampled); for the others it takes the major axis
+// alone (the "wide-lines formula" of lp_setup_line.c). Neither clamps at the ends, which decides
+// depth ties where a normal line leaves the surface: so this does not either.
+Fragment line_fragment(const LineEnd& a, const LineEnd& b, int x, int y, bool x_major, bool rectangular,
+                       int varying_count) {
+    glm::dvec2 along{b.x - a.x, b.y - a.y}, centre{x + 0.5 - a.x, y + 0.5 - a.y};
+    double t = rectangular ? glm::dot(centre, along) / glm::dot(along, along)
+               : x_major   ? centre.x / along.x
+                           : centre.y / along.y;
     Fragment f;
     f.x = x;
     f.y = y;
     f.depth = std::clamp(a.z + t * (b.z - a.z), 0.0, 1.0);  // GL clamps to the depth range
+    if (rectangular) f.depth_slope = along * ((b.z - a.z) / glm::dot(along, along));
     double pa = (1.0 - t) * a.inv_w, pb = t * b.inv_w;
     double inv_sum = 1.0 / (pa + pb);
     for (int k = 0; k < varying_count; ++k)
@@ -356,7 +410,7 @@ LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dv
     return {{ax - kHalfPixel, bx - kHalfPixel, bx + kHalfPixel, ax + kHalfPixel}, {ay, by, by, ay}};
 }
 
-// Calls visit(x, y) for each pixel the segment a–b covers.
+// Calls visit(x, y, coverage) for each pixel the segment a–b covers (one sample: coverage 1).
 template <class Visit>
 void cover_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state, Visit&& visit) {
     // Into the driver's y-down coordinates, and the corners back: rows are mirrored, columns not.
@@ -378,7 +432,58 @@ void cover_window_line(const LineEnd& a, const LineEnd& b, const RasterState& st
         if (area == 0) continue;
         if (area < 0) std::swap(half[1], half[2]);
         scan_ccw_triangle(half, state,
-                          [&](int x, int y, const std::array<std::int64_t, 3>&) { visit(x, y); });
+                          [&](int x, int y, const std::array<std::int64_t, 3>&, unsigned coverage) {
+                              visit(x, y, coverage);
+                          });
+    }
+}
+
+// GL's multisampled line, as llvmpipe sets up its rectangular lines (lp_setup_line.c): a rectangle
+// one pixel wide from end to end, its corners each end snapped, ∓ half the width across the line
+// snapped on its own. In GL's window coordinates, as llvmpipe draws into the multisample FBO (an
+// FBO is not drawn y-flipped). Calls visit(x, y, coverage) as cover_window_line does.
+template <class Visit>
+void cover_rectangular_line(const LineEnd& a, const LineEnd& b, const RasterState& state, Visit&& visit) {
+    double dx = a.x - b.x, dy = a.y - b.y, length_squared = dx * dx + dy * dy;
+    if (length_squared == 0.0) return;
+    double scale = 0.5 / std::sqrt(length_squared);
+    std::int64_t tx = snap(-dy * scale), ty = snap(dx * scale);
+    std::int64_t ax = snap(a.x), ay = snap(a.y), bx = snap(b.x), by = snap(b.y);
+    std::array<WindowVertex, 4> corner;
+    corner[0].x = ax - tx, corner[0].y = ay - ty;
+    corner[1].x = bx - tx, corner[1].y = by - ty;
+    corner[2].x = bx + tx, corner[2].y = by + ty;
+    corner[3].x = ax + tx, corner[3].y = ay + ty;
+    // llvmpipe bounds a line by the pixels whose lower left corner lies in [min, max) of its corners,
+    // a box meant for pixel centres (single-sampled, its coordinates are shifted half a pixel), and
+    // rasterizes it in the 64×64 tiles that box meets (lp_setup_bin_triangle; its multisampled
+    // rasterizer has no smaller blocks). Multisampled, the box can miss the pixels left of or below
+    // the first corner: their samples are lost where they lie in another tile, and a line whose box
+    // is empty or off the framebuffer (shorter than about a pixel, or a clipped line's last bit by
+    // the right or top side) is dropped. Measured (tests/gpu/rasterizer_calibration_test.cpp), and
+    // followed.
+    constexpr int kTile = 64;
+    auto ceil_pixel = [](std::int64_t v) { return (v + kSubpixelOne - 1) >> kSubpixelBits; };
+    auto [min_x, max_x] = std::minmax({corner[0].x, corner[1].x, corner[2].x, corner[3].x});
+    auto [min_y, max_y] = std::minmax({corner[0].y, corner[1].y, corner[2].y, corner[3].y});
+    std::int64_t box_x0 = std::max<std::int64_t>(ceil_pixel(min_x), 0),
+                 box_x1 = std::min<std::int64_t>(ceil_pixel(max_x) - 1, state.width - 1),
+                 box_y0 = std::max<std::int64_t>(ceil_pixel(min_y), 0),
+                 box_y1 = std::min<std::int64_t>(ceil_pixel(max_y) - 1, state.height - 1);
+    if (box_x0 > box_x1 || box_y0 > box_y1) return;
+    const std::int64_t tile_x0 = box_x0 / kTile, tile_x1 = box_x1 / kTile, tile_y0 = box_y0 / kTile,
+                       tile_y1 = box_y1 / kTile;
+    for (std::array<WindowVertex, 3> half :
+         {std::array{corner[0], corner[1], corner[2]}, std::array{corner[0], corner[2], corner[3]}}) {
+        std::int64_t area = doubled_area(half);
+        if (area == 0) continue;
+        if (area < 0) std::swap(half[1], half[2]);
+        scan_ccw_triangle(half, state,
+                          [&](int x, int y, const std::array<std::int64_t, 3>&, unsigned coverage) {
+                              if (x / kTile >= tile_x0 && x / kTile <= tile_x1 && y / kTile >= tile_y0 &&
+                                  y / kTile <= tile_y1)
+                                  visit(x, y, coverage);
+                          });
     }
 }
 
@@ -388,20 +493,35 @@ bool x_major(const LineEnd& a, const LineEnd& b) {
 
 void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state,
                       const FragmentShader& shader) {
-    bool major_x = x_major(a, b);
-    auto emit = [&](int x, int y, CoverageTie tie) {
-        Fragment f = line_fragment(a, b, x, y, major_x, state.varying_count);
+    bool major_x = x_major(a, b), rectangular = state.samples.count > 1;
+    auto emit = [&](int x, int y, unsigned coverage, CoverageTie tie) {
+        Fragment f = line_fragment(a, b, x, y, major_x, rectangular, state.varying_count);
+        f.coverage = coverage;
         f.coverage_tie = tie;
         shader(f);
     };
+    auto cover = [&](const LineEnd& from, const LineEnd& to, auto&& visit) {
+        if (rectangular)
+            cover_rectangular_line(from, to, state, visit);
+        else
+            cover_window_line(from, to, state, visit);
+    };
     if (!state.line_ties) {
-        cover_window_line(a, b, state, [&](int x, int y) { emit(x, y, CoverageTie::none); });
+        cover(a, b, [&](int x, int y, unsigned coverage) { emit(x, y, coverage, CoverageTie::none); });
         return;
     }
-    // Each pixel's count of placements that cover it: bit 0 here, bits 1–4 the moved placements.
-    std::vector<std::pair<std::int64_t, unsigned>> covered;
-    auto key = [&](int x, int y) { return static_cast<std::int64_t>(y) * state.width + x; };
-    cover_window_line(a, b, state, [&](int x, int y) { covered.emplace_back(key(x, y), 1u); });
+    // Each sample's placements that cover it: bit 0 here, bits 1–4 the moved placements; a pixel's
+    // samples are then emitted in up to three fragments, one per CoverageTie.
+    std::vector<std::pair<std::int64_t, unsigned>> covered;  // (pixel · samples + sample, placement)
+    const int count = state.samples.count;
+    auto record = [&](unsigned placement) {
+        return [&covered, &state, count, placement](int x, int y, unsigned coverage) {
+            std::int64_t pixel = static_cast<std::int64_t>(y) * state.width + x;
+            for (int s = 0; s < count; ++s)
+                if (coverage & (1u << s)) covered.emplace_back(pixel * count + s, placement);
+        };
+    };
+    cover(a, b, record(1u));
     constexpr double kMoves[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
     for (int m = 0; m < 4; ++m) {
         LineEnd moved_a = a, moved_b = b;
@@ -409,26 +529,50 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
             end->x += kMoves[m][0] * kLineTieDistance;
             end->y += kMoves[m][1] * kLineTieDistance;
         }
-        cover_window_line(moved_a, moved_b, state,
-                          [&](int x, int y) { covered.emplace_back(key(x, y), 2u << m); });
+        cover(moved_a, moved_b, record(2u << m));
     }
     std::sort(covered.begin(), covered.end());
     for (std::size_t i = 0; i < covered.size();) {
-        unsigned placements = 0;
-        std::size_t j = i;
-        for (; j < covered.size() && covered[j].first == covered[i].first; ++j)
-            placements |= covered[j].second;
-        int x = static_cast<int>(covered[i].first % state.width),
-            y = static_cast<int>(covered[i].first / state.width);
-        if (placements == 0x1f)
-            emit(x, y, CoverageTie::none);
-        else
-            emit(x, y, placements & 1u ? CoverageTie::drawn : CoverageTie::undrawn);
-        i = j;
+        std::int64_t pixel = covered[i].first / count;
+        std::array<unsigned, 3> by_tie{};  // coverage of the samples with CoverageTie none, drawn, undrawn
+        for (; i < covered.size() && covered[i].first / count == pixel;) {
+            std::int64_t sample = covered[i].first;
+            unsigned placements = 0;
+            for (; i < covered.size() && covered[i].first == sample; ++i) placements |= covered[i].second;
+            int tie = placements == 0x1f ? 0 : placements & 1u ? 1 : 2;
+            by_tie[tie] |= 1u << (sample % count);
+        }
+        int x = static_cast<int>(pixel % state.width), y = static_cast<int>(pixel / state.width);
+        constexpr CoverageTie kTies[3] = {CoverageTie::none, CoverageTie::drawn, CoverageTie::undrawn};
+        for (int tie = 0; tie < 3; ++tie)
+            if (by_tie[tie] != 0) emit(x, y, by_tie[tie], kTies[tie]);
     }
 }
 
 }  // namespace
+
+SampleLayout sample_layout(const std::vector<glm::dvec2>& positions) {
+    if (positions.empty() || positions.size() > static_cast<std::size_t>(kMaxSamples))
+        throw std::invalid_argument("a sample layout has 1 to " + std::to_string(kMaxSamples) +
+                                    " samples, not " + std::to_string(positions.size()));
+    SampleLayout layout;
+    layout.count = static_cast<int>(positions.size());
+    for (std::size_t s = 0; s < positions.size(); ++s) {
+        glm::dvec2 p = positions[s];
+        if (!(p.x >= 0.0 && p.x < 1.0 && p.y >= 0.0 && p.y < 1.0))
+            throw std::invalid_argument("a sample position must lie in [0, 1)²");
+        layout.at[s] = {snap(p.x), snap(p.y)};
+    }
+    return layout;
+}
+
+double Fragment::sample_depth(const SampleLayout& layout, int s) const {
+    if (layout.count == 1) return depth;  // the centre's, as it always was
+    constexpr double kPerSubpixel = 1.0 / static_cast<double>(kSubpixelOne);
+    double at = depth + depth_slope.x * (static_cast<double>(layout.at[s].x - kHalfPixel) * kPerSubpixel) +
+                depth_slope.y * (static_cast<double>(layout.at[s].y - kHalfPixel) * kPerSubpixel);
+    return std::clamp(at, 0.0, 1.0);  // GL clamps to the depth range
+}
 
 void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const RasterState& state,
                         const FragmentShader& shader) {

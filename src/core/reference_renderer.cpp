@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
@@ -16,6 +18,7 @@
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
 #include "phonglab/core/rasterizer.h"
+#include "phonglab/core/sample_pattern.h"
 
 namespace phonglab {
 namespace {
@@ -32,13 +35,18 @@ std::uint8_t unorm8(double c) {
 constexpr double kDepthTie = 1e-6;
 
 // Colour and depth, addressed in GL window coordinates (y up); the Image keeps its top row first.
-// Beside the colour image, the alternative: the image with every depth tie decided the other way.
+// Each pixel holds `samples.count` samples, as a multisample framebuffer does: sample s of pixel x in
+// column x · count + s (one sample: column x, the image itself). Beside the colour, the alternative:
+// the samples with every depth tie decided the other way. finish() resolves both to pixels.
 class Framebuffer {
 public:
-    Framebuffer(int width, int height, glm::dvec3 clear)
-        : image_(width, height), alternative_(width, height), depth_(width, height) {
+    Framebuffer(int width, int height, glm::dvec3 clear, const SampleLayout& samples)
+        : samples_(samples),
+          image_(width * samples.count, height),
+          alternative_(width * samples.count, height),
+          depth_(width * samples.count, height) {
         for (int y = 0; y < height; ++y)
-            for (int x = 0; x < width; ++x) set(image_, x, y, clear, 0);
+            for (int x = 0; x < image_.width; ++x) set(image_, x, y, clear, 0);
         alternative_ = image_;
     }
 
@@ -47,80 +55,127 @@ public:
         bool tie = false;                             // the GPU may decide the other way
         bool drawn() const { return passes || tie; }  // the fragment's colour is needed
     };
+    struct SampleResults {
+        std::array<DepthResult, kMaxSamples> at{};  // by sample; those outside the coverage: not drawn
+        bool drawn() const {
+            return std::any_of(at.begin(), at.end(), [](const DepthResult& r) { return r.drawn(); });
+        }
+    };
 
-    // GL_LESS, the depth written when it passes.
-    DepthResult depth_test(const Fragment& fragment) {
-        double stored = depth_.at(fragment.x, fragment.y);
-        DepthResult result;
-        result.tie = std::abs(static_cast<float>(fragment.depth) - stored) <= kDepthTie;
-        result.passes = depth_.test_and_write(fragment.x, fragment.y, fragment.depth);
-        return result;
+    // GL_LESS at each covered sample, the depth written where it passes.
+    SampleResults depth_test(const Fragment& fragment) {
+        SampleResults results;
+        for_each_sample(fragment, [&](int s, int column) {
+            double depth = fragment.sample_depth(samples_, s);
+            double stored = depth_.at(column, fragment.y);
+            DepthResult& result = results.at[s];
+            result.tie = std::abs(static_cast<float>(depth) - stored) <= kDepthTie;
+            result.passes = depth_.test_and_write(column, fragment.y, depth);
+        });
+        return results;
     }
 
     // A line's fragment: a coverage tie (rasterizer.h's CoverageTie) has the other outcome, not
     // drawn or drawn, in the alternative image, where the depth test lets the line be seen.
     void draw_line(const Fragment& fragment, glm::dvec3 colour) {
         if (fragment.coverage_tie == CoverageTie::undrawn) {
-            float stored = depth_.at(fragment.x, fragment.y);
-            auto incoming = static_cast<float>(fragment.depth);
-            if (incoming < stored || std::abs(double{incoming} - stored) <= kDepthTie)
-                set_other_outcome(fragment.x, image_.height - 1 - fragment.y, colour);
+            for_each_sample(fragment, [&](int s, int column) {
+                float stored = depth_.at(column, fragment.y);
+                auto incoming = static_cast<float>(fragment.sample_depth(samples_, s));
+                if (incoming < stored || std::abs(double{incoming} - stored) <= kDepthTie)
+                    set_other_outcome(column, image_.height - 1 - fragment.y, colour);
+            });
             return;
         }
-        DepthResult result = depth_test(fragment);
-        if (fragment.coverage_tie == CoverageTie::drawn && result.passes) result.tie = true;
-        draw(fragment, colour, result);
+        SampleResults results = depth_test(fragment);
+        if (fragment.coverage_tie == CoverageTie::drawn)
+            for (DepthResult& result : results.at)
+                if (result.passes) result.tie = true;
+        draw(fragment, colour, results);
     }
 
-    // The colour, alpha 255, where the test passed; at a tie the other outcome goes to the
-    // alternative image: the old colour where it passed, the new one where it did not.
-    void draw(const Fragment& fragment, glm::dvec3 colour, DepthResult result) {
+    // The colour, alpha 255, at each sample where the test passed; at a tie the other outcome goes to
+    // the alternative image: the old colour where it passed, the new one where it did not.
+    void draw(const Fragment& fragment, glm::dvec3 colour, const SampleResults& results) {
         int row = image_.height - 1 - fragment.y;
-        if (result.tie) {
-            if (result.passes) {
-                std::array<std::uint8_t, 4> old;
-                std::copy_n(image_.pixel(fragment.x, row), 4, old.begin());
-                set(image_, fragment.x, row, colour, 255);
-                set_other_outcome(fragment.x, row, old);
-            } else {
-                set_other_outcome(fragment.x, row, colour);
+        for_each_sample(fragment, [&](int s, int column) {
+            const DepthResult& result = results.at[s];
+            if (result.tie) {
+                if (result.passes) {
+                    std::array<std::uint8_t, 4> old;
+                    std::copy_n(image_.pixel(column, row), 4, old.begin());
+                    set(image_, column, row, colour, 255);
+                    set_other_outcome(column, row, old);
+                } else {
+                    set_other_outcome(column, row, colour);
+                }
+            } else if (result.passes) {
+                set(image_, column, row, colour, 255);
+                set(alternative_, column, row, colour, 255);
             }
-        } else if (result.passes) {
-            set(image_, fragment.x, row, colour, 255);
-            set(alternative_, fragment.x, row, colour, 255);
-        }
+        });
     }
 
     ReferenceRender finish() && {
-        ReferenceRender render{std::move(image_), std::move(alternative_), {}};
+        const int count = samples_.count;
+        ReferenceRender render{resolve(image_, count), resolve(alternative_, count), {}};
         int width = render.image.width, height = render.image.height;
         render.depth.resize(static_cast<std::size_t>(width) * height);
         for (int row = 0; row < height; ++row)
-            for (int x = 0; x < width; ++x)
-                render.depth[static_cast<std::size_t>(row) * width + x] = depth_.at(x, height - 1 - row);
+            for (int x = 0; x < width; ++x) {
+                float nearest = depth_.at(x * count, height - 1 - row);
+                for (int s = 1; s < count; ++s)
+                    nearest = std::min(nearest, depth_.at(x * count + s, height - 1 - row));
+                render.depth[static_cast<std::size_t>(row) * width + x] = nearest;
+            }
         return render;
     }
 
 private:
-    // A tie's other outcome, unless it is the image's own pixel: then an earlier tie's other
-    // outcome there stays (the seam's coincident normal lines tie twice at one pixel).
-    void set_other_outcome(int x, int row, const std::array<std::uint8_t, 4>& other) {
-        if (!std::equal(other.begin(), other.end(), image_.pixel(x, row)))
-            std::copy(other.begin(), other.end(), alternative_.pixel(x, row));
-    }
-    void set_other_outcome(int x, int row, glm::dvec3 colour) {
-        set_other_outcome(x, row, {unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255});
+    // visit(s, column) for each sample s the fragment covers.
+    template <class Visit>
+    void for_each_sample(const Fragment& fragment, Visit&& visit) const {
+        for (int s = 0; s < samples_.count; ++s)
+            if (fragment.coverage & (1u << s)) visit(s, fragment.x * samples_.count + s);
     }
 
-    static void set(Image& image, int x, int row, glm::dvec3 colour, std::uint8_t alpha) {
-        std::uint8_t* p = image.pixel(x, row);
+    // The resolve (glBlitFramebuffer of a multisample colour buffer): each channel the mean of the
+    // pixel's samples, rounded to nearest, half to even, as llvmpipe's blit shader converts its float
+    // average back to UNORM8. One sample: the image itself.
+    static Image resolve(Image& samples, int count) {
+        if (count == 1) return std::move(samples);
+        Image pixels(samples.width / count, samples.height);
+        for (int row = 0; row < pixels.height; ++row)
+            for (int x = 0; x < pixels.width; ++x)
+                for (int c = 0; c < 4; ++c) {
+                    int sum = 0;
+                    for (int s = 0; s < count; ++s) sum += samples.pixel(x * count + s, row)[c];
+                    pixels.pixel(x, row)[c] =
+                        static_cast<std::uint8_t>(std::nearbyint(static_cast<double>(sum) / count));
+                }
+        return pixels;
+    }
+
+    // A tie's other outcome, unless it is the image's own sample: then an earlier tie's other
+    // outcome there stays (the seam's coincident normal lines tie twice at one pixel).
+    void set_other_outcome(int column, int row, const std::array<std::uint8_t, 4>& other) {
+        if (!std::equal(other.begin(), other.end(), image_.pixel(column, row)))
+            std::copy(other.begin(), other.end(), alternative_.pixel(column, row));
+    }
+    void set_other_outcome(int column, int row, glm::dvec3 colour) {
+        set_other_outcome(column, row, {unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255});
+    }
+
+    static void set(Image& image, int column, int row, glm::dvec3 colour, std::uint8_t alpha) {
+        std::uint8_t* p = image.pixel(column, row);
         p[0] = unorm8(colour.r);
         p[1] = unorm8(colour.g);
         p[2] = unorm8(colour.b);
         p[3] = alpha;
     }
 
-    Image image_, alternative_;
+    SampleLayout samples_;
+    Image image_, alternative_;  // the samples
     DepthBuffer depth_;
 };
 
@@ -146,12 +201,13 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
 }
 
 void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, Framebuffer& framebuffer,
-                 int width, int height) {
+                 int width, int height, const SampleLayout& samples) {
     bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
     std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
-    RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3};
-    auto fragment_shader = [&](const Fragment& f) {
-        Framebuffer::DepthResult depth = framebuffer.depth_test(f);
+    RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3,
+                      false, samples};
+    auto fragment_shader = [&](const Fragment& f) {  // shaded once per pixel, at its centre
+        Framebuffer::SampleResults depth = framebuffer.depth_test(f);
         if (!depth.drawn()) return;
         const Varyings& v = f.varyings;
         glm::dvec3 colour = per_fragment ? shade(scene.material, frame.lights, scene.lighting.model,
@@ -167,8 +223,9 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
 
 // GL_LINES, width 1, unlit, depth-tested against what is already drawn.
 void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection,
-                glm::dvec3 colour, Framebuffer& framebuffer, int width, int height) {
-    RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true};
+                glm::dvec3 colour, Framebuffer& framebuffer, int width, int height,
+                const SampleLayout& samples) {
+    RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true, samples};
     auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_line(f, colour); };
     for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
         RasterVertex a, b;
@@ -187,18 +244,23 @@ ReferenceRender render_reference(const Scene& scene, int width, int height) {
 
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    std::optional<SamplePattern> pattern = reference_sample_pattern(scene.samples);
+    if (!pattern)
+        throw std::invalid_argument("render_reference: no sample positions for " +
+                                    std::to_string(scene.samples) + " samples per pixel (sample_pattern.h)");
+    const SampleLayout samples = sample_layout(pattern->positions);
     FrameSetup frame = frame_setup(scene, width, height);
-    Framebuffer framebuffer(width, height, scene.background);
-    draw_object(mesh, scene, frame, framebuffer, width, height);
+    Framebuffer framebuffer(width, height, scene.background, samples);
+    draw_object(mesh, scene, frame, framebuffer, width, height, samples);
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals)
         draw_lines(normal_lines(mesh, static_cast<float>(scene.overlays.normal_length)), view_projection,
-                   kNormalLineColour, framebuffer, width, height);
+                   kNormalLineColour, framebuffer, width, height, samples);
     if (scene.overlays.light_markers) {
         std::vector<glm::vec3> marker = wire_sphere_lines(kMarkerRadius, kMarkerSlices, kMarkerStacks);
         for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
             draw_lines(marker, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
-                       frame.marker_colours[i], framebuffer, width, height);
+                       frame.marker_colours[i], framebuffer, width, height, samples);
     }
     return std::move(framebuffer).finish();
 }

@@ -182,6 +182,13 @@ bad_input() {
   refused 2 "phonglab render: --size 10: expected WxH, each in [1, 16384]" "$phonglab" render --size 10 -o out.png
   new_case "an unknown backend"
   refused 2 "--backend: vulkan not in {gl,reference,exact}" "$phonglab" render --backend vulkan -o out.png
+  new_case "the reference at a count it has no sample positions for: --samples 2"
+  refused 2 "phonglab render: --samples 2: the reference has sample positions for 1, 4 samples per pixel" \
+    "$phonglab" render --backend reference --samples 2 --size 16x16 -o out.png
+  new_case "the reference at a count it has no sample positions for: the scene's /samples 16"
+  printf '{"samples": 16}' >scene.json
+  refused 2 "phonglab render: scene.json: /samples: 16: the reference has sample positions for 1, 4 samples per pixel" \
+    "$phonglab" render --backend reference --scene scene.json --size 16x16 -o out.png
   new_case "compare: a missing image"
   refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
     "$phonglab" compare missing.png missing.png

@@ -5,6 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <bit>
+#include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -15,6 +18,8 @@
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
 #include "phonglab/core/rasterizer.h"
+#include "phonglab/core/sample_pattern.h"
+#include "phonglab/gl/multisample_target.h"
 
 namespace phonglab {
 namespace {
@@ -58,9 +63,13 @@ struct ClipSpaceProgram {
         glUseProgram(0);
     }
 
-    // The covered pixels, GL window coordinates (bottom row first), one byte each.
+    // The covered pixels, GL window coordinates (bottom row first), one byte each; with samples > 1
+    // drawn into a multisample framebuffer as gl::Renderer draws, and each byte the pixel's count of
+    // covered samples, read from the resolved white-on-black (samples' mean).
     std::vector<std::uint8_t> draw(GLenum mode, const std::vector<glm::vec4>& clip, bool cull,
-                                   int width = kWidth, int height = kHeight) {
+                                   int width = kWidth, int height = kHeight, int samples = 1) {
+        std::optional<gl::MultisampleTarget> multisample;
+        if (samples > 1) multisample.emplace().bind(width, height, samples);
         glViewport(0, 0, width, height);
         glDisable(GL_DEPTH_TEST);
         if (cull) glEnable(GL_CULL_FACE);
@@ -75,21 +84,30 @@ struct ClipSpaceProgram {
         glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
         glDrawArrays(mode, 0, static_cast<GLsizei>(clip.size()));
         glDisable(GL_CULL_FACE);
+        if (multisample) multisample->resolve();
         std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4),
             covered(static_cast<std::size_t>(width) * height);
         glFinish();
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-        for (std::size_t i = 0; i < covered.size(); ++i) covered[i] = rgba[4 * i] > 127;
+        for (std::size_t i = 0; i < covered.size(); ++i)
+            covered[i] = samples > 1 ? static_cast<std::uint8_t>(std::lround(rgba[4 * i] * samples / 255.0))
+                                     : rgba[4 * i] > 127;
         return covered;
     }
 };
 
-std::vector<std::uint8_t> reference_coverage(GLenum mode, const std::vector<glm::vec4>& clip, bool cull) {
+// As the GPU's draw(): 1 per covered pixel, or with a multisampled layout its covered samples.
+std::vector<std::uint8_t> reference_coverage(GLenum mode, const std::vector<glm::vec4>& clip, bool cull,
+                                             const SampleLayout& samples = {}) {
     std::vector<std::uint8_t> covered(kWidth * kHeight);
     RasterState state{kWidth, kHeight, cull ? CullFace::back : CullFace::none, kLlvmpipeHorizontalEdgeRule,
                       0};
-    auto mark = [&](const Fragment& f) { covered[static_cast<std::size_t>(f.y) * kWidth + f.x] = 1; };
+    state.samples = samples;
+    auto mark = [&](const Fragment& f) {
+        covered[static_cast<std::size_t>(f.y) * kWidth + f.x] +=
+            static_cast<std::uint8_t>(std::popcount(f.coverage));
+    };
     auto vertex = [&](std::size_t i) {
         RasterVertex v;
         v.clip = glm::dvec4(clip[i]);  // the floats the GPU gets
@@ -132,33 +150,49 @@ std::vector<std::vector<glm::vec4>> random_primitives(int count, int corners, st
     return primitives;
 }
 
-void check_against_llvmpipe(GLenum mode, int corners, std::uint32_t seed) {
+// With `samples` > 1, at the context's sample positions for that count (as the reference's table has
+// them: sample_pattern_test.cpp checks the two agree), each pixel's count of covered samples.
+void check_against_llvmpipe(GLenum mode, int corners, std::uint32_t seed, int samples = 1, int count = 600) {
     test::headless().render(default_scene(), kWidth, kHeight);  // the context current at this size
     ClipSpaceProgram gpu;
-    int compared = 0, covering = 0;
-    for (const std::vector<glm::vec4>& clip : random_primitives(600, corners, seed)) {
+    SampleLayout layout;
+    if (samples > 1) {
+        std::optional<SamplePattern> pattern = reference_sample_pattern(samples);
+        REQUIRE(pattern);
+        layout = sample_layout(pattern->positions);
+    }
+    int compared = 0, covering = 0, partly = 0;
+    for (const std::vector<glm::vec4>& clip : random_primitives(count, corners, seed)) {
         for (bool cull : {false, true}) {
             if (cull && mode != GL_TRIANGLES) continue;
-            std::vector<std::uint8_t> expected = reference_coverage(mode, clip, cull),
-                                      got = gpu.draw(mode, clip, cull);
+            std::vector<std::uint8_t> expected = reference_coverage(mode, clip, cull, layout),
+                                      got = gpu.draw(mode, clip, cull, kWidth, kHeight, samples);
             ++compared;
-            if (std::find(got.begin(), got.end(), 1) != got.end()) ++covering;
+            if (std::find_if(got.begin(), got.end(), [](std::uint8_t c) { return c > 0; }) != got.end())
+                ++covering;
+            partly +=
+                std::count_if(got.begin(), got.end(), [&](std::uint8_t c) { return c > 0 && c < samples; });
             if (got == expected) continue;
             std::string where;
             for (int i = 0; i < kWidth * kHeight; ++i)
                 if (got[i] != expected[i])
                     where += " (" + std::to_string(i % kWidth) + ", " + std::to_string(i / kWidth) + ")" +
-                             (got[i] ? " llvmpipe" : " reference");
+                             (samples > 1 ? " llvmpipe " + std::to_string(got[i]) + " reference " +
+                                                std::to_string(expected[i])
+                              : got[i] ? " llvmpipe"
+                                       : " reference");
             std::string corners_text;
             for (const glm::vec4& c : clip)
-                corners_text += " [" + std::to_string(c.x) + " " + std::to_string(c.y) + " " + std::to_string(c.z) + " " +
-                                std::to_string(c.w) + "]";
-            FAIL_CHECK("primitive" << corners_text << (cull ? " culled" : "") << " differs at" << where << "\n"
+                corners_text += " [" + std::to_string(c.x) + " " + std::to_string(c.y) + " " +
+                                std::to_string(c.z) + " " + std::to_string(c.w) + "]";
+            FAIL_CHECK("primitive" << corners_text << (cull ? " culled" : "") << " differs at" << where
+                                   << "\n"
                                    << test::rasterizer_caveat(test::headless().gl_renderer()));
         }
     }
-    CAPTURE(compared, covering);
-    CHECK(covering > compared / 3);  // most of them drew something
+    CAPTURE(compared, covering, partly);
+    CHECK(covering > compared / 3);             // most of them drew something
+    if (samples > 1) CHECK(partly > compared);  // and the edges' pixels are partly covered
 }
 
 }  // namespace
@@ -169,6 +203,17 @@ TEST_CASE("calibration: random triangles cover the pixels llvmpipe covers", "[gp
 
 TEST_CASE("calibration: random lines cover the pixels llvmpipe covers", "[gpu][calibration]") {
     check_against_llvmpipe(GL_LINES, 2, 1212);
+}
+
+TEST_CASE("calibration: at 4 samples, random triangles cover as many samples per pixel as llvmpipe's",
+          "[gpu][calibration][multisample]") {
+    check_against_llvmpipe(GL_TRIANGLES, 3, 20261216, 4, 2000);
+}
+
+TEST_CASE(
+    "calibration: at 4 samples, random lines (rectangles) cover as many samples per pixel as llvmpipe's",
+    "[gpu][calibration][multisample]") {
+    check_against_llvmpipe(GL_LINES, 2, 1216, 4, 2000);
 }
 
 // The normal lines of the default scene from the views where whole renders once differed from the

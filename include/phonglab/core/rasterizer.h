@@ -4,9 +4,11 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 namespace phonglab {
@@ -46,12 +48,33 @@ enum class CoverageTie { none, drawn, undrawn };
 // distance from 2^-14 px to 2^-10 px.
 inline constexpr double kLineTieDistance = 1.0 / 2048.0;
 
+// Where coverage and depth are decided within a pixel, in 1/256 pixel (kSubpixelBits) from its
+// lower left corner: one sample at the centre by default (GL without multisampling), or a
+// multisample framebuffer's sample positions (sample_pattern.h), each on llvmpipe's grid.
+inline constexpr int kMaxSamples = 16;
+struct SampleLayout {
+    struct Offset {
+        std::int64_t x = 0, y = 0;
+    };
+    int count = 1;
+    std::array<Offset, kMaxSamples> at{{{1 << (kSubpixelBits - 1), 1 << (kSubpixelBits - 1)}}};
+};
+
+// The layout of positions in [0, 1]² (y up), snapped to the grid; throws std::invalid_argument for
+// none, more than kMaxSamples, or one outside the pixel.
+SampleLayout sample_layout(const std::vector<glm::dvec2>& positions);
+
 struct Fragment {
     int x = 0, y = 0;    // GL window coordinates: centre at (x + ½, y + ½), y up from the bottom row
-    double depth = 0.0;  // gl_FragCoord.z: window-space depth, (z_ndc + 1) / 2
-    Varyings varyings{};
-    bool front_facing = true;  // gl_FrontFacing (lines: always true)
-    CoverageTie coverage_tie = CoverageTie::none;
+    double depth = 0.0;  // gl_FragCoord.z: window-space depth, (z_ndc + 1) / 2, at the pixel centre
+    glm::dvec2 depth_slope{0.0};  // ∂depth/∂x, ∂depth/∂y per pixel: a sample's depth is the plane's there
+    unsigned coverage = 1;        // bit s: sample s of the layout is covered (one sample: always 1)
+    Varyings varyings{};          // at the pixel centre, covered or not (GLSL's default, not centroid)
+    bool front_facing = true;                      // gl_FrontFacing (lines: always true)
+    CoverageTie coverage_tie = CoverageTie::none;  // of every sample in `coverage`
+
+    // The depth at sample s of `layout`.
+    double sample_depth(const SampleLayout& layout, int s) const;
 };
 
 enum class CullFace { none, back };  // front faces are counter-clockwise in window space (GL_CCW)
@@ -62,9 +85,11 @@ struct RasterState {
     HorizontalEdgeRule horizontal_edges = kLlvmpipeHorizontalEdgeRule;
     int varying_count = kMaxVaryings;  // only the first varying_count are clipped and interpolated
     bool line_ties = false;  // lines also report their coverage ties (CoverageTie), undrawn ones too
+    SampleLayout samples{};  // more than one: multisampled, and lines are drawn as GL's rectangles
 };
 
-// Called once per covered pixel centre, in no promised order.
+// Called once per pixel with a covered sample (a line: up to three times, one per CoverageTie), in
+// no promised order.
 using FragmentShader = std::function<void(const Fragment&)>;
 
 // One triangle (GL_TRIANGLES): clipped (a fan of triangles, each set up on its own), snapped to the
@@ -73,10 +98,14 @@ using FragmentShader = std::function<void(const Fragment&)>;
 void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const RasterState& state,
                         const FragmentShader& shader);
 
-// One 1-pixel-wide segment (GL_LINES, width 1) as llvmpipe approximates GL's diamond-exit rule: one
-// pixel per column of an x-major line (per row of a y-major one), a parallelogram one pixel across
-// whose ends a diamond test moves; in general the first endpoint's pixel is drawn, the last one's
-// not. Depth and varyings vary along the major axis only (llvmpipe's wide-line formula).
+// One 1-pixel-wide segment (GL_LINES, width 1). Multisampled, it is GL's rectangle, as llvmpipe
+// draws lines whenever multisampling is on (Mesa's state tracker sets line_rectangular): one pixel
+// wide, centred on the segment, from end to end, its corners snapped as lp_setup_line.c snaps them;
+// depth and varyings then follow GL's projection onto the segment. Single-sampled, as llvmpipe
+// approximates GL's diamond-exit rule: one pixel per column of an x-major line (per row of a y-major
+// one), a parallelogram one pixel across whose ends a diamond test moves; in general the first
+// endpoint's pixel is drawn, the last one's not. Depth and varyings vary along the major axis only
+// (llvmpipe's wide-line formula).
 // With state.line_ties, the line is also set up with both ends moved by (±kLineTieDistance,
 // ±kLineTieDistance): a pixel that one of these placements decides otherwise is a coverage tie,
 // reported with CoverageTie::drawn or, not drawn here, CoverageTie::undrawn.

@@ -1,0 +1,28 @@
+#include "phonglab/core/sample_pattern.h"
+
+namespace phonglab {
+
+const std::vector<SamplePattern>& known_sample_patterns() {
+    // Mesa 22.3.6's llvmpipe: GL_MAX_SAMPLES 4, and 4 the only count above 1 (asking for 2 or 3 gives
+    // 4). The standard 4× pattern, a rotated grid on the 1/8-pixel grid.
+    static const std::vector<SamplePattern> patterns = {
+        {"llvmpipe", 4, {{0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}}},
+    };
+    return patterns;
+}
+
+std::optional<SamplePattern> reference_sample_pattern(int samples) {
+    if (samples == 1) return SamplePattern{"", 1, {{0.5, 0.5}}};
+    for (const SamplePattern& pattern : known_sample_patterns())
+        if (pattern.renderer == "llvmpipe" && pattern.samples == samples) return pattern;
+    return std::nullopt;
+}
+
+std::vector<int> reference_sample_counts() {
+    std::vector<int> counts;
+    for (int samples = 1; samples <= 256; ++samples)
+        if (reference_sample_pattern(samples)) counts.push_back(samples);
+    return counts;
+}
+
+}  // namespace phonglab
