@@ -182,6 +182,13 @@ bad_input() {
   refused 2 "phonglab render: --size 10: expected WxH, each in [1, 16384]" "$phonglab" render --size 10 -o out.png
   new_case "an unknown backend"
   refused 2 "--backend: vulkan not in {gl,reference,exact}" "$phonglab" render --backend vulkan -o out.png
+  new_case "the reference at a count it has no sample positions for: --samples 2"
+  refused 2 "phonglab render: --samples 2: the reference has sample positions for 1, 4 samples per pixel" \
+    "$phonglab" render --backend reference --samples 2 --size 16x16 -o out.png
+  new_case "the reference at a count it has no sample positions for: the scene's /samples 16"
+  printf '{"samples": 16}' >scene.json
+  refused 2 "phonglab render: scene.json: /samples: 16: the reference has sample positions for 1, 4 samples per pixel" \
+    "$phonglab" render --backend reference --scene scene.json --size 16x16 -o out.png
   new_case "compare: a missing image"
   refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
     "$phonglab" compare missing.png missing.png
@@ -319,6 +326,18 @@ gl_faults() {
   esac
   new_case "an unknown --context"
   refused 2 "--context: vulkan not in {egl,osmesa}" "$phonglab" render --context vulkan -o out.png
+
+  # llvmpipe offers 1 and 4 samples per pixel; a request of 2 would be given 4 and is refused.
+  local context
+  for context in $contexts; do
+    new_case "$context: samples per pixel the context does not offer: --samples 2"
+    refused 2 "phonglab render: --samples 2: this GL context offers 1, 4 samples per pixel" \
+      "$phonglab" render --context "$context" --samples 2 --size 64x64 -o out.png
+    new_case "$context: samples per pixel the context does not offer: the scene's /samples 8"
+    printf '{"samples": 8}' >scene.json
+    refused 2 "phonglab render: scene.json: /samples: 8: this GL context offers 1, 4 samples per pixel" \
+      "$phonglab" render --context "$context" --scene scene.json --size 64x64 -o out.png
+  done
 
   # The context's limit (GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE; OSMesa's OSMESA_MAX_WIDTH) is 16384, the
   # same as --size's: 16385 is refused as bad input above, 16384 itself renders.
