@@ -52,9 +52,24 @@ Image as_the_window_shows(Image image) {
     return image;
 }
 
-int render_headlessly(const Scene& scene, const std::string& why) {
+// The message for a scene whose samples per pixel the context does not offer (render refuses it the
+// same way), or empty.
+std::string samples_refusal(const Scene& scene, const std::vector<int>& offered, const std::string& scene_name) {
+    if (std::find(offered.begin(), offered.end(), scene.samples) != offered.end()) return {};
+    std::string counts;
+    for (int count : offered) counts += (counts.empty() ? "" : ", ") + std::to_string(count);
+    return scene_name + ": /samples: " + std::to_string(scene.samples) + ": this GL context offers " + counts +
+           " samples per pixel";
+}
+
+int render_headlessly(const Scene& scene, const std::string& scene_name, const std::string& why) {
     try {
         HeadlessRenderer renderer;
+        if (std::string refusal = samples_refusal(scene, renderer.offered_sample_counts(), scene_name);
+            !refusal.empty()) {
+            std::cerr << refusal << "\n";
+            return kExitBadInput;
+        }
         save_png(kHeadlessImage, as_the_window_shows(renderer.render(scene, kWindowSize, kWindowSize)));
     } catch (const std::exception& error) {
         std::cerr << "phonglab: no display (" << why
@@ -85,7 +100,14 @@ public:
           overlay_(GlfwWindow::loader()),
           state_(
               initial_state(scene, window.window_size().x, options.scene_file.value_or("the default scene"))),
-          scene_file_(options.scene_file.value_or(kDefaultSceneFile)) {}
+          scene_file_(options.scene_file.value_or(kDefaultSceneFile)) {
+        state_.offered_samples = renderer_.offered_sample_counts();
+    }
+
+    // Why the scene cannot be drawn here (its samples per pixel), or empty.
+    std::string refusal() const {
+        return samples_refusal(state_.scene, state_.offered_samples, state_.scene_name);
+    }
 
     void run() {
         print_line("phonglab viewer: H shows the keys, Esc or Q quits");
@@ -205,10 +227,16 @@ int viewer_command(const ViewerOptions& options) {
     }
     try {
         GlfwWindow window("phonglab", kWindowSize, kWindowSize);
-        Viewer(window, scene, options).run();
+        Viewer viewer(window, scene, options);
+        if (std::string refusal = viewer.refusal(); !refusal.empty()) {
+            std::cerr << refusal << "\n";
+            return kExitBadInput;
+        }
+        viewer.run();
         return kExitOk;
     } catch (const WindowError& error) {
-        if (error.kind == WindowError::Kind::no_display) return render_headlessly(scene, error.what());
+        if (error.kind == WindowError::Kind::no_display)
+            return render_headlessly(scene, options.scene_file.value_or("the default scene"), error.what());
         return no_gl33(
             error.kind == WindowError::Kind::gl_missing ? "has no OpenGL" : "offers no OpenGL 3.3 core",
             error.what());

@@ -3,6 +3,8 @@
 # 10. The help leaves every pixel of the scene that its letters do not cover exactly as it was.
 # 11. The selected marker stands out, and a light with a black diffuse colour still has a visible marker.
 # 12. On the sphere every key's console line says what happened; scrolling sideways and at the limit.
+# 13. A multisamples the window: only the outline changes; Shift+A goes back; a count the window's GL
+#     does not offer is refused before the window opens.
 
 magenta="255 0 255" # light 0's diffuse (1, 0, 1): no lit pixel of the egg is exactly this colour
 marker_at() {       # the magenta marker's centroid in $1.png: "x y"
@@ -167,3 +169,43 @@ next_line
 echo "the sphere session's console, from O on:"
 tail -n "+$sphere_from" console.txt | sed 's/^/  /'
 quit_viewer
+
+# 13. Samples per pixel. The scene has no markers, so every edge in the image is the egg's outline.
+echo '{"overlays": {"light_markers": false}}' > plain.json
+start_viewer plain.json console-before-samples
+expect "phonglab viewer: H shows the keys, Esc or Q quits"
+next_line
+shoot samples_1
+press a
+next_line
+[[ "$line" =~ ^samples:\ ([0-9]+)\ per\ pixel\ \(multisampled\)$ ]] || fail "A printed '$line'"
+samples=${BASH_REMATCH[1]}
+shoot "samples_$samples"
+python3 "$here/antialias_check.py" samples_1.png "samples_$samples.png" > antialias.txt ||
+    fail "$samples samples changed more than the outline, or too little of it: $(cat antialias.txt)"
+echo "1 against $samples samples per pixel: $(cat antialias.txt)"
+python3 "$here/antialias_check.py" samples_1.png "samples_$samples.png" --smear > antialias_smeared.txt &&
+    fail "the antialiasing check passed an image changed inside the outline: $(cat antialias_smeared.txt)"
+python3 "$here/antialias_check.py" samples_1.png samples_1.png > antialias_same.txt &&
+    fail "the antialiasing check passed an image with no outline changed: $(cat antialias_same.txt)"
+press h
+expect "help: shown"
+shoot samples_help
+press h
+expect "help: hidden"
+xdotool key shift+a
+expect "samples: 1 per pixel (no antialiasing)"
+shoot samples_back
+python3 "$pixels" samples_back.png > back.txt
+python3 "$pixels" samples_1.png > first.txt
+cmp -s back.txt first.txt || fail "Shift+A back to 1 sample drew another image: $(cat first.txt) / $(cat back.txt)"
+press s
+expect "saved scene plain.json"
+grep -q '"samples": 1' plain.json || fail "the saved scene lost its samples: $(cat plain.json)"
+quit_viewer
+echo '{"samples": 3}' > three.json
+status=0
+timeout 30 "$phonglab" --scene three.json > three.txt 2>&1 || status=$?
+[ "$status" = 2 ] && grep -q "^three.json: /samples: 3: this GL context offers 1, .* samples per pixel$" three.txt ||
+    fail "a scene asking for 3 samples gave status $status: $(cat three.txt)"
+echo "a scene asking for 3 samples: $(cat three.txt)"
