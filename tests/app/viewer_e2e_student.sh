@@ -209,3 +209,10 @@ timeout 30 "$phonglab" --scene three.json > three.txt 2>&1 || status=$?
 [ "$status" = 2 ] && grep -q "^three.json: /samples: 3: this GL context offers 1, .* samples per pixel$" three.txt ||
     fail "a scene asking for 3 samples gave status $status: $(cat three.txt)"
 echo "a scene asking for 3 samples: $(cat three.txt)"
+mkdir headless_three
+status=0
+(cd headless_three && env -u DISPLAY -u WAYLAND_DISPLAY "$phonglab" --scene ../three.json > ../three_headless.txt 2>&1) ||
+    status=$?
+[ "$status" = 2 ] && grep -q "^../three.json: /samples: 3: this GL context offers" three_headless.txt &&
+    [ -z "$(ls headless_three)" ] ||
+    fail "without a display, a scene asking for 3 samples gave status $status and wrote '$(ls headless_three)': $(cat three_headless.txt)"
