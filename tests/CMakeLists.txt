@@ -20,6 +20,7 @@ add_executable(phonglab_core_tests
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp
   core/exact_renderer_test.cpp
+  core/exact_area_samples_test.cpp
   core/render_error_test.cpp
   core/auto_tessellation_test.cpp
   core/verification_sweep_test.cpp

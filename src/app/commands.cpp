@@ -96,6 +96,13 @@ int render_command(const RenderOptions& options) {
         std::cerr << error.what() << "\n";
         return kExitBadInput;
     }
+    if (options.backend == "exact" && !exact_samples_valid(scene.samples)) {
+        std::cerr << "phonglab render: "
+                  << (options.samples ? "--samples "
+                                      : options.scene_file.value_or("the scene") + ": /samples: ")
+                  << scene.samples << ": " << kExactSamplesRule << "\n";
+        return kExitBadInput;
+    }
     double frame_ms = 0.0;
     Image image, ties;
     std::string gl_context;

@@ -1,5 +1,6 @@
-// The exact ray-caster: the egg as the convex solid x² + z² ≤ r(y)², the sphere as |p| ≤ r, each pixel
-// centre's first hit lit through shade() in eye space, as the shaders light a fragment.
+// The exact ray-caster: the egg as the convex solid x² + z² ≤ r(y)², the sphere as |p| ≤ r, each ray's
+// first hit lit through shade() in eye space, as the shaders light a fragment; one ray through each
+// pixel centre, or K stratified rays averaged over the pixel's area.
 #include "phonglab/core/exact_renderer.h"
 
 #include <algorithm>
@@ -7,10 +8,13 @@
 #include <cstdint>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "phonglab/core/egg.h"
@@ -181,6 +185,28 @@ bool ring_on_one_side(const PixelRays& rays, const ObjectSettings& object, doubl
     return true;
 }
 
+// √samples, or 0 where samples is no square of 1 … 16.
+int rays_per_side(int samples) {
+    for (int side = 1; side <= 16; ++side)
+        if (side * side == samples) return side;
+    return 0;
+}
+
+// Where in its cell ray `k` of pixel (x, row) goes: a point in [0, 1)², from a hash of the three (splitmix64)
+// with a fixed seed, so the image is the same on every run and in any order the pixels are visited.
+glm::dvec2 cell_jitter(int x, int row, int k) {
+    auto mix = [](std::uint64_t z) {
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    std::uint64_t key = 0x5eed'0000'0000'0000ull ^ (std::uint64_t(std::uint32_t(x)) << 32) ^
+                        (std::uint64_t(std::uint32_t(row)) << 8) ^ std::uint64_t(std::uint32_t(k));
+    std::uint64_t a = mix(key + 0x9e3779b97f4a7c15ull), b = mix(a + 0x9e3779b97f4a7c15ull);
+    constexpr double kUnit = 1.0 / 9007199254740992.0;  // 2⁻⁵³: the top 53 bits as a double in [0, 1)
+    return {static_cast<double>(a >> 11) * kUnit, static_cast<double>(b >> 11) * kUnit};
+}
+
 }  // namespace
 
 OutlineDistance exact_outline_distance(const Scene& scene, int width, int height) {
@@ -261,25 +287,52 @@ Ray pixel_ray(const FrameSetup& frame, int width, int height, int x, int row) {
     return PixelRays(frame, width, height).through(x, row);
 }
 
+bool exact_samples_valid(int samples) {
+    return rays_per_side(samples) > 0;
+}
+
 Image render_exact(const Scene& scene, int width, int height) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("render_exact: the size must be positive");
+    const int side = rays_per_side(scene.samples);
+    if (side == 0)
+        throw std::invalid_argument("render_exact: " + std::to_string(scene.samples) +
+                                    " rays per pixel: " + kExactSamplesRule);
     FrameSetup frame = frame_setup(scene, width, height);
     PixelRays rays(frame, width, height);
     glm::dmat3 normal_matrix(frame.view);  // a rotation: its own inverse transpose
+    // The colour a ray brings back, clamped as a sample of the 8-bit framebuffer is; none on a miss.
+    auto ray_colour = [&](const Ray& ray) -> std::optional<glm::dvec3> {
+        std::optional<SurfaceHit> hit = intersect_object(ray, scene.object);
+        if (!hit) return std::nullopt;
+        glm::dvec3 position(frame.view * glm::dvec4(hit->position, 1.0));
+        glm::dvec3 colour =
+            shade(scene.material, frame.lights, scene.lighting.model, position, normal_matrix * hit->normal);
+        return glm::clamp(colour, 0.0, 1.0);
+    };
     Image image(width, height);
     for (int row = 0; row < height; ++row) {
         for (int x = 0; x < width; ++x) {
             std::uint8_t* pixel = image.pixel(x, row);
-            std::optional<SurfaceHit> hit = intersect_object(rays.through(x, row), scene.object);
-            if (!hit) {
-                write_pixel(pixel, scene.background, 0);
+            if (side == 1) {  // the pixel centre alone: the point-sampled image
+                std::optional<glm::dvec3> colour = ray_colour(rays.through(x, row));
+                write_pixel(pixel, colour.value_or(scene.background), colour ? 255 : 0);
                 continue;
             }
-            glm::dvec3 position(frame.view * glm::dvec4(hit->position, 1.0));
-            write_pixel(pixel,
-                        shade(scene.material, frame.lights, scene.lighting.model, position,
-                              normal_matrix * hit->normal),
-                        255);
+            // A side × side grid of cells over the pixel (window y up: the row spans
+            // [height − row − 1, height − row]), one ray through a jittered point of each.
+            glm::dvec3 sum(0.0);
+            int covered = 0;
+            for (int j = 0; j < side; ++j)
+                for (int i = 0; i < side; ++i) {
+                    glm::dvec2 offset = cell_jitter(x, row, j * side + i);
+                    double wx = x + (i + offset.x) / side, wy = height - row - 1 + (j + offset.y) / side;
+                    std::optional<glm::dvec3> colour = ray_colour(rays.through_window(wx, wy));
+                    sum += colour.value_or(scene.background);
+                    covered += colour.has_value();
+                }
+            const double count = static_cast<double>(side * side);
+            write_pixel(pixel, sum / count,
+                        static_cast<std::uint8_t>(std::nearbyint(covered / count * 255.0)));
         }
     }
     return image;

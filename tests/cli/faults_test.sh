@@ -99,6 +99,13 @@ bad_scene() {
   refused 2 "$3" "$phonglab" render --scene scene.json -o out.png
 }
 
+# bad_scene_for_exact NAME JSON "MESSAGE": the same for render --backend exact.
+bad_scene_for_exact() {
+  new_case "$1"
+  printf '%s' "$2" >scene.json
+  refused 2 "$3" "$phonglab" render --backend exact --size 8x8 --scene scene.json -o out.png
+}
+
 bad_input() {
   bad_scene "syntax error" '{"camera": {"eye": [0, 0, 10]' \
     "scene.json: syntax error at line 1, column 30: while parsing object - unexpected end of input; expected '}'"
@@ -182,6 +189,11 @@ bad_input() {
   refused 2 "phonglab render: --size 10: expected WxH, each in [1, 16384]" "$phonglab" render --size 10 -o out.png
   new_case "an unknown backend"
   refused 2 "--backend: vulkan not in {gl,reference,exact}" "$phonglab" render --backend vulkan -o out.png
+  new_case "the exact backend: rays per pixel that are no square"
+  refused 2 "phonglab render: --samples 3: the exact backend takes a square number of rays per pixel: 1, 4, 9, 16, ... 256 (k x k, k = 1 ... 16)" \
+    "$phonglab" render --backend exact --samples 3 --size 8x8 -o out.png
+  bad_scene_for_exact "the exact backend: a scene's samples that are no square" '{"samples": 8}' \
+    "phonglab render: scene.json: /samples: 8: the exact backend takes a square number of rays per pixel: 1, 4, 9, 16, ... 256 (k x k, k = 1 ... 16)"
   new_case "compare: a missing image"
   refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
     "$phonglab" compare missing.png missing.png

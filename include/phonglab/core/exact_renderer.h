@@ -1,5 +1,6 @@
-// The ground truth: the scene's object ray-cast as the analytic surface in double precision, each pixel
-// centre lit with the exact normal through shade() — no mesh, no interpolation (docs/lab-tasks.md).
+// The ground truth: the scene's object ray-cast as the analytic surface in double precision, each ray's
+// hit lit with the exact normal through shade() — no mesh, no interpolation (docs/lab-tasks.md); one
+// ray per pixel centre, or K averaged over the pixel (docs/antialiasing.md).
 #pragma once
 
 #include <optional>
@@ -53,9 +54,19 @@ Ray pixel_ray(const FrameSetup& frame, int width, int height, int x, int row);
 // centre, the radius bisected to 1/64 pixel between the floor and 8 pixels (farther reads as 8).
 OutlineDistance exact_outline_distance(const Scene& scene, int width, int height);
 
+// What render_exact takes as scene.samples: a square K = k × k rays per pixel, k = 1 … 16.
+inline constexpr const char* kExactSamplesRule =
+    "the exact backend takes a square number of rays per pixel: 1, 4, 9, 16, ... 256 (k x k, k = 1 ... 16)";
+bool exact_samples_valid(int samples);
+
 // The object only: overlays (light markers, normal lines) are no part of the ground truth, and the
-// tessellation is ignored. RGBA, top row first; alpha 255 where the object is, 0 on the background.
-// Throws std::invalid_argument for a size that is not positive.
+// tessellation is ignored. RGBA, top row first. scene.samples = 1: one ray through each pixel centre,
+// alpha 255 where it hits, 0 on the background — the point-sampled truth. K = k × k > 1: the pixel cut
+// into k × k cells, one ray through a jittered point of each (a fixed hash of pixel and cell, so the
+// same image every run), averaged — the area-sampled truth: alpha the share of rays that hit
+// (× 255), colour the mean over all K rays of the hit's clamped colour or the background's, as a
+// multisample resolve averages samples. Averaged in double, rounded once to 8 bits.
+// Throws std::invalid_argument for a size that is not positive or a K that is no such square.
 Image render_exact(const Scene& scene, int width, int height);
 
 }  // namespace phonglab
