@@ -85,15 +85,20 @@ phonglab_target_defaults(phonglab_controller)
 add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/verify.cpp app/viewer.cpp app/glfw_window.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench glfw CLI11::CLI11)
 
-# `phonglab bench`, with scripts/plot_bench.gp embedded like the shaders so that it plots from any directory.
-set(PLOT_SCRIPT_HEADER ${EMBEDDED_DIR}/scripts/plot_bench_gp.h)
-add_custom_command(
-  OUTPUT ${PLOT_SCRIPT_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/scripts/plot_bench.gp -DOUT=${PLOT_SCRIPT_HEADER}
-          -DNAME=plot_bench_gp_source -P ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
-  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot_bench.gp ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
-  COMMENT "Embedding scripts/plot_bench.gp"
-  VERBATIM)
-target_sources(phonglab PRIVATE app/bench.cpp app/bench_sweep.cpp ${PLOT_SCRIPT_HEADER})
+# `phonglab bench`, with scripts/plot_bench.gp and plot_frontier.gp embedded like the shaders so that it
+# plots from any directory.
+set(PLOT_SCRIPT_HEADERS)
+foreach(plot bench frontier)
+  set(header ${EMBEDDED_DIR}/scripts/plot_${plot}_gp.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/scripts/plot_${plot}.gp -DOUT=${header}
+            -DNAME=plot_${plot}_gp_source -P ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot_${plot}.gp ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+    COMMENT "Embedding scripts/plot_${plot}.gp"
+    VERBATIM)
+  list(APPEND PLOT_SCRIPT_HEADERS ${header})
+endforeach()
+target_sources(phonglab PRIVATE app/bench.cpp app/bench_samples.cpp app/bench_sweep.cpp ${PLOT_SCRIPT_HEADERS})
 target_include_directories(phonglab PRIVATE ${EMBEDDED_DIR})
 phonglab_target_defaults(phonglab)

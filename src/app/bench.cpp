@@ -2,6 +2,7 @@
 // (EGL or OSMesa), the CPU reference and the exact image, timed, and the render's error against the exact
 // one; then the auto N, what the parts of a frame cost against the plain renderer (a straightforward lab solution's), mesh build against memset.
 #include "bench.h"
+#include "bench_samples.h"
 #include "bench_sweep.h"
 
 #include <unistd.h>
@@ -28,6 +29,7 @@
 #include "phonglab/headless/headless_renderer.h"
 #include "printf_text.h"
 #include "scripts/plot_bench_gp.h"
+#include "scripts/plot_frontier_gp.h"
 #include "timing.h"
 
 namespace phonglab::app {
@@ -395,8 +397,10 @@ std::string report_mesh_build(const Plan& plan, Progress& progress) {
     return line;
 }
 
-// gnuplot with scripts/plot_bench.gp (embedded), told where the CSV is and where the PNG goes.
-bool plot(const std::filesystem::path& csv, const std::filesystem::path& png, const std::vector<int>& sizes) {
+// gnuplot with a script of scripts/ (embedded), told where the CSV is and where the PNG goes, and
+// `variables` (gnuplot statements) before it.
+bool plot(const char* script, const std::filesystem::path& csv, const std::filesystem::path& png,
+          const std::string& variables) {
     for (const std::string& path : {csv.string(), png.string()})
         if (path.find('\'') != std::string::npos) {
             std::cerr << "phonglab bench: not plotting: the path " << path << " holds a quote\n";
@@ -406,13 +410,8 @@ bool plot(const std::filesystem::path& csv, const std::filesystem::path& png, co
     const std::filesystem::path partial = png.string() + ".partial";
     std::FILE* gnuplot = popen("gnuplot", "w");
     if (!gnuplot) return false;
-    std::string size_words;
-    for (int size : sizes) {
-        if (!size_words.empty()) size_words += ' ';
-        size_words += std::to_string(size);
-    }
-    std::fprintf(gnuplot, "csv = '%s'\npng = '%s'\nsizes = '%s'\n%s", csv.c_str(), partial.c_str(),
-                 size_words.c_str(), plot_bench_gp_source);
+    std::fprintf(gnuplot, "csv = '%s'\npng = '%s'\n%s\n%s", csv.c_str(), partial.c_str(), variables.c_str(),
+                 script);
     bool plotted = pclose(gnuplot) == 0;
     std::error_code error;
     if (plotted) std::filesystem::rename(partial, png, error);
@@ -440,9 +439,10 @@ int bench_command(const BenchOptions& options) {
     }
     const Plan plan = plan_for(options);
     const int settings = static_cast<int>(plan.sizes.size()) * 4;
-    Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 4);
+    Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 5);
     std::vector<Row> rows, auto_rows;
     std::vector<std::pair<int, double>> exact_times;
+    SamplesStudy samples;
     // First, while the heap is small: the fresh-memory measurement needs blocks that come from mmap.
     const std::string mesh_build = report_mesh_build(plan, progress);
     try {
@@ -490,6 +490,10 @@ int bench_command(const BenchOptions& options) {
         for (const Row& r : auto_rows) report_auto(renderers, base, rows, r, plan, progress);
         report_frame_targets(parts);
         print("%s", report_sweep(gpu, options.quick).c_str());
+        samples = study_samples(gpu, base, {1}, options.quick,
+                                [&](const std::string& what) { progress.show(what); });
+        progress.step();
+        print("%s", samples.text.c_str());
     } catch (const std::exception& failure) {
         progress.finish();
         std::cerr << "phonglab bench: " << failure.what() << "\n";
@@ -512,22 +516,35 @@ int bench_command(const BenchOptions& options) {
     progress.finish();
 
     std::filesystem::path csv = out_dir / "bench.csv", txt = out_dir / "bench.txt",
-                          png = out_dir / "bench.png";
+                          png = out_dir / "bench.png", samples_csv = out_dir / "samples.csv",
+                          frontier_png = out_dir / "frontier.png";
     try {
         write_file_atomically(csv, csv_of(rows));
+        write_file_atomically(samples_csv, samples.csv);
         write_file_atomically(txt, transcript());
     } catch (const std::exception& failure) {
         std::cerr << "phonglab bench: " << failure.what() << "\n";
         return kExitFailure;
     }
-    std::printf("\nthe tables: %s\nCSV: %s\n", txt.c_str(), csv.c_str());
-    if (plot(csv, png, plan.sizes))
+    std::printf("\nthe tables: %s\nCSV: %s, %s\n", txt.c_str(), csv.c_str(), samples_csv.c_str());
+    std::string size_words;
+    for (int size : plan.sizes) {
+        if (!size_words.empty()) size_words += ' ';
+        size_words += std::to_string(size);
+    }
+    if (plot(plot_bench_gp_source, csv, png, "sizes = '" + size_words + "'"))
         std::printf("plot: %s\n", png.c_str());
     else
         std::printf(
             "no plot: gnuplot (Debian: gnuplot-nox) failed or is missing; by hand: gnuplot -e \"csv='%s'; "
             "png='%s'\" scripts/plot_bench.gp\n",
             csv.c_str(), png.c_str());
+    if (plot(plot_frontier_gp_source, samples_csv, frontier_png, ""))
+        std::printf("plot: %s\n", frontier_png.c_str());
+    else
+        std::printf(
+            "no plot of the frontier; by hand: gnuplot -e \"csv='%s'; png='%s'\" scripts/plot_frontier.gp\n",
+            samples_csv.c_str(), frontier_png.c_str());
     return kExitOk;
 }
 
