@@ -490,7 +490,7 @@ int bench_command(const BenchOptions& options) {
         for (const Row& r : auto_rows) report_auto(renderers, base, rows, r, plan, progress);
         report_frame_targets(parts);
         print("%s", report_sweep(gpu, options.quick).c_str());
-        samples = study_samples(gpu, base, {1}, options.quick,
+        samples = study_samples(gpu, base, gpu.offered_sample_counts(), options.quick,
                                 [&](const std::string& what) { progress.show(what); });
         progress.step();
         print("%s", samples.text.c_str());

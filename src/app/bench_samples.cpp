@@ -1,6 +1,7 @@
 #include "bench_samples.h"
 
 #include <algorithm>
+#include <iterator>
 #include <sstream>
 
 #include "phonglab/core/auto_tessellation.h"
@@ -13,8 +14,10 @@ namespace phonglab::app {
 namespace {
 
 constexpr int kSize = 512;
-// The mean error levels (1/255, against the area-sampled truth) the frontier table answers for.
-constexpr double kLevels[] = {4.0, 2.0, 1.0, 0.5, 0.25};
+// The error levels (1/255, against the area-sampled truth) the frontier tables answer for: of the mean,
+// and of the p99, which the outline's staircase sets.
+constexpr double kMeanLevels[] = {4.0, 2.0, 1.0, 0.5, 0.25};
+constexpr double kP99Levels[] = {32.0, 16.0, 8.0, 4.0};
 
 struct SampledRow {
     ShadingRate rate = ShadingRate::fragment;
@@ -93,22 +96,25 @@ std::string table_of(const std::vector<SampledRow>& rows) {
     return text;
 }
 
-std::string frontier_of(const std::vector<SampledRow>& rows) {
-    std::string text = printf_text("%-12s %-36s %7s %7s %4s %8s %7s\n", "mean <=", "cheapest setting",
-                                   "gpu ms", "mean", "p99", "outline", "sil max");
-    for (double level : kLevels) {
+// For each level of the mean (or, with `p99`, of the p99), the fastest setting at or under it.
+std::string frontier_of(const std::vector<SampledRow>& rows, bool p99) {
+    std::string text =
+        printf_text("%-12s %-36s %7s %7s %4s %8s %7s\n", p99 ? "p99 <=" : "mean <=", "cheapest setting",
+                    "gpu ms", "mean", "p99", "outline", "sil max");
+    std::vector<double> levels(std::begin(kMeanLevels), std::end(kMeanLevels));
+    if (p99) levels.assign(std::begin(kP99Levels), std::end(kP99Levels));
+    for (double level : levels) {
+        std::string name = printf_text(p99 ? "%.0f/255" : "%.2f/255", level);
         const SampledRow* best = nullptr;
         for (const SampledRow& r : rows)
-            if (r.area.mean <= level && (!best || r.gpu_ms < best->gpu_ms)) best = &r;
+            if ((p99 ? r.area.p99 : r.area.mean) <= level && (!best || r.gpu_ms < best->gpu_ms)) best = &r;
         if (!best) {
-            text +=
-                printf_text("%-12s none of the settings measured\n", printf_text("%.2f/255", level).c_str());
+            text += printf_text("%-12s none of the settings measured\n", name.c_str());
             continue;
         }
-        text +=
-            printf_text("%-12s %-36s %7.2f %7.3f %4d %8.2f %7.3f\n", printf_text("%.2f/255", level).c_str(),
-                        setting_of(*best).c_str(), best->gpu_ms, best->area.mean, best->area.p99,
-                        best->area.outline_mean, best->point.silhouette_max.value_or(-1.0));
+        text += printf_text("%-12s %-36s %7.2f %7.3f %4d %8.2f %7.3f\n", name.c_str(),
+                            setting_of(*best).c_str(), best->gpu_ms, best->area.mean, best->area.p99,
+                            best->area.outline_mean, best->point.silhouette_max.value_or(-1.0));
     }
     return text;
 }
@@ -206,7 +212,8 @@ SamplesStudy study_samples(HeadlessRenderer& gpu, const Scene& base, const std::
     study.text +=
         "\nthe frontier: for each mean error against the area-sampled truth, the cheapest setting that "
         "reaches it (sil max: the outline metric against the point-sampled truth)\n";
-    study.text += frontier_of(rows);
+    study.text += frontier_of(rows, false);
+    study.text += frontier_of(rows, true);
     if (std::find(offered.begin(), offered.end(), 4) != offered.end()) {
         study.text += "\nwhat 4 samples cost over 1 at the auto N, per fragment (frames timed in turns)\n";
         for (int size : {512, 1024}) {
