@@ -194,6 +194,13 @@ bad_input() {
     "$phonglab" render --backend exact --samples 3 --size 8x8 -o out.png
   bad_scene_for_exact "the exact backend: a scene's samples that are no square" '{"samples": 8}' \
     "phonglab render: scene.json: /samples: 8: the exact backend takes a square number of rays per pixel: 1, 4, 9, 16, ... 256 (k x k, k = 1 ... 16)"
+  new_case "the reference at a count it has no sample positions for: --samples 2"
+  refused 2 "phonglab render: --samples 2: the reference has sample positions for 1, 4 samples per pixel" \
+    "$phonglab" render --backend reference --samples 2 --size 16x16 -o out.png
+  new_case "the reference at a count it has no sample positions for: the scene's /samples 16"
+  printf '{"samples": 16}' >scene.json
+  refused 2 "phonglab render: scene.json: /samples: 16: the reference has sample positions for 1, 4 samples per pixel" \
+    "$phonglab" render --backend reference --scene scene.json --size 16x16 -o out.png
   new_case "compare: a missing image"
   refused 2 "phonglab compare: missing.png: cannot read as PNG: can't fopen" \
     "$phonglab" compare missing.png missing.png
