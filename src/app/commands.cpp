@@ -169,6 +169,8 @@ int render_command(const RenderOptions& options) {
                   << " is predicted to miss the error target in this view\n";
     if (camera_inside_object(scene))
         std::cout << "the camera is inside the object: GL draws what the inside shows (back faces are culled)\n";
+    if (options.backend == "exact" && scene.samples > 1)
+        std::cout << "area-sampled: " << scene.samples << " jittered rays per pixel, averaged\n";
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))
         std::cout << "the exact image is the object alone: light markers and normal lines are not drawn\n";
     if (has_ties)
