@@ -430,6 +430,7 @@ int bench_command(const BenchOptions& options) {
         std::cerr << error.what() << "\n";
         return kExitBadInput;
     }
+    base.samples = 1;  // the tables are at one sample per pixel; the samples axis tries each count itself
     std::filesystem::path out_dir = options.out_dir;
     std::error_code error;
     std::filesystem::create_directories(out_dir, error);

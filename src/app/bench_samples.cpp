@@ -200,7 +200,7 @@ SamplesStudy study_samples(HeadlessRenderer& gpu, const Scene& base, const std::
         offered_words += std::to_string(s);
     }
     study.text += printf_text(
-        "\nsamples per pixel (the GPU offers %s), the default scene's object at %dx%d, %s model; errors in "
+        "\nsamples per pixel (the GPU offers %s), the scene's object at %dx%d, %s model; errors in "
         "1/255 "
         "against the area-sampled truth (%d rays per pixel, %.1f s) and the point-sampled one\n",
         offered_words.c_str(), kSize, kSize,
