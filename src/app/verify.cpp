@@ -60,11 +60,14 @@ int verify_command(const VerifyOptions& options) {
         rows.push_back({k, c, check_case(c, gpu)});
     }
 
-    std::size_t eggs = 0, matched = 0, outline = 0, mean = 0, both = 0, empty = 0, unreachable = 0;
+    std::size_t eggs = 0, matched = 0, multisampled = 0, multisampled_matched = 0, outline = 0, mean = 0,
+                both = 0, empty = 0, unreachable = 0;
     const Row *worst_mean = nullptr, *worst_outline = nullptr;
     for (const Row& row : rows) {
         const SweepResult& r = row.result;
         matched += r.gpu_vs_reference.matches();
+        multisampled += r.multisampled_vs_reference.has_value();
+        multisampled_matched += r.multisampled_vs_reference && r.multisampled_vs_reference->matches();
         if (!r.egg) continue;
         ++eggs;
         outline += r.meets_outline();
@@ -80,6 +83,8 @@ int verify_command(const VerifyOptions& options) {
     std::printf("seed %llu, %d views, sizes 64 to %d\n", static_cast<unsigned long long>(options.seed),
                 options.count, options.max_side);
     std::printf("GPU matches the reference         %s\n", percent(matched, rows.size()).c_str());
+    std::printf("  and at 4 samples per pixel      %s\n",
+                percent(multisampled_matched, multisampled).c_str());
     std::printf("auto N, egg views                 %zu\n", eggs);
     std::printf("  outline within 1/2 px           %s\n", percent(outline, eggs).c_str());
     std::printf("  mean <= 1/255                   %s\n", percent(mean, eggs).c_str());
@@ -108,10 +113,13 @@ int verify_command(const VerifyOptions& options) {
         char name[96];
         std::snprintf(name, sizeof name, "case-%d-%dx%d.json", row.index, row.sweep_case.width,
                       row.sweep_case.height);
-        std::printf("FAIL case %d: %s; N = %d; GPU vs reference %s; outline %.3f px, mean %.3f/255",
+        std::printf("FAIL case %d: %s; N = %d; GPU vs reference %s%s; outline %.3f px, mean %.3f/255",
                     row.index, describe_case(row.sweep_case).c_str(), r.n,
-                    r.gpu_vs_reference.matches() ? "match" : "DIFFER", r.error.silhouette_max.value_or(0.0),
-                    r.error.mean);
+                    r.gpu_vs_reference.matches() ? "match" : "DIFFER",
+                    !r.multisampled_vs_reference             ? ""
+                    : r.multisampled_vs_reference->matches() ? ", at 4 samples match"
+                                                             : ", at 4 samples DIFFER",
+                    r.error.silhouette_max.value_or(0.0), r.error.mean);
         if (options.out_dir) {
             try {
                 std::filesystem::create_directories(*options.out_dir);

@@ -140,6 +140,10 @@ SweepCase sweep_case(std::uint64_t seed, int index, int max_side) {
     int lights = random.integer(0, kMaxLights);
     for (int k = 0; k < lights; ++k) scene.lights.push_back(random_light(random));
     scene.camera = random_camera(random, scene, static_cast<double>(c.width) / c.height);
+    // From a stream of its own, so that every other parameter of a case is what it was before
+    // samples per pixel were swept.
+    Random multisample(~(seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(index)));
+    scene.samples = multisample.chance(0.5) ? 4 : 1;
     return c;
 }
 
@@ -152,15 +156,22 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu) {
         result.n = estimate.n;
         result.target_predicted = estimate.target_met;
     }
-    Image image = gpu(scene, c.width, c.height);
-    ReferenceRender reference = render_reference(scene, c.width, c.height);
-    result.gpu_vs_reference =
-        compare_images(image, resolve_ties(image, reference.image, reference.alternative).image);
+    auto gpu_against_reference = [&](const Scene& drawn, Image& image) {
+        image = gpu(drawn, c.width, c.height);
+        ReferenceRender reference = render_reference(drawn, c.width, c.height);
+        return compare_images(image, resolve_ties(image, reference.image, reference.alternative).image);
+    };
+    // The error target is against the point-sampled exact image: the 1-sample image is measured.
+    Scene point_sampled = scene;
+    point_sampled.samples = 1;
+    Image image, multisampled;
+    result.gpu_vs_reference = gpu_against_reference(point_sampled, image);
+    if (scene.samples > 1) result.multisampled_vs_reference = gpu_against_reference(scene, multisampled);
     if (result.egg) {
-        Image exact = render_exact(scene, c.width, c.height);
+        Image exact = render_exact(point_sampled, c.width, c.height);
         result.exact_covered = covered_pixels(exact);
         result.gpu_covered = covered_pixels(image);
-        result.error = render_error(image, exact, exact_outline_distance(scene, c.width, c.height));
+        result.error = render_error(image, exact, exact_outline_distance(point_sampled, c.width, c.height));
     }
     return result;
 }
@@ -169,14 +180,14 @@ std::string describe_case(const SweepCase& c) {
     const Scene& s = c.scene;
     glm::dvec3 offset = s.camera.eye - s.camera.target;
     char text[256];
-    std::snprintf(
-        text, sizeof text, "%dx%d %s %s %s/%s %zu lights fovy %.1f gap %.3g elevation %.0f", c.width,
-        c.height, s.object.shape == Shape::egg ? "egg" : "sphere",
-        s.object.normals == NormalMode::fixed ? "fixed" : "raw",
-        s.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function",
-        s.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex", s.lights.size(),
-        s.camera.fovy_deg, distance_to_object(s.object, s.camera.eye),
-        std::asin(std::clamp(offset.y / glm::length(offset), -1.0, 1.0)) * 180.0 / 3.14159265358979);
+    std::snprintf(text, sizeof text, "%dx%d %s %s %s/%s %zu lights fovy %.1f gap %.3g elevation %.0f%s",
+                  c.width, c.height, s.object.shape == Shape::egg ? "egg" : "sphere",
+                  s.object.normals == NormalMode::fixed ? "fixed" : "raw",
+                  s.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function",
+                  s.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex", s.lights.size(),
+                  s.camera.fovy_deg, distance_to_object(s.object, s.camera.eye),
+                  std::asin(std::clamp(offset.y / glm::length(offset), -1.0, 1.0)) * 180.0 / 3.14159265358979,
+                  s.samples > 1 ? (", " + std::to_string(s.samples) + " samples").c_str() : "");
     return text;
 }
 

@@ -3,12 +3,14 @@
 // then the sphere) seen from touching distance to far away, above and below the poles, through
 // narrow and wide fields of view, at sizes from 64² to 1024². Each case is checked twice: the GPU
 // image against the CPU reference (the image match), and the auto-N GPU image against the exact one
-// (the error target). The GPU is a callback, so the sweep stays in core.
+// (the error target), both at one sample per pixel; half the cases are drawn with 4 samples per
+// pixel too, and matched against the reference at 4. The GPU is a callback, so the sweep stays in core.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "phonglab/core/image.h"
@@ -19,7 +21,7 @@
 namespace phonglab {
 
 struct SweepCase {
-    Scene scene;  // overlays off: the exact image has none to compare with
+    Scene scene;  // overlays off: the exact image has none to compare with; samples 1 or 4
     int width = 0, height = 0;
 };
 
@@ -30,15 +32,20 @@ SweepCase sweep_case(std::uint64_t seed, int index, int max_side = 1024);
 struct SweepResult {
     int n = 0;                     // the egg's resolved N (0 for the sphere)
     bool target_predicted = true;  // the estimate's target_met
-    Comparison gpu_vs_reference;   // depth ties resolved as the GPU decided them
-    bool egg = true;               // the error target applies (the sphere keeps gluSphere's mesh)
-    RenderError error;             // the GPU image against the exact one (egg only)
+    Comparison gpu_vs_reference;   // at 1 sample per pixel, depth ties resolved as the GPU decided them
+    std::optional<Comparison> multisampled_vs_reference;  // at the scene's samples, where more than 1
+    bool egg = true;    // the error target applies (the sphere keeps gluSphere's mesh)
+    RenderError error;  // the GPU image against the exact one (egg only)
     std::size_t exact_covered = 0, gpu_covered = 0;  // pixels (egg only): an empty mesh shows as 0 of many
     bool meets_outline() const {
         return error.silhouette_max && *error.silhouette_max <= ErrorTarget{}.max_silhouette_deviation;
     }
     bool meets_mean() const { return error.mean <= ErrorTarget{}.max_mean; }
-    bool passes() const { return gpu_vs_reference.matches() && (!egg || (meets_outline() && meets_mean())); }
+    bool matches() const {
+        return gpu_vs_reference.matches() &&
+               (!multisampled_vs_reference || multisampled_vs_reference->matches());
+    }
+    bool passes() const { return matches() && (!egg || (meets_outline() && meets_mean())); }
 };
 
 using GpuRender = std::function<Image(const Scene& scene, int width, int height)>;
