@@ -61,13 +61,14 @@ int verify_command(const VerifyOptions& options) {
     }
 
     std::size_t eggs = 0, matched = 0, multisampled = 0, multisampled_matched = 0, outline = 0, mean = 0,
-                both = 0, empty = 0, unreachable = 0;
+                both = 0, empty = 0, unreachable = 0, nothing = 0;
     const Row *worst_mean = nullptr, *worst_outline = nullptr;
     for (const Row& row : rows) {
         const SweepResult& r = row.result;
-        matched += r.gpu_vs_reference.matches();
+        matched += r.holds(r.gpu_vs_reference);
+        nothing += r.nothing_to_see(r.gpu_vs_reference);
         multisampled += r.multisampled_vs_reference.has_value();
-        multisampled_matched += r.multisampled_vs_reference && r.multisampled_vs_reference->matches();
+        multisampled_matched += r.multisampled_vs_reference && r.holds(*r.multisampled_vs_reference);
         if (!r.egg) continue;
         ++eggs;
         outline += r.meets_outline();
@@ -83,6 +84,7 @@ int verify_command(const VerifyOptions& options) {
     std::printf("seed %llu, %d views, sizes 64 to %d\n", static_cast<unsigned long long>(options.seed),
                 options.count, options.max_side);
     std::printf("GPU matches the reference         %s\n", percent(matched, rows.size()).c_str());
+    std::printf("  of those, nothing drawn by GPU, reference or exact  %zu\n", nothing);
     std::printf("  and at 4 samples per pixel      %s\n",
                 percent(multisampled_matched, multisampled).c_str());
     std::printf("auto N, egg views                 %zu\n", eggs);

@@ -65,3 +65,24 @@ TEST_CASE("sweep cases are valid scenes and reach the ends of the space", "[swee
 }
 
 }  // namespace phonglab
+
+namespace phonglab {
+
+TEST_CASE("two empty images hold only where the exact image is empty too", "[sweep]") {
+    Image blank(8, 8), dot(8, 8);
+    dot.pixel(3, 3)[3] = 255;
+    SweepResult r;
+    r.gpu_vs_reference = compare_images(blank, blank);
+    REQUIRE(r.gpu_vs_reference.both_empty());
+    CHECK_FALSE(r.gpu_vs_reference.matches());
+    r.exact_covered = 0;
+    CHECK(r.nothing_to_see(r.gpu_vs_reference));
+    CHECK(r.matches());
+    r.exact_covered = 1;  // the object covers a pixel centre: the renderers should have drawn it
+    CHECK_FALSE(r.matches());
+    r.exact_covered = 0;
+    r.multisampled_vs_reference = compare_images(dot, blank);  // one of them drew, the other not
+    CHECK_FALSE(r.matches());
+}
+
+}  // namespace phonglab

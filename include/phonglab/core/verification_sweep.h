@@ -36,14 +36,23 @@ struct SweepResult {
     std::optional<Comparison> multisampled_vs_reference;  // at the scene's samples, where more than 1
     bool egg = true;    // the error target applies (the sphere keeps gluSphere's mesh)
     RenderError error;  // the GPU image against the exact one (egg only)
-    std::size_t exact_covered = 0, gpu_covered = 0;  // pixels (egg only): an empty mesh shows as 0 of many
+    // Pixels covered, for the egg, and for the sphere where nothing was drawn: an empty mesh shows as
+    // 0 of many; a view where the object covers no pixel centre shows as 0 and 0.
+    std::size_t exact_covered = 0, gpu_covered = 0;
+    // Two empty images never match (they would prove nothing); in a view where the exact image is
+    // empty too, the object reaches no pixel centre, all three renderers agree, and that is no failure.
+    bool nothing_to_see(const Comparison& comparison) const {
+        return comparison.both_empty() && exact_covered == 0;
+    }
+    bool holds(const Comparison& comparison) const {
+        return comparison.matches() || nothing_to_see(comparison);
+    }
     bool meets_outline() const {
         return error.silhouette_max && *error.silhouette_max <= ErrorTarget{}.max_silhouette_deviation;
     }
     bool meets_mean() const { return error.mean <= ErrorTarget{}.max_mean; }
     bool matches() const {
-        return gpu_vs_reference.matches() &&
-               (!multisampled_vs_reference || multisampled_vs_reference->matches());
+        return holds(gpu_vs_reference) && (!multisampled_vs_reference || holds(*multisampled_vs_reference));
     }
     bool passes() const { return matches() && (!egg || (meets_outline() && meets_mean())); }
 };
