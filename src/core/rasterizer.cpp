@@ -295,10 +295,15 @@ LineEnd line_end(const RasterVertex& v, const RasterState& state) {
 // Where a line's fragment sits along it. GL's t projects the pixel centre onto the segment, and so
 // does llvmpipe for its rectangular lines (multisampled); for the others it takes the major axis
 // alone (the "wide-lines formula" of lp_setup_line.c). Neither clamps at the ends, which decides
-// depth ties where a normal line leaves the surface: so this does not either.
+// depth ties where a normal line leaves the surface: so this does not either. A rectangular line's
+// planes are set up for pixel centres on integer coordinates (lp_setup_line.c subtracts the
+// half-pixel offset), but the multisampled rasterizer puts pixel corners there: llvmpipe reads them
+// half a pixel up and to the right of where GL would, and so does this (measured: with the shift
+// the per-sample depth test matches llvmpipe's on random lines, without it it does not).
 Fragment line_fragment(const LineEnd& a, const LineEnd& b, int x, int y, bool x_major, bool rectangular,
                        int varying_count) {
-    glm::dvec2 along{b.x - a.x, b.y - a.y}, centre{x + 0.5 - a.x, y + 0.5 - a.y};
+    const double read_at = rectangular ? 1.0 : 0.5;  // the pixel's centre, or its upper right corner
+    glm::dvec2 along{b.x - a.x, b.y - a.y}, centre{x + read_at - a.x, y + read_at - a.y};
     double t = rectangular ? glm::dot(centre, along) / glm::dot(along, along)
                : x_major   ? centre.x / along.x
                            : centre.y / along.y;

@@ -216,6 +216,96 @@ TEST_CASE(
     check_against_llvmpipe(GL_LINES, 2, 1216, 4, 2000);
 }
 
+// Depth per sample, at 4 samples: a random triangle, then a random triangle or line depth-tested
+// against it (a line: as llvmpipe draws it multisampled, a rectangle). Per pixel, the samples where
+// the second is seen must be those of the reference's per-sample depth test on each primitive's
+// plane (a test at the pixel centre alone would see all or none of them).
+void check_depth_per_sample(GLenum second, std::uint32_t seed) {
+    test::headless().render(default_scene(), kWidth, kHeight);
+    ClipSpaceProgram gpu;
+    SampleLayout layout = sample_layout(reference_sample_pattern(4)->positions);
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> x(-8.0, kWidth + 8.0), y(-8.0, kHeight + 8.0), z(-0.9, 0.9);
+    const int second_corners = second == GL_TRIANGLES ? 3 : 2;
+    int mixed = 0, compared = 0;
+    for (int pair = 0; pair < 200; ++pair) {
+        std::vector<glm::vec4> clip;
+        for (int k = 0; k < 3 + second_corners; ++k)
+            clip.push_back(clip_of(x(random), y(random), z(random), 1.0));
+        // The GPU: the first triangle writes red, the second primitive (depth-tested against it) green.
+        gl::MultisampleTarget target;
+        target.bind(kWidth, kHeight, 4);
+        glViewport(0, 0, kWidth, kHeight);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glUseProgram(gpu.program);
+        glBindVertexArray(gpu.vao);
+        glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(clip.size() * sizeof(glm::vec4)), clip.data(),
+                     GL_STREAM_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+        glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);
+        glDrawArrays(second, 3, second_corners);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDisable(GL_DEPTH_TEST);
+        target.resolve();
+        std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kWidth) * kHeight * 4);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+
+        // The reference: the same two primitives through a 4-sample depth buffer.
+        RasterState state{kWidth, kHeight, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0};
+        state.samples = layout;
+        DepthBuffer depth(kWidth * 4, kHeight);
+        std::vector<std::uint8_t> seen(static_cast<std::size_t>(kWidth) * kHeight, 0);
+        auto test_depth = [&](bool count) {
+            return [&, count](const Fragment& f) {
+                for (int s = 0; s < 4; ++s)
+                    if ((f.coverage & (1u << s)) &&
+                        depth.test_and_write(f.x * 4 + s, f.y, f.sample_depth(layout, s)) && count)
+                        ++seen[static_cast<std::size_t>(f.y) * kWidth + f.x];
+            };
+        };
+        auto vertex = [&](int k) {
+            RasterVertex v;
+            v.clip = glm::dvec4(clip[k]);
+            return v;
+        };
+        rasterize_triangle({vertex(0), vertex(1), vertex(2)}, state, test_depth(false));
+        if (second == GL_TRIANGLES)
+            rasterize_triangle({vertex(3), vertex(4), vertex(5)}, state, test_depth(true));
+        else
+            rasterize_line({vertex(3), vertex(4)}, state, test_depth(true));
+        std::string where;
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+            auto got = static_cast<std::uint8_t>(std::lround(rgba[4 * i + 1] * 4 / 255.0));
+            if (got > 0 && got < 4 && std::lround(rgba[4 * i] * 4 / 255.0) == 4) ++mixed;
+            if (got != seen[i])
+                where += " (" + std::to_string(i % kWidth) + ", " + std::to_string(i / kWidth) +
+                         ") llvmpipe " + std::to_string(got) + " reference " + std::to_string(seen[i]);
+        }
+        ++compared;
+        if (!where.empty()) FAIL_CHECK("pair " << pair << " differs at" << where);
+    }
+    CAPTURE(compared, mixed);
+    CHECK(mixed > 20);  // pixels where the second is seen at some of the first's covered samples only
+}
+
+TEST_CASE("calibration: at 4 samples, triangles' depth is tested per sample, on each one's plane",
+          "[gpu][calibration][multisample]") {
+    check_depth_per_sample(GL_TRIANGLES, 415);
+}
+
+TEST_CASE("calibration: at 4 samples, lines' depth is tested per sample, on each one's plane",
+          "[gpu][calibration][multisample]") {
+    check_depth_per_sample(GL_LINES, 416);
+}
+
 // The normal lines of the default scene from the views where whole renders once differed from the
 // reference by a line pixel a row off (eyes from normal_lines_views_test.cpp's seeded views), at
 // 800x800, given to both rasterizers as the same float clip coordinates: all of them together must
