@@ -50,10 +50,12 @@ add_executable(phonglab_gpu_tests
   gpu/normal_lines_views_test.cpp
   gpu/scene_space_test.cpp
   gpu/multisample_test.cpp
-  gpu/sample_pattern_test.cpp)
+  gpu/sample_pattern_test.cpp
+  gpu/multisample_match_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
+  PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu-failures")
 phonglab_target_defaults(phonglab_gpu_tests)
 set(gpu_contexts)

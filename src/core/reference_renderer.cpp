@@ -243,12 +243,17 @@ ReferenceRender render_reference(const Scene& scene, int width, int height) {
 }
 
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height) {
-    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
     std::optional<SamplePattern> pattern = reference_sample_pattern(scene.samples);
     if (!pattern)
         throw std::invalid_argument("render_reference: no sample positions for " +
                                     std::to_string(scene.samples) + " samples per pixel (sample_pattern.h)");
-    const SampleLayout samples = sample_layout(pattern->positions);
+    return render_reference(scene, mesh, width, height, pattern->positions);
+}
+
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
+                                 const std::vector<glm::dvec2>& sample_positions) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    const SampleLayout samples = sample_layout(sample_positions);
     FrameSetup frame = frame_setup(scene, width, height);
     Framebuffer framebuffer(width, height, scene.background, samples);
     draw_object(mesh, scene, frame, framebuffer, width, height, samples);

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "phonglab/core/image.h"
 #include "phonglab/core/scene.h"
 
@@ -19,8 +21,6 @@ struct ReferenceRender {
     std::size_t depth_ties() const;  // pixels where the two images differ
 };
 
-
-
 // GL's rules: pixel centres at (x + ½, y + ½), llvmpipe's fill rule (rasterizer.h), vertices snapped to
 // the 1/256-pixel grid, perspective-correct interpolation, a depth test (GL_LESS), back faces culled,
 // the shading rate of the scene; markers and normal lines as 1-pixel lines. An "auto" tessellation is
@@ -29,5 +29,10 @@ ReferenceRender render_reference(const Scene& scene, int width, int height);
 
 // The same with the object's mesh given (a test flips one normal and shows the image check notices).
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height);
+
+// The same at the given sample positions (in [0, 1)², y up) instead of sample_pattern.h's for
+// scene.samples (a test moves one and shows the image check notices).
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
+                                 const std::vector<glm::dvec2>& sample_positions);
 
 }  // namespace phonglab

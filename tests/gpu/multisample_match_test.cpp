@@ -1,0 +1,95 @@
+// The GPU at 4 samples per pixel against the CPU reference at 4: the example scenes and seeded random
+// views must match (docs/image-match.md: coverage is "any sample covered", the edge band compares the
+// covered fraction in alpha), and wrong images must not: the reference at 1 sample, or at 4 with
+// one sample moved.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gpu_test_support.h"
+#include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/frame.h"
+#include "phonglab/core/orbit.h"
+#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/sample_pattern.h"
+#include "phonglab/core/scene_json.h"
+
+namespace phonglab {
+namespace {
+
+constexpr int kSamples = 4;
+constexpr int kSize = 320;
+
+test::MatchResult match_at_four(const std::string& name, Scene scene, int width, int height) {
+    scene.samples = kSamples;
+    return test::check_against(name, test::headless().render(scene, width, height),
+                               render_reference(scene, width, height));
+}
+
+// The camera anywhere around the object, close to far; overlays and shading rate by turns.
+Scene random_view(std::mt19937& random, int view) {
+    std::uniform_real_distribution<double> distance(7.0, 30.0), theta(-180.0, 180.0), phi(-85.0, 85.0);
+    Scene scene = default_scene();
+    scene.object.tessellation = 48;
+    scene.overlays.normals = view % 2 == 0;
+    scene.lighting.shading = view % 3 == 0 ? ShadingRate::vertex : ShadingRate::fragment;
+    Orbit orbit{distance(random), theta(random), phi(random)};
+    scene.camera.eye = scene.camera.target + orbit_offset(orbit);
+    return scene;
+}
+
+}  // namespace
+
+TEST_CASE("4 samples: the example scenes match the reference at 4 samples", "[gpu][multisample]") {
+    int scenes = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(PHONGLAB_SCENES_DIR)) {
+        if (entry.path().extension() != ".json") continue;
+        ++scenes;
+        test::MatchResult result = match_at_four("4-samples-" + entry.path().stem().string(),
+                                                 load_scene(entry.path().string()), kSize, kSize);
+        INFO(entry.path().filename().string() << "\n" << result.report);
+        CHECK(result.comparison.matches());
+    }
+    CHECK(scenes >= 5);
+}
+
+TEST_CASE("4 samples: seeded random views match the reference at 4 samples", "[gpu][multisample]") {
+    std::mt19937 random(415);
+    for (int view = 0; view < 6; ++view) {
+        Scene scene = random_view(random, view);
+        test::MatchResult result = match_at_four("4-samples-view-" + std::to_string(view), scene, 256, 256);
+        INFO("view " << view << " eye " << scene.camera.eye.x << " " << scene.camera.eye.y << " "
+                     << scene.camera.eye.z << "\n"
+                     << result.report);
+        CHECK(result.comparison.matches());
+    }
+}
+
+// Each wrong image must be reported as different: otherwise the checks above prove nothing.
+TEST_CASE("4 samples: the image check fails for a wrong image", "[gpu][multisample]") {
+    Scene scene = default_scene();
+    scene.samples = kSamples;
+    const Image gpu = test::headless().render(scene, kSize, kSize);
+    SECTION("the reference at 1 sample") {
+        Scene one = scene;
+        one.samples = 1;
+        test::MatchResult result =
+            test::check_against("4-samples-wrong-one-sample", gpu, render_reference(one, kSize, kSize));
+        INFO(result.report);
+        CHECK_FALSE(result.comparison.matches());
+    }
+    SECTION("one sample moved by 1/4 pixel") {
+        std::vector<glm::dvec2> moved = reference_sample_pattern(kSamples)->positions;
+        moved[0].x += 0.25;
+        Mesh mesh = build_object_mesh(resolved_object(scene, kSize, kSize));
+        test::MatchResult result = test::check_against("4-samples-wrong-sample-moved", gpu,
+                                                       render_reference(scene, mesh, kSize, kSize, moved));
+        INFO(result.report);
+        CHECK_FALSE(result.comparison.matches());
+    }
+}
+
+}  // namespace phonglab
