@@ -15,6 +15,7 @@ add_executable(phonglab_core_tests
   core/image_test.cpp
   core/rasterizer_test.cpp
   core/multisample_raster_test.cpp
+  core/reference_multisample_test.cpp
   core/image_compare_test.cpp
   core/image_compare_ties_test.cpp
   core/reference_renderer_test.cpp
