@@ -69,7 +69,8 @@ struct Fragment {
     double depth = 0.0;  // gl_FragCoord.z: window-space depth, (z_ndc + 1) / 2, at the pixel centre
     glm::dvec2 depth_slope{0.0};  // ∂depth/∂x, ∂depth/∂y per pixel: a sample's depth is the plane's there
     unsigned coverage = 1;        // bit s: sample s of the layout is covered (one sample: always 1)
-    Varyings varyings{};          // at the pixel centre, covered or not (GLSL's default, not centroid)
+    Varyings
+        varyings{};  // at the pixel centre, covered or not (GLSL's default, not centroid); see rasterize_line
     bool front_facing = true;                      // gl_FrontFacing (lines: always true)
     CoverageTie coverage_tie = CoverageTie::none;  // of every sample in `coverage`
 
@@ -88,8 +89,9 @@ struct RasterState {
     SampleLayout samples{};  // more than one: multisampled, and lines are drawn as GL's rectangles
 };
 
-// Called once per pixel with a covered sample (a line: up to three times, one per CoverageTie), in
-// no promised order.
+// Called for each pixel with a covered sample, in no promised order: once per primitive, but a
+// multisampled line's pixel once per half of its rectangle that covers a sample of it, and with
+// line ties once per CoverageTie of its samples.
 using FragmentShader = std::function<void(const Fragment&)>;
 
 // One triangle (GL_TRIANGLES): clipped (a fan of triangles, each set up on its own), snapped to the
@@ -100,8 +102,10 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
 
 // One 1-pixel-wide segment (GL_LINES, width 1). Multisampled, it is GL's rectangle, as llvmpipe
 // draws lines whenever multisampling is on (Mesa's state tracker sets line_rectangular): one pixel
-// wide, centred on the segment, from end to end, its corners snapped as lp_setup_line.c snaps them;
-// depth and varyings then follow GL's projection onto the segment. Single-sampled, as llvmpipe
+// wide, centred on the segment, from end to end, its corners snapped as lp_setup_line.c snaps them,
+// dropped or cut where llvmpipe's bounding box and tiles drop or cut it; depth and varyings then
+// follow GL's projection onto the segment, read half a pixel up and to the right of the pixel centre
+// as llvmpipe reads them (rasterizer.cpp says why). Single-sampled, as llvmpipe
 // approximates GL's diamond-exit rule: one pixel per column of an x-major line (per row of a y-major
 // one), a parallelogram one pixel across whose ends a diamond test moves; in general the first
 // endpoint's pixel is drawn, the last one's not. Depth and varyings vary along the major axis only
