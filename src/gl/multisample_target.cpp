@@ -1,6 +1,7 @@
 #include "phonglab/gl/multisample_target.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include <glad/gl.h>
@@ -53,14 +54,11 @@ void MultisampleTarget::allocate(int width, int height, int samples) {
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         release();
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "0x%04x", status);
         throw GlError("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
-                      " framebuffer of " + std::to_string(samples) + " samples per pixel (status 0x" +
-                      [status] {
-                          char hex[9];
-                          std::snprintf(hex, sizeof hex, "%04x", status);
-                          return std::string(hex);
-                      }() +
-                      ")");
+                      " framebuffer of " + std::to_string(samples) +
+                      " samples per pixel (glCheckFramebufferStatus " + hex + ")");
     }
     width_ = width;
     height_ = height;
@@ -71,10 +69,17 @@ void MultisampleTarget::allocate(int width, int height, int samples) {
 void MultisampleTarget::bind(int width, int height, int samples) {
     resolve_into_ = integer(GL_DRAW_FRAMEBUFFER_BINDING);
     read_before_ = integer(GL_READ_FRAMEBUFFER_BINDING);
-    if (fbo_ == 0 || width != width_ || height != height_ || samples != requested_)
-        allocate(width, height, samples);  // binds it
-    else
+    if (fbo_ != 0 && width == width_ && height == height_ && samples == requested_) {
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        return;
+    }
+    try {
+        allocate(width, height, samples);  // binds it
+    } catch (const GlError&) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(resolve_into_));  // as it was
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_before_));
+        throw;
+    }
 }
 
 void MultisampleTarget::resolve() {

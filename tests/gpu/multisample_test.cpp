@@ -54,6 +54,21 @@ TEST_CASE("multisampling: a count the context does not offer is refused", "[gpu]
     CHECK_THROWS_AS(test::headless().render(scene, 64, 64), gl::GlError);
 }
 
+TEST_CASE("multisampling: a framebuffer GL cannot make is refused, the bound one still bound",
+          "[gpu][multisample]") {
+    test::headless().make_current(16, 16);
+    GLint max_samples = 0, draw_before = 0, draw_after = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_before);
+    gl::MultisampleTarget target;
+    CHECK_THROWS_AS(target.bind(16, 16, max_samples + 1), gl::GlError);
+    while (glGetError() != GL_NO_ERROR) {  // GL_INVALID_VALUE from the storage: expected, cleared
+    }
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_after);
+    CHECK(draw_after == draw_before);
+    CHECK(test::headless().render(default_scene(), 16, 16).width == 16);  // and drawing goes on
+}
+
 // The headless target is a pbuffer (EGL) or OSMesa's buffer: the renderer resolves into it, unchanged.
 TEST_CASE(
     "multisampling: 4 samples resolve into the bound framebuffer, the outline's alpha a covered fraction",

@@ -19,7 +19,7 @@ public:
     // Remembers the framebuffer bound for drawing (and for reading), then binds a width×height FBO of
     // `samples` samples with an RGBA8 colour and a 24-bit depth renderbuffer, the formats of the
     // headless targets; allocated again only when the size or the count changed. Throws GlError where
-    // GL cannot make it complete.
+    // GL cannot make it complete, the framebuffers bound before still bound.
     void bind(int width, int height, int samples);
 
     // Averages each pixel's samples into the remembered framebuffer (glBlitFramebuffer) and binds it
