@@ -21,10 +21,13 @@ std::vector<Case> cases() {
     sphere.object.shape = Shape::sphere;
     Scene auto_egg = default_scene();
     auto_egg.object.tessellation = kAutoTessellation;
+    Scene multisampled = lines;  // drawn into the renderer's own framebuffer object, then resolved
+    multisampled.samples = 4;
     return {{"the default scene", default_scene(), 320, 320},
             {"normals and light markers, odd size", lines, 301, 199},
             {"the sphere", sphere, 256, 256},
-            {"auto tessellation, wide", auto_egg, 640, 200}};
+            {"auto tessellation, wide", auto_egg, 640, 200},
+            {"4 samples per pixel, normals and light markers", multisampled, 301, 199}};
 }
 
 std::vector<Image> render_all(HeadlessContext context, std::string& renderer) {
