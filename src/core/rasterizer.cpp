@@ -195,6 +195,11 @@ void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& 
 // With every height ≥ kSliverHeight that keeps them all within [−1/90, 1 + 1/45]; a lower
 // triangle (a sliver: edge-on at a silhouette, or nearly collinear) would extrapolate without
 // bound, so it takes the snapped barycentrics, which a covered centre keeps within [0, 1].
+// Multisampled, a pixel whose centre lies outside the triangle is shaded there all the same, and a
+// sliver's snapped plane then extrapolates to other values than llvmpipe's unsnapped one (measured:
+// partly covered pixels of four swept views off by up to 59/255, all matching with the unsnapped
+// plane); so at a centre outside the snapped triangle a sliver of positive unsnapped area takes
+// the unsnapped plane too. (A covered centre, as always at one sample, keeps the snapped one.)
 constexpr double kSliverHeight = 0.25;  // pixels
 
 class BarycentricPlane {
@@ -225,7 +230,8 @@ public:
     }
 
     std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
-        if (!unsnapped_)
+        bool centre_inside = edges[0] >= 0 && edges[1] >= 0 && edges[2] >= 0;
+        if (!unsnapped_ && (centre_inside || !(area_ > 0.0)))
             return {static_cast<double>(edges[0]) * inv_snapped_area_,
                     static_cast<double>(edges[1]) * inv_snapped_area_,
                     static_cast<double>(edges[2]) * inv_snapped_area_};

@@ -1,5 +1,6 @@
 // Every view the sweep (or a user) once found failing, kept in tests/regression/ as NAME-WxH.json:
-// the GPU matches the reference there and the auto N meets the error target against the exact image.
+// the GPU matches the reference there (with "samples": 4 also multisampled) and the auto N meets the
+// error target against the exact image.
 // The checks themselves are shown to fail in verification_sweep_gpu_test.cpp.
 #include <catch2/catch.hpp>
 
@@ -22,7 +23,12 @@ TEST_CASE("the regression scenes match the reference and meet the target at thei
             c, [](const Scene& scene, int w, int h) { return test::headless().render(scene, w, h); });
         CAPTURE(stem, r.n, r.error.silhouette_max.value_or(-1.0), r.error.mean);
         INFO(describe(r.gpu_vs_reference));
-        CHECK(r.gpu_vs_reference.matches());
+        std::string multisampled = r.multisampled_vs_reference
+                                       ? "at " + std::to_string(c.scene.samples) + " samples per pixel:\n" +
+                                             describe(*r.multisampled_vs_reference)
+                                       : "";
+        INFO(multisampled);
+        CHECK(r.matches());
         CHECK(r.meets_outline());
         CHECK(r.meets_mean());
         CHECK(r.gpu_covered > 0);
