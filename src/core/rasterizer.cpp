@@ -146,6 +146,44 @@ std::int64_t doubled_area(const std::array<WindowVertex, 3>& v) {
     return (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
 }
 
+// A counter-clockwise triangle's three edge functions, and which of a pixel's samples they cover.
+struct TriangleEdges {
+    std::array<EdgeFunction, 3> edges;
+
+    TriangleEdges(const std::array<WindowVertex, 3>& v, HorizontalEdgeRule rule)
+        : edges{EdgeFunction(v[1], v[2], rule), EdgeFunction(v[2], v[0], rule),
+                EdgeFunction(v[0], v[1], rule)} {}
+
+    std::array<std::int64_t, 3> at(std::int64_t px, std::int64_t py) const {
+        return {edges[0].at(px, py), edges[1].at(px, py), edges[2].at(px, py)};
+    }
+    bool inside(const std::array<std::int64_t, 3>& e) const {
+        return e[0] + edges[0].bias >= 0 && e[1] + edges[1].bias >= 0 && e[2] + edges[2].bias >= 0;
+    }
+    unsigned coverage(int x, int y, const SampleLayout& samples) const {
+        unsigned covered = 0;
+        for (int s = 0; s < samples.count; ++s)
+            if (inside(at(x * kSubpixelOne + samples.at[s].x, y * kSubpixelOne + samples.at[s].y)))
+                covered |= 1u << s;
+        return covered;
+    }
+};
+
+// The pixels whose samples may lie in [x_min, x_max] × [y_min, y_max] (subpixel units), clamped to
+// the target: {x0, x1, y0, y1}.
+std::array<int, 4> sample_pixel_box(std::int64_t x_min, std::int64_t x_max, std::int64_t y_min,
+                                    std::int64_t y_max, const RasterState& state) {
+    const SampleLayout& samples = state.samples;
+    std::int64_t ox_lo = samples.at[0].x, ox_hi = ox_lo, oy_lo = samples.at[0].y, oy_hi = oy_lo;
+    for (int s = 1; s < samples.count; ++s) {
+        ox_lo = std::min(ox_lo, samples.at[s].x), ox_hi = std::max(ox_hi, samples.at[s].x);
+        oy_lo = std::min(oy_lo, samples.at[s].y), oy_hi = std::max(oy_hi, samples.at[s].y);
+    }
+    auto [x0, x1] = pixel_span(x_min, x_max, state.width, ox_lo, ox_hi);
+    auto [y0, y1] = pixel_span(y_min, y_max, state.height, oy_lo, oy_hi);
+    return {x0, x1, y0, y1};
+}
+
 // Calls visit(x, y, e, coverage) for each pixel of a counter-clockwise triangle with a covered
 // sample, e its three edge functions at the pixel centre (e[i] / area is vertex i's barycentric),
 // coverage a bit per covered sample. One sample (at the centre) or several, each decided by the
@@ -246,6 +284,62 @@ private:
     bool unsnapped_ = false;
 };
 
+// The snapped placements of a CCW triangle's vertices within kTriangleTieDistance of their unsnapped
+// positions, the triangle itself first: each coordinate that a shift of ±distance snaps to the
+// neighbouring 1/256 (never further: the distance is under half a step) doubles them.
+std::vector<std::array<WindowVertex, 3>> tie_placements(const std::array<WindowVertex, 3>& v) {
+    std::vector<std::array<WindowVertex, 3>> placements{v};
+    for (int i = 0; i < 3; ++i)
+        for (int axis = 0; axis < 2; ++axis) {
+            double at = v[i].position[axis];
+            std::int64_t snapped = axis == 0 ? v[i].x : v[i].y;
+            std::int64_t low = snap(at - kTriangleTieDistance), high = snap(at + kTriangleTieDistance);
+            std::int64_t other = low != snapped ? low : high;
+            if (other == snapped) continue;
+            for (std::size_t k = 0, n = placements.size(); k < n; ++k) {
+                std::array<WindowVertex, 3> moved = placements[k];
+                (axis == 0 ? moved[i].x : moved[i].y) = other;
+                placements.push_back(moved);
+            }
+        }
+    return placements;
+}
+
+// As scan_ccw_triangle for the triangle placements[0], calling visit(x, y, e, coverage, tie) once
+// per CoverageTie of the pixel's samples: covered in every placement (none), here only (drawn), in
+// another only (undrawn). A placement that snapping makes degenerate or reversed covers nothing.
+template <class Visit>
+void scan_with_ties(const std::vector<std::array<WindowVertex, 3>>& placements, const RasterState& state,
+                    Visit&& visit) {
+    std::vector<TriangleEdges> edges;
+    std::vector<bool> drawn;
+    std::int64_t x_min = placements[0][0].x, x_max = x_min, y_min = placements[0][0].y, y_max = y_min;
+    for (const std::array<WindowVertex, 3>& p : placements) {
+        edges.emplace_back(p, state.horizontal_edges);
+        drawn.push_back(doubled_area(p) > 0);
+        for (const WindowVertex& w : p) {
+            x_min = std::min(x_min, w.x), x_max = std::max(x_max, w.x);
+            y_min = std::min(y_min, w.y), y_max = std::max(y_max, w.y);
+        }
+    }
+    auto [x0, x1, y0, y1] = sample_pixel_box(x_min, x_max, y_min, y_max, state);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            unsigned here = edges[0].coverage(x, y, state.samples), every = here, some = here;
+            for (std::size_t k = 1; k < edges.size(); ++k) {
+                unsigned covered = drawn[k] ? edges[k].coverage(x, y, state.samples) : 0u;
+                every &= covered;
+                some |= covered;
+            }
+            if (some == 0) continue;
+            std::array<std::int64_t, 3> e =
+                edges[0].at(x * kSubpixelOne + kHalfPixel, y * kSubpixelOne + kHalfPixel);
+            if (here & every) visit(x, y, e, here & every, CoverageTie::none);
+            if (here & ~every) visit(x, y, e, here & ~every, CoverageTie::drawn);
+            if (some & ~here) visit(x, y, e, some & ~here, CoverageTie::undrawn);
+        }
+}
+
 void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state,
                           const FragmentShader& shader) {
     std::int64_t area = doubled_area(v);
@@ -264,14 +358,25 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
                                                     EdgeFunction(v[0], v[1], state.horizontal_edges)});
         depth_slope = d[0] * v[0].z + d[1] * v[1].z + d[2] * v[2].z;
     }
-    scan_ccw_triangle(v, state, [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage) {
+    auto emit = [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage, CoverageTie tie) {
         Fragment f = interpolate(v, plane.at(x + 0.5, y + 0.5, e), state.varying_count);
         f.x = x;
         f.y = y;
         f.front_facing = front;
         f.coverage = coverage;
+        f.coverage_tie = tie;
         f.depth_slope = depth_slope;
         shader(f);
+    };
+    if (state.triangle_ties) {
+        std::vector<std::array<WindowVertex, 3>> placements = tie_placements(v);
+        if (placements.size() > 1) {
+            scan_with_ties(placements, state, emit);
+            return;
+        }
+    }
+    scan_ccw_triangle(v, state, [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage) {
+        emit(x, y, e, coverage, CoverageTie::none);
     });
 }
 

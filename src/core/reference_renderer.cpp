@@ -75,9 +75,10 @@ public:
         return results;
     }
 
-    // A line's fragment: a coverage tie (rasterizer.h's CoverageTie) has the other outcome, not
-    // drawn or drawn, in the alternative image, where the depth test lets the line be seen.
-    void draw_line(const Fragment& fragment, glm::dvec3 colour) {
+    // A fragment that may be a coverage tie (rasterizer.h's CoverageTie: a line's, or a multisampled
+    // triangle's): the tie has the other outcome, not drawn or drawn, in the alternative image, where
+    // the depth test lets the fragment be seen.
+    void draw_with_ties(const Fragment& fragment, glm::dvec3 colour) {
         if (fragment.coverage_tie == CoverageTie::undrawn) {
             for_each_sample(fragment, [&](int s, int column) {
                 float stored = depth_.at(column, fragment.y);
@@ -206,14 +207,20 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
     RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3,
                       false, samples};
+    // Multisampled, a sample near the outline is covered or not as the GPU's float vertex stage
+    // snaps a vertex: those samples are ties (one sample, that is the coverage check's allowance).
+    state.triangle_ties = samples.count > 1;
+    auto colour_of = [&](const Fragment& f) {
+        const Varyings& v = f.varyings;
+        return per_fragment ? shade(scene.material, frame.lights, scene.lighting.model, {v[0], v[1], v[2]},
+                                    {v[3], v[4], v[5]})
+                            : glm::dvec3(v[0], v[1], v[2]);
+    };
     auto fragment_shader = [&](const Fragment& f) {  // shaded once per pixel, at its centre
+        if (f.coverage_tie != CoverageTie::none) return framebuffer.draw_with_ties(f, colour_of(f));
         Framebuffer::SampleResults depth = framebuffer.depth_test(f);
         if (!depth.drawn()) return;
-        const Varyings& v = f.varyings;
-        glm::dvec3 colour = per_fragment ? shade(scene.material, frame.lights, scene.lighting.model,
-                                                 {v[0], v[1], v[2]}, {v[3], v[4], v[5]})
-                                         : glm::dvec3(v[0], v[1], v[2]);
-        framebuffer.draw(f, colour, depth);
+        framebuffer.draw(f, colour_of(f), depth);
     };
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
         rasterize_triangle(
@@ -226,7 +233,7 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
                 glm::dvec3 colour, Framebuffer& framebuffer, int width, int height,
                 const SampleLayout& samples) {
     RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true, samples};
-    auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_line(f, colour); };
+    auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_with_ties(f, colour); };
     for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
         RasterVertex a, b;
         a.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i]), 1.0);

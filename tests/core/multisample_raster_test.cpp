@@ -146,3 +146,67 @@ TEST_CASE(
     rasterize_line({at_window(9.84, 7.18), at_window(9.64, 7.75)}, four_samples(), count);
     CHECK(counts.empty());  // its box of pixel corners in [min, max) is empty (rasterizer.cpp)
 }
+
+TEST_CASE("triangle ties: the samples a vertex's snapping decides, the triangle's own coverage unchanged",
+          "[raster][multisample]") {
+    RasterState state = four_samples(CullFace::back);
+    state.triangle_ties = true;
+    // A left edge through sample 0's column of x = 5 (offset 96/256): its vertices at 96.5/256 snap
+    // to 96 (on the sample: a left edge owns it) or, moved by the tie distance, to 97 (past it).
+    auto edge_at = [](double subpixel) { return 5.0 + subpixel / 256.0; };
+    std::map<CoverageTie, std::map<std::pair<int, int>, unsigned>> on_boundary, off_boundary;
+    for (auto [x, ties] : {std::pair{edge_at(96.5), &on_boundary}, std::pair{edge_at(96.25), &off_boundary}})
+        rasterize_triangle({at_window(x, 1.0), at_window(12.0, 8.0), at_window(x, 14.0)}, state,
+                           [&, ties = ties](const Fragment& f) {
+                               (*ties)[f.coverage_tie][{f.x, f.y}] |= f.coverage;
+                           });
+    CHECK(off_boundary.size() == 1);  // none but CoverageTie::none: no coordinate near a boundary
+    REQUIRE(on_boundary.count(CoverageTie::drawn) == 1);
+    for (int y = 3; y <= 12; ++y) CHECK(on_boundary[CoverageTie::drawn][{5, y}] == 0b0001u);
+    // Drawn here, whether tied or not, are the samples the triangle covers without ties.
+    std::mt19937 random(31);
+    std::uniform_real_distribution<double> coordinate(-4.0, kSize + 4.0);
+    RasterState plain = four_samples(CullFace::back);
+    int tied = 0;
+    for (int t = 0; t < 300; ++t) {
+        std::array<RasterVertex, 3> triangle;
+        for (RasterVertex& v : triangle) {
+            // every other triangle with its coordinates on rounding boundaries, where ties are
+            double x = coordinate(random), y = coordinate(random);
+            if (t % 2 == 0)
+                x = (std::floor(x * 256.0) + 0.5) / 256.0, y = (std::floor(y * 256.0) + 0.5) / 256.0;
+            v = at_window(x, y);
+        }
+        std::map<std::pair<int, int>, unsigned> with_ties, without;
+        rasterize_triangle(triangle, state, [&](const Fragment& f) {
+            if (f.coverage_tie != CoverageTie::undrawn) with_ties[{f.x, f.y}] |= f.coverage;
+            tied += f.coverage_tie != CoverageTie::none;
+        });
+        rasterize_triangle(triangle, plain, [&](const Fragment& f) { without[{f.x, f.y}] |= f.coverage; });
+        CHECK(with_ties == without);
+    }
+    CHECK(tied > 0);
+}
+
+TEST_CASE("a sliver shaded at a centre outside it takes the unsnapped plane", "[raster][multisample]") {
+    // 0.1 px high, covering sample 1 (0.875, 0.375) of pixel (6, 6) but not its centre: the varying,
+    // linear in x and y, is extrapolated to the centre on the plane of the unsnapped vertices
+    // (llvmpipe's), exactly; the snapped vertices' plane gives another value.
+    RasterState state = four_samples();
+    state.varying_count = 1;
+    auto vertex = [](double x, double y) {
+        RasterVertex v = at_window(x, y);
+        v.varyings[0] = 3.0 * x - 7.0 * y;
+        return v;
+    };
+    std::array<RasterVertex, 3> sliver = {vertex(4.0013, 6.3301), vertex(9.0029, 6.3317),
+                                          vertex(6.5011, 6.4311)};
+    bool found = false;
+    rasterize_triangle(sliver, state, [&](const Fragment& f) {
+        if (f.x != 6 || f.y != 6) return;
+        found = true;
+        CHECK(f.coverage == 0b0010u);
+        CHECK(f.varyings[0] == Approx(3.0 * 6.5 - 7.0 * 6.5).margin(1e-9));
+    });
+    CHECK(found);
+}

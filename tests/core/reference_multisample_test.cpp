@@ -53,7 +53,22 @@ TEST_CASE("reference at 4 samples: alpha is the covered fraction, the interior a
     CHECK(partly > 50);  // the outline is antialiased (99 pixels here)
     CHECK(std::abs(area_four - static_cast<double>(full_one)) < 0.02 * full_one);  // the same area covered
     CHECK(same_full > full_four * 95 / 100);
-    CHECK(four.depth_ties() == 0);  // no overlays: nothing ties
+    CHECK(one.depth_ties() == 0);  // no overlays: nothing ties at one sample
+    // At 4 samples, the samples a vertex's float rounding may move across an edge (triangle ties):
+    // the outline's and the mesh edges' few, each pixel's other outcome one sample from its own.
+    std::size_t ties = 0, ties_partly = 0;
+    for (std::size_t i = 0; i < four.image.rgba.size(); i += 4) {
+        if (std::equal(four.image.rgba.begin() + i, four.image.rgba.begin() + i + 4,
+                       four.alternative.rgba.begin() + i))
+            continue;
+        ++ties;
+        int alpha = four.image.rgba[i + 3], other = four.alternative.rgba[i + 3];
+        ties_partly += alpha < 255 || other < 255;
+        CHECK(std::abs(alpha - other) <= 64);
+    }
+    CAPTURE(ties, ties_partly);
+    CHECK(ties == four.depth_ties());
+    CHECK(ties < partly / 2);
 }
 
 TEST_CASE("reference at 4 samples: a count without sample positions is refused", "[reference][multisample]") {

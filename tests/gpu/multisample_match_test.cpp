@@ -4,6 +4,7 @@
 // one sample moved.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -90,6 +91,48 @@ TEST_CASE("4 samples: the image check fails for a wrong image", "[gpu][multisamp
         INFO(result.report);
         CHECK_FALSE(result.comparison.matches());
     }
+}
+
+}  // namespace phonglab
+
+namespace phonglab {
+
+TEST_CASE("4 samples: triangle ties take the GPU's outcome there, and only there", "[gpu][multisample]") {
+    // A swept view (near plane 0.016) where the GPU's float vertex stage snaps outline vertices
+    // otherwise than the reference's doubles: four outline pixels one sample apart.
+    Scene scene = load_scene(std::filesystem::path(PHONGLAB_REGRESSION_DIR) /
+                             "4-samples-float-vertex-at-a-sample-451x451.json");
+    REQUIRE(scene.samples == kSamples);
+    constexpr int kSide = 451;
+    const Image gpu = test::headless().render(scene, kSide, kSide);
+    const ReferenceRender reference = render_reference(scene, kSide, kSide);
+    CHECK(reference.depth_ties() > 0);
+    test::MatchResult with_ties = test::check_against("4-samples-triangle-ties", gpu, reference);
+    INFO(with_ties.report);
+    CHECK(with_ties.comparison.matches());
+    Comparison without_ties = compare_images(gpu, reference.image);
+    INFO(describe(without_ties));
+    CHECK_FALSE(without_ties.matches());
+    // Neither outcome at the ties: each channel 40/255 from the image's value, on the side away from
+    // the other outcome's (or beyond it where that leaves [0, 255]). It fails.
+    Image wrong = gpu;
+    int ties = 0;
+    for (std::size_t i = 0; i < wrong.rgba.size(); i += 4) {
+        if (std::equal(reference.image.rgba.begin() + i, reference.image.rgba.begin() + i + 4,
+                       reference.alternative.rgba.begin() + i))
+            continue;
+        ++ties;
+        for (std::size_t c = i; c < i + 4; ++c) {
+            int own = reference.image.rgba[c], other = reference.alternative.rgba[c];
+            int away = other > own ? own - 40 : own + 40;
+            if (away < 0 || away > 255) away = other > own ? other + 40 : other - 40;  // beyond the other
+            wrong.rgba[c] = static_cast<std::uint8_t>(std::clamp(away, 0, 255));
+        }
+    }
+    CAPTURE(ties);
+    test::MatchResult wrong_result = test::check_against("4-samples-triangle-ties-wrong", wrong, reference);
+    INFO(wrong_result.report);
+    CHECK_FALSE(wrong_result.comparison.matches());
 }
 
 }  // namespace phonglab

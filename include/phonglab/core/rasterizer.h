@@ -36,9 +36,11 @@ struct RasterVertex {
     Varyings varyings{};                  // interpolated perspective-correctly (GLSL's `smooth`)
 };
 
-// Whether a line covers a pixel for every placement of its ends within kLineTieDistance of where
-// the reference puts them (none), or only for some: drawn here but not by some (drawn), drawn by
-// some but not here (undrawn). Triangles' fragments are always none.
+// Whether a line covers a pixel (a sample) for every placement of its ends within kLineTieDistance
+// of where the reference puts them (none), or only for some: drawn here but not by some (drawn),
+// drawn by some but not here (undrawn). Triangles' fragments are none, except with triangle ties
+// (RasterState), where the same holds for the placements of their vertices within
+// kTriangleTieDistance.
 enum class CoverageTie { none, drawn, undrawn };
 
 // How far (window pixels, each axis) a line's ends may lie from the reference's double-precision
@@ -47,6 +49,13 @@ enum class CoverageTie { none, drawn, undrawn };
 // normal lines (tests/gpu/normal_lines_views_test.cpp): 28 match with no line ties, all 40 with any
 // distance from 2^-14 px to 2^-10 px.
 inline constexpr double kLineTieDistance = 1.0 / 2048.0;
+
+// How far (window pixels, each axis) a triangle's vertices may lie from the reference's double-
+// precision ones in the GPU's float vertex stage: the vertex shader's two float matrix products, the
+// perspective division and the viewport. Measured, those steps in float against double on every
+// vertex of five swept views: up to 2.4e-4 px (mean 4.7e-5 px, near plane 0.016) at 451x451; a
+// vertex within it of a 1/256-pixel rounding boundary may snap either way.
+inline constexpr double kTriangleTieDistance = kLineTieDistance;
 
 // Where coverage and depth are decided within a pixel, in 1/256 pixel (kSubpixelBits) from its
 // lower left corner: one sample at the centre by default (GL without multisampling), or a
@@ -87,11 +96,14 @@ struct RasterState {
     int varying_count = kMaxVaryings;  // only the first varying_count are clipped and interpolated
     bool line_ties = false;  // lines also report their coverage ties (CoverageTie), undrawn ones too
     SampleLayout samples{};  // more than one: multisampled, and lines are drawn as GL's rectangles
+    // Triangles too report the samples whose coverage depends on which way a vertex within
+    // kTriangleTieDistance of a rounding boundary snaps (multisampled, a sample near the outline).
+    bool triangle_ties = false;
 };
 
 // Called for each pixel with a covered sample, in no promised order: once per primitive, but a
 // multisampled line's pixel once per half of its rectangle that covers a sample of it, and with
-// line ties once per CoverageTie of its samples.
+// line or triangle ties once per CoverageTie of its samples.
 using FragmentShader = std::function<void(const Fragment&)>;
 
 // One triangle (GL_TRIANGLES): clipped (a fan of triangles, each set up on its own), snapped to the
