@@ -237,7 +237,9 @@ void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& 
 // sliver's snapped plane then extrapolates to other values than llvmpipe's unsnapped one (measured:
 // partly covered pixels of four swept views off by up to 59/255, all matching with the unsnapped
 // plane); so at a centre outside the snapped triangle a sliver of positive unsnapped area takes
-// the unsnapped plane too. (A covered centre, as always at one sample, keeps the snapped one.)
+// the unsnapped plane for its varyings. (A covered centre, as always at one sample, keeps the
+// snapped one; the depth keeps it too, its per-sample slopes being the snapped plane's: so measured
+// against llvmpipe, tests/gpu/rasterizer_calibration_test.cpp.)
 constexpr double kSliverHeight = 0.25;  // pixels
 
 class BarycentricPlane {
@@ -267,18 +269,29 @@ public:
         return {-d1 - d2, d1, d2};
     }
 
+    // The barycentrics at (x, y), the centre of a pixel with a covered sample, `edges` the snapped
+    // edge functions there. For the depth (whose per-sample slopes are the same plane's).
     std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
+        return unsnapped_ ? unsnapped_at(x, y) : snapped_at(edges);
+    }
+    // For the varyings: at a centre outside a sliver, the unsnapped plane extrapolated (above).
+    std::array<double, 3> shading_at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
         bool centre_inside = edges[0] >= 0 && edges[1] >= 0 && edges[2] >= 0;
-        if (!unsnapped_ && (centre_inside || !(area_ > 0.0)))
-            return {static_cast<double>(edges[0]) * inv_snapped_area_,
-                    static_cast<double>(edges[1]) * inv_snapped_area_,
-                    static_cast<double>(edges[2]) * inv_snapped_area_};
+        return unsnapped_ || (!centre_inside && area_ > 0.0) ? unsnapped_at(x, y) : snapped_at(edges);
+    }
+
+private:
+    std::array<double, 3> snapped_at(const std::array<std::int64_t, 3>& edges) const {
+        return {static_cast<double>(edges[0]) * inv_snapped_area_,
+                static_cast<double>(edges[1]) * inv_snapped_area_,
+                static_cast<double>(edges[2]) * inv_snapped_area_};
+    }
+    std::array<double, 3> unsnapped_at(double x, double y) const {
         glm::dvec2 r{x - origin_.x, y - origin_.y};
         double b1 = (r.x * b_.y - b_.x * r.y) / area_, b2 = (a_.x * r.y - r.x * a_.y) / area_;
         return {1.0 - b1 - b2, b1, b2};
     }
 
-private:
     glm::dvec2 origin_, a_, b_;
     double area_, inv_snapped_area_;
     bool unsnapped_ = false;
@@ -359,7 +372,10 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         depth_slope = d[0] * v[0].z + d[1] * v[1].z + d[2] * v[2].z;
     }
     auto emit = [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage, CoverageTie tie) {
-        Fragment f = interpolate(v, plane.at(x + 0.5, y + 0.5, e), state.varying_count);
+        std::array<double, 3> b = plane.at(x + 0.5, y + 0.5, e),
+                              shaded = plane.shading_at(x + 0.5, y + 0.5, e);
+        Fragment f = interpolate(v, b, state.varying_count);
+        if (shaded != b) f.varyings = interpolate(v, shaded, state.varying_count).varyings;
         f.x = x;
         f.y = y;
         f.front_facing = front;

@@ -89,9 +89,17 @@ public:
             return;
         }
         SampleResults results = depth_test(fragment);
-        if (fragment.coverage_tie == CoverageTie::drawn)
-            for (DepthResult& result : results.at)
-                if (result.passes) result.tie = true;
+        if (fragment.coverage_tie == CoverageTie::drawn) {
+            // Not drawn in the other outcome: there the alternative keeps what it holds, the old
+            // sample or an earlier tie's other outcome (a neighbouring triangle's undrawn tie).
+            int row = image_.height - 1 - fragment.y;
+            for_each_sample(fragment, [&](int s, int column) {
+                DepthResult& result = results.at[s];
+                if (!result.passes || result.tie) return;  // a depth tie as well: draw() decides it
+                set(image_, column, row, colour, 255);
+                result.passes = false;  // drawn
+            });
+        }
         draw(fragment, colour, results);
     }
 
