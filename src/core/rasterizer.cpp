@@ -226,20 +226,23 @@ void scan_ccw_triangle(const std::array<WindowVertex, 3>& v, const RasterState& 
     }
 }
 
-// Screen-space barycentrics from the unsnapped vertices, as llvmpipe's attribute planes are; for a
-// sliver, from the snapped edge functions. The criterion: a covered pixel centre lies inside the
-// snapped triangle, and snapping moves each vertex by at most √2/512 px, so vertex i's unsnapped
-// barycentric there is at least −(√2/512)/hᵢ, hᵢ the unsnapped height over the edge opposite it.
-// With every height ≥ kSliverHeight that keeps them all within [−1/90, 1 + 1/45]; a lower
-// triangle (a sliver: edge-on at a silhouette, or nearly collinear) would extrapolate without
-// bound, so it takes the snapped barycentrics, which a covered centre keeps within [0, 1].
-// Multisampled, a pixel whose centre lies outside the triangle is shaded there all the same, and a
-// sliver's snapped plane then extrapolates to other values than llvmpipe's unsnapped one (measured:
-// partly covered pixels of four swept views off by up to 59/255, all matching with the unsnapped
-// plane); so at a centre outside the snapped triangle a sliver of positive unsnapped area takes
-// the unsnapped plane for its varyings. (A covered centre, as always at one sample, keeps the
-// snapped one; the depth keeps it too, its per-sample slopes being the snapped plane's: so measured
-// against llvmpipe, tests/gpu/rasterizer_calibration_test.cpp.)
+// Screen-space barycentrics from the unsnapped vertices, as llvmpipe's attribute planes are; for the
+// depth of a sliver, from the snapped edge functions. The criterion: a covered pixel centre lies
+// inside the snapped triangle, and snapping moves each vertex by at most √2/512 px, so vertex i's
+// unsnapped barycentric there is at least −(√2/512)/hᵢ, hᵢ the unsnapped height over the edge
+// opposite it. With every height ≥ kSliverHeight that keeps them all within [−1/90, 1 + 1/45]; a
+// lower triangle (a sliver: edge-on at a silhouette, or nearly collinear) extrapolates far, and its
+// depth takes the snapped plane, whose per-sample slopes the 4-sample depth calibration
+// (tests/gpu/rasterizer_calibration_test.cpp) holds to llvmpipe's. The varyings take the unsnapped
+// plane, extrapolated, wherever it has a positive area: llvmpipe's float planes extrapolate too, and
+// the snapped plane gave other colours (the partly covered pixels of four swept views at 4 samples,
+// up to 59/255 off; at 1 sample, two views of `verify --seed 7` one edge pixel off each: all match
+// with the unsnapped plane). At a covered centre a triangle lower than kTriangleTieDistance
+// (collinear, or turned over by snapping), whose plane the GPU's float vertices do not determine
+// either, keeps the snapped barycentrics, which the centre holds in [0, 1]: extrapolated, such a
+// plane gave varyings of 10¹¹. At a centre outside the snapped triangle (multisampled) there are no
+// snapped barycentrics to keep in range, and any positive unsnapped plane is taken (one view of
+// `verify --seed 7` at 4 samples differed otherwise).
 constexpr double kSliverHeight = 0.25;  // pixels
 
 class BarycentricPlane {
@@ -252,6 +255,7 @@ public:
           inv_snapped_area_(1.0 / static_cast<double>(snapped_area)) {
         double longest = std::max({glm::length(a_), glm::length(b_), glm::length(b_ - a_)});
         unsnapped_ = area_ > 0.0 && area_ >= kSliverHeight * longest;  // the lowest height is area / longest
+        has_plane_ = area_ > 0.0 && area_ >= kTriangleTieDistance * longest;
     }
 
     // How the barycentrics change per pixel in x and in y (the plane's gradient), for the depth at a
@@ -274,10 +278,10 @@ public:
     std::array<double, 3> at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
         return unsnapped_ ? unsnapped_at(x, y) : snapped_at(edges);
     }
-    // For the varyings: at a centre outside a sliver, the unsnapped plane extrapolated (above).
+    // For the varyings: the unsnapped plane where it is a plane, or where the centre is outside (above).
     std::array<double, 3> shading_at(double x, double y, const std::array<std::int64_t, 3>& edges) const {
         bool centre_inside = edges[0] >= 0 && edges[1] >= 0 && edges[2] >= 0;
-        return unsnapped_ || (!centre_inside && area_ > 0.0) ? unsnapped_at(x, y) : snapped_at(edges);
+        return has_plane_ || (!centre_inside && area_ > 0.0) ? unsnapped_at(x, y) : snapped_at(edges);
     }
 
 private:
@@ -295,6 +299,7 @@ private:
     glm::dvec2 origin_, a_, b_;
     double area_, inv_snapped_area_;
     bool unsnapped_ = false;
+    bool has_plane_ = false;  // a height above the float rounding of its vertices (kTriangleTieDistance)
 };
 
 // The snapped placements of a CCW triangle's vertices within kTriangleTieDistance of their unsnapped

@@ -473,14 +473,16 @@ TEST_CASE("1x1 and 4096x64 targets", "[raster]") {
 }
 
 // Slivers: nearly collinear triangles, whose unsnapped area is tiny (or flipped) while the snapped
-// one covers pixels. Vertex i carries varying i = 1 (w = 1: the varyings are the screen-space
-// barycentrics), which must stay within the bound rasterizer.cpp states for its fallback criterion.
-TEST_CASE("a sliver's barycentrics stay within its triangle", "[raster]") {
+// one covers pixels. Their varyings come from the plane of the unsnapped vertices, extrapolated where
+// the pixel centre lies outside that triangle, as llvmpipe's float planes are; only a triangle lower
+// than kTriangleTieDistance (collinear or turned over by snapping: its plane is noise) takes the
+// snapped barycentrics, which a covered centre keeps within [0, 1].
+TEST_CASE("a sliver's varyings are its unsnapped plane's, or within it where it has none", "[raster]") {
     constexpr int kW = 64, kH = 64;
     std::mt19937 random(20261216);
     std::uniform_real_distribution<double> coordinate(-8.0, kW + 8.0), offset(-0.05, 0.05), along(0.0, 1.0);
-    int slivers_drawn = 0, fragments = 0;
-    double lowest = 1.0, highest = 0.0;
+    int slivers_drawn = 0, on_plane = 0, within = 0, neither = 0;
+    double largest = 0.0;  // no plane lower than kTriangleTieDistance is extrapolated: a bound of 1/height
     for (int k = 0; k < 20000; ++k) {
         glm::dvec2 a{coordinate(random), coordinate(random)}, b{coordinate(random), coordinate(random)};
         glm::dvec2 normal = glm::dvec2(-(b - a).y, (b - a).x) / std::max(1e-9, glm::length(b - a));
@@ -488,20 +490,35 @@ TEST_CASE("a sliver's barycentrics stay within its triangle", "[raster]") {
         if (k % 3 == 0) c = a + along(random) * (b - a);                       // collinear before snapping
         std::array<RasterVertex, 3> triangle = {at_window(a.x, a.y, kW, kH), at_window(b.x, b.y, kW, kH),
                                                 at_window(c.x, c.y, kW, kH)};
+        // Vertex i carries varying i = 1 (w = 1): the varyings are the screen-space barycentrics.
         for (int i = 0; i < 3; ++i) triangle[i].varyings[i] = 1.0;
+        auto doubled_area = [](glm::dvec2 p, glm::dvec2 q, glm::dvec2 r) {
+            return (q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y);
+        };
+        const double area = doubled_area(a, b, c);
         bool drew = false;
         rasterize_triangle(triangle, state_of(kW, kH, CullFace::none), [&](const Fragment& f) {
             drew = true;
-            ++fragments;
+            glm::dvec2 centre{f.x + 0.5, f.y + 0.5};
+            std::array<double, 3> plane = {doubled_area(centre, b, c) / area,
+                                           doubled_area(a, centre, c) / area,
+                                           doubled_area(a, b, centre) / area};
+            bool matches_plane = true, inside = true;
             for (int i = 0; i < 3; ++i) {
-                lowest = std::min(lowest, f.varyings[i]);
-                highest = std::max(highest, f.varyings[i]);
+                matches_plane = matches_plane && std::abs(f.varyings[i] - plane[i]) <=
+                                                     1e-6 * std::max(1.0, std::abs(plane[i]));
+                inside = inside && f.varyings[i] >= -1e-12 && f.varyings[i] <= 1.0 + 1e-12;
             }
+            on_plane += matches_plane;
+            within += !matches_plane && inside;
+            neither += !matches_plane && !inside;
+            for (double v : f.varyings) largest = std::max(largest, std::abs(v));
         });
         slivers_drawn += drew;
     }
-    CAPTURE(slivers_drawn, fragments, lowest, highest);
+    CAPTURE(slivers_drawn, on_plane, within, neither, largest);
     CHECK(slivers_drawn > 1000);  // snapping left many of them covering pixels
-    CHECK(lowest >= -1.0 / 90.0);
-    CHECK(highest <= 1.0 + 1.0 / 45.0);
+    CHECK(neither == 0);
+    CHECK(largest < 1.0 / kTriangleTieDistance);
+    CHECK(on_plane > 10 * within);
 }
