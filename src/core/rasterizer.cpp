@@ -547,6 +547,22 @@ LineCorners y_major_corners(glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 d1, glm::dv
     return {{ax - kHalfPixel, bx - kHalfPixel, bx + kHalfPixel, ax + kHalfPixel}, {ay, by, by, ay}};
 }
 
+// A line's parallelogram or rectangle as two triangles, corners 0-1-2 and 0-2-3 in either winding,
+// each filled by the triangles' rule; calls visit(x, y, coverage) per pixel with a covered sample.
+template <class Visit>
+void cover_quad(const std::array<WindowVertex, 4>& corner, const RasterState& state, Visit&& visit) {
+    for (std::array<WindowVertex, 3> half :
+         {std::array{corner[0], corner[1], corner[2]}, std::array{corner[0], corner[2], corner[3]}}) {
+        std::int64_t area = doubled_area(half);
+        if (area == 0) continue;
+        if (area < 0) std::swap(half[1], half[2]);
+        scan_ccw_triangle(half, state,
+                          [&](int x, int y, const std::array<std::int64_t, 3>&, unsigned coverage) {
+                              visit(x, y, coverage);
+                          });
+    }
+}
+
 // Calls visit(x, y, coverage) for each pixel the segment a–b covers (one sample: coverage 1).
 template <class Visit>
 void cover_window_line(const LineEnd& a, const LineEnd& b, const RasterState& state, Visit&& visit) {
@@ -563,16 +579,7 @@ void cover_window_line(const LineEnd& a, const LineEnd& b, const RasterState& st
         corner[i].x = c.x[i];
         corner[i].y = static_cast<std::int64_t>(state.height) * kSubpixelOne - c.y[i];
     }
-    for (std::array<WindowVertex, 3> half :
-         {std::array{corner[0], corner[1], corner[2]}, std::array{corner[0], corner[2], corner[3]}}) {
-        std::int64_t area = doubled_area(half);
-        if (area == 0) continue;
-        if (area < 0) std::swap(half[1], half[2]);
-        scan_ccw_triangle(half, state,
-                          [&](int x, int y, const std::array<std::int64_t, 3>&, unsigned coverage) {
-                              visit(x, y, coverage);
-                          });
-    }
+    cover_quad(corner, state, visit);
 }
 
 // GL's multisampled line, as llvmpipe sets up its rectangular lines (lp_setup_line.c): a rectangle
@@ -610,18 +617,10 @@ void cover_rectangular_line(const LineEnd& a, const LineEnd& b, const RasterStat
     if (box_x0 > box_x1 || box_y0 > box_y1) return;
     const std::int64_t tile_x0 = box_x0 / kTile, tile_x1 = box_x1 / kTile, tile_y0 = box_y0 / kTile,
                        tile_y1 = box_y1 / kTile;
-    for (std::array<WindowVertex, 3> half :
-         {std::array{corner[0], corner[1], corner[2]}, std::array{corner[0], corner[2], corner[3]}}) {
-        std::int64_t area = doubled_area(half);
-        if (area == 0) continue;
-        if (area < 0) std::swap(half[1], half[2]);
-        scan_ccw_triangle(half, state,
-                          [&](int x, int y, const std::array<std::int64_t, 3>&, unsigned coverage) {
-                              if (x / kTile >= tile_x0 && x / kTile <= tile_x1 && y / kTile >= tile_y0 &&
-                                  y / kTile <= tile_y1)
-                                  visit(x, y, coverage);
-                          });
-    }
+    cover_quad(corner, state, [&](int x, int y, unsigned coverage) {
+        if (x / kTile >= tile_x0 && x / kTile <= tile_x1 && y / kTile >= tile_y0 && y / kTile <= tile_y1)
+            visit(x, y, coverage);
+    });
 }
 
 bool x_major(const LineEnd& a, const LineEnd& b) {
