@@ -117,10 +117,10 @@ int verify_command(const VerifyOptions& options) {
                       row.sweep_case.height);
         std::printf("FAIL case %d: %s; N = %d; GPU vs reference %s%s; outline %.3f px, mean %.3f/255",
                     row.index, describe_case(row.sweep_case).c_str(), r.n,
-                    r.gpu_vs_reference.matches() ? "match" : "DIFFER",
-                    !r.multisampled_vs_reference             ? ""
-                    : r.multisampled_vs_reference->matches() ? ", at 4 samples match"
-                                                             : ", at 4 samples DIFFER",
+                    r.holds(r.gpu_vs_reference) ? "match" : "DIFFER",
+                    !r.multisampled_vs_reference            ? ""
+                    : r.holds(*r.multisampled_vs_reference) ? ", at 4 samples match"
+                                                            : ", at 4 samples DIFFER",
                     r.error.silhouette_max.value_or(0.0), r.error.mean);
         if (options.out_dir) {
             try {
