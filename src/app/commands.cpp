@@ -38,13 +38,12 @@ public:
 // --samples option, else the scene file's /samples.
 void check_samples(const RenderOptions& options, const Scene& scene, const std::vector<int>& offered,
                    const std::string& backend_offers) {
-    if (std::find(offered.begin(), offered.end(), scene.samples) != offered.end()) return;
-    std::string counts;
-    for (std::size_t i = 0; i < offered.size(); ++i) counts += (i ? ", " : "") + std::to_string(offered[i]);
     std::string origin = options.samples ? "--samples " + std::to_string(scene.samples)
                                          : options.scene_file.value_or("the default scene") +
                                                ": /samples: " + std::to_string(scene.samples);
-    throw SamplesRefused(origin + ": " + backend_offers + " " + counts + " samples per pixel");
+    if (std::string refusal = samples_refusal(scene.samples, offered, origin, backend_offers);
+        !refusal.empty())
+        throw SamplesRefused(refusal);
 }
 
 // The image, and with frames > 0 the median time of that many more frames after kWarmupFrames.
@@ -77,13 +76,14 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
         return std::move(reference.image);
     }
     if (options.backend == "exact")
-        return render_and_time(options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); },
-                               frame_ms);
-    HeadlessRenderer renderer(options.context ? *parse_context(*options.context) : context_from_environment());
+        return render_and_time(
+            options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); }, frame_ms);
+    HeadlessRenderer renderer(options.context ? *parse_context(*options.context)
+                                              : context_from_environment());
     gl_context = renderer.gl_renderer() + " (" + renderer.gl_version() + "), " + renderer.platform();
     check_samples(options, scene, renderer.offered_sample_counts(), "this GL context offers");
-    return render_and_time(options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); },
-                           frame_ms);
+    return render_and_time(
+        options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); }, frame_ms);
 }
 
 // out.png → out.ties.png: where the reference's depth ties, decided the other way, are written.
@@ -93,6 +93,14 @@ std::string ties_path(const std::string& output) {
 }
 
 }  // namespace
+
+std::string samples_refusal(int samples, const std::vector<int>& offered, const std::string& origin,
+                            const std::string& offers) {
+    if (std::find(offered.begin(), offered.end(), samples) != offered.end()) return {};
+    std::string counts;
+    for (int count : offered) counts += (counts.empty() ? "" : ", ") + std::to_string(count);
+    return origin + ": " + offers + " " + counts + " samples per pixel";
+}
 
 std::optional<std::pair<int, int>> parse_size(const std::string& text) {
     auto x = text.find('x');
@@ -168,7 +176,8 @@ int render_command(const RenderOptions& options) {
         std::cout << "auto tessellation: even N = " << kMaxTessellation
                   << " is predicted to miss the error target in this view\n";
     if (camera_inside_object(scene))
-        std::cout << "the camera is inside the object: GL draws what the inside shows (back faces are culled)\n";
+        std::cout
+            << "the camera is inside the object: GL draws what the inside shows (back faces are culled)\n";
     if (options.backend == "exact" && scene.samples > 1)
         std::cout << "area-sampled: " << scene.samples << " jittered rays per pixel, averaged\n";
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))

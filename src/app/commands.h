@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace phonglab::app {
 
@@ -21,6 +22,11 @@ struct RenderOptions {
     std::optional<int> samples;          // samples per pixel, over the scene's "samples"
 };
 int render_command(const RenderOptions& options);
+
+// Empty where `offered` has `samples`; else why not, as render and the viewer both say it:
+// "ORIGIN: OFFERS 1, 4 samples per pixel" (origin: "--samples 2", "scene.json: /samples: 8").
+std::string samples_refusal(int samples, const std::vector<int>& offered, const std::string& origin,
+                            const std::string& offers);
 
 // What render writes without -o: phonglab-gl.png, phonglab-reference.png, phonglab-exact.png, so that
 // renders of two backends do not overwrite each other.

@@ -52,20 +52,18 @@ Image as_the_window_shows(Image image) {
     return image;
 }
 
-// The message for a scene whose samples per pixel the context does not offer (render refuses it the
-// same way), or empty.
-std::string samples_refusal(const Scene& scene, const std::vector<int>& offered, const std::string& scene_name) {
-    if (std::find(offered.begin(), offered.end(), scene.samples) != offered.end()) return {};
-    std::string counts;
-    for (int count : offered) counts += (counts.empty() ? "" : ", ") + std::to_string(count);
-    return scene_name + ": /samples: " + std::to_string(scene.samples) + ": this GL context offers " + counts +
-           " samples per pixel";
+// The message for a scene whose samples per pixel the context does not offer, as render says it, or empty.
+std::string scene_samples_refusal(const Scene& scene, const std::vector<int>& offered,
+                                  const std::string& scene_name) {
+    return samples_refusal(scene.samples, offered,
+                           scene_name + ": /samples: " + std::to_string(scene.samples),
+                           "this GL context offers");
 }
 
 int render_headlessly(const Scene& scene, const std::string& scene_name, const std::string& why) {
     try {
         HeadlessRenderer renderer;
-        if (std::string refusal = samples_refusal(scene, renderer.offered_sample_counts(), scene_name);
+        if (std::string refusal = scene_samples_refusal(scene, renderer.offered_sample_counts(), scene_name);
             !refusal.empty()) {
             std::cerr << refusal << "\n";
             return kExitBadInput;
@@ -106,7 +104,7 @@ public:
 
     // Why the scene cannot be drawn here (its samples per pixel), or empty.
     std::string refusal() const {
-        return samples_refusal(state_.scene, state_.offered_samples, state_.scene_name);
+        return scene_samples_refusal(state_.scene, state_.offered_samples, state_.scene_name);
     }
 
     void run() {
@@ -115,7 +113,8 @@ public:
         std::replace(hint.begin(), hint.end(), '\n', ' ');
         print_line(state_.scene.lights.empty() ? hint : colour_line(state_));
         if (camera_inside_object(state_.scene))
-            print_line("the camera is inside the object: GL draws what the inside shows (scroll out to see it)");
+            print_line(
+                "the camera is inside the object: GL draws what the inside shows (scroll out to see it)");
         while (!window_.should_close()) {
             std::vector<Effect> effects;
             bool changed = apply(window_.wait_events(), effects);

@@ -17,15 +17,11 @@ column crossing it is partly covered. At 800x800, 4 samples, the default egg: 76
 """
 import sys
 
-from png_pixels import read_rgba
+from png_pixels import read_pair
 
 
 def main():
-    w, h, one = read_rgba(sys.argv[1])
-    w2, h2, more = read_rgba(sys.argv[2])
-    if (w, h) != (w2, h2):
-        sys.exit(f"sizes differ: {w}x{h} and {w2}x{h2}")
-    more = bytearray(more)
+    w, h, one, more = read_pair(sys.argv[1], sys.argv[2])
     background = tuple(one[0:3])  # the top-left corner: the background in the scenes tested
     if "--smear" in sys.argv:
         for i in range(0, len(more), 4):

@@ -12,15 +12,11 @@ exit status: 0 when other_changed is 0, 1 otherwise.
 """
 import sys
 
-from png_pixels import read_rgba
+from png_pixels import read_pair
 
 
 def main():
-    w, h, off = read_rgba(sys.argv[1])
-    w2, h2, on = read_rgba(sys.argv[2])
-    if (w, h) != (w2, h2):
-        sys.exit(f"sizes differ: {w}x{h} and {w2}x{h2}")
-    on = bytearray(on)
+    w, h, off, on = read_pair(sys.argv[1], sys.argv[2])
     if "--dim" in sys.argv:
         for y in range(h // 2):
             for x in range(w // 2):

@@ -59,6 +59,15 @@ def read_rgba(path):
     return width, height, b"".join(rows)
 
 
+def read_pair(path_a, path_b):
+    """Two images of one size, for a before/after check: (width, height, a's pixels, b's as a bytearray)."""
+    w, h, a = read_rgba(path_a)
+    w2, h2, b = read_rgba(path_b)
+    if (w, h) != (w2, h2):
+        sys.exit(f"sizes differ: {w}x{h} and {w2}x{h2}")
+    return w, h, a, bytearray(b)
+
+
 def main():
     width, height, pixels = read_rgba(sys.argv[1])
     target = tuple(int(v) for v in sys.argv[2:5]) if len(sys.argv) >= 5 else None
