@@ -15,7 +15,6 @@ find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(Catch2 2.13 REQUIRED)
 
 # The headless contexts (docs/headless.md): EGL and OSMesa, each ON by default where its library is
 # found; asked for ON where it is missing, configuring fails. With neither, the GPU tests are skipped.

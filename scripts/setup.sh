@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package phonglab needs to build, test and run; does nothing when they are there.
-# Other systems: docs/headless.md.
+# Names no release's versions: clang's runtime is the one of the clang installed, OSMesa comes where
+# the distribution still has it. Other systems: docs/headless.md.
 set -euo pipefail
 
 packages=(
@@ -8,25 +9,42 @@ packages=(
   libglfw3-dev libglm-dev catch2 libstb-dev python3-glad
   libegl-dev libegl-mesa0 libgl1-mesa-dri
   nlohmann-json3-dev libcli11-dev
-  clang libclang-rt-14-dev llvm
-  xvfb xauth xdotool
+  clang llvm
+  xvfb xauth xdotool procps
   gnuplot-nox
 )
 
-# OSMesa, the second headless context, where the distribution still has it (Mesa 25.1 removed it).
-if dpkg-query -W -f='${Status}' libosmesa6-dev 2>/dev/null | grep -q "install ok installed" ||
-  apt-cache policy libosmesa6-dev 2>/dev/null | grep -q 'Candidate: [0-9]'; then
-  packages+=(libosmesa6-dev)
-fi
-
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-[ ${#missing[@]} -eq 0 ] && exit 0
-
-echo "setup: installing ${missing[*]}"
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
-$sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+updated=0
+
+# (Each reads the whole output before matching: `grep -q` in a pipe would stop reading at the first
+# match, and under pipefail the writer's SIGPIPE would make a match count as a failure.)
+installed() { [ "$(dpkg-query -W -f='${Status}' "$1" 2>/dev/null)" = "install ok installed" ]; }
+available() { [[ "$(apt-cache policy "$1" 2>/dev/null)" == *"Candidate: "[0-9]* ]]; }
+
+# install_missing PACKAGE...: installs those not installed, updating the package lists once a run.
+install_missing() {
+  local missing=() p
+  for p in "$@"; do installed "$p" || missing+=("$p"); done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "setup: installing ${missing[*]}"
+  if [ "$updated" -eq 0 ]; then
+    $sudo apt-get update -qq
+    updated=1
+  fi
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+install_missing "${packages[@]}"
+
+# libFuzzer and the sanitizers' runtime for clang (the fuzz preset) are packaged per LLVM release:
+# take the one that matches the clang just found (14 on Debian 12, 19 on Debian 13).
+clang_major="$(clang -dumpversion | cut -d. -f1)"
+install_missing "libclang-rt-${clang_major}-dev"
+
+# OSMesa, the second headless context, where the distribution still has it (Mesa 25.1 removed it).
+# The package lists were updated above if anything was missing, as on any fresh system.
+if installed libosmesa6-dev || available libosmesa6-dev; then
+  install_missing libosmesa6-dev
+fi

@@ -1,4 +1,14 @@
+# Catch2 3 where the distribution has it, else 2.13; tests include it only through catch_compat.h.
+find_package(Catch2 3 QUIET)
+if(NOT Catch2_FOUND)
+  find_package(Catch2 2.13 REQUIRED)
+endif()
+message(STATUS "phonglab tests: Catch2 ${Catch2_VERSION}")
 include(Catch)
+add_library(phonglab_catch INTERFACE)
+target_link_libraries(phonglab_catch INTERFACE Catch2::Catch2WithMain)
+target_include_directories(phonglab_catch INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phonglab_catch INTERFACE PHONGLAB_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
 # A ctest test whose filter matches no Catch test (a ';' in its name splits it) would pass silently.
 set(PHONGLAB_NO_TEST_RAN "No tests ran|No test cases matched")
 
@@ -28,7 +38,7 @@ add_executable(phonglab_core_tests
   core/verification_sweep_test.cpp
   core/triangle_clusters_test.cpp
   core/scene_file_doc_test.cpp)
-target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json phonglab_catch)
 phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
 target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
@@ -54,7 +64,7 @@ add_executable(phonglab_gpu_tests
   gpu/multisample_test.cpp
   gpu/sample_pattern_test.cpp
   gpu/multisample_match_test.cpp)
-target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad Catch2::Catch2WithMain)
+target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
   PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
@@ -101,7 +111,7 @@ phonglab_discover_on_contexts(phonglab_gpu_tests gpu "" "~[contexts]")
 # [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
 add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
 target_include_directories(phonglab_bench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)
-target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench Catch2::Catch2WithMain)
+target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench phonglab_catch)
 target_compile_definitions(phonglab_bench_tests PRIVATE
   PHONGLAB_TEST_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-failures")
 phonglab_target_defaults(phonglab_bench_tests)
@@ -124,7 +134,7 @@ set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp)
-target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller Catch2::Catch2WithMain)
+target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
                      PROPERTIES LABELS app FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")

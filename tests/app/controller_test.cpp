@@ -5,7 +5,7 @@
 #include <glm/trigonometric.hpp>
 #include <glm/vec4.hpp>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "phonglab/app/controller.h"
 #include "phonglab/core/auto_tessellation.h"

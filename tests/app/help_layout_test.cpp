@@ -1,5 +1,5 @@
 // The help's layout: the status whole at every size down to 320×240, the keys as far as they fit.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "phonglab/app/help_layout.h"
 

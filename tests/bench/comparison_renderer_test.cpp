@@ -1,6 +1,6 @@
 // The bench's comparison renderers draw what they say: every way of drawing the lit object gives
 // the image phonglab's renderer draws, and cluster culling leaves out triangles without changing a pixel.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "gpu_test_support.h"
 #include "phonglab/bench/comparison_renderer.h"

@@ -65,7 +65,11 @@ refused() {
   # Mesa's own warnings ("libEGL warning: ...") may come before phonglab's message.
   local first
   first="$(grep -v '^libEGL warning: ' <<<"$err" | head -n 1)"
-  [ "$first" = "$want_line" ] || fail "stderr's first line is '$first', want '$want_line'"
+  if [ "${want_prefix_only:-0}" = 1 ]; then
+    [ "${first#"$want_line"}" != "$first" ] || fail "stderr's first line is '$first', want it to start with '$want_line'"
+  else
+    [ "$first" = "$want_line" ] || fail "stderr's first line is '$first', want '$want_line'"
+  fi
   case "$err" in *Sanitizer* | *"runtime error"*) fail "a sanitizer report: $err" ;; esac
   case "$out" in *rendered*) fail "stdout says it rendered: $out" ;; esac
   [ "$(snapshot)" = "$before" ] || fail "files changed: before
@@ -84,6 +88,19 @@ $(snapshot)"
     [ ! -e new.png ] || fail "with -o new.png: new.png appeared"
     [ "$(snapshot)" = "$before" ] || fail "with -o new.png: files changed"
   fi
+}
+
+# help_shows COMMAND OPTION DEFAULT: the last --help output ($out) lists OPTION on a line of its own
+# that shows DEFAULT as its default. The layout around it is CLI11's: 2.1 writes "=DEFAULT" after the
+# option's type, 2.4 "[DEFAULT]"; either is taken, any other value is not.
+help_shows() {
+  local line
+  line="$(grep -E -- "^ +(-[a-zA-Z],)?$2( |$)" <<<"$out" | head -n 1)"
+  [ -n "$line" ] || { fail "$1 --help lists no $2: $out"; return; }
+  case "$line" in
+    *"=$3"* | *"[$3]"*) ;;
+    *) fail "$1 --help: the line of $2 does not show its default '$3': $line" ;;
+  esac
 }
 
 # egl_says LINE...: each line is one of the last refusal's stderr (which platform failed, and why).
@@ -106,13 +123,19 @@ bad_scene_for_exact() {
   refused 2 "$3" "$phonglab" render --backend exact --size 8x8 --scene scene.json -o out.png
 }
 
+# bad_syntax NAME JSON "PREFIX": as bad_scene, for JSON that does not parse: the message starts with
+# PREFIX (the file, the line and the column); the JSON parser's reason after it is its own wording.
+bad_syntax() {
+  want_prefix_only=1
+  bad_scene "$@"
+  want_prefix_only=0
+}
+
 bad_input() {
-  bad_scene "syntax error" '{"camera": {"eye": [0, 0, 10]' \
-    "scene.json: syntax error at line 1, column 30: while parsing object - unexpected end of input; expected '}'"
-  bad_scene "syntax error on a later line" $'{\n  "object": {"shape": "egg",}\n}' \
-    "scene.json: syntax error at line 2, column 29: while parsing object key - unexpected '}'; expected string literal"
-  bad_scene "NaN is not JSON" '{"material": {"shininess": NaN}}' \
-    "scene.json: syntax error at line 1, column 28: while parsing value - invalid literal; last read: '\"shininess\": N'"
+  bad_syntax "syntax error" '{"camera": {"eye": [0, 0, 10]' "scene.json: syntax error at line 1, column 30: "
+  bad_syntax "syntax error on a later line" $'{\n  "object": {"shape": "egg",}\n}' \
+    "scene.json: syntax error at line 2, column 29: "
+  bad_syntax "NaN is not JSON" '{"material": {"shininess": NaN}}' "scene.json: syntax error at line 1, column 28: "
   bad_scene "wrong type: a string for a number" '{"material": {"shininess": "20"}}' \
     'scene.json: /material/shininess: "20" is not a number'
   bad_scene "wrong type: two numbers for a point" '{"camera": {"eye": [0, 0]}}' \
@@ -254,15 +277,19 @@ command_line() {
   new_case "--help shows the defaults"
   run "$phonglab" render --help
   [ "$status" -eq 0 ] || fail "render --help: exit status $status"
-  for want in '=gl' '=800x800' '=phonglab-BACKEND.png' '=the default scene' '=0' '=PHONGLAB_CONTEXT, else '; do
-    grep -qF -- "$want" <<<"$out" || fail "render --help does not show $want: $out"
-  done
+  help_shows render --backend gl
+  help_shows render --size 800x800
+  help_shows render --output phonglab-BACKEND.png
+  help_shows render --scene 'the default scene'
+  help_shows render --frames 0
+  help_shows render --context 'PHONGLAB_CONTEXT, else egl'
   run "$phonglab" bench --help
-  for want in '=bench-results' '=15, 5 with --quick' '=the default scene' '=PHONGLAB_CONTEXT, else '; do
-    grep -qF -- "$want" <<<"$out" || fail "bench --help does not show $want: $out"
-  done
+  help_shows bench --out bench-results
+  help_shows bench --frames '15, 5 with --quick'
+  help_shows bench --scene 'the default scene'
+  help_shows bench --context 'PHONGLAB_CONTEXT, else egl'
   run "$phonglab" --help
-  grep -qF -- '=the default scene' <<<"$out" || fail "--help does not show the viewer's default scene: $out"
+  help_shows phonglab --scene 'the default scene'
 
   new_case "render without -o: the name carries the backend"
   rm out.png

@@ -7,7 +7,7 @@
 
 #include <sys/stat.h>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "phonglab/core/atomic_file.h"
 #include "test_files.h"
@@ -85,7 +85,7 @@ TEST_CASE("replacing a directory fails, and the directory and its parent stay as
     std::filesystem::create_directory(dir / "target");
     write_bytes(dir / "target" / "inside", "kept");
     CHECK_THROWS_WITH(write_file_atomically(dir / "target", "bytes"),
-                      Catch::Contains((dir / "target").string()) && Catch::Contains("replace"));
+                      Catch::Matchers::ContainsSubstring((dir / "target").string()) && Catch::Matchers::ContainsSubstring("replace"));
     CHECK(std::filesystem::is_directory(dir / "target"));
     CHECK(read_bytes(dir / "target" / "inside") == "kept");
     CHECK(dir.names() == std::set<std::string>{"target"});
@@ -95,7 +95,7 @@ TEST_CASE("a path under a regular file fails naming the path", "[atomic]") {
     TempDir dir;
     write_bytes(dir / "plain", "not a directory");
     const std::filesystem::path path = dir / "plain" / "file";
-    CHECK_THROWS_WITH(write_file_atomically(path, "bytes"), Catch::Contains(path.string()));
+    CHECK_THROWS_WITH(write_file_atomically(path, "bytes"), Catch::Matchers::ContainsSubstring(path.string()));
     CHECK(read_bytes(dir / "plain") == "not a directory");
     CHECK(dir.names() == std::set<std::string>{"plain"});
 }

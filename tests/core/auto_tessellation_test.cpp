@@ -1,7 +1,7 @@
 // "tessellation": "auto": the scene file's form, the two predictions against independent
 // computations, and the resolved N meeting its target on the default scene, a close-up and a
 // far-away camera (the CPU reference's image against the exact one).
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <cmath>

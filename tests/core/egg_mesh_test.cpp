@@ -1,5 +1,5 @@
 // The egg mesh: layout, vertices on the surface, float normals against double, winding, closure.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <array>
 #include <cmath>
@@ -49,12 +49,12 @@ double distance(glm::dvec3 a, glm::dvec3 b) {
 }  // namespace
 
 TEST_CASE("build_egg_mesh rejects N outside [2, 2048] and names it", "[mesh]") {
-    using Catch::Matchers::Contains;
+    using Catch::Matchers::ContainsSubstring;
     for (int n : {-3, 0, 1, kMaxTessellation + 1}) {
         CAPTURE(n);
         CHECK_THROWS_AS(build_egg_mesh(n, NormalMode::fixed), std::invalid_argument);
         CHECK_THROWS_WITH(build_egg_mesh(n, NormalMode::raw),
-                          Contains(std::to_string(n)) && Contains("[2, 2048]"));
+                          ContainsSubstring(std::to_string(n)) && ContainsSubstring("[2, 2048]"));
     }
     CHECK_NOTHROW(build_egg_mesh(kMinTessellation, NormalMode::fixed));
 }

@@ -1,5 +1,5 @@
 // The egg's maths against the seed's polynomials, finite differences and the implicit surface.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <cmath>
 #include <limits>

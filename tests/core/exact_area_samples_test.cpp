@@ -1,7 +1,7 @@
 // The area-sampled truth: render_exact with K rays per pixel. One ray is the point-sampled image, ray
 // for ray; K rays give alpha in steps of 1/K and colour the mean of the rays' colours and the
 // background's; the average converges as K grows; and only squares are taken.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <cmath>

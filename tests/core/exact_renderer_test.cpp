@@ -1,6 +1,6 @@
 // The exact ray-caster against values worked out by hand (the centre pixel's hit point and normal),
 // the parametric normal against the implicit surface's gradient, and what it leaves out.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <cmath>

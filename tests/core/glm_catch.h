@@ -1,7 +1,7 @@
 // Lets Catch print glm vectors in failure messages instead of "{?}".
 #pragma once
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <cstdio>
 #include <string>

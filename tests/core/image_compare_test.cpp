@@ -1,6 +1,6 @@
 // The image match: each of the three checks and the background shown both passing and failing,
 // on hand-made images whose figures can be counted by hand.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <array>
@@ -176,7 +176,7 @@ TEST_CASE("images of different sizes throw", "[compare]") {
     Image other(kSize, kSize + 1);
     CHECK_THROWS_AS(compare_images(square(), other), std::invalid_argument);
     CHECK_THROWS_AS(difference_heatmap(square(), other), std::invalid_argument);
-    CHECK_THROWS_WITH(compare_images(square(), other), Catch::Contains("40x40") && Catch::Contains("40x41"));
+    CHECK_THROWS_WITH(compare_images(square(), other), Catch::Matchers::ContainsSubstring("40x40") && Catch::Matchers::ContainsSubstring("40x41"));
 }
 
 TEST_CASE("describe prints one line a check with its verdict", "[compare]") {

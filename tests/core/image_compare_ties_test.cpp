@@ -1,6 +1,6 @@
 // The ties file cannot vouch for another image, and the image match cannot be fooled by the order
 // of its images or by two empty ones.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <random>
@@ -75,12 +75,12 @@ TEST_CASE("a ties file round-trips and belongs to its image alone", "[compare][t
 
 TEST_CASE("an image that is not a ties file is refused as one", "[compare][ties]") {
     Image image = disc(40, 12);
-    CHECK_THROWS_WITH(decode_ties_png(encode_png(image), "X.png"), Catch::Contains("X.png: not a ties file"));
-    CHECK_THROWS_WITH(decode_ties_png("not a png", "Y.png"), Catch::Contains("Y.png: not a PNG file"));
+    CHECK_THROWS_WITH(decode_ties_png(encode_png(image), "X.png"), Catch::Matchers::ContainsSubstring("X.png: not a ties file"));
+    CHECK_THROWS_WITH(decode_ties_png("not a png", "Y.png"), Catch::Matchers::ContainsSubstring("Y.png: not a PNG file"));
     std::string png = encode_ties_png(image, with_ties(image));
     std::string damaged = png;
     damaged[damaged.find("marked=") + 7] = '9';  // the record edited: its CRC no longer holds
-    CHECK_THROWS_WITH(decode_ties_png(damaged, "T.png"), Catch::Contains("damaged"));
+    CHECK_THROWS_WITH(decode_ties_png(damaged, "T.png"), Catch::Matchers::ContainsSubstring("damaged"));
     CHECK_THROWS_AS(decode_ties_png(png.substr(0, 40), "T.png"), TiesError);  // truncated
     // Every truncation of a ties file is refused or read, never read past its end.
     for (std::size_t n = 0; n < png.size(); n += 7) {

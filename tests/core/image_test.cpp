@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "phonglab/core/image.h"
 #include "test_files.h"
@@ -80,15 +80,15 @@ TEST_CASE("encode_png refuses an empty image and one whose pixels are not all th
     CHECK_THROWS_AS(encode_png(Image()), std::runtime_error);
     Image short_of_pixels(4, 4);
     short_of_pixels.rgba.resize(4 * 4 * 4 - 1);  // stb would read one byte past the end
-    CHECK_THROWS_WITH(encode_png(short_of_pixels), Catch::Contains("4x4"));
+    CHECK_THROWS_WITH(encode_png(short_of_pixels), Catch::Matchers::ContainsSubstring("4x4"));
 }
 
 TEST_CASE("loading a file that is not a PNG, or no file, throws naming the path", "[image]") {
     TempDir dir;
     write_bytes(dir / "not.png", "this is text, not a PNG");
-    CHECK_THROWS_WITH(load_png(dir / "not.png"), Catch::Contains((dir / "not.png").string()));
-    CHECK_THROWS_WITH(load_png(dir / "missing.png"), Catch::Contains((dir / "missing.png").string()));
+    CHECK_THROWS_WITH(load_png(dir / "not.png"), Catch::Matchers::ContainsSubstring((dir / "not.png").string()));
+    CHECK_THROWS_WITH(load_png(dir / "missing.png"), Catch::Matchers::ContainsSubstring((dir / "missing.png").string()));
     const std::string truncated = encode_png(random_image(8, 8, 3)).substr(0, 40);
     write_bytes(dir / "truncated.png", truncated);
-    CHECK_THROWS_WITH(load_png(dir / "truncated.png"), Catch::Contains((dir / "truncated.png").string()));
+    CHECK_THROWS_WITH(load_png(dir / "truncated.png"), Catch::Matchers::ContainsSubstring((dir / "truncated.png").string()));
 }

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 #include <glm/geometric.hpp>
 
 using namespace phonglab;

@@ -1,5 +1,5 @@
 // Normal lines and the wire marker sphere, against the mesh and the tests' own gluSphere.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // The rasterizer with several samples per pixel: coverage decided per sample by the same edge
 // functions and fill rule, depth per sample on the triangle's plane, lines as GL's rectangles, and
 // one sample at the centre exactly as without multisampling.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <bit>
 #include <map>

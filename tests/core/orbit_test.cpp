@@ -5,7 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 using namespace phonglab;
 

@@ -1,6 +1,6 @@
 // The rasterizer on hand-checked cases: the fill rule on shared edges and vertices, snapping,
 // perspective-correct interpolation against the analytic ray, clipping, diamond-exit lines.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <cmath>

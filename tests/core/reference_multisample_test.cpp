@@ -2,7 +2,7 @@
 // drawn as at 1 sample, the outline's covered area is the one sample image's within its silhouette,
 // the colour of a partly covered pixel is the rounded mean of its samples, and a count without
 // sample positions is refused.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <cmath>
 #include <cstdint>

@@ -1,6 +1,6 @@
 // render_reference on a hand-made quad facing the camera: each pixel against the analytic ray,
 // shade() at the point it hits, the culling, the depth, the row order and the overlays.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <cmath>
 #include <cstdint>

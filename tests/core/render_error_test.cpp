@@ -1,6 +1,6 @@
 // The error figures on images made by hand, then on renders: the error falls as N grows, and per
 // fragment beats per vertex at every N (the CPU reference stands in for the GPU: the two match).
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <cmath>

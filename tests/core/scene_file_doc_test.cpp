@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 #include <nlohmann/json.hpp>
 
 #include "phonglab/core/scene.h"
@@ -138,13 +138,13 @@ void check_end(const Row& row, const Interval& interval, double end, bool open, 
     json at_end = interval.integer ? json(static_cast<long long>(end)) : json(end);
     INFO(row.key << " at " << at_end.dump() << " (allowed: " << row.allowed << ")");
     if (open)
-        CHECK_THAT(error_with(row.key, element, at_end), Catch::Contains(pointer + ": "));
+        CHECK_THAT(error_with(row.key, element, at_end), Catch::Matchers::ContainsSubstring(pointer + ": "));
     else
         CHECK(error_with(row.key, element, at_end) == "");
     double past = beyond(end, outwards, interval.integer);
     json past_value = interval.integer ? json(static_cast<long long>(past)) : json(past);
     INFO("and just beyond, at " << past_value.dump());
-    CHECK_THAT(error_with(row.key, element, past_value), Catch::Contains(pointer + ": "));
+    CHECK_THAT(error_with(row.key, element, past_value), Catch::Matchers::ContainsSubstring(pointer + ": "));
 }
 
 }  // namespace
@@ -194,11 +194,11 @@ TEST_CASE("docs/scene-file.md's ranges, names and booleans are the ones the vali
                  ++it, ++names)
                 CHECK(error_with(row.key, std::nullopt, (*it)[1].str()) == "");
             CHECK(names >= 2);
-            CHECK_THAT(error_with(row.key, std::nullopt, "no-such-name"), Catch::Contains(pointer + ": "));
+            CHECK_THAT(error_with(row.key, std::nullopt, "no-such-name"), Catch::Matchers::ContainsSubstring(pointer + ": "));
         } else if (row.allowed == "true or false") {
             CHECK(error_with(row.key, std::nullopt, true) == "");
             CHECK(error_with(row.key, std::nullopt, false) == "");
-            CHECK_THAT(error_with(row.key, std::nullopt, "yes"), Catch::Contains(pointer + ": "));
+            CHECK_THAT(error_with(row.key, std::nullopt, "yes"), Catch::Matchers::ContainsSubstring(pointer + ": "));
         }
     }
     // The parse above must have understood the table: most rows state a checkable rule.

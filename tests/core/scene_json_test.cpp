@@ -1,6 +1,8 @@
 // The scene file: the default scene, exact round trips, the exact message for each kind of bad
 // input, load and atomic save, and the example scenes in scenes/.
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -9,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "phonglab/core/scene.h"
 #include "phonglab/core/scene_json.h"
@@ -231,34 +233,43 @@ TEST_CASE("values at the ends of their ranges are accepted", "[scene]") {
 
 // ---- Bad input: the exact message for each kind ----
 
+TEST_CASE("a syntax error gives the file with its line and column before the parser's own reason", "[scene]") {
+    // The reason is nlohmann-json's own wording, which changes between its releases: what is checked
+    // is phonglab's part, the exact prefix, and that the parser's own prefix and position are gone.
+    struct Case {
+        const char* json;
+        const char* prefix;
+    };
+    const Case cases[] = {
+        {R"({"camera": })", "scene.json: syntax error at line 1, column 12: "},
+        {"{\n  \"object\": {\"shape\": \"egg\",}\n}", "scene.json: syntax error at line 2, column 29: "},
+        {"", "scene.json: syntax error at line 1, column 1: "},
+        {R"({"background": [0, 0, 0])", "scene.json: syntax error at line 1, column 25: "},
+        {"{} x", "scene.json: syntax error at line 1, column 4: "},
+        // NaN is not JSON at all: a syntax error, not a number out of range.
+        {R"({"material": {"shininess": NaN}})", "scene.json: syntax error at line 1, column 28: "},
+        // Columns count characters, not bytes: each "é" is two bytes.
+        {"{\"\u00e9\": 1,\n \"\u00e9\u00e9\": ]}", "scene.json: syntax error at line 2, column 8: "},
+    };
+    for (const Case& c : cases) {
+        INFO("input: " << c.json);
+        const std::string message = error_of(c.json);
+        CHECK_THAT(message, Catch::Matchers::StartsWith(c.prefix));
+        const std::string reason = message.substr(std::min(message.size(), std::strlen(c.prefix)));
+        CHECK(reason.size() > 10);
+        CHECK(reason.find("json.exception") == std::string::npos);
+        CHECK(reason.find("parse error") == std::string::npos);
+        CHECK(reason.find("line ") == std::string::npos);
+        CHECK(!reason.starts_with("syntax error"));
+    }
+}
+
 TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
     struct Case {
         const char* json;
         const char* message;
     };
     const Case cases[] = {
-        // Not JSON: nlohmann's reason, our line and column (from its byte offset, counting from 1).
-        {R"({"camera": })",
-         "scene.json: syntax error at line 1, column 12: while parsing value - unexpected '}'; expected '[', "
-         "'{', or a literal"},
-        {"{\n  \"object\": {\"shape\": \"egg\",}\n}",
-         "scene.json: syntax error at line 2, column 29: while parsing object key - unexpected '}'; expected "
-         "string literal"},
-        {"",
-         "scene.json: syntax error at line 1, column 1: while parsing value - unexpected end of input; "
-         "expected '[', "
-         "'{', or a literal"},
-        {R"({"background": [0, 0, 0])",
-         "scene.json: syntax error at line 1, column 25: while parsing object - unexpected end of input; "
-         "expected '}'"},
-        {"{} x",
-         "scene.json: syntax error at line 1, column 4: while parsing value - invalid literal; last read: "
-         "'{} x'; "
-         "expected end of input"},
-        // NaN is not JSON at all: a syntax error.
-        {R"({"material": {"shininess": NaN}})",
-         "scene.json: syntax error at line 1, column 28: while parsing value - invalid literal; last read: "
-         "'\"shininess\": N'"},
         // nlohmann refuses a number that overflows a double (out_of_range.406, no position): we give the
         // pointer.
         {R"({"lights": [{}, {"orbit": {"radius": 1e999}}]})",
@@ -468,7 +479,7 @@ TEST_CASE("scene_to_json refuses a scene its file could not hold", "[scene]") {
     Scene scene = default_scene();
     scene.background.x = std::numeric_limits<double>::quiet_NaN();
     CHECK_THROWS_AS(scene_to_json(scene), SceneError);
-    CHECK_THROWS_WITH(scene_to_json(scene), Catch::Contains("/background/0: nan is not a finite number"));
+    CHECK_THROWS_WITH(scene_to_json(scene), Catch::Matchers::ContainsSubstring("/background/0: nan is not a finite number"));
 }
 
 // ---- Files ----
@@ -498,7 +509,7 @@ TEST_CASE("load_scene's messages name the file as their source", "[scene]") {
     write_bytes(dir / "syntax.json", "{\n\n  oops\n}");
     CHECK_THROWS_WITH(
         load_scene(dir / "syntax.json"),
-        Catch::StartsWith((dir / "syntax.json").string() + ": syntax error at line 3, column 3: "));
+        Catch::Matchers::StartsWith((dir / "syntax.json").string() + ": syntax error at line 3, column 3: "));
 }
 
 TEST_CASE("save_scene then load_scene gives the scene back, and the file is scene_to_json's text",
@@ -524,7 +535,7 @@ TEST_CASE("a failed save leaves the old file's bytes and no temporary file", "[s
     SECTION("the write fails midway (a file size limit: root ignores permissions)") {
         FileSizeLimit limit(old_bytes.size() / 2);
         CHECK_THROWS_WITH(save_scene(dir / "scene.json", changed),
-                          Catch::Contains((dir / "scene.json").string()));
+                          Catch::Matchers::ContainsSubstring((dir / "scene.json").string()));
     }
     SECTION("the scene is invalid") {
         changed.overlays.normal_length = 0.0;
@@ -544,7 +555,7 @@ TEST_CASE("saving onto a directory or under a regular file fails and changes not
     CHECK(std::filesystem::is_empty(dir / "a_directory"));
     write_bytes(dir / "a_file", "plain");
     CHECK_THROWS_WITH(save_scene(dir / "a_file" / "scene.json", default_scene()),
-                      Catch::Contains((dir / "a_file" / "scene.json").string()));
+                      Catch::Matchers::ContainsSubstring((dir / "a_file" / "scene.json").string()));
     CHECK(read_bytes(dir / "a_file") == "plain");
     CHECK(dir.names() == std::set<std::string>{"a_directory", "a_file"});
 }

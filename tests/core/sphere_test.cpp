@@ -1,5 +1,5 @@
 // The sphere mesh against the tests' own gluSphere: the same triangles GL would assemble, in order.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <cmath>
 #include <limits>

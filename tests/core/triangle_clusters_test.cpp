@@ -1,6 +1,6 @@
 // Cluster culling: a cluster said to face away holds only triangles that face away (with the
 // margin), the bounds hold every triangle, and on the default view it leaves out a good share.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 // The sweep's scenes: reproducible, valid, and spread over the whole space they claim to cover.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <cmath>

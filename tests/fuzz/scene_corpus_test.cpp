@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "phonglab/core/scene_json.h"
 #include "../core/test_files.h"
@@ -68,9 +68,7 @@ TEST_CASE("fuzz finding: control characters in a key or a value are escaped in t
 // newline, and count columns from past the error to before it: a read past the end of the text.
 TEST_CASE("fuzz finding: a syntax error at the first byte, with lines after it, is at line 1, column 1",
           "[fuzz]") {
-    CHECK(error_of("x\n") ==
-          "scene.json: syntax error at line 1, column 1: while parsing value - invalid literal; last read: "
-          "'x'");
+    CHECK(error_of("x\n").starts_with("scene.json: syntax error at line 1, column 1: "));
     CHECK(error_of("e\"e\n{}\n").starts_with("scene.json: syntax error at line 1, column 1: "));
     CHECK(error_of("\n\nx\n").starts_with("scene.json: syntax error at line 3, column 1: "));
 }

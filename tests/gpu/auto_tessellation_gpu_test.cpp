@@ -1,6 +1,6 @@
 // The GL renderer with "auto" tessellation: it draws the N the CPU reference resolves, uploads
 // again only when that N changes, and meets the error target against the exact image.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "gpu_test_support.h"
 #include "phonglab/core/auto_tessellation.h"

@@ -1,6 +1,6 @@
 // EGL and OSMesa are two ways to reach the same llvmpipe: the same scenes drawn through each must give
 // the same bytes (both draw into RGBA8 with a 24-bit depth buffer). Built where both contexts are.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "gpu_test_support.h"
 #include "phonglab/core/image_compare.h"

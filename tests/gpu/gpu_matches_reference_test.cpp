@@ -1,6 +1,6 @@
 // The GPU image (EGL or OSMesa, llvmpipe) against the CPU reference, over a matrix of scenes,
 // and proof that the check fails when the image is wrong.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <string>
 #include <vector>

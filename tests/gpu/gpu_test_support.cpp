@@ -4,8 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
-#define CATCH_CONFIG_EXTERNAL_INTERFACES  // Catch's listener base class
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 namespace phonglab::test {
 namespace {
@@ -25,8 +24,8 @@ std::string missing_context() {
 }
 
 // Exits 77, which ctest reports as skipped (SKIP_RETURN_CODE), before any [gpu] test runs.
-struct SkipWithoutContext : Catch::TestEventListenerBase {
-    using TestEventListenerBase::TestEventListenerBase;
+struct SkipWithoutContext : Catch::EventListenerBase {
+    using Catch::EventListenerBase::EventListenerBase;
     void testRunStarting(Catch::TestRunInfo const&) override {
         if (std::string reason = missing_context(); !reason.empty()) {
             std::cout << "skipped: " << reason << "\n";

@@ -2,7 +2,7 @@
 // views must match (docs/image-match.md: coverage is "any sample covered", the edge band compares the
 // covered fraction in alpha), and wrong images must not: the reference at 1 sample, or at 4 with
 // one sample moved.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // gl::Renderer's multisampling: the counts the context offers, their sample positions, a count it
 // does not offer refused, and the resolved image landing in the framebuffer bound before the draw.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <algorithm>
 #include <vector>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "gpu_test_support.h"
 #include "phonglab/core/reference_renderer.h"

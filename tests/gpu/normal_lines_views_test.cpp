@@ -1,6 +1,6 @@
 // Normal lines in every view: the default scene with normals shown, from seeded random camera
 // views at 800×800, must match the CPU reference (line ties decided either way, as GL allows).
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <random>
 #include <string>

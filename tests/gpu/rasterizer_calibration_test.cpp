@@ -2,7 +2,7 @@
 // culled or not, some with corners on pixel centres and edges, where the fill rule decides) and
 // random lines must cover exactly the same pixels. The reference follows llvmpipe's rules as
 // measured on Mesa 22.3; this is the test that says so, and that fails first if a Mesa changes them.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <array>
 #include <bit>

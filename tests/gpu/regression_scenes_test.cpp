@@ -2,7 +2,7 @@
 // the GPU matches the reference there (with "samples": 4 also multisampled) and the auto N meets the
 // error target against the exact image.
 // The checks themselves are shown to fail in verification_sweep_gpu_test.cpp.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <filesystem>
 #include <string>

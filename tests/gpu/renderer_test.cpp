@@ -1,6 +1,6 @@
 // The GL renderer's own promises: shader errors with their log, repeatable frames, no needless
 // uploads, tiny and long targets.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "../../src/gl/shader_program.h"
 #include "gpu_test_support.h"
@@ -67,7 +67,7 @@ TEST_CASE("1x1 and 4096x64 targets render and match the reference", "[gpu]") {
 
 TEST_CASE("a target beyond the context's limits is a clear error", "[gpu]") {
     int too_big = test::headless().max_size() + 1;
-    CHECK_THROWS_WITH(test::headless().render(default_scene(), too_big, 8), Catch::Contains("each side must be in [1, "));
+    CHECK_THROWS_WITH(test::headless().render(default_scene(), too_big, 8), Catch::Matchers::ContainsSubstring("each side must be in [1, "));
     CHECK_THROWS_AS(test::headless().render(default_scene(), 0, 8), gl::GlError);
 }
 

@@ -1,6 +1,6 @@
 // The reference's table of sample positions (sample_pattern.h) against the context it was read from:
 // every count the context offers has its pattern in the table, at the positions the context reports.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 // likeliest to part (attenuation, shininess at its ends, lights close and far, near and far
 // planes), each image checked for something drawn and, the object alone, for its coverage against
 // the exact renderer; and the wrong images each check must refuse.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include <functional>
 #include <string>

@@ -1,7 +1,7 @@
 // A fixed-seed slice of `phonglab verify`'s sweep, small sizes: the GPU matches the reference (at 1
 // sample per pixel, and at 4 where the case multisamples) and the auto N meets the error target in
 // every view; and the checks do fail on a wrong N or a wrong image.
-#include <catch2/catch.hpp>
+#include "catch_compat.h"
 
 #include "gpu_test_support.h"
 #include "phonglab/core/verification_sweep.h"
