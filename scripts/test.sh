@@ -3,16 +3,19 @@
 # each announced and timed: (1) the release build and its ctest suite; (2) the asan preset (ASan +
 # UBSan) and its whole ctest suite, GPU tests included; (3) 60 s of fuzzing the scene loader
 # (scripts/fuzz.sh). Every stage runs; the command fails if any of them failed. Arguments go to both
-# ctest runs (for instance -L core).
+# ctest runs (for instance -L core). PHONGLAB_TEST_STAGES picks stages by name (default
+# "release asan fuzz"; scripts/test_in_debian13.sh runs "release").
 set -uo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh || exit 1
 
 failed=0
 passed=0
+stages=" ${PHONGLAB_TEST_STAGES:-release asan fuzz} "
 stage() {
-  local name="$1" start=$SECONDS
-  shift
+  local key="$1" name="$2" start=$SECONDS
+  shift 2
+  case "$stages" in *" $key "*) ;; *) return 0 ;; esac
   echo "==== test stage: $name"
   if "$@"; then
     echo "==== test stage passed in $((SECONDS - start)) s: $name"
@@ -26,8 +29,9 @@ stage() {
 release() { cmake --preset release && cmake --build --preset release && ctest --preset release "$@"; }
 sanitized() { cmake --preset asan && cmake --build --preset asan && ctest --preset asan "$@"; }
 
-stage "release build and tests" release "$@"
-stage "ASan + UBSan build and tests (GPU tests included)" sanitized "$@"
-stage "60 s of fuzzing the scene loader" scripts/fuzz.sh 60
+stage release "release build and tests" release "$@"
+stage asan "ASan + UBSan build and tests (GPU tests included)" sanitized "$@"
+stage fuzz "60 s of fuzzing the scene loader" scripts/fuzz.sh 60
+[ $((passed + failed)) -gt 0 ] || { echo "test stages: none is named in PHONGLAB_TEST_STAGES=\"$stages\""; exit 2; }
 echo "test stages: $passed of $((passed + failed)) passed"
 [ "$failed" -eq 0 ]
