@@ -89,7 +89,8 @@ status=0
 in_root --isolated "PHONGLAB_TEST_STAGES=release scripts/test.sh" || status=$?
 if [ "$status" -eq 0 ]; then
   in_root "rm -f phonglab.png && env -u DISPLAY scripts/run.sh && test -s phonglab.png" || status=$?
-  [ "$status" -eq 0 ] && echo "debian 13: scripts/run.sh rendered phonglab.png" ||
+  [ "$status" -eq 0 ] && $sudo cp "$root/phonglab/phonglab.png" "$cache/phonglab.png" &&
+    echo "debian 13: scripts/run.sh rendered phonglab.png (a copy to look at: $cache/phonglab.png)" ||
     echo "debian 13: scripts/run.sh FAILED (status $status)"
 fi
 if [ "$status" -eq 0 ]; then
