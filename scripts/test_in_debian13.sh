@@ -13,7 +13,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 repo="$(pwd)"
 
-# shellcheck source=/dev/null
 if [ "$(. /etc/os-release && echo "${ID:-}-${VERSION_ID:-}")" = debian-13 ]; then
   echo "debian 13: this system is Debian 13; the stages above ran on it: skipped"
   exit 0
@@ -88,10 +87,13 @@ in_root 'dpkg-query -W -f="debian 13: \${Package} \${Version}\n" libegl-mesa0 ll
 status=0
 in_root --isolated "PHONGLAB_TEST_STAGES=release scripts/test.sh" || status=$?
 if [ "$status" -eq 0 ]; then
-  in_root "rm -f phonglab.png && env -u DISPLAY scripts/run.sh && test -s phonglab.png" || status=$?
-  [ "$status" -eq 0 ] && $sudo cp "$root/phonglab/phonglab.png" "$cache/phonglab.png" &&
-    echo "debian 13: scripts/run.sh rendered phonglab.png (a copy to look at: $cache/phonglab.png)" ||
-    echo "debian 13: scripts/run.sh FAILED (status $status)"
+  if in_root "rm -f phonglab.png && env -u DISPLAY scripts/run.sh && test -s phonglab.png"; then
+    $sudo cp "$root/phonglab/phonglab.png" "$cache/phonglab.png"
+    echo "debian 13: scripts/run.sh rendered phonglab.png (a copy to look at: $cache/phonglab.png)"
+  else
+    status=1
+    echo "debian 13: scripts/run.sh FAILED: no phonglab.png"
+  fi
 fi
 if [ "$status" -eq 0 ]; then
   remove_root
