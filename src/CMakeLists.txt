@@ -19,6 +19,9 @@ add_library(phonglab_core STATIC
   core/image.cpp
   core/image_compare.cpp
   core/image_compare_ties.cpp
+  core/png_text.cpp
+  core/match_level.cpp
+  core/heatmap.cpp
   core/rasterizer.cpp
   core/sample_pattern.cpp
   core/reference_renderer.cpp
@@ -84,7 +87,7 @@ add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/verify.cpp app/viewer.cpp app/glfw_window.cpp)
+add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/compare_command.cpp app/verify.cpp app/viewer.cpp app/glfw_window.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench glfw CLI11::CLI11)
 
 # `phonglab bench`, with scripts/plot_bench.gp and plot_frontier.gp embedded like the shaders so that it

@@ -63,7 +63,8 @@ add_executable(phonglab_gpu_tests
   gpu/scene_space_test.cpp
   gpu/multisample_test.cpp
   gpu/sample_pattern_test.cpp
-  gpu/multisample_match_test.cpp)
+  gpu/multisample_match_test.cpp
+  gpu/conformant_level_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
@@ -94,7 +95,8 @@ function(phonglab_discover_on_contexts target prefix egl_spec other_spec)
     string(REPLACE "CONTEXT" "${context}" spec "${spec}")
     catch_discover_tests(${target} TEST_PREFIX "${prefix} ${context}: " TEST_SPEC ${spec}
                          PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
-                                    FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+                                    FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}"
+                                    SKIP_REGULAR_EXPRESSION "PHONGLAB-SKIPPED")
   endforeach()
   if(NOT gpu_contexts)
     catch_discover_tests(${target} TEST_PREFIX "${prefix}: "

@@ -12,7 +12,9 @@
 #include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/exact_renderer.h"
 #include "phonglab/core/image_compare.h"
+#include "phonglab/core/atomic_file.h"
 #include "phonglab/core/image_compare_ties.h"
+#include "phonglab/core/png_text.h"
 #include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/sample_pattern.h"
 #include "phonglab/core/scene_json.h"
@@ -59,8 +61,18 @@ Image render_and_time(const RenderOptions& options, Render render, Frame frame, 
 
 // `ties`: the reference's image with its depth ties decided the other way (reference backend only);
 // `gl_context`: the gl backend's GL renderer and how its context was made.
-Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms, Image& ties,
-                          std::string& gl_context) {
+struct Rendered {
+    Image image;
+    Image ties;             // reference: each exact-level tie decided the other way
+    Image conformant;       // reference: each conformant-level tie decided the other way
+    std::string gl_context;  // gl: the GL renderer and how its context was made
+    DrawnBy drawn_by;
+};
+
+Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms, Rendered& out) {
+    Image& ties = out.ties;
+    std::string& gl_context = out.gl_context;
+    out.drawn_by = {options.backend, scene.samples, 0, ""};
     const int w = options.width, h = options.height;
     if (options.backend == "reference") {
         check_samples(options, scene, reference_sample_counts(), "the reference has sample positions for");
@@ -73,6 +85,7 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
             },
             [&] { render_reference(scene, w, h); }, frame_ms);
         ties = std::move(reference.alternative);
+        out.conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits}).alternative;
         return std::move(reference.image);
     }
     if (options.backend == "exact")
@@ -82,14 +95,22 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
                                               : context_from_environment());
     gl_context = renderer.gl_renderer() + " (" + renderer.gl_version() + "), " + renderer.platform();
     check_samples(options, scene, renderer.offered_sample_counts(), "this GL context offers");
+    out.drawn_by.subpixel_bits = renderer.subpixel_bits();
+    out.drawn_by.renderer = renderer.gl_renderer();
     return render_and_time(
         options, [&] { return renderer.render(scene, w, h); }, [&] { renderer.draw(scene, w, h); }, frame_ms);
 }
 
-// out.png → out.ties.png: where the reference's depth ties, decided the other way, are written.
-std::string ties_path(const std::string& output) {
+// out.png → out.ties.png (out.conformant.png): where the reference's ties, decided the other way, are
+// written.
+std::string ties_path(const std::string& output, const std::string& kind = "ties") {
     std::filesystem::path path(output);
-    return (path.parent_path() / (path.stem().string() + ".ties" + path.extension().string())).string();
+    return (path.parent_path() / (path.stem().string() + "." + kind + path.extension().string())).string();
+}
+
+// The image with its record of what drew it (match_level.h), atomically.
+void save_drawn(const std::string& path, const Image& image, const DrawnBy& drawn_by) {
+    write_file_atomically(path, add_png_text(encode_png(image), kDrawnByKeyword, encode_drawn_by(drawn_by)));
 }
 
 }  // namespace
@@ -137,10 +158,12 @@ int render_command(const RenderOptions& options) {
         return kExitBadInput;
     }
     double frame_ms = 0.0;
-    Image image, ties;
-    std::string gl_context;
+    Rendered rendered;
+    Image image;
+    const Image& ties = rendered.ties;
+    const std::string& gl_context = rendered.gl_context;
     try {
-        image = render_with_backend(options, scene, frame_ms, ties, gl_context);
+        image = render_with_backend(options, scene, frame_ms, rendered);
     } catch (const SamplesRefused& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitBadInput;
@@ -151,14 +174,17 @@ int render_command(const RenderOptions& options) {
     // An output that cannot be written is bad input (the path is the user's), and the old file is intact.
     // The ties file beside it belonged to the old image: it goes first, and comes back only with
     // this image's own ties, bound to it by its fingerprint.
-    const std::string ties_file = ties_path(output);
+    const std::string ties_file = ties_path(output), conformant_file = ties_path(output, "conformant");
     const bool has_ties = ties.width > 0 && ties != image;
+    const bool has_conformant = rendered.conformant.width > 0 && rendered.conformant != image;
     bool removed_stale = false;
     try {
-        save_png(output, image);
+        save_drawn(output, image, rendered.drawn_by);
         std::error_code ignored;
         removed_stale = std::filesystem::remove(ties_file, ignored) && !has_ties;
+        std::filesystem::remove(conformant_file, ignored);
         if (has_ties) save_ties_png(ties_file, image, ties);
+        if (has_conformant) save_ties_png(conformant_file, image, rendered.conformant, options.subpixel_bits);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: not saved: " << error.what() << "\n";
         return kExitBadInput;
@@ -188,63 +214,15 @@ int render_command(const RenderOptions& options) {
                   << output << " --ties " << ties_file << "\n";
     else if (removed_stale)
         std::cout << "no ties: removed " << ties_file << ", the previous image's\n";
+    if (has_conformant)
+        std::cout << "conformant ties (any GL with at least " << options.subpixel_bits
+                  << " subpixel bits may draw either): " << count_ties(image, rendered.conformant)
+                  << " pixels, in " << conformant_file << "; phonglab compare GPU.png " << output << " --ties "
+                  << conformant_file << " for a GL other than llvmpipe\n";
     if (options.frames > 0)
         std::cout << "median frame time of " << options.frames << " frames after " << kWarmupFrames
                   << " warm-up: " << frame_ms << " ms\n";
     return kExitOk;
-}
-
-int compare_command(const CompareOptions& options) {
-    Image a, b;
-    try {
-        a = load_png(options.a);
-        b = load_png(options.b);
-    } catch (const std::exception& error) {
-        std::cerr << "phonglab compare: " << error.what() << "\n";
-        return kExitBadInput;
-    }
-    if (a.width != b.width || a.height != b.height) {
-        std::cerr << "phonglab compare: " << options.a << " is " << a.width << "x" << a.height << " but "
-                  << options.b << " is " << b.width << "x" << b.height << "\n";
-        return kExitBadInput;
-    }
-    if (options.ties) {
-        // The ties vouch only for the image they were written with, whichever side it is given on.
-        try {
-            TiesFile ties = load_ties_png(*options.ties);
-            std::string why_not_b, why_not_a;
-            bool for_b = ties_belong_to(ties, b, &why_not_b),
-                 for_a = !for_b && ties_belong_to(ties, a, &why_not_a);
-            if (!for_b && !for_a) {
-                std::cerr << "phonglab compare: " << *options.ties << " belongs to neither image: to "
-                          << options.b << ": " << why_not_b << "; to " << options.a << ": " << why_not_a
-                          << "\n";
-                return kExitBadInput;
-            }
-            Image& reference = for_b ? b : a;
-            TieResolution resolved = resolve_ties(for_b ? a : b, reference, ties.other);
-            reference = std::move(resolved.image);
-            std::cout << "ties:       " << resolved.marked << " pixels of " << (for_b ? options.b : options.a)
-                      << " marked in " << *options.ties << ", " << resolved.used
-                      << " decided the other way\n";
-        } catch (const std::exception& error) {
-            std::cerr << "phonglab compare: " << error.what() << "\n";
-            return kExitBadInput;
-        }
-    }
-    Comparison comparison = compare_images(a, b);
-    std::cout << describe(comparison);
-    if (options.heatmap) {
-        try {
-            save_png(*options.heatmap, difference_heatmap(a, b));
-        } catch (const std::exception& error) {
-            std::cerr << "phonglab compare: " << error.what() << "\n";
-            return kExitBadInput;
-        }
-        std::cout << "heat map: " << *options.heatmap << "\n";
-    }
-    std::cout << (comparison.matches() ? "match" : comparison.both_empty() ? "empty" : "differ") << "\n";
-    return comparison.matches() ? kExitOk : kExitFailure;
 }
 
 int scene_command(const SceneOptions& options) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "phonglab/core/match_level.h"
+
 namespace phonglab::app {
 
 inline constexpr int kExitOk = 0;
@@ -20,6 +22,7 @@ struct RenderOptions {
     int frames = 0;                     // > 0: also print the median time of that many frames after a warm-up
     std::optional<std::string> context;  // gl: egl | osmesa; empty: PHONGLAB_CONTEXT, else egl
     std::optional<int> samples;          // samples per pixel, over the scene's "samples"
+    int subpixel_bits = 4;               // reference: the precision its conformant ties allow for
 };
 int render_command(const RenderOptions& options);
 
@@ -36,6 +39,7 @@ struct CompareOptions {
     std::string a, b;
     std::optional<std::string> heatmap;
     std::optional<std::string> ties;  // B's depth ties decided the other way (render --backend reference)
+    std::optional<MatchLevel> level;  // --level; empty: from the images' records (match_level.h)
 };
 int compare_command(const CompareOptions& options);
 

@@ -57,6 +57,11 @@ int main(int argc, char** argv) {
         ->add_option("--frames", render.frames,
                      "also print the median time of K frames after a warm-up (0: none)")
         ->check(CLI::Range(0, 100000));
+    render_cli
+        ->add_option("--subpixel-bits", render.subpixel_bits,
+                     "reference: the GL_SUBPIXEL_BITS its conformant ties (OUT.conformant.png) allow for")
+        ->check(CLI::Range(4, 16))
+        ->default_str("4, the least GL allows");
 
     BenchOptions bench;
     CLI::App* bench_cli =
@@ -81,6 +86,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(64, 4096));
     verify_cli->add_option("--out", verify.out_dir, "folder for the failing cases' scene files")
         ->default_str("none: the table only");
+    std::string verify_level;
+    verify_cli->add_option("--level", verify_level, "the match's level: exact or conformant")
+        ->check(CLI::IsMember({"exact", "conformant"}))
+        ->default_str("exact on llvmpipe, else conformant");
 
     CompareOptions compare;
     CLI::App* compare_cli =
@@ -93,6 +102,10 @@ int main(int argc, char** argv) {
         ->add_option("--ties", compare.ties,
                      "B's depth ties decided the other way (the .ties.png render --backend reference wrote)")
         ->default_str("none");
+    std::string compare_level;
+    compare_cli->add_option("--level", compare_level, "the match's level: exact or conformant")
+        ->check(CLI::IsMember({"exact", "conformant"}))
+        ->default_str("from the images: exact for llvmpipe's, else conformant");
 
     SceneOptions scene;
     CLI::App* scene_cli = cli.add_subcommand("scene", "print a scene as JSON, every key given");
@@ -125,8 +138,14 @@ int main(int argc, char** argv) {
         return render_command(render);
     }
     if (*bench_cli) return bench_command(bench);
-    if (*verify_cli) return verify_command(verify);
-    if (*compare_cli) return compare_command(compare);
+    if (*verify_cli) {
+        if (!verify_level.empty()) verify.level = phonglab::parse_level(verify_level);
+        return verify_command(verify);
+    }
+    if (*compare_cli) {
+        if (!compare_level.empty()) compare.level = phonglab::parse_level(compare_level);
+        return compare_command(compare);
+    }
     if (*scene_cli) return scene_command(scene);
     return viewer_command(viewer);
 }

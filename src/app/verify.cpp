@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "phonglab/core/atomic_file.h"
 #include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/core/verification_sweep.h"
 #include "phonglab/headless/headless_renderer.h"
@@ -44,6 +45,17 @@ double median_estimate_ms(const std::vector<Row>& rows) {
     return times[times.size() / 2];
 }
 
+// The level from the renderer (llvmpipe: exact, else conformant) unless --level forced one, with
+// the context's subpixel bits and whether it offers 4 samples per pixel.
+SweepContext sweep_context(const HeadlessRenderer& renderer, const std::optional<MatchLevel>& forced) {
+    SweepContext context;
+    context.level = forced ? *forced : level_for_renderer(renderer.gl_renderer());
+    context.subpixel_bits = std::max(renderer.subpixel_bits(), kLeastSubpixelBits);
+    std::vector<int> offered = renderer.offered_sample_counts();
+    context.four_samples = std::find(offered.begin(), offered.end(), 4) != offered.end();
+    return context;
+}
+
 }  // namespace
 
 int verify_command(const VerifyOptions& options) {
@@ -53,12 +65,15 @@ int verify_command(const VerifyOptions& options) {
     }
     HeadlessRenderer renderer;
     GpuRender gpu = [&](const Scene& scene, int w, int h) { return renderer.render(scene, w, h); };
+    SweepContext context = sweep_context(renderer, options.level);
     std::vector<Row> rows;
     for (int k = 0; k < options.count; ++k) {
         SweepCase c = sweep_case(options.seed, k, options.max_side);
         std::cerr << "case " << k << ": " << describe_case(c) << "\n";
-        rows.push_back({k, c, check_case(c, gpu)});
+        rows.push_back({k, c, check_case(c, gpu, context)});
     }
+    std::size_t skipped = 0;
+    for (const Row& row : rows) skipped += row.result.multisample_skipped;
 
     std::size_t eggs = 0, matched = 0, multisampled = 0, multisampled_matched = 0, outline = 0, mean = 0,
                 both = 0, empty = 0, unreachable = 0, nothing = 0;
@@ -81,12 +96,18 @@ int verify_command(const VerifyOptions& options) {
             r.error.silhouette_max.value_or(0.0) > worst_outline->result.error.silhouette_max.value_or(0.0))
             worst_outline = &row;
     }
+    std::printf("GL context: %s\n", renderer.offers().c_str());
     std::printf("seed %llu, %d views, sizes 64 to %d\n", static_cast<unsigned long long>(options.seed),
                 options.count, options.max_side);
+    std::printf("the match at the %s level%s\n", level_name(context.level).c_str(),
+                options.level ? " (--level)" : "");
     std::printf("GPU matches the reference         %s\n", percent(matched, rows.size()).c_str());
     std::printf("  of those, nothing drawn by GPU, reference or exact  %zu\n", nothing);
     std::printf("  and at 4 samples per pixel      %s\n",
                 percent(multisampled_matched, multisampled).c_str());
+    if (skipped > 0)
+        std::printf("  4-sample checks skipped         %zu (this GL context does not offer 4 samples per pixel)\n",
+                    skipped);
     std::printf("auto N, egg views                 %zu\n", eggs);
     std::printf("  outline within 1/2 px           %s\n", percent(outline, eggs).c_str());
     std::printf("  mean <= 1/255                   %s\n", percent(mean, eggs).c_str());

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "phonglab/core/match_level.h"
+
 namespace phonglab::app {
 
 struct VerifyOptions {
@@ -14,6 +16,7 @@ struct VerifyOptions {
     std::uint64_t seed = 1;
     int max_side = 1024;                 // sizes run from 64² up to this
     std::optional<std::string> out_dir;  // failing cases go here as case-K-WxH.json
+    std::optional<MatchLevel> level;     // --level; empty: exact on llvmpipe, else conformant
 };
 
 // 0 when every case passed, 1 when any failed (the table says which), 2 on bad input.

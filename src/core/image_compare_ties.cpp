@@ -13,31 +13,13 @@
 #include <sstream>
 
 #include "phonglab/core/atomic_file.h"
+#include "phonglab/core/png_text.h"
 
 namespace phonglab {
 namespace {
 
 constexpr std::string_view kKeyword = "phonglab-ties";
-constexpr std::string_view kSignature = "\x89PNG\r\n\x1a\n";
-
-std::uint32_t crc32(std::string_view bytes) {  // PNG's CRC (ISO 3309), bit by bit: files are small
-    std::uint32_t crc = 0xffffffffu;
-    for (unsigned char byte : bytes) {
-        crc ^= byte;
-        for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-    }
-    return crc ^ 0xffffffffu;
-}
-
-void append_u32(std::string& out, std::uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xffu);
-}
-std::uint32_t read_u32(std::string_view bytes, std::size_t at) {
-    std::uint32_t v = 0;
-    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
-    return v;
-}
-
+constexpr std::string_view kLevelKeyword = "phonglab-level";
 std::string record_text(const Image& image, std::size_t marked) {
     char text[128];
     std::snprintf(text, sizeof text, "of=%dx%d fnv1a64=%016" PRIx64 " marked=%zu", image.width, image.height,
@@ -47,21 +29,13 @@ std::string record_text(const Image& image, std::size_t marked) {
 
 // The record's text, or what is wrong with the PNG.
 std::string find_record(std::string_view png, const std::string& name) {
-    if (png.substr(0, kSignature.size()) != kSignature) throw TiesError(name + ": not a PNG file");
-    std::size_t at = kSignature.size();
-    while (at + 12 <= png.size()) {
-        std::uint32_t length = read_u32(png, at);
-        if (length > png.size() - at - 12)
-            throw TiesError(name + ": a PNG chunk runs past the end of the file");
-        std::string_view type = png.substr(at + 4, 4), data = png.substr(at + 8, length);
-        if (type == "tEXt" && data.substr(0, kKeyword.size() + 1) == std::string(kKeyword) + '\0') {
-            if (crc32(png.substr(at + 4, 4 + length)) != read_u32(png, at + 8 + length))
-                throw TiesError(name + ": its ties record is damaged (CRC mismatch)");
-            return std::string(data.substr(kKeyword.size() + 1));
-        }
-        if (type == "IEND") break;
-        at += 12 + length;
+    std::optional<std::string> text;
+    try {
+        text = find_png_text(png, kKeyword, name);
+    } catch (const std::invalid_argument& error) {
+        throw TiesError(error.what());
     }
+    if (text) return *text;
     throw TiesError(name +
                     ": not a ties file (no \"phonglab-ties\" record); `phonglab render --backend reference "
                     "-o OUT.png` writes the ties of OUT.png as OUT.ties.png");
@@ -91,22 +65,18 @@ std::size_t count_ties(const Image& image, const Image& other) {
     return ties;
 }
 
-std::string encode_ties_png(const Image& image, const Image& other) {
+std::string encode_ties_png(const Image& image, const Image& other, std::optional<int> conformant_subpixel_bits) {
     std::string text = record_text(image, count_ties(image, other));
-    std::string png = encode_png(other);
-    std::string chunk;
-    append_u32(chunk, static_cast<std::uint32_t>(kKeyword.size() + 1 + text.size()));
-    chunk += "tEXt";
-    chunk += kKeyword;
-    chunk += '\0';
-    chunk += text;
-    append_u32(chunk, crc32(std::string_view(chunk).substr(4)));
-    png.insert(png.size() - 12, chunk);  // stb's PNG ends with the 12-byte IEND chunk
+    std::string png = add_png_text(encode_png(other), kKeyword, text);
+    if (conformant_subpixel_bits)
+        png = add_png_text(std::move(png), kLevelKeyword,
+                           "conformant subpixel-bits=" + std::to_string(*conformant_subpixel_bits));
     return png;
 }
 
-void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other) {
-    write_file_atomically(path, encode_ties_png(image, other));
+void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                   std::optional<int> conformant_subpixel_bits) {
+    write_file_atomically(path, encode_ties_png(image, other, conformant_subpixel_bits));
 }
 
 TiesFile decode_ties_png(std::string_view png, const std::string& name) {
@@ -121,6 +91,13 @@ TiesFile decode_ties_png(std::string_view png, const std::string& name) {
         throw TiesError(name + ": its ties record \"" + text + "\" is not of=WxH fnv1a64=HEX marked=N");
     ties.fingerprint = fingerprint;
     ties.marked = marked;
+    if (std::optional<std::string> level = find_png_text(png, kLevelKeyword, name)) {
+        int bits = 0;
+        if (std::sscanf(level->c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed) != 1 ||
+            static_cast<std::size_t>(consumed) != level->size() || bits < 4)
+            throw TiesError(name + ": its level record \"" + *level + "\" is not conformant subpixel-bits=N");
+        ties.conformant_subpixel_bits = bits;
+    }
     return ties;
 }
 

@@ -358,6 +358,46 @@ void scan_with_ties(const std::vector<std::array<WindowVertex, 3>>& placements, 
         }
 }
 
+// Signed distance (window pixels) of (px, py) from the unsnapped edge a → b, positive to its left:
+// inside a CCW triangle.
+double edge_distance(glm::dvec2 a, glm::dvec2 b, double px, double py) {
+    glm::dvec2 e = b - a;
+    double length = glm::length(e);
+    if (length == 0.0) return 0.0;
+    return (e.x * (py - a.y) - e.y * (px - a.x)) / length;
+}
+
+// As scan_with_ties, for the conformant level: a sample covered here is certain (none) where it
+// lies deeper than state.edge_latitude inside every unsnapped edge, else a tie (drawn); a sample
+// not covered here within that distance outside the triangle is a tie too (undrawn).
+template <class Visit>
+void scan_with_latitude(const std::array<WindowVertex, 3>& v, const RasterState& state, Visit&& visit) {
+    TriangleEdges edges(v, state.horizontal_edges);
+    const double d = state.edge_latitude;
+    const auto reach = static_cast<std::int64_t>(std::ceil(d * static_cast<double>(kSubpixelOne)));
+    auto [x_min, x_max] = std::minmax({v[0].x, v[1].x, v[2].x});
+    auto [y_min, y_max] = std::minmax({v[0].y, v[1].y, v[2].y});
+    auto [x0, x1, y0, y1] = sample_pixel_box(x_min - reach, x_max + reach, y_min - reach, y_max + reach, state);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            unsigned here = edges.coverage(x, y, state.samples), every = 0, some = here;
+            for (int s = 0; s < state.samples.count; ++s) {
+                double px = x + static_cast<double>(state.samples.at[s].x) / static_cast<double>(kSubpixelOne),
+                       py = y + static_cast<double>(state.samples.at[s].y) / static_cast<double>(kSubpixelOne);
+                double inside = std::min({edge_distance(v[0].position, v[1].position, px, py),
+                                          edge_distance(v[1].position, v[2].position, px, py),
+                                          edge_distance(v[2].position, v[0].position, px, py)});
+                if (inside > d) every |= 1u << s;
+                if (inside >= -d) some |= 1u << s;
+            }
+            if (some == 0) continue;
+            std::array<std::int64_t, 3> e = edges.at(x * kSubpixelOne + kHalfPixel, y * kSubpixelOne + kHalfPixel);
+            if (here & every) visit(x, y, e, here & every, CoverageTie::none);
+            if (here & ~every) visit(x, y, e, here & ~every, CoverageTie::drawn);
+            if (some & ~here) visit(x, y, e, some & ~here, CoverageTie::undrawn);
+        }
+}
+
 void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state,
                           const FragmentShader& shader) {
     std::int64_t area = doubled_area(v);
@@ -389,6 +429,7 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         f.depth_slope = depth_slope;
         shader(f);
     };
+    if (state.edge_latitude > 0.0) return scan_with_latitude(v, state, emit);
     if (state.triangle_ties) {
         std::vector<std::array<WindowVertex, 3>> placements = tie_placements(v);
         if (placements.size() > 1) {
@@ -662,8 +703,9 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
     for (int m = 0; m < 4; ++m) {
         LineEnd moved_a = a, moved_b = b;
         for (LineEnd* end : {&moved_a, &moved_b}) {
-            end->x += kMoves[m][0] * kLineTieDistance;
-            end->y += kMoves[m][1] * kLineTieDistance;
+            double distance = state.line_latitude > 0.0 ? state.line_latitude : kLineTieDistance;
+            end->x += kMoves[m][0] * distance;
+            end->y += kMoves[m][1] * distance;
         }
         cover(moved_a, moved_b, record(2u << m));
     }
@@ -686,6 +728,11 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
 }
 
 }  // namespace
+
+double conformant_edge_latitude(int subpixel_bits) {
+    double half_step = std::ldexp(0.5, -subpixel_bits);
+    return std::sqrt(2.0) * (half_step + kTriangleTieDistance);
+}
 
 SampleLayout sample_layout(const std::vector<glm::dvec2>& positions) {
     if (positions.empty() || positions.size() > static_cast<std::size_t>(kMaxSamples))

@@ -69,7 +69,7 @@ public:
             double depth = fragment.sample_depth(samples_, s);
             double stored = depth_.at(column, fragment.y);
             DepthResult& result = results.at[s];
-            result.tie = std::abs(static_cast<float>(depth) - stored) <= kDepthTie;
+            result.tie = std::abs(static_cast<float>(depth) - stored) <= depth_tie(column, fragment.y);
             result.passes = depth_.test_and_write(column, fragment.y, depth);
         });
         return results;
@@ -83,7 +83,7 @@ public:
             for_each_sample(fragment, [&](int s, int column) {
                 float stored = depth_.at(column, fragment.y);
                 auto incoming = static_cast<float>(fragment.sample_depth(samples_, s));
-                if (incoming < stored || std::abs(double{incoming} - stored) <= kDepthTie)
+                if (incoming < stored || std::abs(double{incoming} - stored) <= depth_tie(column, fragment.y))
                     set_other_outcome(column, image_.height - 1 - fragment.y, colour);
             });
             return;
@@ -140,7 +140,25 @@ public:
         return render;
     }
 
+    // The conformant level's lines: a line fragment may lie one pixel from where the reference
+    // draws it (GL's latitude for line rasterizers), so its depth test is a tie wherever the depths
+    // already drawn within one pixel of it span the incoming depth's distance to the stored one.
+    void set_line_depth_latitude(bool on) { line_depth_latitude_ = on; }
+
 private:
+    // How close two depths at this sample must be for the GPU to order them either way.
+    double depth_tie(int column, int y) const {
+        if (!line_depth_latitude_) return kDepthTie;
+        const int count = samples_.count, rows = image_.height, columns = image_.width;
+        float here = depth_.at(column, y), spread = 0.0f;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -count; dx <= count; dx += count) {
+                int c = column + dx, r = y + dy;
+                if (c >= 0 && r >= 0 && c < columns && r < rows) spread = std::max(spread, std::abs(depth_.at(c, r) - here));
+            }
+        return kDepthTie + spread;
+    }
+
     // visit(s, column) for each sample s the fragment covers.
     template <class Visit>
     void for_each_sample(const Fragment& fragment, Visit&& visit) const {
@@ -186,6 +204,7 @@ private:
     SampleLayout samples_;
     Image image_, alternative_;  // the samples
     DepthBuffer depth_;
+    bool line_depth_latitude_ = false;
 };
 
 // The vertex shader: eye-space position and normal (the view is a rotation and a translation, so
@@ -210,7 +229,7 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
 }
 
 void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, Framebuffer& framebuffer,
-                 int width, int height, const SampleLayout& samples) {
+                 int width, int height, const SampleLayout& samples, const std::optional<Conformance>& conformance) {
     bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
     std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
     RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3,
@@ -218,6 +237,7 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     // Multisampled, a sample near the outline is covered or not as the GPU's float vertex stage
     // snaps a vertex: those samples are ties (one sample, that is the coverage check's allowance).
     state.triangle_ties = samples.count > 1;
+    if (conformance) state.edge_latitude = conformant_edge_latitude(conformance->subpixel_bits);
     auto colour_of = [&](const Fragment& f) {
         const Varyings& v = f.varyings;
         return per_fragment ? shade(scene.material, frame.lights, scene.lighting.model, {v[0], v[1], v[2]},
@@ -239,8 +259,10 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
 // GL_LINES, width 1, unlit, depth-tested against what is already drawn.
 void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection,
                 glm::dvec3 colour, Framebuffer& framebuffer, int width, int height,
-                const SampleLayout& samples) {
+                const SampleLayout& samples, bool conformant) {
     RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true, samples};
+    if (conformant) state.line_latitude = kConformantLineLatitude;
+    framebuffer.set_line_depth_latitude(conformant);
     auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_with_ties(f, colour); };
     for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
         RasterVertex a, b;
@@ -267,20 +289,37 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
 
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
                                  const std::vector<glm::dvec2>& sample_positions) {
+    return render_reference(scene, mesh, width, height, sample_positions, std::nullopt);
+}
+
+ReferenceRender render_reference(const Scene& scene, int width, int height, const Conformance& conformance) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    std::optional<SamplePattern> pattern = reference_sample_pattern(scene.samples);
+    if (!pattern)
+        throw std::invalid_argument("render_reference: no sample positions for " +
+                                    std::to_string(scene.samples) + " samples per pixel (sample_pattern.h)");
+    return render_reference(scene, build_object_mesh(resolved_object(scene, width, height)), width, height,
+                            pattern->positions, conformance);
+}
+
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
+                                 const std::vector<glm::dvec2>& sample_positions,
+                                 const std::optional<Conformance>& conformance) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
     const SampleLayout samples = sample_layout(sample_positions);
     FrameSetup frame = frame_setup(scene, width, height);
     Framebuffer framebuffer(width, height, scene.background, samples);
-    draw_object(mesh, scene, frame, framebuffer, width, height, samples);
+    draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance);
+    const bool conformant = conformance.has_value();
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals)
         draw_lines(normal_lines(mesh, static_cast<float>(scene.overlays.normal_length)), view_projection,
-                   kNormalLineColour, framebuffer, width, height, samples);
+                   kNormalLineColour, framebuffer, width, height, samples, conformant);
     if (scene.overlays.light_markers) {
         std::vector<glm::vec3> marker = wire_sphere_lines(kMarkerRadius, kMarkerSlices, kMarkerStacks);
         for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
             draw_lines(marker, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
-                       frame.marker_colours[i], framebuffer, width, height, samples);
+                       frame.marker_colours[i], framebuffer, width, height, samples, conformant);
     }
     return std::move(framebuffer).finish();
 }

@@ -147,7 +147,7 @@ SweepCase sweep_case(std::uint64_t seed, int index, int max_side) {
     return c;
 }
 
-SweepResult check_case(const SweepCase& c, const GpuRender& gpu) {
+SweepResult check_case(const SweepCase& c, const GpuRender& gpu, const SweepContext& context) {
     SweepResult result;
     const Scene& scene = c.scene;
     result.egg = scene.object.shape == Shape::egg;
@@ -158,7 +158,9 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu) {
     }
     auto gpu_against_reference = [&](const Scene& drawn, Image& image) {
         image = gpu(drawn, c.width, c.height);
-        ReferenceRender reference = render_reference(drawn, c.width, c.height);
+        ReferenceRender reference = context.level == MatchLevel::conformant
+                                        ? render_reference(drawn, c.width, c.height, Conformance{context.subpixel_bits})
+                                        : render_reference(drawn, c.width, c.height);
         return compare_images(image, resolve_ties(image, reference.image, reference.alternative).image);
     };
     // The error target is against the point-sampled exact image: the 1-sample image is measured.
@@ -166,7 +168,9 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu) {
     point_sampled.samples = 1;
     Image image, multisampled;
     result.gpu_vs_reference = gpu_against_reference(point_sampled, image);
-    if (scene.samples > 1) result.multisampled_vs_reference = gpu_against_reference(scene, multisampled);
+    result.multisample_skipped = scene.samples > 1 && !context.four_samples;
+    if (scene.samples > 1 && context.four_samples)
+        result.multisampled_vs_reference = gpu_against_reference(scene, multisampled);
     if (result.egg) {
         Image exact = render_exact(point_sampled, c.width, c.height);
         result.exact_covered = covered_pixels(exact);

@@ -6,6 +6,7 @@
 #include <glad/gl.h>
 
 #include "headless_context.h"
+#include "phonglab/core/match_level.h"
 
 namespace phonglab {
 namespace {
@@ -145,6 +146,22 @@ std::string HeadlessRenderer::gl_renderer() const {
 std::string HeadlessRenderer::gl_version() const {
     make_current();
     return gl_string(GL_VERSION);
+}
+
+int HeadlessRenderer::subpixel_bits() const {
+    make_current();
+    GLint bits = 0;
+    glGetIntegerv(GL_SUBPIXEL_BITS, &bits);
+    return bits;
+}
+
+std::string HeadlessRenderer::offers() const {
+    std::string counts;
+    for (int count : offered_sample_counts()) counts += (counts.empty() ? "" : ", ") + std::to_string(count);
+    std::string why;
+    MatchLevel level = level_for_renderer(gl_renderer(), &why);
+    return gl_renderer() + ", " + platform() + ": GL_SUBPIXEL_BITS " + std::to_string(subpixel_bits()) +
+           ", samples per pixel " + counts + "; " + level_name(level) + " level (" + why + ")";
 }
 
 std::string HeadlessRenderer::platform() const {

@@ -22,7 +22,7 @@ TEST_CASE("auto: the GPU draws the N the reference resolves, and the images matc
             test::MatchResult result =
                 test::check_against("auto-" + std::to_string(w) + "x" + std::to_string(h) +
                                         (rate == ShadingRate::vertex ? "-vertex" : "-fragment"),
-                                    gpu, render_reference(scene, w, h));
+                                    gpu, test::context_reference(scene, w, h));
             INFO(result.report);
             CHECK(result.comparison.matches());
         }

@@ -47,6 +47,7 @@ std::size_t differing_bytes(const Image& a, const Image& b) {
 }  // namespace
 
 TEST_CASE("EGL and OSMesa draw byte-identical images on llvmpipe", "[gpu][contexts]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("EGL = OSMesa byte for byte"));
     std::string egl_renderer, osmesa_renderer;
     std::vector<Image> egl = render_all(HeadlessContext::egl, egl_renderer);
     std::vector<Image> osmesa = render_all(HeadlessContext::osmesa, osmesa_renderer);
@@ -69,6 +70,7 @@ TEST_CASE("EGL and OSMesa draw byte-identical images on llvmpipe", "[gpu][contex
 }
 
 TEST_CASE("the byte comparison of the two contexts sees a slightly different scene", "[gpu][contexts]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("EGL = OSMesa byte for byte"));
     Scene shinier = default_scene();
     shinier.material.shininess += 4.0;  // a highlight a little tighter: a few hundred pixels change
     Image egl = HeadlessRenderer(HeadlessContext::egl).render(default_scene(), 320, 320);
@@ -82,6 +84,7 @@ namespace phonglab {
 
 TEST_CASE("an EGL and an OSMesa renderer alive at once draw in turns: each in its own context",
           "[gpu][contexts]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("EGL = OSMesa byte for byte"));
     HeadlessRenderer egl(HeadlessContext::egl);
     HeadlessRenderer osmesa(HeadlessContext::osmesa);
     Scene lines = default_scene();

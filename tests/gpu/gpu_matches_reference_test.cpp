@@ -80,7 +80,7 @@ void check_matrix(Shape shape, LightingModel model) {
     for (const Variant& v : matrix(shape, model)) {
         Scene scene = scene_of(v);
         Image gpu = test::headless().render(scene, v.width, v.height);
-        ReferenceRender reference = render_reference(scene, v.width, v.height);
+        ReferenceRender reference = test::context_reference(scene, v.width, v.height);
         test::MatchResult result = test::check_against(name_of(v), gpu, reference);
         INFO(name_of(v) << "\n" << result.report);
         CHECK(result.comparison.matches());
@@ -105,7 +105,7 @@ TEST_CASE("depth ties: a normal line's first pixel may be the line's or the surf
     Scene scene = default_scene();
     scene.object.tessellation = 56;
     scene.overlays.normals = true;
-    ReferenceRender reference = render_reference(scene, 301, 199);
+    ReferenceRender reference = test::context_reference(scene, 301, 199);
     Image gpu = test::headless().render(scene, 301, 199);
     Image resolved = resolve_ties(gpu, reference.image, reference.alternative).image;
     std::size_t decided_otherwise = 0;
@@ -123,7 +123,7 @@ TEST_CASE("depth ties: a normal line's first pixel may be the line's or the surf
 TEST_CASE("the image check fails for a wrong image", "[gpu]") {
     Scene scene = default_scene();
     const int w = 256, h = 256;
-    ReferenceRender reference = render_reference(scene, w, h);
+    ReferenceRender reference = test::context_reference(scene, w, h);
 
     SECTION("a light moved 2 degrees") {
         Scene moved = scene;
@@ -144,7 +144,7 @@ TEST_CASE("the image check fails for a wrong image", "[gpu]") {
         for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
             if (mesh.vertices[i].normal.z > mesh.vertices[facing].normal.z) facing = i;
         mesh.vertices[facing].normal = -mesh.vertices[facing].normal;
-        ReferenceRender flipped_reference = render_reference(scene, mesh, w, h);
+        ReferenceRender flipped_reference = test::context_reference(scene, mesh, w, h);
         CHECK_FALSE(test::check_against("wrong-normal-flipped", test::headless().render(scene, w, h), flipped_reference)
                         .comparison.matches());
     }

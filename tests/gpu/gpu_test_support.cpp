@@ -1,10 +1,12 @@
 #include "gpu_test_support.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "catch_compat.h"
+#include "phonglab/core/sample_pattern.h"
 
 namespace phonglab::test {
 namespace {
@@ -43,11 +45,51 @@ HeadlessRenderer& headless() {
 }
 
 std::string rasterizer_caveat(const std::string& gl_renderer) {
-    if (gl_renderer.find("llvmpipe") != std::string::npos) return {};
-    return "the GL renderer is \"" + gl_renderer +
-           "\", not llvmpipe: the reference follows llvmpipe's rules (vertices snapped to 1/256 pixel, its "
-           "top-left fill rule, its depth interpolation), and this rasterizer may differ in its subpixel "
-           "precision, fill rule or depth precision (docs/headless.md)\n";
+    if (is_llvmpipe(gl_renderer)) return {};
+    return "the GL renderer is \"" + gl_renderer + "\", not llvmpipe: checked at the conformant level, " +
+           "where what GL leaves to the rasterizer is either outcome (docs/image-match.md)\n";
+}
+
+MatchLevel context_level() {
+    static const MatchLevel level = level_for_renderer(headless().gl_renderer());
+    return level;
+}
+
+SweepContext sweep_context() {
+    SweepContext context;
+    context.level = context_level();
+    context.subpixel_bits = std::max(headless().subpixel_bits(), kLeastSubpixelBits);
+    context.four_samples = needs_samples(4).empty();
+    return context;
+}
+
+ReferenceRender context_reference(const Scene& scene, int width, int height) {
+    if (context_level() == MatchLevel::exact) return render_reference(scene, width, height);
+    return render_reference(scene, width, height, Conformance{sweep_context().subpixel_bits});
+}
+ReferenceRender context_reference(const Scene& scene, const Mesh& mesh, int width, int height) {
+    if (context_level() == MatchLevel::exact) return render_reference(scene, mesh, width, height);
+    std::optional<SamplePattern> pattern = reference_sample_pattern(scene.samples);
+    return context_reference(scene, mesh, width, height, pattern->positions);
+}
+ReferenceRender context_reference(const Scene& scene, const Mesh& mesh, int width, int height,
+                                  const std::vector<glm::dvec2>& sample_positions) {
+    std::optional<Conformance> conformance;
+    if (context_level() == MatchLevel::conformant) conformance = Conformance{sweep_context().subpixel_bits};
+    return render_reference(scene, mesh, width, height, sample_positions, conformance);
+}
+
+std::string needs_llvmpipe(const std::string& what) {
+    std::string renderer = headless().gl_renderer();
+    if (is_llvmpipe(renderer)) return {};
+    return what + " holds llvmpipe's own choices, and this context's renderer is \"" + renderer + "\"";
+}
+
+std::string needs_samples(int samples) {
+    std::vector<int> offered = headless().offered_sample_counts();
+    if (std::find(offered.begin(), offered.end(), samples) != offered.end()) return {};
+    return std::to_string(samples) + " samples per pixel: this context (" + headless().gl_renderer() +
+           ") does not offer them";
 }
 
 std::string failures_dir() { return PHONGLAB_TEST_FAILURES_DIR; }

@@ -27,7 +27,7 @@ constexpr int kSize = 320;
 test::MatchResult match_at_four(const std::string& name, Scene scene, int width, int height) {
     scene.samples = kSamples;
     return test::check_against(name, test::headless().render(scene, width, height),
-                               render_reference(scene, width, height));
+                               test::context_reference(scene, width, height));
 }
 
 // The camera anywhere around the object, close to far; overlays and shading rate by turns.
@@ -45,6 +45,7 @@ Scene random_view(std::mt19937& random, int view) {
 }  // namespace
 
 TEST_CASE("4 samples: the example scenes match the reference at 4 samples", "[gpu][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_samples(4));
     int scenes = 0;
     for (const auto& entry : std::filesystem::directory_iterator(PHONGLAB_SCENES_DIR)) {
         if (entry.path().extension() != ".json") continue;
@@ -58,6 +59,7 @@ TEST_CASE("4 samples: the example scenes match the reference at 4 samples", "[gp
 }
 
 TEST_CASE("4 samples: seeded random views match the reference at 4 samples", "[gpu][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_samples(4));
     std::mt19937 random(415);
     for (int view = 0; view < 6; ++view) {
         Scene scene = random_view(random, view);
@@ -71,6 +73,7 @@ TEST_CASE("4 samples: seeded random views match the reference at 4 samples", "[g
 
 // Each wrong image must be reported as different: otherwise the checks above prove nothing.
 TEST_CASE("4 samples: the image check fails for a wrong image", "[gpu][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_samples(4));
     Scene scene = default_scene();
     scene.samples = kSamples;
     const Image gpu = test::headless().render(scene, kSize, kSize);
@@ -78,7 +81,7 @@ TEST_CASE("4 samples: the image check fails for a wrong image", "[gpu][multisamp
         Scene one = scene;
         one.samples = 1;
         test::MatchResult result =
-            test::check_against("4-samples-wrong-one-sample", gpu, render_reference(one, kSize, kSize));
+            test::check_against("4-samples-wrong-one-sample", gpu, test::context_reference(one, kSize, kSize));
         INFO(result.report);
         CHECK_FALSE(result.comparison.matches());
     }
@@ -87,7 +90,7 @@ TEST_CASE("4 samples: the image check fails for a wrong image", "[gpu][multisamp
         moved[0].x += 0.25;
         Mesh mesh = build_object_mesh(resolved_object(scene, kSize, kSize));
         test::MatchResult result = test::check_against("4-samples-wrong-sample-moved", gpu,
-                                                       render_reference(scene, mesh, kSize, kSize, moved));
+                                                       test::context_reference(scene, mesh, kSize, kSize, moved));
         INFO(result.report);
         CHECK_FALSE(result.comparison.matches());
     }
@@ -98,6 +101,7 @@ TEST_CASE("4 samples: the image check fails for a wrong image", "[gpu][multisamp
 namespace phonglab {
 
 TEST_CASE("4 samples: triangle ties take the GPU's outcome there, and only there", "[gpu][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_samples(4));
     // A swept view (near plane 0.016) where the GPU's float vertex stage snaps outline vertices
     // otherwise than the reference's doubles: four outline pixels one sample apart.
     Scene scene = load_scene(std::filesystem::path(PHONGLAB_REGRESSION_DIR) /
@@ -105,7 +109,7 @@ TEST_CASE("4 samples: triangle ties take the GPU's outcome there, and only there
     REQUIRE(scene.samples == kSamples);
     constexpr int kSide = 451;
     const Image gpu = test::headless().render(scene, kSide, kSide);
-    const ReferenceRender reference = render_reference(scene, kSide, kSide);
+    const ReferenceRender reference = test::context_reference(scene, kSide, kSide);
     CHECK(reference.depth_ties() > 0);
     test::MatchResult with_ties = test::check_against("4-samples-triangle-ties", gpu, reference);
     INFO(with_ties.report);

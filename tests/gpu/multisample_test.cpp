@@ -73,8 +73,7 @@ TEST_CASE("multisampling: a framebuffer GL cannot make is refused, the bound one
 TEST_CASE(
     "multisampling: 4 samples resolve into the bound framebuffer, the outline's alpha a covered fraction",
     "[gpu][multisample]") {
-    std::vector<int> counts = test::headless().offered_sample_counts();
-    REQUIRE(std::find(counts.begin(), counts.end(), 4) != counts.end());  // llvmpipe's, and most GPUs'
+    PHONGLAB_SKIP_IF(test::needs_samples(4));  // llvmpipe offers 4, and most GPUs
 
     Scene scene = default_scene();
     Image one = test::headless().render(scene, 200, 200);

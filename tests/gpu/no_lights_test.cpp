@@ -46,7 +46,7 @@ TEST_CASE("no lights: black under phong, the global ambient alone under fixed-fu
         const std::array<int, 3> object =
             model == LightingModel::phong ? std::array<int, 3>{0, 0, 0} : ambient;
         const Image gpu = test::headless().render(scene, 160, 160);
-        const Image reference = render_reference(scene, 160, 160).image;
+        const Image reference = test::context_reference(scene, 160, 160).image;
         for (const Image* image : {&gpu, &reference}) {
             INFO((model == LightingModel::phong ? "phong, " : "fixed-function, ")
                  << (image == &gpu ? "GPU" : "reference"));

@@ -33,7 +33,7 @@ TEST_CASE("normal lines: random views at 800x800 match the reference", "[gpu][li
     int matching = 0;
     for (int view = 0; view < kViews; ++view) {
         Scene scene = random_view(random);
-        ReferenceRender reference = render_reference(scene, kSize, kSize);
+        ReferenceRender reference = test::context_reference(scene, kSize, kSize);
         Image gpu = test::headless().render(scene, kSize, kSize);
         test::MatchResult result =
             test::check_against("normal-lines-view-" + std::to_string(view), gpu, reference);

@@ -198,21 +198,25 @@ void check_against_llvmpipe(GLenum mode, int corners, std::uint32_t seed, int sa
 }  // namespace
 
 TEST_CASE("calibration: random triangles cover the pixels llvmpipe covers", "[gpu][calibration]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("the calibration"));
     check_against_llvmpipe(GL_TRIANGLES, 3, 20261212);
 }
 
 TEST_CASE("calibration: random lines cover the pixels llvmpipe covers", "[gpu][calibration]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("the calibration"));
     check_against_llvmpipe(GL_LINES, 2, 1212);
 }
 
 TEST_CASE("calibration: at 4 samples, random triangles cover as many samples per pixel as llvmpipe's",
           "[gpu][calibration][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("the calibration"));
     check_against_llvmpipe(GL_TRIANGLES, 3, 20261216, 4, 2000);
 }
 
 TEST_CASE(
     "calibration: at 4 samples, random lines (rectangles) cover as many samples per pixel as llvmpipe's",
     "[gpu][calibration][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("the calibration"));
     check_against_llvmpipe(GL_LINES, 2, 1216, 4, 2000);
 }
 
@@ -298,11 +302,13 @@ void check_depth_per_sample(GLenum second, std::uint32_t seed) {
 
 TEST_CASE("calibration: at 4 samples, triangles' depth is tested per sample, on each one's plane",
           "[gpu][calibration][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("the calibration"));
     check_depth_per_sample(GL_TRIANGLES, 415);
 }
 
 TEST_CASE("calibration: at 4 samples, lines' depth is tested per sample, on each one's plane",
           "[gpu][calibration][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("the calibration"));
     check_depth_per_sample(GL_LINES, 416);
 }
 
@@ -314,6 +320,7 @@ TEST_CASE("calibration: at 4 samples, lines' depth is tested per sample, on each
 // double, and a pixel centre within a float rounding of a line's edge goes either way.
 TEST_CASE("calibration: the normal lines of the views that once differed cover the pixels llvmpipe covers",
           "[gpu][calibration]") {
+    PHONGLAB_SKIP_IF(test::needs_llvmpipe("the calibration"));
     constexpr int kSize = 800;
     const glm::dvec3 eyes[] = {{-12.2205, -6.05707, 0.439888},
                                {3.18074, -17.7161, 0.579077},

@@ -20,7 +20,8 @@ TEST_CASE("the regression scenes match the reference and meet the target at thei
         std::string size = stem.substr(stem.rfind('-') + 1);
         SweepCase c{load_scene(entry.path()), std::stoi(size), std::stoi(size.substr(size.find('x') + 1))};
         SweepResult r = check_case(
-            c, [](const Scene& scene, int w, int h) { return test::headless().render(scene, w, h); });
+            c, [](const Scene& scene, int w, int h) { return test::headless().render(scene, w, h); },
+            test::sweep_context());
         CAPTURE(stem, r.n, r.error.silhouette_max.value_or(-1.0), r.error.mean);
         INFO(describe(r.gpu_vs_reference));
         std::string multisampled = r.multisampled_vs_reference

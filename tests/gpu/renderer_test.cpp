@@ -59,7 +59,7 @@ TEST_CASE("1x1 and 4096x64 targets render and match the reference", "[gpu]") {
         REQUIRE(gpu.height == h);
         test::MatchResult result =
             test::check_against("size-" + std::to_string(w) + "x" + std::to_string(h), gpu,
-                                render_reference(scene, w, h));
+                                test::context_reference(scene, w, h));
         INFO(result.report);
         CHECK(result.comparison.matches());
     }

@@ -11,6 +11,7 @@
 namespace phonglab {
 
 TEST_CASE("sample patterns: the reference's table holds what the context reports", "[gpu][multisample]") {
+    PHONGLAB_SKIP_IF(test::needs_samples(4));
     const std::string renderer = test::headless().gl_renderer();
     const std::string name = renderer.substr(0, renderer.find(' '));
     CAPTURE(renderer);

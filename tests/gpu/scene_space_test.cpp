@@ -88,7 +88,7 @@ TEST_CASE("scene space: GPU matches the reference at its corners, and draws what
             scene.overlays.normals = overlays;
             scene.overlays.light_markers = overlays;
             INFO(corner.name << (overlays ? " with overlays" : ", the object alone"));
-            ReferenceRender reference = render_reference(scene, kSize, kSize);
+            ReferenceRender reference = test::context_reference(scene, kSize, kSize);
             Image gpu = test::headless().render(scene, kSize, kSize);
             test::MatchResult result = test::check_against("space-" + corner.name, gpu, reference);
             INFO(result.report);
@@ -107,14 +107,14 @@ TEST_CASE("scene space: GPU matches the reference at its corners, and draws what
 TEST_CASE("scene space: the checks refuse a wrong image", "[gpu][scene-space]") {
     Scene scene = base_scene();
     scene.overlays.normals = true;
-    ReferenceRender reference = render_reference(scene, kSize, kSize);
+    ReferenceRender reference = test::context_reference(scene, kSize, kSize);
     Image gpu = test::headless().render(scene, kSize, kSize);
     REQUIRE(test::check_against("wrong-base", gpu, reference).comparison.matches());
 
     SECTION("a stale ties file: the reference's ties from before the scene changed") {
         Scene before = scene;
         before.material.shininess = 24.0;
-        ReferenceRender old = render_reference(before, kSize, kSize);
+        ReferenceRender old = test::context_reference(before, kSize, kSize);
         TiesFile stale = decode_ties_png(encode_ties_png(old.image, old.alternative), "stale.ties.png");
         stale.other = old.alternative;
         CHECK_FALSE(ties_belong_to(stale, reference.image));
@@ -132,12 +132,12 @@ TEST_CASE("scene space: the checks refuse a wrong image", "[gpu][scene-space]") 
         foreign.other = reference.alternative;
         CHECK_FALSE(ties_belong_to(foreign, reference.image));
     }
-    SECTION("one normal line moved a pixel") {
+    SECTION("one normal line moved a pixel (two at the conformant level)") {
         Scene sparse = scene;  // few vertices: the normal lines stand apart
         sparse.object.tessellation = 8;
         Scene plain = sparse;
         plain.overlays.normals = false;
-        ReferenceRender sparse_reference = render_reference(sparse, kSize, kSize);
+        ReferenceRender sparse_reference = test::context_reference(sparse, kSize, kSize);
         Image sparse_gpu = test::headless().render(sparse, kSize, kSize);
         REQUIRE(test::check_against("wrong-sparse-base", sparse_gpu, sparse_reference).comparison.matches());
         Image surface = test::headless().render(plain, kSize, kSize), moved = sparse_gpu;
@@ -167,7 +167,11 @@ TEST_CASE("scene space: the checks refuse a wrong image", "[gpu][scene-space]") 
         CAPTURE(line.size());
         REQUIRE(line.size() >= 3);
         for (auto [x, y] : line) std::copy_n(surface.pixel(x, y), 4, moved.pixel(x, y));
-        for (auto [x, y] : line) std::copy_n(sparse_gpu.pixel(x, y), 4, moved.pixel(x + 1, y));
+        // At the conformant level a line may lie a pixel off (GL's latitude for lines): two, diagonally.
+        const int shift = test::context_level() == MatchLevel::exact ? 1 : 2;
+        for (auto [x, y] : line)
+            if (x + shift < kSize && y + shift * (shift - 1) / 2 < kSize)
+                std::copy_n(sparse_gpu.pixel(x, y), 4, moved.pixel(x + shift, y + shift * (shift - 1) / 2));
         CHECK_FALSE(test::check_against("wrong-line-moved", moved, sparse_reference).comparison.matches());
     }
     SECTION("an empty image") {
@@ -179,7 +183,7 @@ TEST_CASE("scene space: the checks refuse a wrong image", "[gpu][scene-space]") 
         Scene away = scene;
         away.camera.target = {0.0, 0.0, 40.0};
         Image gpu_away = test::headless().render(away, kSize, kSize);
-        Comparison both = compare_images(gpu_away, render_reference(away, kSize, kSize).image);
+        Comparison both = compare_images(gpu_away, test::context_reference(away, kSize, kSize).image);
         CHECK(both.both_empty());
         CHECK_FALSE(both.matches());
         CHECK(compare_images(gpu_away, render_exact(away, kSize, kSize)).both_empty());

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -24,6 +25,9 @@ struct TiesFile {
     int width = 0, height = 0;      // of the image it belongs to
     std::uint64_t fingerprint = 0;  // image_fingerprint of that image
     std::size_t marked = 0;         // its ties: pixels where `other` differs from that image
+    // The conformant level's ties (reference_renderer.h's Conformance) for that subpixel precision,
+    // recorded in a second tEXt chunk "phonglab-level"; none: the exact level's ties.
+    std::optional<int> conformant_subpixel_bits;
 };
 
 // A ties file that cannot be read, or is not one (no record), or belongs to another image.
@@ -33,8 +37,10 @@ struct TiesError : std::invalid_argument {
 
 // A PNG of `other` with a tEXt chunk "phonglab-ties" that records `image`'s size, fingerprint
 // and tie count. Throws std::invalid_argument when the sizes differ.
-std::string encode_ties_png(const Image& image, const Image& other);
-void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other);  // atomic
+std::string encode_ties_png(const Image& image, const Image& other,
+                            std::optional<int> conformant_subpixel_bits = std::nullopt);
+void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                   std::optional<int> conformant_subpixel_bits = std::nullopt);  // atomic
 
 // Throws TiesError naming `name` when the bytes are not a PNG with a well-formed record.
 TiesFile decode_ties_png(std::string_view png, const std::string& name);

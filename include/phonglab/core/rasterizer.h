@@ -99,7 +99,20 @@ struct RasterState {
     // Triangles too report the samples whose coverage depends on which way a vertex within
     // kTriangleTieDistance of a rounding boundary snaps (multisampled, a sample near the outline).
     bool triangle_ties = false;
+    // The conformant level (docs/image-match.md): with edge_latitude > 0, every sample within that
+    // distance (window pixels) of a triangle's unsnapped edge is a coverage tie, whatever the sample
+    // count: what a rasterizer of coarser subpixel precision, or with another tie rule, may decide
+    // otherwise. With line_latitude > 0 a line's ties come from its ends moved by that much instead of
+    // kLineTieDistance (one pixel: the latitude GL grants line rasterizers other than the diamond rule).
+    double edge_latitude = 0.0;
+    double line_latitude = 0.0;
 };
+
+// The distance (window pixels) a triangle's edge may lie from where the reference puts it in a
+// rasterizer that snaps vertices to 2^-subpixel_bits pixel: half a step in x and in y moves a vertex,
+// and so any point of an edge, by at most half a step times sqrt(2); the GPU's float vertex stage
+// adds its kTriangleTieDistance in each axis.
+double conformant_edge_latitude(int subpixel_bits);
 
 // Called for each pixel with a covered sample, in no promised order: once per primitive, but a
 // multisampled line's pixel once per half of its rectangle that covers a sample of it, and with

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -34,5 +35,23 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
 // scene.samples (a test moves one and shows the image check notices).
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
                                  const std::vector<glm::dvec2>& sample_positions);
+
+// The conformant level of the match (docs/image-match.md): what any conformant GL may draw otherwise
+// than the reference is marked as a tie, its other outcome in `alternative`, beside the exact level's
+// ties. Triangles: every sample within conformant_edge_latitude(subpixel_bits) of an edge (GL 4.6
+// §14.6.1 leaves the subpixel precision to the implementation, at least 4 bits: §14.6). Lines: every
+// pixel their ends moved by kConformantLineLatitude draw or leave (§14.5.1's latitude), their depth
+// test a tie where the depths drawn within a pixel of them span it. Every other pixel is the exact
+// level's.
+struct Conformance {
+    int subpixel_bits = 4;  // the context's GL_SUBPIXEL_BITS; 4, the least GL allows, holds for any context
+};
+inline constexpr double kConformantLineLatitude = 1.0;  // pixels, in x and in y
+inline constexpr int kLeastSubpixelBits = 4;
+
+ReferenceRender render_reference(const Scene& scene, int width, int height, const Conformance& conformance);
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
+                                 const std::vector<glm::dvec2>& sample_positions,
+                                 const std::optional<Conformance>& conformance);
 
 }  // namespace phonglab

@@ -15,6 +15,7 @@
 
 #include "phonglab/core/image.h"
 #include "phonglab/core/image_compare.h"
+#include "phonglab/core/match_level.h"
 #include "phonglab/core/render_error.h"
 #include "phonglab/core/scene.h"
 
@@ -34,6 +35,7 @@ struct SweepResult {
     bool target_predicted = true;  // the estimate's target_met
     Comparison gpu_vs_reference;   // at 1 sample per pixel, depth ties resolved as the GPU decided them
     std::optional<Comparison> multisampled_vs_reference;  // at the scene's samples, where more than 1
+    bool multisample_skipped = false;  // a 4-sample case on a context that does not offer 4
     bool egg = true;    // the error target applies (the sphere keeps gluSphere's mesh)
     RenderError error;  // the GPU image against the exact one (egg only)
     // Pixels covered, for the egg, and for the sphere where nothing was drawn: an empty mesh shows as
@@ -59,7 +61,16 @@ struct SweepResult {
 
 using GpuRender = std::function<Image(const Scene& scene, int width, int height)>;
 
-SweepResult check_case(const SweepCase& sweep_case, const GpuRender& gpu);
+// What the GL context offers the sweep: the level its images are held to (match_level.h), its
+// GL_SUBPIXEL_BITS for the conformant level, and whether it offers 4 samples per pixel (where it does
+// not, a case's 4-sample check is skipped and SweepResult says so).
+struct SweepContext {
+    MatchLevel level = MatchLevel::exact;
+    int subpixel_bits = 8;
+    bool four_samples = true;
+};
+
+SweepResult check_case(const SweepCase& sweep_case, const GpuRender& gpu, const SweepContext& context = {});
 
 // One line that says what the case is: "640x480 egg fixed phong/vertex 3 lights fovy 12.5 distance 0.31".
 std::string describe_case(const SweepCase& sweep_case);

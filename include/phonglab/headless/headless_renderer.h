@@ -64,6 +64,11 @@ public:
     std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string gl_version() const;   // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
     std::string platform() const;     // how the context was made, e.g. "EGL device platform"
+    int subpixel_bits() const;        // GL_SUBPIXEL_BITS: 8 on llvmpipe; GL requires at least 4
+
+    // What the context offers the image match, said in one line: its renderer, subpixel bits, sample
+    // counts, and the level of the match its images are held to (match_level.h).
+    std::string offers() const;
 
 private:
     // Makes this renderer's context current and loads its GL entry points where another renderer's
