@@ -687,7 +687,7 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         cover(a, b, [&](int x, int y, unsigned coverage) { emit(x, y, coverage, CoverageTie::none); });
         return;
     }
-    // Each sample's placements that cover it: bit 0 here, bits 1–4 the moved placements; a pixel's
+    // Each sample's placements that cover it: bit 0 here, bits 1 to 8 the moved placements; a pixel's
     // samples are then emitted in up to three fragments, one per CoverageTie.
     std::vector<std::pair<std::int64_t, unsigned>> covered;  // (pixel · samples + sample, placement)
     const int count = state.samples.count;
@@ -699,16 +699,21 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         };
     };
     cover(a, b, record(1u));
-    constexpr double kMoves[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
-    for (int m = 0; m < 4; ++m) {
+    // The float ties: both ends moved diagonally. The conformant latitude: to every neighbouring
+    // pixel, straight or diagonal (§14.5.1: a fragment may be one unit off in x or in y).
+    constexpr double kMoves[8][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    const bool latitude = state.line_latitude > 0.0;
+    const int moves = latitude ? 8 : 4;
+    const double distance = latitude ? state.line_latitude : kLineTieDistance;
+    for (int m = 0; m < moves; ++m) {
         LineEnd moved_a = a, moved_b = b;
         for (LineEnd* end : {&moved_a, &moved_b}) {
-            double distance = state.line_latitude > 0.0 ? state.line_latitude : kLineTieDistance;
             end->x += kMoves[m][0] * distance;
             end->y += kMoves[m][1] * distance;
         }
         cover(moved_a, moved_b, record(2u << m));
     }
+    const unsigned every_placement = (2u << moves) - 1u;
     std::sort(covered.begin(), covered.end());
     for (std::size_t i = 0; i < covered.size();) {
         std::int64_t pixel = covered[i].first / count;
@@ -717,7 +722,7 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
             std::int64_t sample = covered[i].first;
             unsigned placements = 0;
             for (; i < covered.size() && covered[i].first == sample; ++i) placements |= covered[i].second;
-            int tie = placements == 0x1f ? 0 : placements & 1u ? 1 : 2;
+            int tie = placements == every_placement ? 0 : placements & 1u ? 1 : 2;
             by_tie[tie] |= 1u << (sample % count);
         }
         int x = static_cast<int>(pixel % state.width), y = static_cast<int>(pixel / state.width);

@@ -96,6 +96,7 @@ public:
             for_each_sample(fragment, [&](int s, int column) {
                 DepthResult& result = results.at[s];
                 if (!result.passes || result.tie) return;  // a depth tie as well: draw() decides it
+                if (conformant_) keep_undrawn_outcome(column, row, colour);
                 set(image_, column, row, colour, 255);
                 result.passes = false;  // drawn
             });
@@ -144,8 +145,19 @@ public:
     // draws it (GL's latitude for line rasterizers), so its depth test is a tie wherever the depths
     // already drawn within one pixel of it span the incoming depth's distance to the stored one.
     void set_line_depth_latitude(bool on) { line_depth_latitude_ = on; }
+    void set_conformant(bool on) { conformant_ = on; }
 
 private:
+    // Before a drawn tie sets the sample to `colour`: where an earlier undrawn tie left that very colour
+    // as the other outcome, the other outcome becomes the sample as it is, undrawn by this primitive
+    // (at the conformant level overlapping lines' ties meet at one sample, and each may be undrawn).
+    void keep_undrawn_outcome(int column, int row, glm::dvec3 colour) {
+        std::uint8_t* other = alternative_.pixel(column, row);
+        const std::array<std::uint8_t, 3> drawn{unorm8(colour.r), unorm8(colour.g), unorm8(colour.b)};
+        if (other[3] == 255 && std::equal(drawn.begin(), drawn.end(), other))
+            std::copy_n(image_.pixel(column, row), 4, other);
+    }
+
     // How close two depths at this sample must be for the GPU to order them either way.
     double depth_tie(int column, int y) const {
         if (!line_depth_latitude_) return kDepthTie;
@@ -205,6 +217,7 @@ private:
     Image image_, alternative_;  // the samples
     DepthBuffer depth_;
     bool line_depth_latitude_ = false;
+    bool conformant_ = false;
 };
 
 // The vertex shader: eye-space position and normal (the view is a rotation and a translation, so
@@ -309,6 +322,7 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
     const SampleLayout samples = sample_layout(sample_positions);
     FrameSetup frame = frame_setup(scene, width, height);
     Framebuffer framebuffer(width, height, scene.background, samples);
+    framebuffer.set_conformant(conformance.has_value());
     draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance);
     const bool conformant = conformance.has_value();
     glm::dmat4 view_projection = frame.projection * frame.view;

@@ -10,7 +10,7 @@
 
 #include "gpu_test_support.h"
 #include "phonglab/core/auto_tessellation.h"
-#include "phonglab/core/lines.h"
+#include "phonglab/core/frame.h"
 #include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/sample_pattern.h"
 #include "phonglab/core/scene_json.h"
