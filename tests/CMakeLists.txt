@@ -28,6 +28,7 @@ add_executable(phonglab_core_tests
   core/reference_multisample_test.cpp
   core/image_compare_test.cpp
   core/image_compare_ties_test.cpp
+  core/conformant_reference_test.cpp
   core/reference_renderer_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp

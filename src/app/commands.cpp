@@ -65,6 +65,7 @@ struct Rendered {
     Image image;
     Image ties;             // reference: each exact-level tie decided the other way
     Image conformant;       // reference: each conformant-level tie decided the other way
+    Image conformant_second;  // and the third outcomes where there are three
     std::string gl_context;  // gl: the GL renderer and how its context was made
     DrawnBy drawn_by;
 };
@@ -85,7 +86,9 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
             },
             [&] { render_reference(scene, w, h); }, frame_ms);
         ties = std::move(reference.alternative);
-        out.conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits}).alternative;
+        ReferenceRender conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits});
+        out.conformant = std::move(conformant.alternative);
+        out.conformant_second = std::move(conformant.second_alternative);
         return std::move(reference.image);
     }
     if (options.backend == "exact")
@@ -184,7 +187,9 @@ int render_command(const RenderOptions& options) {
         removed_stale = std::filesystem::remove(ties_file, ignored) && !has_ties;
         std::filesystem::remove(conformant_file, ignored);
         if (has_ties) save_ties_png(ties_file, image, ties);
-        if (has_conformant) save_ties_png(conformant_file, image, rendered.conformant, options.subpixel_bits);
+        if (has_conformant)
+            save_conformant_ties_png(conformant_file, image, rendered.conformant, rendered.conformant_second,
+                                     options.subpixel_bits);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: not saved: " << error.what() << "\n";
         return kExitBadInput;
@@ -216,7 +221,8 @@ int render_command(const RenderOptions& options) {
         std::cout << "no ties: removed " << ties_file << ", the previous image's\n";
     if (has_conformant)
         std::cout << "conformant ties (any GL with at least " << options.subpixel_bits
-                  << " subpixel bits may draw either): " << count_ties(image, rendered.conformant)
+                  << " subpixel bits may draw either): "
+                  << count_ties(image, rendered.conformant, rendered.conformant_second)
                   << " pixels, in " << conformant_file << "; phonglab compare GPU.png " << output << " --ties "
                   << conformant_file << " for a GL other than llvmpipe\n";
     if (options.frames > 0)

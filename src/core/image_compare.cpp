@@ -104,6 +104,20 @@ TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image
     return resolved;
 }
 
+TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative,
+                           const Image& second) {
+    if (second.width == 0) return resolve_ties(gpu, reference, alternative);
+    require_same_size(second, reference, "resolve_ties");
+    TieResolution resolved = resolve_ties(gpu, resolve_ties(gpu, reference, second).image, alternative);
+    resolved.marked = resolved.used = 0;
+    for (std::size_t i = 0; i < reference.rgba.size(); i += 4) {
+        const std::uint8_t *r = &reference.rgba[i], *a = &alternative.rgba[i], *s = &second.rgba[i];
+        resolved.marked += channel_difference(a, r, 4) != 0 || channel_difference(s, r, 4) != 0;
+        resolved.used += channel_difference(&resolved.image.rgba[i], r, 4) != 0;
+    }
+    return resolved;
+}
+
 Comparison compare_images(const Image& a, const Image& b, const CompareTolerances& tolerances) {
     require_same_size(a, b, "compare_images");
     Comparison c;

@@ -41,6 +41,17 @@ std::string find_record(std::string_view png, const std::string& name) {
                     "-o OUT.png` writes the ties of OUT.png as OUT.ties.png");
 }
 
+// A two-layer file's pixels: `other` on top, `second` below it.
+void split_layers(TiesFile& ties, const std::string& name) {
+    const Image both = std::move(ties.other);
+    if (both.height % 2 != 0) throw TiesError(name + ": its two layers are not of one height");
+    ties.other = Image(both.width, both.height / 2);
+    ties.second = Image(both.width, both.height / 2);
+    auto half = static_cast<std::ptrdiff_t>(ties.other.rgba.size());
+    std::copy(both.rgba.begin(), both.rgba.begin() + half, ties.other.rgba.begin());
+    std::copy(both.rgba.begin() + half, both.rgba.end(), ties.second.rgba.begin());
+}
+
 }  // namespace
 
 std::uint64_t image_fingerprint(const Image& image) {
@@ -63,6 +74,32 @@ std::size_t count_ties(const Image& image, const Image& other) {
     for (std::size_t i = 0; i < image.rgba.size(); i += 4)
         if (!std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, other.rgba.begin() + i)) ++ties;
     return ties;
+}
+
+std::size_t count_ties(const Image& image, const Image& other, const Image& second) {
+    if (second.width == 0) return count_ties(image, other);
+    if (second.rgba.size() != image.rgba.size()) throw std::invalid_argument("count_ties: the images differ in size");
+    std::size_t ties = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+        ties += !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, other.rgba.begin() + i) ||
+                !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, second.rgba.begin() + i);
+    return ties;
+}
+
+std::string encode_conformant_ties_png(const Image& image, const Image& other, const Image& second,
+                                       int subpixel_bits) {
+    if (other.rgba.size() != image.rgba.size() || second.rgba.size() != image.rgba.size())
+        throw std::invalid_argument("encode_conformant_ties_png: the images differ in size");
+    Image layers(image.width, image.height * 2);
+    std::copy(other.rgba.begin(), other.rgba.end(), layers.rgba.begin());
+    std::copy(second.rgba.begin(), second.rgba.end(), layers.rgba.begin() + static_cast<std::ptrdiff_t>(other.rgba.size()));
+    std::string png = add_png_text(encode_png(layers), kKeyword, record_text(image, count_ties(image, other, second)));
+    return add_png_text(std::move(png), kLevelKeyword, "conformant subpixel-bits=" + std::to_string(subpixel_bits) + " layers=2");
+}
+
+void save_conformant_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                              const Image& second, int subpixel_bits) {
+    write_file_atomically(path, encode_conformant_ties_png(image, other, second, subpixel_bits));
 }
 
 std::string encode_ties_png(const Image& image, const Image& other, std::optional<int> conformant_subpixel_bits) {
@@ -92,11 +129,15 @@ TiesFile decode_ties_png(std::string_view png, const std::string& name) {
     ties.fingerprint = fingerprint;
     ties.marked = marked;
     if (std::optional<std::string> level = find_png_text(png, kLevelKeyword, name)) {
-        int bits = 0;
-        if (std::sscanf(level->c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed) != 1 ||
-            static_cast<std::size_t>(consumed) != level->size() || bits < 4)
-            throw TiesError(name + ": its level record \"" + *level + "\" is not conformant subpixel-bits=N");
+        int bits = 0, layers = 1;
+        consumed = 0;
+        int fields = std::sscanf(level->c_str(), "conformant subpixel-bits=%d layers=%d%n", &bits, &layers, &consumed);
+        if (fields == 1) std::sscanf(level->c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed);
+        if (fields < 1 || static_cast<std::size_t>(consumed) != level->size() || bits < 4 || layers < 1 || layers > 2)
+            throw TiesError(name + ": its level record \"" + *level +
+                            "\" is not conformant subpixel-bits=N [layers=1|2]");
         ties.conformant_subpixel_bits = bits;
+        ties.layers = layers;
     }
     return ties;
 }
@@ -111,6 +152,7 @@ TiesFile load_ties_png(const std::filesystem::path& path) {
     } catch (const std::exception& error) {
         throw TiesError(error.what());
     }
+    if (ties.layers == 2) split_layers(ties, path.string());
     return ties;
 }
 
@@ -129,7 +171,9 @@ bool ties_belong_to(const TiesFile& ties, const Image& image, std::string* why) 
     if (ties.fingerprint != image_fingerprint(image))
         return fail(
             "it records another image's fingerprint (the image was rendered again, or is another one)");
-    std::size_t differing = count_ties(image, ties.other);
+    if (ties.second.width > 0 && (ties.second.width != image.width || ties.second.height != image.height))
+        return fail("its second layer is not the image's size");
+    std::size_t differing = count_ties(image, ties.other, ties.second);
     if (differing != ties.marked)
         return fail("it records " + std::to_string(ties.marked) + " ties but differs from the image at " +
                     std::to_string(differing) + " pixels (edited)");

@@ -44,10 +44,12 @@ public:
         : samples_(samples),
           image_(width * samples.count, height),
           alternative_(width * samples.count, height),
+          second_(width * samples.count, height),
           depth_(width * samples.count, height) {
         for (int y = 0; y < height; ++y)
             for (int x = 0; x < image_.width; ++x) set(image_, x, y, clear, 0);
         alternative_ = image_;
+        second_ = image_;
     }
 
     struct DepthResult {
@@ -122,6 +124,7 @@ public:
             } else if (result.passes) {
                 set(image_, column, row, colour, 255);
                 set(alternative_, column, row, colour, 255);
+                set(second_, column, row, colour, 255);
             }
         });
     }
@@ -129,6 +132,7 @@ public:
     ReferenceRender finish() && {
         const int count = samples_.count;
         ReferenceRender render{resolve(image_, count), resolve(alternative_, count), {}};
+        if (conformant_) render.second_alternative = resolve(second_, count);
         int width = render.image.width, height = render.image.height;
         render.depth.resize(static_cast<std::size_t>(width) * height);
         for (int row = 0; row < height; ++row)
@@ -152,10 +156,12 @@ private:
     // as the other outcome, the other outcome becomes the sample as it is, undrawn by this primitive
     // (at the conformant level overlapping lines' ties meet at one sample, and each may be undrawn).
     void keep_undrawn_outcome(int column, int row, glm::dvec3 colour) {
-        std::uint8_t* other = alternative_.pixel(column, row);
         const std::array<std::uint8_t, 3> drawn{unorm8(colour.r), unorm8(colour.g), unorm8(colour.b)};
-        if (other[3] == 255 && std::equal(drawn.begin(), drawn.end(), other))
-            std::copy_n(image_.pixel(column, row), 4, other);
+        for (Image* layer : {&alternative_, &second_}) {
+            std::uint8_t* other = layer->pixel(column, row);
+            if (other[3] == 255 && std::equal(drawn.begin(), drawn.end(), other))
+                std::copy_n(image_.pixel(column, row), 4, other);
+        }
     }
 
     // How close two depths at this sample must be for the GPU to order them either way.
@@ -197,9 +203,15 @@ private:
 
     // A tie's other outcome, unless it is the image's own sample: then an earlier tie's other
     // outcome there stays (the seam's coincident normal lines tie twice at one pixel).
+    // At the conformant level a sample may have three outcomes (a line's tie over a surface's edge
+    // tie, say): a second other outcome goes to the second layer, where the first holds another.
     void set_other_outcome(int column, int row, const std::array<std::uint8_t, 4>& other) {
-        if (!std::equal(other.begin(), other.end(), image_.pixel(column, row)))
-            std::copy(other.begin(), other.end(), alternative_.pixel(column, row));
+        const std::uint8_t* own = image_.pixel(column, row);
+        if (std::equal(other.begin(), other.end(), own)) return;
+        std::uint8_t* first = alternative_.pixel(column, row);
+        if (conformant_ && !std::equal(first, first + 4, own) && !std::equal(other.begin(), other.end(), first))
+            std::copy_n(first, 4, second_.pixel(column, row));
+        std::copy(other.begin(), other.end(), first);
     }
     void set_other_outcome(int column, int row, glm::dvec3 colour) {
         set_other_outcome(column, row, {unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255});
@@ -214,7 +226,7 @@ private:
     }
 
     SampleLayout samples_;
-    Image image_, alternative_;  // the samples
+    Image image_, alternative_, second_;  // the samples; second_ at the conformant level only
     DepthBuffer depth_;
     bool line_depth_latitude_ = false;
     bool conformant_ = false;
@@ -344,6 +356,16 @@ std::size_t ReferenceRender::depth_ties() const {
         if (!std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, alternative.rgba.begin() + i))
             ++ties;
     return ties;
+}
+
+std::size_t ReferenceRender::free_pixels() const {
+    std::size_t free = 0;
+    const bool second = second_alternative.width > 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+        free += !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, alternative.rgba.begin() + i) ||
+                (second &&
+                 !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, second_alternative.rgba.begin() + i));
+    return free;
 }
 
 }  // namespace phonglab

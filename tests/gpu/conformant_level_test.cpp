@@ -42,7 +42,7 @@ bool conforms(const std::string& name, const Image& gpu, const ReferenceRender& 
 
 // The share of pixels where the conformant reference leaves the outcome free.
 double free_share(const ReferenceRender& reference) {
-    return static_cast<double>(reference.depth_ties()) / (static_cast<double>(kSize) * kSize);
+    return static_cast<double>(reference.free_pixels()) / (static_cast<double>(kSize) * kSize);
 }
 
 }  // namespace

@@ -50,6 +50,10 @@ struct TieResolution {
     std::size_t used = 0;    // of those, where the alternative was taken
 };
 TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative);
+// The same with a second alternative (the conformant level's third outcomes); an empty `second`
+// is none.
+TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative,
+                           const Image& second);
 
 // Throws std::invalid_argument when the sizes differ.
 Comparison compare_images(const Image& a, const Image& b, const CompareTolerances& tolerances = {});

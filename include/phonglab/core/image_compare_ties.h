@@ -19,6 +19,8 @@ std::uint64_t image_fingerprint(const Image& image);
 
 // The pixels where `other` differs from `image`: the ties, each with its other outcome there.
 std::size_t count_ties(const Image& image, const Image& other);
+// Where either differs (an empty `second` is none).
+std::size_t count_ties(const Image& image, const Image& other, const Image& second);
 
 struct TiesFile {
     Image other;                    // each tie's other outcome; the image's own pixel everywhere else
@@ -28,7 +30,17 @@ struct TiesFile {
     // The conformant level's ties (reference_renderer.h's Conformance) for that subpixel precision,
     // recorded in a second tEXt chunk "phonglab-level"; none: the exact level's ties.
     std::optional<int> conformant_subpixel_bits;
+    // The conformant level's third outcomes (ReferenceRender::second_alternative), stored below
+    // `other` in one PNG of twice the height; empty for the exact level.
+    Image second;
+    int layers = 1;  // 2: the PNG holds `other` above `second`
 };
+
+// The conformant level's ties file: both alternatives, bound to `image` as the exact one is.
+std::string encode_conformant_ties_png(const Image& image, const Image& other, const Image& second,
+                                       int subpixel_bits);
+void save_conformant_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                              const Image& second, int subpixel_bits);  // atomic
 
 // A ties file that cannot be read, or is not one (no record), or belongs to another image.
 struct TiesError : std::invalid_argument {

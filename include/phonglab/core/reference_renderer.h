@@ -17,9 +17,13 @@ struct ReferenceRender {
     Image image;               // RGBA, top row first; alpha 255 where covered, 0 where background
     Image alternative;         // the same, with each depth tie decided the other way (resolve_ties in
                                // image_compare.h)
+    // At the conformant level, where a sample has a third outcome, the one `alternative` does not
+    // hold; empty at the exact level.
+    Image second_alternative;
     std::vector<float> depth;  // window-space depth in [0, 1] per pixel, top row first; 1 where background
 
     std::size_t depth_ties() const;  // pixels where the two images differ
+    std::size_t free_pixels() const;  // pixels where either alternative differs from the image
 };
 
 // GL's rules: pixel centres at (x + ½, y + ½), llvmpipe's fill rule (rasterizer.h), vertices snapped to
