@@ -714,6 +714,16 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         cover(moved_a, moved_b, record(2u << m));
     }
     const unsigned every_placement = (2u << moves) - 1u;
+    // A line shorter than a pixel may draw nothing by the diamond rule and one fragment elsewhere
+    // (§14.5.1: one fragment more or less): the pixels within one of each end are free too.
+    if (latitude)
+        for (const LineEnd* end : {&a, &b})
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int x = static_cast<int>(std::floor(end->x)) + dx, y = static_cast<int>(std::floor(end->y)) + dy;
+                    if (x >= 0 && y >= 0 && x < state.width && y < state.height)
+                        record(2u << moves)(x, y, (1u << count) - 1u);
+                }
     std::sort(covered.begin(), covered.end());
     for (std::size_t i = 0; i < covered.size();) {
         std::int64_t pixel = covered[i].first / count;
@@ -722,7 +732,7 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
             std::int64_t sample = covered[i].first;
             unsigned placements = 0;
             for (; i < covered.size() && covered[i].first == sample; ++i) placements |= covered[i].second;
-            int tie = placements == every_placement ? 0 : placements & 1u ? 1 : 2;
+            int tie = (placements & every_placement) == every_placement ? 0 : placements & 1u ? 1 : 2;
             by_tie[tie] |= 1u << (sample % count);
         }
         int x = static_cast<int>(pixel % state.width), y = static_cast<int>(pixel / state.width);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec4.hpp>
 
@@ -98,8 +99,11 @@ public:
             for_each_sample(fragment, [&](int s, int column) {
                 DepthResult& result = results.at[s];
                 if (!result.passes || result.tie) return;  // a depth tie as well: draw() decides it
-                if (conformant_) keep_undrawn_outcome(column, row, colour);
+                std::array<std::uint8_t, 4> old;
+                std::copy_n(image_.pixel(column, row), 4, old.begin());
                 set(image_, column, row, colour, 255);
+                // The conformant level keeps the sample undrawn by this primitive among its outcomes.
+                if (conformant_) set_other_outcome(column, row, old);
                 result.passes = false;  // drawn
             });
         }
@@ -149,21 +153,12 @@ public:
     // draws it (GL's latitude for line rasterizers), so its depth test is a tie wherever the depths
     // already drawn within one pixel of it span the incoming depth's distance to the stored one.
     void set_line_depth_latitude(bool on) { line_depth_latitude_ = on; }
+    // And the line's own depth change over one pixel along it: a fragment a pixel off takes its
+    // depth a pixel along the line.
+    void set_line_depth_reach(double reach) { line_depth_reach_ = reach; }
     void set_conformant(bool on) { conformant_ = on; }
 
 private:
-    // Before a drawn tie sets the sample to `colour`: where an earlier undrawn tie left that very colour
-    // as the other outcome, the other outcome becomes the sample as it is, undrawn by this primitive
-    // (at the conformant level overlapping lines' ties meet at one sample, and each may be undrawn).
-    void keep_undrawn_outcome(int column, int row, glm::dvec3 colour) {
-        const std::array<std::uint8_t, 3> drawn{unorm8(colour.r), unorm8(colour.g), unorm8(colour.b)};
-        for (Image* layer : {&alternative_, &second_}) {
-            std::uint8_t* other = layer->pixel(column, row);
-            if (other[3] == 255 && std::equal(drawn.begin(), drawn.end(), other))
-                std::copy_n(image_.pixel(column, row), 4, other);
-        }
-    }
-
     // How close two depths at this sample must be for the GPU to order them either way.
     double depth_tie(int column, int y) const {
         if (!line_depth_latitude_) return kDepthTie;
@@ -174,7 +169,7 @@ private:
                 int c = column + dx, r = y + dy;
                 if (c >= 0 && r >= 0 && c < columns && r < rows) spread = std::max(spread, std::abs(depth_.at(c, r) - here));
             }
-        return kDepthTie + spread;
+        return kDepthTie + spread + line_depth_reach_;
     }
 
     // visit(s, column) for each sample s the fragment covers.
@@ -229,6 +224,7 @@ private:
     Image image_, alternative_, second_;  // the samples; second_ at the conformant level only
     DepthBuffer depth_;
     bool line_depth_latitude_ = false;
+    double line_depth_reach_ = 0.0;
     bool conformant_ = false;
 };
 
@@ -281,6 +277,15 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
             fragment_shader);
 }
 
+// A line's window depth change per pixel of its length (over its whole length where it is shorter
+// than a pixel; 1, all of [0, 1], where an end is behind the eye and clipping decides).
+double depth_per_pixel(const glm::dvec4& a, const glm::dvec4& b, int width, int height) {
+    if (!(a.w > 0.0 && b.w > 0.0)) return 1.0;
+    glm::dvec2 pa{a.x / a.w * width / 2.0, a.y / a.w * height / 2.0}, pb{b.x / b.w * width / 2.0, b.y / b.w * height / 2.0};
+    double dz = std::abs(a.z / a.w - b.z / b.w) / 2.0, length = glm::length(pb - pa);
+    return dz / std::max(length, 1.0) + (length < 1.0 ? dz : 0.0);
+}
+
 // GL_LINES, width 1, unlit, depth-tested against what is already drawn.
 void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection,
                 glm::dvec3 colour, Framebuffer& framebuffer, int width, int height,
@@ -293,6 +298,7 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
         RasterVertex a, b;
         a.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i]), 1.0);
         b.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i + 1]), 1.0);
+        if (conformant) framebuffer.set_line_depth_reach(depth_per_pixel(a.clip, b.clip, width, height));
         rasterize_line({a, b}, state, fragment_shader);
     }
 }
