@@ -111,6 +111,18 @@ endif()
 # The contexts-agree test runs once, in the EGL registration.
 phonglab_discover_on_contexts(phonglab_gpu_tests gpu "" "~[contexts]")
 
+# A slice of the [gpu] suite and of `phonglab verify` on Mesa's second rasterizer, softpipe
+# (GALLIUM_DRIVER=softpipe: 4 subpixel bits, 1 sample per pixel), held to the conformant level, so
+# that every run shows the match holds off llvmpipe too.
+if(PHONGLAB_WITH_EGL)
+  add_test(NAME "gpu softpipe: the conformant level's tests" COMMAND phonglab_gpu_tests "[conformant]~[multisample]")
+  add_test(NAME "gpu softpipe: verify, six views"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/softpipe_slice.sh $<TARGET_FILE:phonglab>)
+  set_tests_properties("gpu softpipe: the conformant level's tests" "gpu softpipe: verify, six views"
+                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77
+                                  ENVIRONMENT "PHONGLAB_CONTEXT=egl;GALLIUM_DRIVER=softpipe")
+endif()
+
 # [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
 add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
 target_include_directories(phonglab_bench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)

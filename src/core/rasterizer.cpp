@@ -380,21 +380,25 @@ void scan_with_latitude(const std::array<WindowVertex, 3>& v, const RasterState&
     auto [x0, x1, y0, y1] = sample_pixel_box(x_min - reach, x_max + reach, y_min - reach, y_max + reach, state);
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
-            unsigned here = edges.coverage(x, y, state.samples), every = 0, some = here;
+            unsigned here = edges.coverage(x, y, state.samples), every = 0, some = here, open = 0;
             for (int s = 0; s < state.samples.count; ++s) {
                 double px = x + static_cast<double>(state.samples.at[s].x) / static_cast<double>(kSubpixelOne),
                        py = y + static_cast<double>(state.samples.at[s].y) / static_cast<double>(kSubpixelOne);
-                double inside = std::min({edge_distance(v[0].position, v[1].position, px, py),
-                                          edge_distance(v[1].position, v[2].position, px, py),
-                                          edge_distance(v[2].position, v[0].position, px, py)});
+                double inside = 1e300;
+                for (int i = 0; i < 3; ++i) {
+                    double distance = edge_distance(v[i].position, v[(i + 1) % 3].position, px, py);
+                    inside = std::min(inside, distance);
+                    if (distance <= d && !state.shared_edges[i]) open |= 1u << s;  // near an edge of the outline
+                }
                 if (inside > d) every |= 1u << s;
                 if (inside >= -d) some |= 1u << s;
             }
             if (some == 0) continue;
             std::array<std::int64_t, 3> e = edges.at(x * kSubpixelOne + kHalfPixel, y * kSubpixelOne + kHalfPixel);
-            if (here & every) visit(x, y, e, here & every, CoverageTie::none);
-            if (here & ~every) visit(x, y, e, here & ~every, CoverageTie::drawn);
-            if (some & ~here) visit(x, y, e, some & ~here, CoverageTie::undrawn);
+            if (here & every) visit(x, y, e, here & every, CoverageTie::none, false);
+            if (here & ~every & open) visit(x, y, e, here & ~every & open, CoverageTie::drawn, false);
+            if (here & ~every & ~open) visit(x, y, e, here & ~every & ~open, CoverageTie::drawn, true);
+            if (some & ~here) visit(x, y, e, some & ~here, CoverageTie::undrawn, false);
         }
 }
 
@@ -416,7 +420,8 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
                                                     EdgeFunction(v[0], v[1], state.horizontal_edges)});
         depth_slope = d[0] * v[0].z + d[1] * v[1].z + d[2] * v[2].z;
     }
-    auto emit = [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage, CoverageTie tie) {
+    auto emit = [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage, CoverageTie tie,
+                    bool across_shared_edge = false) {
         std::array<double, 3> b = plane.at(x + 0.5, y + 0.5, e),
                               shaded = plane.shading_at(x + 0.5, y + 0.5, e);
         Fragment f = interpolate(v, b, state.varying_count);
@@ -426,6 +431,7 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         f.front_facing = front;
         f.coverage = coverage;
         f.coverage_tie = tie;
+        f.across_shared_edge = across_shared_edge;
         f.depth_slope = depth_slope;
         shader(f);
     };
@@ -780,7 +786,12 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
     if (!std::all_of(triangle.begin(), triangle.end(), inside_all_planes))
         for (int plane = 0; plane < kClipPlaneCount && polygon.count >= 3; ++plane)
             polygon = clip_against_plane(polygon, plane, state.varying_count);
-    if (polygon.count >= 3) fill_polygon(polygon, state, shader);
+    if (polygon.count < 3) return;
+    if (polygon.count == 3 && std::all_of(triangle.begin(), triangle.end(), inside_all_planes))
+        return fill_polygon(polygon, state, shader);
+    RasterState clipped = state;  // new edges, shared with nothing known
+    clipped.shared_edges = {};
+    fill_polygon(polygon, clipped, shader);
 }
 
 void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state,

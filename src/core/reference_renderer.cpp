@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <tuple>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -102,8 +104,10 @@ public:
                 std::array<std::uint8_t, 4> old;
                 std::copy_n(image_.pixel(column, row), 4, old.begin());
                 set(image_, column, row, colour, 255);
-                // The conformant level keeps the sample undrawn by this primitive among its outcomes.
-                if (conformant_) set_other_outcome(column, row, old);
+                // The conformant level keeps the sample undrawn by this primitive among its outcomes,
+                // except across a shared edge, where the neighbour's undrawn tie gives the other one.
+                if (conformant_ && !fragment.across_shared_edge) set_other_outcome(column, row, old);
+                if (conformant_ && fragment.across_shared_edge) forget_uncovered(column, row);
                 result.passes = false;  // drawn
             });
         }
@@ -159,6 +163,13 @@ public:
     void set_conformant(bool on) { conformant_ = on; }
 
 private:
+    // Across a shared edge no conformant rasterizer leaves the sample uncovered: an uncovered
+    // outcome kept there (the clear colour the sample held) goes.
+    void forget_uncovered(int column, int row) {
+        for (Image* layer : {&alternative_, &second_})
+            if (layer->pixel(column, row)[3] == 0) std::copy_n(image_.pixel(column, row), 4, layer->pixel(column, row));
+    }
+
     // How close two depths at this sample must be for the GPU to order them either way.
     double depth_tie(int column, int y) const {
         if (!line_depth_latitude_) return kDepthTie;
@@ -249,6 +260,46 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
     return out;
 }
 
+// Whether each triangle is front-facing in window space (counter-clockwise), all its vertices in
+// front of the eye.
+bool front_facing(const std::array<glm::dvec4, 3>& clip, int width, int height) {
+    std::array<glm::dvec2, 3> p;
+    for (int k = 0; k < 3; ++k) {
+        if (!(clip[k].w > 0.0)) return false;
+        p[k] = {clip[k].x / clip[k].w * width, clip[k].y / clip[k].w * height};
+    }
+    glm::dvec2 a = p[1] - p[0], b = p[2] - p[0];
+    return a.x * b.y - a.y * b.x > 0.0;
+}
+
+// Per triangle, which of its edges (vertex k to k + 1) another front-facing triangle shares, by
+// position (the seam's vertices are duplicated): the edges a conformant rasterizer cannot leave open.
+std::vector<std::array<bool, 3>> shared_edges(const Mesh& mesh, const std::vector<RasterVertex>& vertices,
+                                             int width, int height) {
+    using Key = std::array<float, 6>;
+    auto key = [&](std::uint32_t i, std::uint32_t j) {
+        glm::vec3 a = mesh.vertices[i].position, b = mesh.vertices[j].position;
+        if (std::tie(b.x, b.y, b.z) < std::tie(a.x, a.y, a.z)) std::swap(a, b);
+        return Key{a.x, a.y, a.z, b.x, b.y, b.z};
+    };
+    const std::size_t triangles = mesh.indices.size() / 3;
+    std::vector<bool> front(triangles);
+    std::map<Key, int> uses;
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const std::uint32_t* v = &mesh.indices[3 * t];
+        front[t] = front_facing({vertices[v[0]].clip, vertices[v[1]].clip, vertices[v[2]].clip}, width, height);
+        if (front[t])
+            for (int k = 0; k < 3; ++k) ++uses[key(v[k], v[(k + 1) % 3])];
+    }
+    std::vector<std::array<bool, 3>> shared(triangles, {false, false, false});
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const std::uint32_t* v = &mesh.indices[3 * t];
+        if (front[t])
+            for (int k = 0; k < 3; ++k) shared[t][k] = uses[key(v[k], v[(k + 1) % 3])] >= 2;
+    }
+    return shared;
+}
+
 void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, Framebuffer& framebuffer,
                  int width, int height, const SampleLayout& samples, const std::optional<Conformance>& conformance) {
     bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
@@ -265,16 +316,20 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
                                     {v[3], v[4], v[5]})
                             : glm::dvec3(v[0], v[1], v[2]);
     };
+    std::vector<std::array<bool, 3>> shared;
+    if (conformance) shared = shared_edges(mesh, vertices, width, height);
     auto fragment_shader = [&](const Fragment& f) {  // shaded once per pixel, at its centre
         if (f.coverage_tie != CoverageTie::none) return framebuffer.draw_with_ties(f, colour_of(f));
         Framebuffer::SampleResults depth = framebuffer.depth_test(f);
         if (!depth.drawn()) return;
         framebuffer.draw(f, colour_of(f), depth);
     };
-    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        if (conformance) state.shared_edges = shared[i / 3];
         rasterize_triangle(
             {vertices[mesh.indices[i]], vertices[mesh.indices[i + 1]], vertices[mesh.indices[i + 2]]}, state,
             fragment_shader);
+    }
 }
 
 // A line's window depth change per pixel of its length (over its whole length where it is shorter

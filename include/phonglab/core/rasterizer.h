@@ -81,6 +81,9 @@ struct Fragment {
     Varyings
         varyings{};  // at the pixel centre, covered or not (GLSL's default, not centroid); see rasterize_line
     bool front_facing = true;                      // gl_FrontFacing (lines: always true)
+    // The conformant level: a drawn tie whose samples lie near shared edges only (RasterState's
+    // shared_edges), where GL lets no sample go uncovered: the neighbour covers it, never nothing.
+    bool across_shared_edge = false;
     CoverageTie coverage_tie = CoverageTie::none;  // of every sample in `coverage`
 
     // The depth at sample s of `layout`.
@@ -106,6 +109,10 @@ struct RasterState {
     // kLineTieDistance (one pixel: the latitude GL grants line rasterizers other than the diamond rule).
     double edge_latitude = 0.0;
     double line_latitude = 0.0;
+    // Edge i (vertex i to i + 1) of the triangle given is shared with another drawn triangle, so that
+    // a sample near it is covered by one of the two in any conformant rasterizer (GL 4.6 §14.6.1:
+    // adjacent polygons produce a fragment on their shared edge exactly once). Clipped: none.
+    std::array<bool, 3> shared_edges{};
 };
 
 // The distance (window pixels) a triangle's edge may lie from where the reference puts it in a
