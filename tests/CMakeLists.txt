@@ -137,7 +137,7 @@ phonglab_discover_on_contexts(phonglab_bench_tests bench "[gpu]" "[gpu],[CONTEXT
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
 # The third argument: the headless contexts this build has (none: the sections that render are skipped).
 string(JOIN " " gpu_context_words ${gpu_contexts})
-foreach(section bad-input command-line gl-faults saving no-lights depth-ties)
+foreach(section bad-input command-line gl-faults saving no-lights depth-ties levels)
   add_test(NAME "cli: ${section}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section}
                    "${gpu_context_words}")

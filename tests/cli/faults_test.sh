@@ -502,7 +502,49 @@ depth_ties() {
     "$phonglab" compare gl.png reference.png --ties missing.png
 }
 
+# The two levels through the binary: the level from the images' records and why, --level forcing
+# either, the ties file of the other level refused, and images that are not two renders of one
+# scene (an opaque one, the exact one against a rasterized one) named as such, not called different.
+levels() {
+  new_case "levels: the level from the images, forced, and the other level's ties refused"
+  run "$phonglab" render --size 96x64 -o gl.png
+  [ "$status" -eq 0 ] || fail "gl: exit status $status: $err"
+  run "$phonglab" render --size 96x64 --backend reference -o reference.png
+  [ -s reference.conformant.png ] || fail "no reference.conformant.png: $out"
+  grep -q "^conformant ties (any GL with at least 4 subpixel bits" <<<"$out" || fail "render did not name the conformant ties: $out"
+  run "$phonglab" compare gl.png reference.png
+  [ "$status" -eq 0 ] || fail "the two backends differ: $out"
+  grep -q "^level:      exact (gl.png drawn by llvmpipe" <<<"$out" || grep -q "^level:      conformant (gl.png drawn by" <<<"$out" ||
+    fail "compare did not say its level and why: $out"
+  run "$phonglab" compare gl.png reference.png --level conformant --ties reference.conformant.png
+  [ "$status" -eq 0 ] || fail "at the conformant level the two backends differ: $out"
+  grep -q "^level:      conformant (forced by --level)" <<<"$out" || fail "compare did not say the level was forced: $out"
+  refused 2 "phonglab compare: reference.conformant.png holds the conformant level's ties, and the match is at the exact level: give R.ties.png (render --backend reference -o R.png writes both), or --level conformant" \
+    "$phonglab" compare gl.png reference.png --level exact --ties reference.conformant.png
+  run "$phonglab" compare gl.png reference.png --heatmap heat.png
+  grep -q "^heat map:   heat.png, black 0 to yellow [0-9]*/255" <<<"$out" || fail "compare did not give the heat map's scale: $out"
+  new_case "levels: images that are not two renders of one scene"
+  run "$phonglab" render --size 96x64 -o gl.png
+  run "$phonglab" render --size 96x64 --backend exact -o exact.png
+  run "$phonglab" compare gl.png exact.png
+  [ "$status" -eq 1 ] || fail "gl against exact: exit status $status, want 1: $out"
+  grep -q "exact.png is the exact ray-cast surface" <<<"$out" && grep -q "^not comparable$" <<<"$out" ||
+    fail "compare did not say the exact image is not comparable: $out"
+  run "$phonglab" render --size 96x64 --backend reference -o reference.png
+  # A viewer screenshot is opaque: a grey 96x64 PNG, alpha 255 everywhere, stands in for one.
+  python3 -c 'import struct, sys, zlib
+def chunk(t, d): return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
+rows = b"".join(b"\0" + bytes([90, 90, 90, 255]) * 96 for _ in range(64))
+sys.stdout.buffer.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 96, 64, 8, 6, 0, 0, 0))
+                        + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))' >opaque.png
+  run "$phonglab" compare opaque.png reference.png
+  [ "$status" -eq 1 ] || fail "an opaque image: exit status $status, want 1: $out"
+  grep -q "opaque.png is opaque" <<<"$out" && grep -q "^not comparable$" <<<"$out" ||
+    fail "compare did not say the opaque image is not comparable: $out"
+}
+
 case "$section" in
+  levels) levels ;;
   depth-ties) depth_ties ;;
   bad-input) bad_input ;;
   command-line) command_line ;;
