@@ -35,28 +35,28 @@ std::array<std::uint8_t, 4> ramp(double t) {
             static_cast<std::uint8_t>(std::lround(std::max(t * 2.0 - 1.0, 0.0) * 255.0)), 0, 255};
 }
 
-// Draws `text` (digits and '/') in white with its top left corner at (x, y); returns the x after it.
-int draw_text(Image& image, int x, int y, const std::string& text) {
+// Draws `text` (digits and '/') in white, each font pixel k×k, its top left corner at (x, y).
+void draw_text(Image& image, int x, int y, const std::string& text, int k) {
     for (char c : text) {
         const auto& glyph = kGlyphs[c == '/' ? 10 : c - '0'];
-        for (int row = 0; row < 5; ++row)
-            for (int col = 0; col < 3; ++col)
-                if (glyph[row] & (4 >> col)) put(image, x + col, y + row, {255, 255, 255, 255});
-        x += 4;
+        for (int row = 0; row < 5 * k; ++row)
+            for (int col = 0; col < 3 * k; ++col)
+                if (glyph[row / k] & (4 >> (col / k))) put(image, x + col, y + row, {255, 255, 255, 255});
+        x += 4 * k;
     }
-    return x;
 }
 
-// The legend: a grey box, the ramp over 16 pixels, then "N/255".
+// The legend: a grey box, the ramp, then "N/255"; twice the size from 256 pixels on, and so on.
 void draw_legend(Image& image, int largest) {
+    const int k = std::max(1, std::min(image.width, image.height) / 256);
     std::string text = std::to_string(largest) + "/255";
-    int width = 2 + 16 + 2 + 4 * static_cast<int>(text.size()) + 1;
-    if (image.width < width || image.height < 12) return;
-    for (int y = 0; y < 9; ++y)
+    int width = k * (2 + 16 + 2 + 4 * static_cast<int>(text.size()) + 1);
+    if (image.width < width || image.height < 12 * k) return;
+    for (int y = 0; y < 9 * k; ++y)
         for (int x = 0; x < width; ++x) put(image, x, y, {64, 64, 64, 255});
-    for (int x = 0; x < 16; ++x)
-        for (int y = 2; y < 7; ++y) put(image, 2 + x, y, ramp(x / 15.0));
-    draw_text(image, 20, 2, text);
+    for (int x = 0; x < 16 * k; ++x)
+        for (int y = 2 * k; y < 7 * k; ++y) put(image, 2 * k + x, y, ramp(x / (16.0 * k - 1.0)));
+    draw_text(image, 20 * k, 2 * k, text, k);
 }
 
 }  // namespace
