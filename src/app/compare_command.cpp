@@ -33,11 +33,12 @@ bool opaque(const Image& image) {
 }
 
 // Why the image match does not apply to these two images, or empty where it does: alpha must be
-// coverage in both, and the two must be rasterizations of one mesh (the exact renderer ray-casts the
+// coverage in both (an opaque image without phonglab's record is taken for a screenshot), and the two must be rasterizations of one mesh (the exact renderer ray-casts the
 // analytic surface, so its outline is not the mesh's).
 std::string not_comparable(const Loaded& a, const Loaded& b, const std::string& name_a, const std::string& name_b) {
+    // A render whose object fills the view is opaque too, and says what drew it; a screenshot does not.
     for (const auto* side : {&a, &b})
-        if (opaque(side->image) && !opaque((side == &a ? b : a).image))
+        if (opaque(side->image) && !side->drawn_by && !opaque((side == &a ? b : a).image))
             return (side == &a ? name_a : name_b) +
                    " is opaque (alpha 255 at every pixel, as the viewer's screenshots are): alpha is not "
                    "coverage there, so the coverage, edge band and background checks do not apply. Render "

@@ -5,6 +5,7 @@
 #include "catch_compat.h"
 
 #include <algorithm>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ ReferenceRender conformant_reference(const Scene& scene) {
 bool conforms(const std::string& name, const Image& gpu, const ReferenceRender& reference) {
     test::MatchResult result = test::check_against(name, gpu, reference);
     INFO(result.report);
+    if (!result.comparison.matches()) std::cout << name << ": differ\n" << result.report;  // the figures, for the log
     return result.comparison.matches();
 }
 
