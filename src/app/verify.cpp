@@ -11,6 +11,7 @@
 #include "phonglab/core/atomic_file.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/sample_pattern.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/core/verification_sweep.h"
 #include "phonglab/headless/headless_renderer.h"
@@ -52,7 +53,8 @@ SweepContext sweep_context(const HeadlessRenderer& renderer, const std::optional
     context.level = forced ? *forced : level_for_renderer(renderer.gl_renderer());
     context.subpixel_bits = std::max(renderer.subpixel_bits(), kLeastSubpixelBits);
     std::vector<int> offered = renderer.offered_sample_counts();
-    context.four_samples = std::find(offered.begin(), offered.end(), 4) != offered.end();
+    context.four_samples = std::find(offered.begin(), offered.end(), 4) != offered.end() &&
+                           reference_positions_differ(renderer.sample_positions(4), 4).empty();
     return context;
 }
 
@@ -106,7 +108,8 @@ int verify_command(const VerifyOptions& options) {
     std::printf("  and at 4 samples per pixel      %s\n",
                 percent(multisampled_matched, multisampled).c_str());
     if (skipped > 0)
-        std::printf("  4-sample checks skipped         %zu (this GL context does not offer 4 samples per pixel)\n",
+        std::printf("  4-sample checks skipped         %zu (this GL context does not offer 4 samples per pixel at the "
+                    "reference's positions)\n",
                     skipped);
     std::printf("auto N, egg views                 %zu\n", eggs);
     std::printf("  outline within 1/2 px           %s\n", percent(outline, eggs).c_str());

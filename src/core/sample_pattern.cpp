@@ -1,5 +1,7 @@
 #include "phonglab/core/sample_pattern.h"
 
+#include <cmath>
+
 namespace phonglab {
 
 const std::vector<SamplePattern>& known_sample_patterns() {
@@ -23,6 +25,20 @@ std::vector<int> reference_sample_counts() {
     for (int samples = 1; samples <= 256; ++samples)
         if (reference_sample_pattern(samples)) counts.push_back(samples);
     return counts;
+}
+
+std::string reference_positions_differ(const std::vector<glm::vec2>& reported, int samples) {
+    std::optional<SamplePattern> pattern = reference_sample_pattern(samples);
+    if (!pattern) return "the reference has no sample positions for " + std::to_string(samples) + " samples";
+    if (reported.size() != pattern->positions.size())
+        return "the context reports " + std::to_string(reported.size()) + " sample positions for " +
+               std::to_string(samples) + " samples";
+    for (std::size_t i = 0; i < reported.size(); ++i)
+        if (std::abs(reported[i].x - pattern->positions[i].x) > 1.0 / 512.0 ||
+            std::abs(reported[i].y - pattern->positions[i].y) > 1.0 / 512.0)
+            return "the context puts sample " + std::to_string(i) + " elsewhere than the reference's " +
+                   pattern->renderer + " pattern";
+    return {};
 }
 
 }  // namespace phonglab

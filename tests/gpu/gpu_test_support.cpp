@@ -87,9 +87,12 @@ std::string needs_llvmpipe(const std::string& what) {
 
 std::string needs_samples(int samples) {
     std::vector<int> offered = headless().offered_sample_counts();
-    if (std::find(offered.begin(), offered.end(), samples) != offered.end()) return {};
-    return std::to_string(samples) + " samples per pixel: this context (" + headless().gl_renderer() +
-           ") does not offer them";
+    if (std::find(offered.begin(), offered.end(), samples) == offered.end())
+        return std::to_string(samples) + " samples per pixel: this context (" + headless().gl_renderer() +
+               ") does not offer them";
+    if (std::string why = reference_positions_differ(headless().sample_positions(samples), samples); !why.empty())
+        return std::to_string(samples) + " samples per pixel: " + why;
+    return {};
 }
 
 std::string failures_dir() { return PHONGLAB_TEST_FAILURES_DIR; }

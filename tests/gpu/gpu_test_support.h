@@ -48,7 +48,7 @@ ReferenceRender context_reference(const Scene& scene, const Mesh& mesh, int widt
                                   const std::vector<glm::dvec2>& sample_positions);
 
 // Why a test means nothing on this context, or empty: it holds llvmpipe's own choices (calibration),
-// or needs `samples` per pixel the context does not offer.
+// or needs `samples` per pixel the context does not offer at the reference's sample positions.
 std::string needs_llvmpipe(const std::string& what);
 std::string needs_samples(int samples);
 

@@ -11,7 +11,9 @@
 namespace phonglab {
 
 TEST_CASE("sample patterns: the reference's table holds what the context reports", "[gpu][multisample]") {
-    PHONGLAB_SKIP_IF(test::needs_samples(4));
+    PHONGLAB_SKIP_IF(test::headless().offered_sample_counts().back() > 1
+                         ? std::string()
+                         : "this context (" + test::headless().gl_renderer() + ") offers 1 sample per pixel only");
     const std::string renderer = test::headless().gl_renderer();
     const std::string name = renderer.substr(0, renderer.find(' '));
     CAPTURE(renderer);

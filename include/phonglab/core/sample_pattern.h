@@ -24,6 +24,10 @@ const std::vector<SamplePattern>& known_sample_patterns();
 // llvmpipe's pattern of that count (the reference follows llvmpipe); none where it has no such pattern.
 std::optional<SamplePattern> reference_sample_pattern(int samples);
 
+// Empty where a context's reported positions for `samples` are the reference's (within 1/512 pixel);
+// else why not, in a sentence: the reference cannot stand for that context's multisampled images.
+std::string reference_positions_differ(const std::vector<glm::vec2>& reported, int samples);
+
 // The counts reference_sample_pattern() has a pattern for, ascending: 1, 4.
 std::vector<int> reference_sample_counts();
 
