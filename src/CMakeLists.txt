@@ -25,6 +25,7 @@ add_library(phonglab_core STATIC
   core/rasterizer.cpp
   core/sample_pattern.cpp
   core/reference_renderer.cpp
+  core/mesh_edges.cpp
   core/exact_renderer.cpp
   core/render_error.cpp
   core/auto_tessellation.cpp

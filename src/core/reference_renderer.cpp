@@ -6,8 +6,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <map>
-#include <tuple>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -20,6 +18,7 @@
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
+#include "phonglab/core/mesh_edges.h"
 #include "phonglab/core/rasterizer.h"
 #include "phonglab/core/sample_pattern.h"
 
@@ -139,7 +138,7 @@ public:
 
     ReferenceRender finish() && {
         const int count = samples_.count;
-        ReferenceRender render{resolve(image_, count), resolve(alternative_, count), {}};
+        ReferenceRender render{resolve(image_, count), resolve(alternative_, count), {}, {}};
         if (conformant_) render.second_alternative = resolve(second_, count);
         int width = render.image.width, height = render.image.height;
         render.depth.resize(static_cast<std::size_t>(width) * height);
@@ -260,46 +259,6 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
     return out;
 }
 
-// Whether each triangle is front-facing in window space (counter-clockwise), all its vertices in
-// front of the eye.
-bool front_facing(const std::array<glm::dvec4, 3>& clip, int width, int height) {
-    std::array<glm::dvec2, 3> p;
-    for (int k = 0; k < 3; ++k) {
-        if (!(clip[k].w > 0.0)) return false;
-        p[k] = {clip[k].x / clip[k].w * width, clip[k].y / clip[k].w * height};
-    }
-    glm::dvec2 a = p[1] - p[0], b = p[2] - p[0];
-    return a.x * b.y - a.y * b.x > 0.0;
-}
-
-// Per triangle, which of its edges (vertex k to k + 1) another front-facing triangle shares, by
-// position (the seam's vertices are duplicated): the edges a conformant rasterizer cannot leave open.
-std::vector<std::array<bool, 3>> shared_edges(const Mesh& mesh, const std::vector<RasterVertex>& vertices,
-                                             int width, int height) {
-    using Key = std::array<float, 6>;
-    auto key = [&](std::uint32_t i, std::uint32_t j) {
-        glm::vec3 a = mesh.vertices[i].position, b = mesh.vertices[j].position;
-        if (std::tie(b.x, b.y, b.z) < std::tie(a.x, a.y, a.z)) std::swap(a, b);
-        return Key{a.x, a.y, a.z, b.x, b.y, b.z};
-    };
-    const std::size_t triangles = mesh.indices.size() / 3;
-    std::vector<bool> front(triangles);
-    std::map<Key, int> uses;
-    for (std::size_t t = 0; t < triangles; ++t) {
-        const std::uint32_t* v = &mesh.indices[3 * t];
-        front[t] = front_facing({vertices[v[0]].clip, vertices[v[1]].clip, vertices[v[2]].clip}, width, height);
-        if (front[t])
-            for (int k = 0; k < 3; ++k) ++uses[key(v[k], v[(k + 1) % 3])];
-    }
-    std::vector<std::array<bool, 3>> shared(triangles, {false, false, false});
-    for (std::size_t t = 0; t < triangles; ++t) {
-        const std::uint32_t* v = &mesh.indices[3 * t];
-        if (front[t])
-            for (int k = 0; k < 3; ++k) shared[t][k] = uses[key(v[k], v[(k + 1) % 3])] >= 2;
-    }
-    return shared;
-}
-
 void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, Framebuffer& framebuffer,
                  int width, int height, const SampleLayout& samples, const std::optional<Conformance>& conformance) {
     bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
@@ -317,7 +276,11 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
                             : glm::dvec3(v[0], v[1], v[2]);
     };
     std::vector<std::array<bool, 3>> shared;
-    if (conformance) shared = shared_edges(mesh, vertices, width, height);
+    if (conformance) {
+        std::vector<glm::dvec4> clip(vertices.size());
+        for (std::size_t i = 0; i < vertices.size(); ++i) clip[i] = vertices[i].clip;
+        shared = shared_edges(mesh, clip, width, height);
+    }
     auto fragment_shader = [&](const Fragment& f) {  // shaded once per pixel, at its centre
         if (f.coverage_tie != CoverageTie::none) return framebuffer.draw_with_ties(f, colour_of(f));
         Framebuffer::SampleResults depth = framebuffer.depth_test(f);
