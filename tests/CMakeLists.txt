@@ -28,6 +28,7 @@ add_executable(phonglab_core_tests
   core/reference_multisample_test.cpp
   core/image_compare_test.cpp
   core/image_compare_ties_test.cpp
+  core/conformant_reference_test.cpp
   core/reference_renderer_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp
@@ -63,7 +64,8 @@ add_executable(phonglab_gpu_tests
   gpu/scene_space_test.cpp
   gpu/multisample_test.cpp
   gpu/sample_pattern_test.cpp
-  gpu/multisample_match_test.cpp)
+  gpu/multisample_match_test.cpp
+  gpu/conformant_level_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
@@ -94,7 +96,8 @@ function(phonglab_discover_on_contexts target prefix egl_spec other_spec)
     string(REPLACE "CONTEXT" "${context}" spec "${spec}")
     catch_discover_tests(${target} TEST_PREFIX "${prefix} ${context}: " TEST_SPEC ${spec}
                          PROPERTIES LABELS gpu ENVIRONMENT "PHONGLAB_CONTEXT=${context}"
-                                    FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
+                                    FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}"
+                                    SKIP_REGULAR_EXPRESSION "PHONGLAB-SKIPPED")
   endforeach()
   if(NOT gpu_contexts)
     catch_discover_tests(${target} TEST_PREFIX "${prefix}: "
@@ -107,6 +110,18 @@ if(NOT gpu_contexts)
 endif()
 # The contexts-agree test runs once, in the EGL registration.
 phonglab_discover_on_contexts(phonglab_gpu_tests gpu "" "~[contexts]")
+
+# A slice of the [gpu] suite and of `phonglab verify` on Mesa's second rasterizer, softpipe
+# (GALLIUM_DRIVER=softpipe: 4 subpixel bits, 1 sample per pixel), held to the conformant level, so
+# that every run shows the match holds off llvmpipe too.
+if(PHONGLAB_WITH_EGL)
+  add_test(NAME "gpu softpipe: the conformant level's tests" COMMAND phonglab_gpu_tests "[conformant]~[multisample]")
+  add_test(NAME "gpu softpipe: verify, six views"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/softpipe_slice.sh $<TARGET_FILE:phonglab>)
+  set_tests_properties("gpu softpipe: the conformant level's tests" "gpu softpipe: verify, six views"
+                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77
+                                  ENVIRONMENT "PHONGLAB_CONTEXT=egl;GALLIUM_DRIVER=softpipe")
+endif()
 
 # [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
 add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
@@ -122,7 +137,7 @@ phonglab_discover_on_contexts(phonglab_bench_tests bench "[gpu]" "[gpu],[CONTEXT
 # The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
 # The third argument: the headless contexts this build has (none: the sections that render are skipped).
 string(JOIN " " gpu_context_words ${gpu_contexts})
-foreach(section bad-input command-line gl-faults saving no-lights depth-ties)
+foreach(section bad-input command-line gl-faults saving no-lights depth-ties levels)
   add_test(NAME "cli: ${section}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section}
                    "${gpu_context_words}")

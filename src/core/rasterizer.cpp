@@ -358,6 +358,50 @@ void scan_with_ties(const std::vector<std::array<WindowVertex, 3>>& placements, 
         }
 }
 
+// Signed distance (window pixels) of (px, py) from the unsnapped edge a → b, positive to its left:
+// inside a CCW triangle.
+double edge_distance(glm::dvec2 a, glm::dvec2 b, double px, double py) {
+    glm::dvec2 e = b - a;
+    double length = glm::length(e);
+    if (length == 0.0) return 0.0;
+    return (e.x * (py - a.y) - e.y * (px - a.x)) / length;
+}
+
+// As scan_with_ties, for the conformant level: a sample covered here is certain (none) where it
+// lies deeper than state.edge_latitude inside every unsnapped edge, else a tie (drawn); a sample
+// not covered here within that distance outside the triangle is a tie too (undrawn).
+template <class Visit>
+void scan_with_latitude(const std::array<WindowVertex, 3>& v, const RasterState& state, Visit&& visit) {
+    TriangleEdges edges(v, state.horizontal_edges);
+    const double d = state.edge_latitude;
+    const auto reach = static_cast<std::int64_t>(std::ceil(d * static_cast<double>(kSubpixelOne)));
+    auto [x_min, x_max] = std::minmax({v[0].x, v[1].x, v[2].x});
+    auto [y_min, y_max] = std::minmax({v[0].y, v[1].y, v[2].y});
+    auto [x0, x1, y0, y1] = sample_pixel_box(x_min - reach, x_max + reach, y_min - reach, y_max + reach, state);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            unsigned here = edges.coverage(x, y, state.samples), every = 0, some = here, open = 0;
+            for (int s = 0; s < state.samples.count; ++s) {
+                double px = x + static_cast<double>(state.samples.at[s].x) / static_cast<double>(kSubpixelOne),
+                       py = y + static_cast<double>(state.samples.at[s].y) / static_cast<double>(kSubpixelOne);
+                double inside = 1e300;
+                for (int i = 0; i < 3; ++i) {
+                    double distance = edge_distance(v[i].position, v[(i + 1) % 3].position, px, py);
+                    inside = std::min(inside, distance);
+                    if (distance <= d && !state.shared_edges[i]) open |= 1u << s;  // near an edge of the outline
+                }
+                if (inside > d) every |= 1u << s;
+                if (inside >= -d) some |= 1u << s;
+            }
+            if (some == 0) continue;
+            std::array<std::int64_t, 3> e = edges.at(x * kSubpixelOne + kHalfPixel, y * kSubpixelOne + kHalfPixel);
+            if (here & every) visit(x, y, e, here & every, CoverageTie::none, false);
+            if (here & ~every & open) visit(x, y, e, here & ~every & open, CoverageTie::drawn, false);
+            if (here & ~every & ~open) visit(x, y, e, here & ~every & ~open, CoverageTie::drawn, true);
+            if (some & ~here) visit(x, y, e, some & ~here, CoverageTie::undrawn, false);
+        }
+}
+
 void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& state,
                           const FragmentShader& shader) {
     std::int64_t area = doubled_area(v);
@@ -376,7 +420,8 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
                                                     EdgeFunction(v[0], v[1], state.horizontal_edges)});
         depth_slope = d[0] * v[0].z + d[1] * v[1].z + d[2] * v[2].z;
     }
-    auto emit = [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage, CoverageTie tie) {
+    auto emit = [&](int x, int y, const std::array<std::int64_t, 3>& e, unsigned coverage, CoverageTie tie,
+                    bool across_shared_edge = false) {
         std::array<double, 3> b = plane.at(x + 0.5, y + 0.5, e),
                               shaded = plane.shading_at(x + 0.5, y + 0.5, e);
         Fragment f = interpolate(v, b, state.varying_count);
@@ -386,9 +431,11 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         f.front_facing = front;
         f.coverage = coverage;
         f.coverage_tie = tie;
+        f.across_shared_edge = across_shared_edge;
         f.depth_slope = depth_slope;
         shader(f);
     };
+    if (state.edge_latitude > 0.0) return scan_with_latitude(v, state, emit);
     if (state.triangle_ties) {
         std::vector<std::array<WindowVertex, 3>> placements = tie_placements(v);
         if (placements.size() > 1) {
@@ -646,7 +693,7 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         cover(a, b, [&](int x, int y, unsigned coverage) { emit(x, y, coverage, CoverageTie::none); });
         return;
     }
-    // Each sample's placements that cover it: bit 0 here, bits 1–4 the moved placements; a pixel's
+    // Each sample's placements that cover it: bit 0 here, bits 1 to 8 the moved placements; a pixel's
     // samples are then emitted in up to three fragments, one per CoverageTie.
     std::vector<std::pair<std::int64_t, unsigned>> covered;  // (pixel · samples + sample, placement)
     const int count = state.samples.count;
@@ -658,15 +705,31 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         };
     };
     cover(a, b, record(1u));
-    constexpr double kMoves[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
-    for (int m = 0; m < 4; ++m) {
+    // The float ties: both ends moved diagonally. The conformant latitude: to every neighbouring
+    // pixel, straight or diagonal (§14.5.1: a fragment may be one unit off in x or in y).
+    constexpr double kMoves[8][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    const bool latitude = state.line_latitude > 0.0;
+    const int moves = latitude ? 8 : 4;
+    const double distance = latitude ? state.line_latitude : kLineTieDistance;
+    for (int m = 0; m < moves; ++m) {
         LineEnd moved_a = a, moved_b = b;
         for (LineEnd* end : {&moved_a, &moved_b}) {
-            end->x += kMoves[m][0] * kLineTieDistance;
-            end->y += kMoves[m][1] * kLineTieDistance;
+            end->x += kMoves[m][0] * distance;
+            end->y += kMoves[m][1] * distance;
         }
         cover(moved_a, moved_b, record(2u << m));
     }
+    const unsigned every_placement = (2u << moves) - 1u;
+    // A line shorter than a pixel may draw nothing by the diamond rule and one fragment elsewhere
+    // (§14.5.1: one fragment more or less): the pixels within one of each end are free too.
+    if (latitude)
+        for (const LineEnd* end : {&a, &b})
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int x = static_cast<int>(std::floor(end->x)) + dx, y = static_cast<int>(std::floor(end->y)) + dy;
+                    if (x >= 0 && y >= 0 && x < state.width && y < state.height)
+                        record(2u << moves)(x, y, (1u << count) - 1u);
+                }
     std::sort(covered.begin(), covered.end());
     for (std::size_t i = 0; i < covered.size();) {
         std::int64_t pixel = covered[i].first / count;
@@ -675,7 +738,7 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
             std::int64_t sample = covered[i].first;
             unsigned placements = 0;
             for (; i < covered.size() && covered[i].first == sample; ++i) placements |= covered[i].second;
-            int tie = placements == 0x1f ? 0 : placements & 1u ? 1 : 2;
+            int tie = (placements & every_placement) == every_placement ? 0 : placements & 1u ? 1 : 2;
             by_tie[tie] |= 1u << (sample % count);
         }
         int x = static_cast<int>(pixel % state.width), y = static_cast<int>(pixel / state.width);
@@ -686,6 +749,11 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
 }
 
 }  // namespace
+
+double conformant_edge_latitude(int subpixel_bits) {
+    double half_step = std::ldexp(0.5, -subpixel_bits);
+    return std::sqrt(2.0) * (half_step + kTriangleTieDistance);
+}
 
 SampleLayout sample_layout(const std::vector<glm::dvec2>& positions) {
     if (positions.empty() || positions.size() > static_cast<std::size_t>(kMaxSamples))
@@ -718,7 +786,12 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
     if (!std::all_of(triangle.begin(), triangle.end(), inside_all_planes))
         for (int plane = 0; plane < kClipPlaneCount && polygon.count >= 3; ++plane)
             polygon = clip_against_plane(polygon, plane, state.varying_count);
-    if (polygon.count >= 3) fill_polygon(polygon, state, shader);
+    if (polygon.count < 3) return;
+    if (polygon.count == 3 && std::all_of(triangle.begin(), triangle.end(), inside_all_planes))
+        return fill_polygon(polygon, state, shader);
+    RasterState clipped = state;  // new edges, shared with nothing known
+    clipped.shared_edges = {};
+    fill_polygon(polygon, clipped, shader);
 }
 
 void rasterize_line(const std::array<RasterVertex, 2>& line, const RasterState& state,

@@ -81,6 +81,9 @@ struct Fragment {
     Varyings
         varyings{};  // at the pixel centre, covered or not (GLSL's default, not centroid); see rasterize_line
     bool front_facing = true;                      // gl_FrontFacing (lines: always true)
+    // The conformant level: a drawn tie whose samples lie near shared edges only (RasterState's
+    // shared_edges), where GL lets no sample go uncovered: the neighbour covers it, never nothing.
+    bool across_shared_edge = false;
     CoverageTie coverage_tie = CoverageTie::none;  // of every sample in `coverage`
 
     // The depth at sample s of `layout`.
@@ -99,7 +102,24 @@ struct RasterState {
     // Triangles too report the samples whose coverage depends on which way a vertex within
     // kTriangleTieDistance of a rounding boundary snaps (multisampled, a sample near the outline).
     bool triangle_ties = false;
+    // The conformant level (docs/image-match.md): with edge_latitude > 0, every sample within that
+    // distance (window pixels) of a triangle's unsnapped edge is a coverage tie, whatever the sample
+    // count: what a rasterizer of coarser subpixel precision, or with another tie rule, may decide
+    // otherwise. With line_latitude > 0 a line's ties come from its ends moved by that much instead of
+    // kLineTieDistance (one pixel: the latitude GL grants line rasterizers other than the diamond rule).
+    double edge_latitude = 0.0;
+    double line_latitude = 0.0;
+    // Edge i (vertex i to i + 1) of the triangle given is shared with another drawn triangle, so that
+    // a sample near it is covered by one of the two in any conformant rasterizer (GL 4.6 §14.6.1:
+    // adjacent polygons produce a fragment on their shared edge exactly once). Clipped: none.
+    std::array<bool, 3> shared_edges{};
 };
+
+// The distance (window pixels) a triangle's edge may lie from where the reference puts it in a
+// rasterizer that snaps vertices to 2^-subpixel_bits pixel: half a step in x and in y moves a vertex,
+// and so any point of an edge, by at most half a step times sqrt(2); the GPU's float vertex stage
+// adds its kTriangleTieDistance in each axis.
+double conformant_edge_latitude(int subpixel_bits);
 
 // Called for each pixel with a covered sample, in no promised order: once per primitive, but a
 // multisampled line's pixel once per half of its rectangle that covers a sample of it, and with
