@@ -15,6 +15,8 @@ add_library(phonglab_core STATIC
   core/scene_json.cpp
   core/scene_check.cpp
   core/json_document.cpp
+  core/json_pretty.cpp
+  core/scene_edit.cpp
   core/atomic_file.cpp
   core/image.cpp
   core/image_compare.cpp
@@ -80,7 +82,7 @@ target_link_libraries(phonglab_bench PUBLIC phonglab_headless)
 phonglab_target_defaults(phonglab_bench)
 
 # The viewer's input handling, GL-free so that its tests need no window.
-add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp)
+add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 

@@ -31,6 +31,10 @@ std::string fixed1(double v) {
     return text;
 }
 
+WindowView window_view(const ViewerState& s) {
+    return {s.scene.camera, {s.window_width, s.window_height}};
+}
+
 SceneLight* selected_light(ViewerState& s) {
     return s.light < static_cast<int>(s.scene.lights.size()) ? &s.scene.lights[s.light] : nullptr;
 }
@@ -44,8 +48,17 @@ void step_colour(Update& u, int steps) {
     SceneLight* light = selected_light(u.state);
     if (!light) return say(u, "no lights in the scene: nothing to change");
     double& value = component_value(*light, u.state.component);
+    double before = value;
     value = step_tenths(value, steps);
-    say(u, colour_line(u.state));
+    if (value != before) return say(u, colour_line(u.state));
+    say(u, colour_line(u.state) + (steps > 0 ? " (clamped: 1.00 is the top)" : " (clamped: 0.00 is the bottom)"));
+}
+
+// "light 1 at theta 30.0 phi 20.0 radius 10.00", as the help shows it.
+std::string orbit_line(const ViewerState& s) {
+    const Orbit& orbit = s.scene.lights.at(s.light).orbit;
+    return "light " + std::to_string(s.light) + " at theta " + fixed1(orbit.theta_deg) + " phi " +
+           fixed1(orbit.phi_deg) + " radius " + fixed2(orbit.radius);
 }
 
 // Shift goes backwards: Shift+Tab the previous light, Shift+C the previous component.
@@ -54,6 +67,8 @@ void next_light(Update& u, bool backwards) {
     if (count == 0) return say(u, "no lights to select: the scene has none");
     u.state.light = (u.state.light + (backwards ? count - 1 : 1)) % count;
     say(u, "selected light " + std::to_string(u.state.light) + (count == 1 ? " (the only light)" : ""));
+    say(u, orbit_line(u.state));
+    say(u, colour_line(u.state));
 }
 
 void next_component(Update& u, bool backwards) {
@@ -205,7 +220,15 @@ const Binding kBindings[] = {
 };
 // clang-format on
 
+// A key the viewer does not bind says so once (its repeats stay quiet), and where the keys are.
+void unbound_key(Update& u, const KeyEvent& e) {
+    if (e.repeat) return;
+    say(u, (e.name.empty() ? std::string("that key") : "the key " + e.name) +
+               " does nothing here: H shows the keys");
+}
+
 void on_key(Update& u, const KeyEvent& e) {
+    if (e.key == Key::other) return unbound_key(u, e);
     for (const Binding& b : kBindings) {
         if (b.keys[0] != e.key && b.keys[1] != e.key) continue;
         if (e.repeat && !b.repeats) return;
@@ -224,8 +247,10 @@ void on_button(Update& u, const ButtonEvent& e) {
         if (s.drag != Drag::none) return;  // one drag at a time: the first button keeps it
         s.drag = drag;
         s.cursor = e.cursor;
-        if (const SceneLight* light = selected_light(s); light && drag == Drag::light)
-            s.drag_sense = light_drag_sense(s.scene.camera, light->orbit);
+        if (const SceneLight* light = selected_light(s); light && drag == Drag::light) {
+            s.grab = grab_light(window_view(s), light->orbit, e.cursor);
+            s.said_orbit = light->orbit;
+        }
         return;
     }
     if (s.drag != drag) return;
@@ -236,6 +261,17 @@ void on_button(Update& u, const ButtonEvent& e) {
     if (const SceneLight* light = selected_light(s))
         say(u, "light " + std::to_string(s.light) + " at theta " + fixed1(light->orbit.theta_deg) + " phi " +
                    fixed1(light->orbit.phi_deg));
+}
+
+// The dragged light's live line, each time θ or φ has gone kLiveStepDeg from the last one said.
+void say_live(Update& u, const Orbit& now) {
+    Orbit& said = u.state.said_orbit;
+    if (std::abs(wrap_degrees(now.theta_deg - said.theta_deg)) < kLiveStepDeg &&
+        std::abs(now.phi_deg - said.phi_deg) < kLiveStepDeg)
+        return;
+    said = now;
+    say(u, "light " + std::to_string(u.state.light) + " moving: theta " + fixed1(now.theta_deg) + " phi " +
+               fixed1(now.phi_deg));
 }
 
 // A dragged orbit with its angles rounded to 1e-9°: sums of dx·pix2angle (360/800 = 0.45 has no
@@ -254,9 +290,10 @@ void on_cursor(Update& u, const CursorEvent& e) {
     s.cursor = e.cursor;
     double pix2angle = pix2angle_deg(s.window_width);
     if (s.drag == Drag::light) {
-        if (SceneLight* light = selected_light(s))
-            light->orbit =
-                tidied(light_dragged(s.scene.camera, light->orbit, delta, s.drag_sense, pix2angle));
+        if (SceneLight* light = selected_light(s)) {
+            light->orbit = tidied(light_under_cursor(window_view(s), light->orbit, s.grab, e.cursor));
+            say_live(u, light->orbit);
+        }
     } else if (s.drag == Drag::camera) {
         double sense = camera_drag_sense(s.camera);
         s.camera = tidied(orbit_dragged(s.camera, sense * delta.x, delta.y, pix2angle));

@@ -60,11 +60,19 @@ std::optional<Key> key_of(int glfw_key) {
     return std::nullopt;
 }
 
-void on_key(GLFWwindow* window, int glfw_key, int /*scancode*/, int action, int mods) {
+// Shift, Control, Alt, Super and Menu only modify the key pressed with them: alone they say nothing.
+bool is_modifier(int glfw_key) {
+    return glfw_key >= GLFW_KEY_LEFT_SHIFT && glfw_key <= GLFW_KEY_MENU;
+}
+
+// Every key but the modifiers reaches the controller, an unbound one as Key::other with its name
+// (where the keyboard layout gives one), so that the console can answer it.
+void on_key(GLFWwindow* window, int glfw_key, int scancode, int action, int mods) {
+    if (action == GLFW_RELEASE || is_modifier(glfw_key)) return;
     std::optional<Key> key = key_of(glfw_key);
-    if (key && action != GLFW_RELEASE)
-        input_of(window).events.push_back(
-            KeyEvent{*key, action == GLFW_REPEAT, (mods & GLFW_MOD_SHIFT) != 0});
+    const char* name = key ? nullptr : glfwGetKeyName(glfw_key, scancode);
+    input_of(window).events.push_back(KeyEvent{key.value_or(Key::other), action == GLFW_REPEAT,
+                                               (mods & GLFW_MOD_SHIFT) != 0, name ? name : ""});
 }
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "phonglab/app/controller.h"
+#include "phonglab/app/light_drag.h"
 
 namespace phonglab::app {
 namespace {
@@ -24,6 +25,9 @@ void light_lines(const ViewerState& s, std::vector<std::string>& lines) {
     const SceneLight& light = s.scene.lights[static_cast<std::size_t>(s.light)];
     lines.push_back("light " + std::to_string(s.light) + " of " + std::to_string(s.scene.lights.size()) +
                     ", " + component_name(s.component) + " selected");
+    lines.push_back("theta " + printed("%.1f", light.orbit.theta_deg) + "  phi " +
+                    printed("%.1f", light.orbit.phi_deg) + "  radius " + printed("%.2f", light.orbit.radius) +
+                    (on_far_side(s.scene.camera, light.orbit) ? "  far side" : ""));
     const char* names[] = {"ambient ", "diffuse ", "specular"};
     const glm::dvec3* colours[] = {&light.ambient, &light.diffuse, &light.specular};
     for (int colour = 0; colour < 3; ++colour) {

@@ -11,6 +11,7 @@
 #include "glfw_window.h"
 #include "phonglab/app/controller.h"
 #include "phonglab/app/help_layout.h"
+#include "phonglab/app/scene_saving.h"
 #include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/gl/renderer.h"
@@ -92,14 +93,16 @@ int no_gl33(const std::string& what, const std::string& why) {
 
 class Viewer {
 public:
-    Viewer(GlfwWindow& window, const Scene& scene, const ViewerOptions& options)
+    // `original`: the scene file's text (empty for the default scene), which S edits.
+    Viewer(GlfwWindow& window, const Scene& scene, std::string original, const ViewerOptions& options)
         : window_(window),
           renderer_(GlfwWindow::loader()),
           overlay_(GlfwWindow::loader()),
           state_(
               initial_state(scene, window.window_size().x, options.scene_file.value_or("the default scene"))),
-          scene_file_(options.scene_file.value_or(kDefaultSceneFile)) {
+          saver_(options.scene_file.value_or(kDefaultSceneFile), std::move(original)) {
         state_.offered_samples = renderer_.offered_sample_counts();
+        state_.window_height = window.window_size().y;
     }
 
     // Why the scene cannot be drawn here (its samples per pixel), or empty.
@@ -190,8 +193,7 @@ private:
         switch (effect) {
             case Effect::save_scene:
                 try {
-                    save_scene(scene_file_, state_.scene);
-                    print_line("saved scene " + scene_file_);
+                    print_line(saver_.save(state_.start_scene, state_.scene));
                 } catch (const std::exception& error) {
                     print_line(std::string("cannot save the scene: ") + error.what());
                 }
@@ -209,7 +211,7 @@ private:
     gl::Renderer renderer_;
     gl::TextOverlay overlay_;
     ViewerState state_;
-    std::string scene_file_;
+    SceneSaver saver_;
     double frame_ms_ = 0.0;
     bool told_opaque_ = false;
 };
@@ -217,16 +219,20 @@ private:
 }  // namespace
 
 int viewer_command(const ViewerOptions& options) {
-    Scene scene;
+    Scene scene = default_scene();
+    std::string original;
     try {
-        scene = options.scene_file ? load_scene(*options.scene_file) : default_scene();
+        if (options.scene_file) {
+            original = load_scene_text(*options.scene_file);
+            scene = parse_scene(original, *options.scene_file);
+        }
     } catch (const SceneError& error) {
         std::cerr << error.what() << "\n";
         return kExitBadInput;
     }
     try {
         GlfwWindow window("phonglab", kWindowSize, kWindowSize);
-        Viewer viewer(window, scene, options);
+        Viewer viewer(window, scene, std::move(original), options);
         if (std::string refusal = viewer.refusal(); !refusal.empty()) {
             std::cerr << refusal << "\n";
             return kExitBadInput;

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_document.h"
+#include "json_pretty.h"
 #include "phonglab/core/atomic_file.h"
 #include "scene_check.h"
 
@@ -264,32 +265,6 @@ ordered_json scene_json(const Scene& s) {
     };
 }
 
-bool is_scalar_array(const ordered_json& value) {
-    return value.is_array() && std::none_of(value.begin(), value.end(), [](const ordered_json& element) {
-               return element.is_structured();
-           });
-}
-
-// Like dump(2), but an array of numbers stays on one line: "eye": [0.0, 0.0, 10.0].
-void write_pretty(std::string& out, const ordered_json& value, int indent) {
-    if (!value.is_structured() || value.empty()) {
-        out += value.dump();
-        return;
-    }
-    const bool scalars = is_scalar_array(value);
-    const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
-    out += value.is_object() ? "{" : "[";
-    bool first = true;
-    for (auto it = value.begin(); it != value.end(); ++it, first = false) {
-        out += first ? "" : ",";
-        out += scalars ? (first ? "" : " ") : "\n" + inner;
-        if (value.is_object()) out += json(it.key()).dump() + ": ";
-        write_pretty(out, *it, indent + 2);
-    }
-    out += scalars ? "" : "\n" + std::string(static_cast<std::size_t>(indent), ' ');
-    out += value.is_object() ? "}" : "]";
-}
-
 // ---- Files ----
 
 struct FileCloser {
@@ -331,13 +306,15 @@ Scene parse_scene(std::string_view json_text, std::string_view source) {
 std::string scene_to_json(const Scene& scene) {
     if (std::string problem = scene_problem(scene); !problem.empty())
         throw SceneError("cannot write an invalid scene: " + problem);
-    std::string text;
-    write_pretty(text, scene_json(scene), 0);
-    return text + "\n";
+    return pretty_json(scene_json(scene)) + "\n";
 }
 
 Scene load_scene(const std::filesystem::path& path) {
     return parse_scene(read_scene_file(path), path.string());
+}
+
+std::string load_scene_text(const std::filesystem::path& path) {
+    return read_scene_file(path);
 }
 
 void save_scene(const std::filesystem::path& path, const Scene& scene) {

@@ -279,12 +279,29 @@ void Overlays::draw(const LineProgram& lines, const Scene& scene, const FrameSet
         lines.use(view_projection, kNormalLineColour);
         normal_lines_.draw_lines();
     }
+    if (scene.overlays.light_markers && style.for_viewer) draw_hidden_markers(lines, view_projection, scene, frame);
     if (scene.overlays.light_markers)
         for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
             draw_marker(lines, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
                         frame.marker_colours[i], scene.background, static_cast<int>(i) == style.selected,
                         style, {width, height});
     glBindVertexArray(0);
+}
+
+// The parts of the markers the object hides, for the viewer: drawn where the object is nearer
+// (the depth test passes where the marker is farther than what is there), halfway to the background
+// colour and without writing depth, so that a light behind the object is still seen, and seen behind.
+void Overlays::draw_hidden_markers(const LineProgram& lines, const glm::dmat4& view_projection,
+                                   const Scene& scene, const FrameSetup& frame) const {
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    for (std::size_t i = 0; i < frame.marker_centres.size(); ++i) {
+        lines.use(view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
+                  0.5 * (frame.marker_colours[i] + scene.background));
+        marker_.draw_lines();
+    }
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
 }
 
 // A light marker; for the viewer drawn again shifted by whole pixels (a shift of dx pixels is

@@ -8,6 +8,7 @@
 #include "catch_compat.h"
 
 #include "phonglab/app/controller.h"
+#include "phonglab/app/light_drag.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
 #include "phonglab/core/camera_clearance.h"
@@ -203,9 +204,41 @@ TEST_CASE("Shift+Tab and Shift+C go backwards", "[controller]") {
     ViewerState s = initial_state(lights(3), 800);
     Update u = handle_event(s, KeyEvent{Key::tab, false, true});
     CHECK(u.state.light == 2);
-    CHECK(only_line(u) == "selected light 2");
+    CHECK(u.lines.at(0) == "selected light 2");
     u = handle_event(s, KeyEvent{Key::c, false, true});
     CHECK(component_name(u.state.component) == "specular.B");
+}
+
+TEST_CASE("Tab says where the selected light is and its colours", "[controller]") {
+    Update u = press(initial_state(two_lights(), 800), Key::tab);
+    CHECK(u.lines == std::vector<std::string>{
+                         "selected light 1", "light 1 at theta -90.0 phi 0.0 radius 10.00",
+                         "light 1  ambient 0.00 0.00 0.10  diffuse 0.00 0.30 0.80  specular 1.00 1.00 1.00  "
+                         "[ambient.R]"});
+}
+
+TEST_CASE("a step at the end of the range says it is clamped", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    s.scene.lights[0].ambient.r = 1.0;
+    CHECK(only_line(press(s, Key::up)) ==
+          "light 0  ambient 1.00 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.R] "
+          "(clamped: 1.00 is the top)");
+    s.scene.lights[0].ambient.r = 0.0;
+    CHECK(only_line(press(s, Key::down)) ==
+          "light 0  ambient 0.00 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.R] "
+          "(clamped: 0.00 is the bottom)");
+    CHECK(press(s, Key::down, true).lines.empty());  // a held key says it once
+    CHECK(only_line(press(s, Key::up)).find("clamped") == std::string::npos);
+}
+
+TEST_CASE("an unbound key says that H shows the keys and changes nothing", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    Update u = handle_event(s, KeyEvent{Key::other, false, false, "k"});
+    CHECK(only_line(u) == "the key k does nothing here: H shows the keys");
+    CHECK(u.state.scene == s.scene);
+    CHECK(u.effects.empty());
+    CHECK(only_line(handle_event(s, KeyEvent{Key::other})) == "that key does nothing here: H shows the keys");
+    CHECK(handle_event(s, KeyEvent{Key::other, true}).lines.empty());  // its auto-repeat stays quiet
 }
 
 TEST_CASE("in sphere mode F says it does not apply and changes nothing", "[controller]") {
@@ -221,7 +254,7 @@ TEST_CASE("Tab with one light stays on it, with eight cycles through all, with n
     SECTION("one light") {
         Update u = press(initial_state(lights(1), 800), Key::tab);
         CHECK(u.state.light == 0);
-        CHECK(only_line(u) == "selected light 0 (the only light)");
+        CHECK(u.lines.at(0) == "selected light 0 (the only light)");
     }
     SECTION("eight lights") {
         ViewerState s = initial_state(lights(8), 800);
@@ -229,7 +262,8 @@ TEST_CASE("Tab with one light stays on it, with eight cycles through all, with n
             Update u = press(s, Key::tab);
             s = u.state;
             CHECK(s.light == i % 8);
-            CHECK(only_line(u) == "selected light " + std::to_string(i % 8));
+            REQUIRE(u.lines.size() == 3);
+            CHECK(u.lines[0] == "selected light " + std::to_string(i % 8));
         }
     }
     SECTION("no lights") {
@@ -370,7 +404,7 @@ TEST_CASE("A cycles the samples per pixel the context offers, Shift+A backwards,
         CHECK(s.scene.samples == 1);
         s = handle_event(s, KeyEvent{Key::a, false, true}).state;
         CHECK(s.scene.samples == 8);
-        CHECK(help_text(s, {42, 1.0}).status[5] == "shading fragment  model phong  samples 8");
+        CHECK(help_text(s, {42, 1.0}).status[6] == "shading fragment  model phong  samples 8");
     }
     SECTION("a held A does not race round the ring") {
         s.offered_samples = {1, 4};
@@ -408,65 +442,90 @@ TEST_CASE("R goes back to the scene the viewer started with", "[controller]") {
           "select");
 }
 
-TEST_CASE("a left drag turns the selected light by pix2angle per pixel, with the mouse", "[controller]") {
-    // 360 px wide: pix2angle is 1° per pixel. The default camera looks down −z with y up, so a
-    // horizontal drag turns the light about y (θ alone) and a vertical one about x.
-    ViewerState s = pressed(initial_state(two_lights(), 360), Key::tab);  // light 1: θ −90, behind the egg
-    s = handle_event(s, ButtonEvent{MouseButton::left, true, {100.0, 100.0}}).state;
-    CHECK(s.drag == Drag::light);
-    CHECK(s.drag_sense == glm::dvec2(-1.0, -1.0));  // the far side: turned the other way to go with the mouse
-    s = handle_event(s, CursorEvent{{130.0, 100.0}}).state;
-    s = handle_event(s, CursorEvent{{150.0, 100.0}}).state;
-    const Orbit& moved = s.scene.lights[1].orbit;
-    CHECK(moved.theta_deg == -40.0);  // x = 10 cos θ goes from 0 to 7.7: right on screen
-    CHECK(moved.phi_deg == 0.0);
-    CHECK(moved.radius == 10.0);
-    CHECK(s.scene.lights[0] == two_lights().lights[0]);
-    CHECK(s.scene.camera.eye == two_lights().camera.eye);
+// Light 1 (θ −90°, at (0, 0, −10)) is behind the egg from a camera at (0, 0, 30).
+ViewerState seen_from_the_front(int width, int height) {
+    ViewerState s = initial_state(two_lights(), width);
+    s = handle_event(s, ResizeEvent{width, height}).state;
+    s.scene.camera.eye = {0.0, 0.0, 30.0};
+    return s;
+}
 
-    Update released = handle_event(s, ButtonEvent{MouseButton::left, false, {150.0, 100.0}});
-    CHECK(only_line(released) == "light 1 at theta -40.0 phi 0.0");
+glm::dvec2 marker_of(const ViewerState& s, int light) {
+    return light_on_window({s.scene.camera, {s.window_width, s.window_height}}, s.scene.lights[light].orbit)
+        .value();
+}
+
+TEST_CASE("a left drag puts the selected light under the cursor on its side of the orbit", "[controller]") {
+    ViewerState s = pressed(seen_from_the_front(640, 480), Key::tab);
+    glm::dvec2 start = marker_of(s, 1);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, start}).state;
+    CHECK(s.drag == Drag::light);
+    CHECK(s.grab.far_side);
+    for (glm::dvec2 step : {glm::dvec2(30.0, 0.0), glm::dvec2(30.0, -45.0), glm::dvec2(-10.0, 60.0)}) {
+        s = handle_event(s, CursorEvent{start + step}).state;
+        CHECK(glm::length(marker_of(s, 1) - (start + step)) < 0.01);
+        CHECK(s.scene.lights[1].orbit.radius == 10.0);
+    }
+    CHECK(s.scene.lights[0] == two_lights().lights[0]);
+    CHECK(s.scene.camera.eye == glm::dvec3(0.0, 0.0, 30.0));
+
+    Update released = handle_event(s, ButtonEvent{MouseButton::left, false, start});
+    const Orbit& at = released.state.scene.lights[1].orbit;
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "light 1 at theta %.1f phi %.1f", at.theta_deg, at.phi_deg);
+    CHECK(only_line(released) == expected);
     CHECK(released.state.drag == Drag::none);
     s = handle_event(released.state, CursorEvent{{300.0, 300.0}}).state;
-    CHECK(s.scene.lights[1].orbit.theta_deg == -40.0);  // no button: the cursor moves nothing
+    CHECK(s.scene.lights[1].orbit == at);  // no button: the cursor moves nothing
+}
 
-    SECTION("up is up: 20 px up raises a light in front by 20°") {
-        ViewerState t = initial_state(two_lights(), 360);
-        t.scene.camera.eye = {0.0, 0.0, 30.0};  // light 0 at (0, 0, 10), in front of the egg
-        t = handle_event(t, ButtonEvent{MouseButton::left, true, {100.0, 100.0}}).state;
-        CHECK(t.drag_sense == glm::dvec2(1.0, 1.0));
-        t = handle_event(t, CursorEvent{{100.0, 80.0}}).state;
-        CHECK(t.scene.lights[0].orbit.phi_deg == 20.0);
-        CHECK(t.scene.lights[0].orbit.theta_deg == 90.0);
+TEST_CASE("up is up: a light beside the egg climbs as the mouse goes up", "[controller]") {
+    ViewerState s = seen_from_the_front(800, 800);
+    s.scene.camera.eye = {0.0, 0.0, 20.0};      // the default scene's camera
+    s.scene.lights[0].orbit = {10.0, 60.0, 0.0};  // beside the egg, where turning about the right axis stalled
+    glm::dvec2 start = marker_of(s, 0);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, start}).state;
+    double phi = 0.0;
+    for (int up = 20; up <= 120; up += 20) {
+        s = handle_event(s, CursorEvent{start - glm::dvec2(0.0, up)}).state;
+        CHECK(s.scene.lights[0].orbit.phi_deg > phi);
+        phi = s.scene.lights[0].orbit.phi_deg;
+        CHECK(marker_of(s, 0).y == Approx(start.y - up).margin(0.01));
+        CHECK(marker_of(s, 0).x == Approx(start.x).margin(0.01));
     }
 }
 
-TEST_CASE("pix2angle follows the window width", "[controller]") {
-    ViewerState s = initial_state(two_lights(), 360);
-    s.scene.camera.eye = {0.0, 0.0, 30.0};
-    s = handle_event(s, ResizeEvent{720, 500}).state;
-    CHECK(s.window_width == 720);
-    s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
-    s = handle_event(s, CursorEvent{{90.0, 0.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == 45.0);  // 90 − 90 px · 0.5°: x grows, to the right
-
-    s = handle_event(s, ResizeEvent{0, 0}).state;  // minimised: pix2angle 0, the light stays
-    s = handle_event(s, CursorEvent{{500.0, 500.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == 45.0);
+TEST_CASE("a light drag says where the light is every few degrees and once at the end", "[controller]") {
+    ViewerState s = seen_from_the_front(800, 800);
+    s.scene.lights[0].orbit = {10.0, 60.0, 20.0};
+    glm::dvec2 start = marker_of(s, 0);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, start}).state;
+    std::vector<std::string> lines;
+    for (int k = 1; k <= 100; ++k) {
+        Update u = handle_event(s, CursorEvent{start + glm::dvec2(-k, -k)});
+        lines.insert(lines.end(), u.lines.begin(), u.lines.end());
+        s = u.state;
+    }
+    REQUIRE(lines.size() >= 2);
+    CHECK(lines.size() <= 12);  // not a line a pixel
+    for (const std::string& line : lines) CHECK_THAT(line, Catch::Matchers::StartsWith("light 0 moving: theta "));
+    Orbit said = s.said_orbit;
+    CHECK(std::abs(said.theta_deg - s.scene.lights[0].orbit.theta_deg) < kLiveStepDeg);
+    CHECK(std::abs(said.phi_deg - s.scene.lights[0].orbit.phi_deg) < kLiveStepDeg);
 }
 
-TEST_CASE("dragging wraps the angles, so the light keeps going round", "[controller]") {
-    ViewerState s = initial_state(two_lights(), 360);
-    s.scene.camera.eye = {0.0, 0.0, 30.0};
-    s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
-    s = handle_event(s, CursorEvent{{200.0, 0.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == -110.0);  // 90 − 200 wrapped into [−180, 180)
-    s = handle_event(s, ButtonEvent{MouseButton::left, false, {200.0, 0.0}}).state;
-    s.scene.lights[0].orbit.theta_deg = 90.0;
-    s = handle_event(s, ButtonEvent{MouseButton::left, true, {0.0, 0.0}}).state;
-    s = handle_event(s, CursorEvent{{0.0, 100.0}}).state;  // 100° down, under the pole: φ stays in [−90, 90]
-    CHECK(s.scene.lights[0].orbit.phi_deg == -80.0);
-    CHECK(s.scene.lights[0].orbit.theta_deg == -90.0);
+TEST_CASE("pix2angle follows the window width", "[controller]") {
+    ViewerState s = seen_from_the_front(360, 360);
+    s = handle_event(s, ResizeEvent{720, 500}).state;
+    CHECK(s.window_width == 720);
+    double theta = s.camera.theta_deg;
+    s = handle_event(s, ButtonEvent{MouseButton::right, true, {0.0, 0.0}}).state;
+    s = handle_event(s, CursorEvent{{90.0, 0.0}}).state;
+    CHECK(s.camera.theta_deg == Approx(theta + 45.0).margin(1e-9));  // 90 px · 0.5°
+
+    s = handle_event(s, ResizeEvent{0, 0}).state;  // minimised: pix2angle 0, nothing moves
+    s = handle_event(s, CursorEvent{{500.0, 500.0}}).state;
+    CHECK(s.camera.theta_deg == Approx(theta + 45.0).margin(1e-9));
 }
 
 TEST_CASE("a right drag orbits the camera, and the lights stay put in the world", "[controller]") {
@@ -589,7 +648,9 @@ TEST_CASE("the title and the help show the selection, the values, the object, N 
     CHECK(window_title(s, 2.345) == "phonglab — light 1 diffuse.G — 2.3 ms");
     HelpText help = help_text(s, {42, 2.345});
     CHECK(help.status ==
-          std::vector<std::string>{"light 1 of 2, diffuse.G selected", "ambient   0.00   0.00   0.10 ",
+          std::vector<std::string>{"light 1 of 2, diffuse.G selected",
+                                   "theta -90.0  phi 0.0  radius 10.00  far side",
+                                   "ambient   0.00   0.00   0.10 ",
                                    "diffuse   0.00  [0.30]  0.80 ", "specular  1.00   1.00   1.00 ",
                                    "egg  N = 42 (auto)  normals fixed",
                                    "shading fragment  model phong  samples 1", "last frame 2.3 ms"});
@@ -605,11 +666,11 @@ TEST_CASE("the title and the help show the selection, the values, the object, N 
 
     SECTION("the sphere's own settings, not the egg's") {
         help = help_text(press(s, Key::o).state, {42, 1.0});
-        CHECK(help.status[4] == "sphere  r 3.00  slices 10  stacks 10");
+        CHECK(help.status[5] == "sphere  r 3.00  slices 10  stacks 10");
     }
     SECTION("a fixed N is shown as it is, and no lights are explained") {
         s.scene.object.tessellation = 13;
-        CHECK(help_text(s, {13, 1.0}).status[4] == "egg  N = 13  normals fixed");
+        CHECK(help_text(s, {13, 1.0}).status[5] == "egg  N = 13  normals fixed");
         ViewerState none = initial_state(lights(0), 800);
         CHECK(help_text(none, {42, 1.0}).status[0] == "no lights: the object gets no light");
         CHECK(no_lights_hint(none) ==
@@ -632,16 +693,15 @@ TEST_CASE("the bracket keys turn auto tessellation into the N it resolves to, ha
     CHECK(only_line(back) == "tessellation: auto, N = " + std::to_string(resolved) + " at 800x800");
 }
 
-TEST_CASE("dragged angles are saved as the console prints them, without float drift", "[controller]") {
-    ViewerState s = initial_state(two_lights(), 800);  // pix2angle 0.45°, which no double holds exactly
-    s = handle_event(s, ButtonEvent{MouseButton::left, true, {400.0, 300.0}}).state;
-    const double theta = s.scene.lights[0].orbit.theta_deg;
-    for (int k = 1; k <= 40; ++k) s = handle_event(s, CursorEvent{{400.0 + k, 300.0}}).state;
-    // 40 turns of 0.45° one by one: 18°, many ulps off without the rounding
-    CHECK(s.scene.lights[0].orbit.theta_deg == theta - 18.0);
-    for (int k = 1; k <= 400; ++k) s = handle_event(s, CursorEvent{{440.0 + k, 300.0}}).state;
-    CHECK(s.scene.lights[0].orbit.theta_deg == wrap_degrees(theta - 198.0));  // and wrapped
-    CHECK(s.scene.lights[0].orbit.phi_deg == 0.0);
+TEST_CASE("dragged angles are rounded to a billionth of a degree so that a saved scene reads as said",
+          "[controller]") {
+    ViewerState s = seen_from_the_front(800, 800);
+    glm::dvec2 start = marker_of(s, 0);
+    s = handle_event(s, ButtonEvent{MouseButton::left, true, start}).state;
+    for (int k = 1; k <= 40; ++k) s = handle_event(s, CursorEvent{start + glm::dvec2(k, 0.3 * k)}).state;
+    const Orbit& orbit = s.scene.lights[0].orbit;
+    CHECK(std::round(orbit.theta_deg * 1e9) / 1e9 == orbit.theta_deg);
+    CHECK(std::round(orbit.phi_deg * 1e9) / 1e9 == orbit.phi_deg);
 }
 
 }  // namespace phonglab::app

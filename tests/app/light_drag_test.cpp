@@ -1,5 +1,5 @@
-// The left drag from the camera's point of view: the marker goes where the mouse goes, from any
-// camera (docs/viewer.md: the marker follows the mouse on screen).
+// The left drag from the camera's point of view: the light goes where the mouse points on its orbit
+// sphere, so that its marker stays under the cursor from any camera (docs/viewer.md).
 #include <cmath>
 #include <random>
 
@@ -14,8 +14,7 @@
 namespace phonglab::app {
 namespace {
 
-constexpr int kSize = 800;
-const double kPix2Angle = pix2angle_deg(kSize);
+constexpr double kPixelTolerance = 0.01;  // a hundredth of a pixel
 
 Camera looking_from(glm::dvec3 eye, glm::dvec3 up) {
     Camera camera;
@@ -24,114 +23,124 @@ Camera looking_from(glm::dvec3 eye, glm::dvec3 up) {
     return camera;
 }
 
-// The marker's centre in window pixels (y down), as the renderer draws it at kSize².
-glm::dvec2 on_window(const Camera& camera, const Orbit& light) {
+// The marker's centre in window pixels (y down), as the renderer draws it: its own projection.
+glm::dvec2 drawn_at(const WindowView& view, const Orbit& light) {
     Scene scene;
-    scene.camera = camera;
-    glm::dvec4 clip = frame_setup(scene, kSize, kSize).projection * view_matrix(camera) *
-                      glm::dvec4(orbit_offset(light), 1.0);
+    scene.camera = view.camera;
+    FrameSetup frame = frame_setup(scene, view.size.x, view.size.y);
+    glm::dvec4 clip = frame.projection * frame.view * glm::dvec4(orbit_offset(light), 1.0);
     glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
-    return {(ndc.x + 1.0) / 2.0 * kSize, (1.0 - ndc.y) / 2.0 * kSize};
+    return {(ndc.x + 1.0) / 2.0 * view.size.x, (1.0 - ndc.y) / 2.0 * view.size.y};
 }
 
-// Where a drag of `delta` pixels takes the marker, minus where it was.
-glm::dvec2 marker_moved(const Camera& camera, const Orbit& light, glm::dvec2 delta) {
-    glm::dvec2 sense = light_drag_sense(camera, light);
-    return on_window(camera, light_dragged(camera, light, delta, sense, kPix2Angle)) -
-           on_window(camera, light);
+// Pressed on the marker, then moved to `cursor`.
+Orbit dragged_to(const WindowView& view, const Orbit& light, glm::dvec2 cursor) {
+    glm::dvec2 marker = drawn_at(view, light);
+    return light_under_cursor(view, light, grab_light(view, light, marker), cursor);
 }
 
-double degrees_between(glm::dvec2 a, glm::dvec2 b) {
-    return glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)));
-}
+struct View {
+    const char* name;
+    WindowView view;
+    Orbit light;
+};
 
-const glm::dvec2 kDirections[] = {
-    {20.0, 0.0}, {-20.0, 0.0}, {0.0, -20.0}, {0.0, 20.0}};  // right left up down
+const View kViews[] = {
+    {"default camera", {looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {800, 800}}, {10.0, 60.0, 20.0}},
+    {"above the pole", {looking_from({0.0, 20.0, 0.0}, {0.0, 0.0, -1.0}), {800, 800}}, {10.0, 60.0, 70.0}},
+    {"upside down", {looking_from({0.0, 0.0, 20.0}, {0.0, -1.0, 0.0}), {800, 800}}, {10.0, 60.0, 20.0}},
+    {"far side, from the front", {looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {800, 800}}, {10.0, -60.0, 20.0}},
+    {"oblique, wide window", {looking_from({12.0, -9.0, 14.0}, {0.0, 1.0, 0.0}), {1280, 600}}, {8.0, 40.0, -20.0}},
+    {"inside the orbit", {looking_from({0.0, 2.0, 6.0}, {0.0, 1.0, 0.0}), {640, 480}}, {10.0, -80.0, 10.0}},
+};
 
 }  // namespace
 
-TEST_CASE("the marker follows the mouse from the front, from above the pole and upside down", "[drag]") {
-    struct View {
-        const char* name;
-        Camera camera;
-        Orbit light;
-    };
-    const View views[] = {
-        {"default camera", looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {10.0, 60.0, 20.0}},
-        {"above the pole", looking_from({0.0, 20.0, 0.0}, {0.0, 0.0, -1.0}), {10.0, 60.0, 50.0}},
-        {"upside down", looking_from({0.0, 0.0, 20.0}, {0.0, -1.0, 0.0}), {10.0, 60.0, 20.0}},
-        {"far side, from the front", looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {10.0, -60.0, 20.0}},
-    };
-    for (const View& view : views)
-        for (glm::dvec2 drag : kDirections) {
-            glm::dvec2 moved = marker_moved(view.camera, view.light, drag);
-            INFO(view.name << ": drag (" << drag.x << ", " << drag.y << ") moved the marker (" << moved.x
-                           << ", " << moved.y << ")");
-            CHECK(glm::length(moved) > 10.0);
-            CHECK(degrees_between(moved, drag) < 20.0);
+TEST_CASE("the marker stays under the cursor up and down and sideways from several cameras", "[drag]") {
+    const glm::dvec2 steps[] = {{40.0, 0.0}, {-40.0, 0.0}, {0.0, -40.0}, {0.0, 40.0}, {25.0, -30.0}};
+    for (const View& v : kViews)
+        for (glm::dvec2 step : steps) {
+            glm::dvec2 cursor = drawn_at(v.view, v.light) + step;
+            Orbit moved = dragged_to(v.view, v.light, cursor);
+            glm::dvec2 marker = drawn_at(v.view, moved);
+            INFO(v.name << ": cursor (" << cursor.x << ", " << cursor.y << "), marker (" << marker.x << ", "
+                        << marker.y << ")");
+            CHECK(glm::length(marker - cursor) < kPixelTolerance);
+            CHECK(on_far_side(v.view.camera, moved) == on_far_side(v.view.camera, v.light));
+            CHECK(moved.radius == v.light.radius);
         }
 }
 
-TEST_CASE("the lab's formula read literally moves the default view's light against the mouse", "[drag]") {
-    // The failure this guards against: θ += dx·pix2angle from the default camera.
-    Camera camera = looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0});
-    Orbit light{10.0, 60.0, 20.0};
-    Orbit literal = orbit_dragged(light, 60.0, 0.0, kPix2Angle);
-    CHECK(on_window(camera, literal).x < on_window(camera, light).x);  // left, for a drag right
-    CHECK(marker_moved(camera, light, {60.0, 0.0}).x > 0.0);
+TEST_CASE("a press beside the marker moves it by the cursor's motion without a jump", "[drag]") {
+    const View& v = kViews[0];
+    glm::dvec2 press = drawn_at(v.view, v.light) + glm::dvec2(30.0, -12.0);
+    LightGrab grab = grab_light(v.view, v.light, press);
+    CHECK(glm::length(grab.offset - glm::dvec2(-30.0, 12.0)) < 1e-9);
+    Orbit unmoved = light_under_cursor(v.view, v.light, grab, press);
+    CHECK(glm::length(orbit_offset(unmoved) - orbit_offset(v.light)) < 1e-9);
+    Orbit moved = light_under_cursor(v.view, v.light, grab, press + glm::dvec2(-50.0, 35.0));
+    CHECK(glm::length(drawn_at(v.view, moved) - (drawn_at(v.view, v.light) + glm::dvec2(-50.0, 35.0))) <
+          kPixelTolerance);
 }
 
-// How far from edge-on the eye sees the light's path for a drag along `axis` of the screen (0: x,
-// 1: y), in degrees: the path is a circle about the camera's other screen axis through the orbit's
-// centre, and where the line of sight touches that circle the marker turns, whatever the turn's sign.
-double degrees_from_edge_on(const Camera& camera, const Orbit& light, int axis) {
-    glm::dmat4 view = view_matrix(camera);
-    glm::dvec3 point(view * glm::dvec4(orbit_offset(light), 1.0)),
-        centre(view * glm::dvec4(0.0, 0.0, 0.0, 1.0));
-    int across = axis == 0 ? 0 : 1;  // the circle lies in the plane of this eye axis and z
-    glm::dvec2 q(point[across], point.z), c(centre[across], centre.z);
-    double cosine = glm::dot(glm::normalize(q), glm::normalize(q - c));
-    return glm::degrees(std::asin(std::min(1.0, std::abs(cosine))));
-}
-
-TEST_CASE("over a seeded sweep of cameras and lights in view, a short drag goes the mouse's way", "[drag]") {
-    std::mt19937 random(1212);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    int checked = 0;
-    double worst = 0.0;
-    while (checked < 2000) {
-        Orbit eye_orbit{5.0 + 30.0 * (unit(random) + 1.0), 180.0 * unit(random), 180.0 * unit(random)};
-        Camera camera = orbit_camera(Camera{}, eye_orbit);
-        Orbit light{10.0, 180.0 * unit(random), 90.0 * unit(random)};
-        glm::dvec2 at = on_window(camera, light);
-        glm::dvec4 eye_space = view_matrix(camera) * glm::dvec4(orbit_offset(light), 1.0);
-        if (eye_space.z > -1.0 || at.x < 50 || at.x > 750 || at.y < 50 || at.y > 750)
-            continue;  // out of view
-        ++checked;
-        for (glm::dvec2 drag : kDirections) {
-            if (degrees_from_edge_on(camera, light, drag.x != 0.0 ? 0 : 1) < 10.0) continue;
-            glm::dvec2 small = drag / 20.0;  // one pixel: the direction the marker sets off in
-            glm::dvec2 moved = marker_moved(camera, light, small);
-            double angle = degrees_between(moved, small);
-            worst = std::max(worst, angle);
-            INFO("camera " << eye_orbit.radius << " " << eye_orbit.theta_deg << " " << eye_orbit.phi_deg
-                           << ", light " << light.theta_deg << " " << light.phi_deg << ": (" << moved.x
-                           << ", " << moved.y << ")");
-            REQUIRE(angle < 90.0);  // never against the mouse
+TEST_CASE("past the orbit's outline the light stays on it in the cursor's direction", "[drag]") {
+    for (const View& v : kViews) {
+        if (glm::length(v.view.camera.eye) <= v.light.radius) continue;  // no outline from inside
+        glm::dvec2 centre = drawn_at(v.view, Orbit{1e-9, 0.0, 0.0});  // where the orbit's centre appears
+        for (glm::dvec2 far_away : {glm::dvec2(-5000.0, 0.0), glm::dvec2(100.0, -4000.0), glm::dvec2(3000.0, 3000.0)}) {
+            Orbit moved = dragged_to(v.view, v.light, centre + far_away);
+            glm::dvec3 at = orbit_offset(moved);
+            INFO(v.name << ": towards (" << far_away.x << ", " << far_away.y << ")");
+            // On the outline: the line of sight touches the sphere there (it is perpendicular to the radius).
+            CHECK(glm::dot(at, at - v.view.camera.eye) == Approx(0.0).margin(1e-9 * glm::dot(at, at)));
+            glm::dvec2 seen = drawn_at(v.view, moved) - centre;
+            CHECK(std::abs(seen.x * far_away.y - seen.y * far_away.x) < 1e-6 * glm::length(far_away) * glm::length(seen));
+            CHECK(glm::dot(seen, far_away) > 0.0);
         }
     }
-    WARN("worst angle between the drag and the marker's path: " << worst << " degrees over " << checked
-                                                                << " views");
+}
+
+TEST_CASE("over a seeded sweep of cameras lights and cursors the marker lands under the cursor", "[drag]") {
+    std::mt19937 random(1212);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    int checked = 0, far_side = 0;
+    double worst = 0.0;
+    while (checked < 2000) {
+        Orbit eye_orbit{5.0 + 30.0 * (unit(random) + 1.0), 180.0 * unit(random), 89.0 * unit(random)};
+        WindowView view{orbit_camera(Camera{}, eye_orbit), {800, 600}};
+        Orbit light{10.0, 180.0 * unit(random), 90.0 * unit(random)};
+        std::optional<glm::dvec2> marker = light_on_window(view, light);
+        if (!marker) continue;  // behind the eye
+        glm::dvec2 cursor = *marker + 60.0 * glm::dvec2(unit(random), unit(random));
+        Orbit moved = dragged_to(view, light, cursor);
+        // Only where the cursor's ray meets the sphere on the light's hemisphere: elsewhere it is the rim.
+        if (on_far_side(view.camera, moved) != on_far_side(view.camera, light)) continue;
+        if (std::abs(glm::dot(orbit_offset(moved), view.camera.eye) - 100.0) < 1e-6) continue;
+        ++checked;
+        far_side += on_far_side(view.camera, light) ? 1 : 0;
+        double miss = glm::length(drawn_at(view, moved) - cursor);
+        worst = std::max(worst, miss);
+        INFO("camera " << eye_orbit.radius << " " << eye_orbit.theta_deg << " " << eye_orbit.phi_deg << ", light "
+                       << light.theta_deg << " " << light.phi_deg);
+        REQUIRE(miss < kPixelTolerance);
+    }
+    CHECK(far_side > 200);  // both hemispheres were tried
+    WARN("worst distance between the cursor and the marker: " << worst << " px over " << checked << " drags");
 }
 
 TEST_CASE("a drag keeps the radius and writes φ between −90° and 90°", "[drag]") {
-    Camera camera = looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0});
+    WindowView view{looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {800, 800}};
     Orbit light{7.5, 90.0, 80.0};  // in front, near the top
-    Orbit moved =
-        light_dragged(camera, light, {0.0, -40.0}, {1.0, 1.0}, kPix2Angle);  // 18° up, over the pole
+    Orbit moved = dragged_to(view, light, drawn_at(view, light) + glm::dvec2(0.0, -300.0));
     CHECK(moved.radius == 7.5);
-    CHECK(moved.phi_deg == Approx(82.0).margin(1e-9));  // 80 + 18 = 98: over the top and down the far side
-    CHECK(moved.theta_deg == Approx(-90.0).margin(1e-9));
+    CHECK(moved.phi_deg <= 90.0);
+    CHECK(moved.phi_deg >= -90.0);
+}
+
+TEST_CASE("a window with no area leaves the light where it is", "[drag]") {
+    WindowView view{looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {0, 0}};
+    Orbit light{10.0, 60.0, 20.0};
+    CHECK(light_under_cursor(view, light, {}, {10.0, 10.0}) == light);
 }
 
 }  // namespace phonglab::app

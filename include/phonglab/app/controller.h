@@ -8,15 +8,17 @@
 
 #include <glm/vec2.hpp>
 
+#include "phonglab/app/light_drag.h"
 #include "phonglab/core/orbit.h"
 #include "phonglab/core/scene.h"
 
 namespace phonglab::app {
 
-// The keys the viewer binds, independent of any window library.
+// The keys the viewer binds, independent of any window library; `other` is any key it does not bind.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q,
+    other
 };
 // clang-format on
 enum class MouseButton { left, right };
@@ -25,6 +27,7 @@ struct KeyEvent {
     Key key;
     bool repeat = false;  // the window system's auto-repeat of a held key
     bool shift = false;   // Shift held: Tab, C and A go backwards
+    std::string name;     // an unbound key's name as the keyboard shows it ("k", "5"), or empty
 };
 struct ButtonEvent {
     MouseButton button;
@@ -52,6 +55,10 @@ inline constexpr int kComponentCount = 9;  // ambient R, G, B, diffuse R, G, B, 
 inline constexpr double kMinCameraDistance = 1.0;
 inline constexpr double kMaxCameraDistance = 100.0;
 inline constexpr double kScrollFactor = 0.9;  // distance × 0.9 per notch towards the object
+// While a light is dragged the console says where it is each time θ or φ has moved this far since
+// it last said so (and once more where the button is released): a line or two a second, not one a
+// pixel.
+inline constexpr double kLiveStepDeg = 5.0;
 
 // Where [ and ] are on their ladder: N = round(anchor_n · 2^level), level 0 being the scene's own
 // setting (a number, or "auto" that drew anchor_n), so that ] undoes [ exactly, odd N included.
@@ -75,9 +82,10 @@ struct ViewerState {
     int component = 0;       // selected colour component, 0 … kComponentCount − 1
     Drag drag = Drag::none;
     glm::dvec2 cursor{0.0};  // where the drag last was
-    // A light drag's turn per pixel (±1 on each axis), chosen when the button went down so that the
-    // marker moves with the mouse from the camera of that moment (light_drag.h).
-    glm::dvec2 drag_sense{1.0};
+    // A light drag's offset from the cursor to the marker and the light's hemisphere, taken when the
+    // button went down (light_drag.h).
+    LightGrab grab;
+    Orbit said_orbit;  // where the console last said the dragged light was (kLiveStepDeg)
     TessellationSteps steps;
     bool help = false;
     int window_width = 800;

@@ -1,8 +1,13 @@
-// A left drag moves the selected light on its orbit so that its marker follows the mouse on screen
-// from any camera, over the poles and upside down too: the light turns about the camera's own up
-// and right axes (through the orbit's centre), and the lab's θ and φ are read back from where it
-// ends up. The orbit stays the lab's: x = R cos θ cos φ, y = R sin φ, z = R sin θ cos φ.
+// A left drag puts the selected light where the mouse points on its orbit: the ray from the camera
+// through the cursor meets the sphere of the orbit's radius about the origin, on the hemisphere the
+// light was on when the button went down (the side facing the camera or the far side); where the
+// ray passes the sphere by, the light goes to the sphere's outline in the cursor's direction, as an
+// arcball does at its rim. The cursor keeps the offset from the marker it had at the press, so a
+// press beside the marker moves it without a jump and a press on it keeps it under the cursor. The
+// orbit stays the lab's: x = R cos θ cos φ, y = R sin φ, z = R sin θ cos φ.
 #pragma once
+
+#include <optional>
 
 #include <glm/vec2.hpp>
 
@@ -11,18 +16,34 @@
 
 namespace phonglab::app {
 
-// Which way the light turns per pixel (±1 for x and for y), decided when the button goes down:
-// +1 where turning it the lab's way moves its marker with the mouse as this camera sees it, −1
-// where that would move it against the mouse (a light on the far side of its orbit). Kept for the
-// whole drag, so that a light dragged past the orbit's outline goes on round behind it, as a globe
-// turned by hand does, instead of stopping there.
-glm::dvec2 light_drag_sense(const Camera& camera, const Orbit& light);
+// A camera and the window it draws into (window pixels: x right, y down, (0, 0) the top left corner).
+struct WindowView {
+    Camera camera;
+    glm::ivec2 size{800, 800};
+};
 
-// The light after a drag of `delta` window pixels (y down): turned by delta.x · pix2angle about the
-// camera's up axis and by delta.y · pix2angle about its right axis (each times its sense), then
-// written as θ and φ again (φ in [−90°, 90°], θ wrapped), the radius unchanged.
-Orbit light_dragged(const Camera& camera, const Orbit& light, glm::dvec2 delta, glm::dvec2 sense,
-                    double pix2angle_deg);
+// What a press remembers for the rest of the drag.
+struct LightGrab {
+    glm::dvec2 offset{0.0};  // the marker's window position minus the cursor's at the press
+    bool far_side = false;   // the light was on the orbit's hemisphere that faces away from the camera
+
+    bool operator==(const LightGrab&) const = default;
+};
+
+// Where the centre of a light's marker appears in the window; none where it is behind the eye.
+std::optional<glm::dvec2> light_on_window(const WindowView& view, const Orbit& light);
+
+// True where the light is on the far side of its orbit as the camera sees it: beyond the plane of
+// the orbit's outline, or anywhere on an orbit around the camera.
+bool on_far_side(const Camera& camera, const Orbit& light);
+
+// The press: the offset from the cursor to the marker and the light's hemisphere.
+LightGrab grab_light(const WindowView& view, const Orbit& light, glm::dvec2 cursor);
+
+// The light under cursor + grab.offset on its orbit sphere (the radius unchanged, φ in
+// [−90°, 90°]); a window with no area leaves it where it is.
+Orbit light_under_cursor(const WindowView& view, const Orbit& light, const LightGrab& grab,
+                         glm::dvec2 cursor);
 
 // The right drag's θ step per pixel, +1 or −1: lab 4's θ += dx · pix2angle turns the scene with
 // the mouse while the camera is upright (cos φ ≥ 0); upside down the image is mirrored, so θ goes

@@ -31,6 +31,10 @@ std::string scene_to_json(const Scene& scene);
 // unreadable one throws SceneError too.
 Scene load_scene(const std::filesystem::path& path);
 
+// The file's text as load_scene reads it, with the same limits and errors (for parse_scene, and for
+// editing the file's own text: scene_edit.h).
+std::string load_scene_text(const std::filesystem::path& path);
+
 // Writes the scene atomically (temporary file, then rename): on failure the old file is intact
 // and std::runtime_error says why (SceneError, naming the path, for a scene with a scene_problem()).
 void save_scene(const std::filesystem::path& path, const Scene& scene);

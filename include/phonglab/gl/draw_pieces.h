@@ -101,6 +101,8 @@ public:
               const MarkerStyle& style = {}) const;
 
 private:
+    void draw_hidden_markers(const LineProgram& lines, const glm::dmat4& view_projection, const Scene& scene,
+                             const FrameSetup& frame) const;
     void draw_marker(const LineProgram& lines, const glm::dmat4& model_view_projection, glm::dvec3 colour,
                      glm::dvec3 background, bool selected, const MarkerStyle& style, glm::ivec2 size) const;
 

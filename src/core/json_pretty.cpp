@@ -1,0 +1,56 @@
+#include "json_pretty.h"
+
+#include <algorithm>
+#include <charconv>
+
+namespace phonglab {
+namespace {
+
+bool is_scalar_array(const nlohmann::ordered_json& value) {
+    return value.is_array() && std::none_of(value.begin(), value.end(), [](const nlohmann::ordered_json& element) {
+               return element.is_structured();
+           });
+}
+
+// 15 significant digits are as many as every double carries through a decimal text and back, so
+// the rounding takes away only the noise of the last bit or two of a computed value.
+std::string rounded_number(double value) {
+    char text[32];
+    auto [end, error] = std::to_chars(text, text + sizeof text, value, std::chars_format::general, 15);
+    if (error != std::errc()) return nlohmann::ordered_json(value).dump();
+    return std::string(text, end);
+}
+
+void write_scalar(std::string& out, const nlohmann::ordered_json& value, NumberText numbers) {
+    if (numbers == NumberText::rounded && value.is_number_float())
+        out += rounded_number(value.get<double>());
+    else
+        out += value.dump();
+}
+
+// Like dump(2), but an array of numbers stays on one line: "eye": [0.0, 0.0, 10.0].
+void write_pretty(std::string& out, const nlohmann::ordered_json& value, int indent, NumberText numbers) {
+    if (!value.is_structured() || value.empty()) return write_scalar(out, value, numbers);
+    const bool scalars = is_scalar_array(value);
+    const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
+    out += value.is_object() ? "{" : "[";
+    bool first = true;
+    for (auto it = value.begin(); it != value.end(); ++it, first = false) {
+        out += first ? "" : ",";
+        out += scalars ? (first ? "" : " ") : "\n" + inner;
+        if (value.is_object()) out += nlohmann::ordered_json(it.key()).dump() + ": ";
+        write_pretty(out, *it, indent + 2, numbers);
+    }
+    out += scalars ? "" : "\n" + std::string(static_cast<std::size_t>(indent), ' ');
+    out += value.is_object() ? "}" : "]";
+}
+
+}  // namespace
+
+std::string pretty_json(const nlohmann::ordered_json& value, NumberText numbers) {
+    std::string text;
+    write_pretty(text, value, 0, numbers);
+    return text;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,93 @@
+// S never destroys: a file the viewer did not write is left as it was, and the scene goes beside it.
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "catch_compat.h"
+
+#include "phonglab/app/scene_saving.h"
+#include "phonglab/core/scene_json.h"
+
+namespace phonglab::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh folder under the system's temporary one, removed at the end of the test.
+struct Folder {
+    fs::path path;
+    Folder() {
+        std::random_device seed;
+        path = fs::temp_directory_path() / ("phonglab-save-" + std::to_string(seed()));
+        fs::create_directories(path);
+    }
+    ~Folder() {
+        std::error_code error;
+        fs::remove_all(path, error);
+    }
+};
+
+std::string read(const fs::path& path) {
+    std::ifstream file(path);
+    std::stringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+void write(const fs::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+}
+
+const std::string kStudentFile = "{\"lights\": [{\"orbit\": {\"theta_deg\": 60}}]}\n";
+
+}  // namespace
+
+TEST_CASE("numbered names go beside the file with the number before the extension", "[save]") {
+    CHECK(numbered_path("dir/scene.json", 2) == fs::path("dir/scene-2.json"));
+    CHECK(numbered_path("scene", 3) == fs::path("scene-3"));
+}
+
+TEST_CASE("the student's own file is left untouched and the scene saved beside it", "[save]") {
+    Folder folder;
+    fs::path student = folder.path / "scene.json";
+    write(student, kStudentFile);
+    Scene start = parse_scene(kStudentFile, "scene.json");
+    Scene now = start;
+    now.lights[0].orbit.phi_deg = 33.0;
+
+    SceneSaver saver(student, kStudentFile);
+    std::string line = saver.save(start, now);
+    fs::path beside = folder.path / "scene-2.json";
+    CHECK(line == "saved scene " + beside.string() + " (" + student.string() +
+                      " was not written by this viewer, so it is left as it was)");
+    CHECK(read(student) == kStudentFile);
+    CHECK(load_scene(beside) == now);
+
+    SECTION("a second S writes over the viewer's own file, not a third one") {
+        now.lights[0].orbit.phi_deg = 44.0;
+        saver.save(start, now);
+        CHECK(load_scene(beside) == now);
+        CHECK_FALSE(fs::exists(folder.path / "scene-3.json"));
+        CHECK(read(student) == kStudentFile);
+    }
+    SECTION("a NAME-2 the viewer did not write is passed over too") {
+        SceneSaver other(student, kStudentFile);  // another session, which did not write scene-2.json
+        other.save(start, now);
+        CHECK(fs::exists(folder.path / "scene-3.json"));
+    }
+}
+
+TEST_CASE("a name with nothing there is written and then the viewer's own", "[save]") {
+    Folder folder;
+    fs::path target = folder.path / "phonglab-scene.json";
+    SceneSaver saver(target, "");
+    Scene start = default_scene();
+    Scene now = start;
+    now.overlays.normals = true;
+    CHECK(saver.save(start, now) == "saved scene " + target.string());
+    now.overlays.normals = false;
+    CHECK(saver.save(start, now) == "saved scene " + target.string());
+    CHECK(load_scene(target) == now);
+}
+
+}  // namespace phonglab::app
