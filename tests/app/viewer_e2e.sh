@@ -118,13 +118,15 @@ press() {  # presses each key in turn (the caller expects its lines)
 shoot() {  # P, then copies the screenshot to $1.png (the first of a session is followed by a note)
     press p
     next_line
+    while [[ "$line" =~ ^light\ [0-9]+\ moving:\  ]]; do next_line; done  # a drag's live lines before it
     [[ "$line" =~ ^saved\ screenshot\ (phonglab-[0-9]{8}-[0-9]{6}-[0-9]{2}\.png)$ ]] || fail "P printed '$line'"
     cp "${BASH_REMATCH[1]}" "$1.png"
     shots=$((shots + 1))
     [ "$shots" -gt 1 ] || expect "(screenshots are opaque, as the window shows them; phonglab compare reads coverage from alpha, so compare images from phonglab render)"
 }
-dragged_light() {  # the next line must say where light $1 went; leaves theta and phi
+dragged_light() {  # past the live lines, the next must say where light $1 went; leaves theta and phi
     next_line
+    while [[ "$line" =~ ^light\ $1\ moving:\ theta\ -?[0-9.]+\ phi\ -?[0-9.]+$ ]]; do next_line; done
     [[ "$line" =~ ^light\ $1\ at\ theta\ (-?[0-9.]+)\ phi\ (-?[0-9.]+)$ ]] || fail "the drag printed '$line'"
     theta=${BASH_REMATCH[1]} phi=${BASH_REMATCH[2]}
 }
@@ -138,6 +140,13 @@ drag() {  # drags with button $1 from ($2, $3) by ($4, $5) pixels in five steps
         sleep 0.05
     done
     xdotool mouseup "$1"
+}
+selected() {  # Tab's three lines: the light selected, where it is, its colours
+    expect "selected light $1"
+    next_line
+    [[ "$line" =~ ^light\ $1\ at\ theta\ -?[0-9.]+\ phi\ -?[0-9.]+\ radius\ [0-9.]+$ ]] || fail "Tab printed '$line'"
+    next_line
+    [[ "$line" =~ ^light\ $1\ \ ambient\  ]] || fail "Tab printed '$line'"
 }
 differ() {  # phonglab compare exits 1 when two renders differ
     local status=0
@@ -181,7 +190,7 @@ light0_theta=$theta light0_phi=$phi
 shoot light0_moved
 differ recoloured light0_moved
 press Tab
-expect "selected light 1"
+selected 1
 drag 1 300 500 -60 -20
 dragged_light 1
 shoot light1_moved
@@ -220,10 +229,14 @@ shoot tiny
 xdotool windowsize "$window" 800 800
 sleep 0.5
 
-# 7. Save the scene to the --scene file and read it back.
+# 7. Save the scene and read it back: beside the --scene file, which the viewer did not write and
+# leaves as it was; the saved file holds the file's keys and what changed, not every default.
+cp scene.json scene-as-written.json
 press s
-expect "saved scene scene.json"
-python3 - scene.json "$light0_theta" "$light0_phi" "$light1_theta" "$light1_phi" <<'EOF' ||
+expect "saved scene scene-2.json (scene.json was not written by this viewer, so it is left as it was)"
+cmp -s scene.json scene-as-written.json || fail "S changed the student's scene.json"
+grep -q '"material"' scene-2.json && fail "the saved scene holds defaults nobody changed: $(cat scene-2.json)"
+python3 - scene-2.json "$light0_theta" "$light0_phi" "$light1_theta" "$light1_phi" <<'EOF' ||
 import json, sys
 scene = json.load(open(sys.argv[1]))
 lights = scene["lights"]
@@ -233,14 +246,17 @@ assert lights[0]["diffuse"] == [0.8, 0.5, 0.0], lights[0]["diffuse"]
 assert near(lights[0]["orbit"]["theta_deg"], printed[0]) and near(lights[0]["orbit"]["phi_deg"], printed[1]), lights[0]["orbit"]
 assert near(lights[1]["orbit"]["theta_deg"], printed[2]) and near(lights[1]["orbit"]["phi_deg"], printed[3]), lights[1]["orbit"]
 assert lights[1]["diffuse"] == [0.2, 0.4, 0.9], lights[1]["diffuse"]
-assert scene["overlays"]["normals"] is True and scene["object"]["normals"] == "fixed"
+assert scene["overlays"]["normals"] is True and scene.get("object", {}).get("normals", "fixed") == "fixed"
 EOF
-    fail "the saved scene is not what the viewer showed: $(cat scene.json)"
+    fail "the saved scene is not what the viewer showed: $(cat scene-2.json)"
+press s
+expect "saved scene scene-2.json (scene.json was not written by this viewer, so it is left as it was)"
 
 # 8. Esc quits with status 0.
 quit_viewer
 
 source "$here/viewer_e2e_student.sh"
+source "$here/viewer_e2e_drag.sh"
 
 passed=1
 echo "viewer end to end: all checks passed"

@@ -85,7 +85,7 @@ read -r right left < <(marker_pixels help_off) # light 0 (θ 30°) is on the rig
 echo "light 0 selected: its marker $right pixels, light 1's $left"
 [ "$right" -ge $((2 * left)) ] && [ "$left" -gt 20 ] || fail "the selected marker does not stand out: $right against $left"
 press Tab
-expect "selected light 1"
+selected 1
 shoot light1_selected
 read -r right left < <(marker_pixels light1_selected)
 echo "light 1 selected: its marker $left pixels, light 0's $right"
@@ -106,9 +106,9 @@ expect "object: sphere"
 sphere_from=$seen
 colour_line() { echo "light $1  ambient $2  diffuse 0.20 0.60 1.00  specular 1.00 1.00 1.00  [$3]"; }
 press shift+Tab
-expect "selected light 0"
+selected 0
 press Tab
-expect "selected light 1"
+selected 1
 press c
 expect "$(colour_line 1 "0.00 0.00 0.00" ambient.G)"
 press shift+c
@@ -141,7 +141,7 @@ shoot sphere_help
 press h
 expect "help: hidden"
 press s
-expect "saved scene select.json"
+expect "saved scene select-2.json (select.json was not written by this viewer, so it is left as it was)"
 # Sideways scrolling says nothing; the wheel does; at the far limit one line, then quiet.
 xdotool click 6 click 7 click 4
 expect "camera distance 18.00"
@@ -200,8 +200,9 @@ python3 "$pixels" samples_back.png > back.txt
 python3 "$pixels" samples_1.png > first.txt
 cmp -s back.txt first.txt || fail "Shift+A back to 1 sample drew another image: $(cat first.txt) / $(cat back.txt)"
 press s
-expect "saved scene plain.json"
-grep -q '"samples": 1' plain.json || fail "the saved scene lost its samples: $(cat plain.json)"
+expect "saved scene plain-2.json (plain.json was not written by this viewer, so it is left as it was)"
+python3 -c 'import json, sys; assert json.load(open(sys.argv[1])).get("samples", 1) == 1' plain-2.json ||
+    fail "the saved scene has other samples than the window came back to: $(cat plain-2.json)"
 quit_viewer
 echo '{"samples": 3}' > three.json
 status=0

@@ -95,8 +95,9 @@ while [ "$events" -lt "$total_events" ]; do
 done
 # S goes through the same event queue after all the others: its line says they have all been handled.
 xdotool key s
-for _ in $(seq 600); do grep -q "^saved scene scene.json" console.txt && break; sleep 0.1; done
-grep -q "^saved scene scene.json" console.txt || fail "S after $events events saved nothing"
+# The soak wrote scene.json itself, not the viewer: the scene goes beside it, to scene-2.json.
+for _ in $(seq 600); do grep -q "^saved scene scene-2.json" console.txt && break; sleep 0.1; done
+grep -q "^saved scene scene-2.json" console.txt || fail "S after $events events saved nothing"
 final_rss=$(rss_kb)
 took=$((SECONDS - started))
 
@@ -112,11 +113,11 @@ bad_lines=$(grep -E '^light [0-9]  ambient' console.txt | grep -cvE '^light [0-9
 [ "$bad_lines" = 0 ] || fail "$bad_lines colour lines off the 0.1 grid, e.g. $(grep -E '^light [0-9]  ambient' console.txt | grep -vE '( [01]\.[0-9]0){3}' | head -1)"
 colour_lines=$(grep -cE '^light [0-9]  ambient' console.txt || true)
 # Every saved colour: exactly the double nearest to k/10.
-python3 - scene.json <<'EOF' || fail "the saved scene has colours off the 0.1 grid"
+python3 - scene-2.json <<'EOF' || fail "the saved scene has colours off the 0.1 grid"
 import json, sys
 scene = json.load(open(sys.argv[1]))
-off = [(i, key, v) for i, light in enumerate(scene["lights"]) for key in ("ambient", "diffuse", "specular")
-       for v in light[key] if v != round(v * 10) / 10 or not 0 <= v <= 1]
+off = [(i, key, v) for i, light in enumerate(scene.get("lights", [])) for key in ("ambient", "diffuse", "specular")
+       for v in light.get(key, []) if v != round(v * 10) / 10 or not 0 <= v <= 1]
 assert not off, off
 EOF
 
