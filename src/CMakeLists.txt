@@ -36,7 +36,7 @@ target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohm
 phonglab_target_defaults(phonglab_core)
 
 # shaders/ embedded into the binary: one generated header per file, e.g. object_frag_source in shaders/object_frag.h.
-set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag text.vert text.frag)
+set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag text.vert text.frag text_copy.frag)
 set(EMBEDDED_DIR ${CMAKE_CURRENT_BINARY_DIR}/embedded)
 set(EMBEDDED_HEADERS)
 foreach(shader ${SHADER_FILES})
@@ -82,11 +82,12 @@ target_link_libraries(phonglab_bench PUBLIC phonglab_headless)
 phonglab_target_defaults(phonglab_bench)
 
 # The viewer's input handling, GL-free so that its tests need no window.
-add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp)
+add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp
+                                       app/drag_frame.cpp app/scene_mask.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/verify.cpp app/viewer.cpp app/glfw_window.cpp)
+add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/verify.cpp app/viewer.cpp app/viewer_frame.cpp app/glfw_window.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench glfw CLI11::CLI11)
 
 # `phonglab bench`, with scripts/plot_bench.gp and plot_frontier.gp embedded like the shaders so that it
@@ -103,6 +104,6 @@ foreach(plot bench frontier)
     VERBATIM)
   list(APPEND PLOT_SCRIPT_HEADERS ${header})
 endforeach()
-target_sources(phonglab PRIVATE app/bench.cpp app/bench_samples.cpp app/bench_sweep.cpp ${PLOT_SCRIPT_HEADERS})
+target_sources(phonglab PRIVATE app/bench.cpp app/bench_samples.cpp app/bench_sweep.cpp app/bench_viewer.cpp ${PLOT_SCRIPT_HEADERS})
 target_include_directories(phonglab PRIVATE ${EMBEDDED_DIR})
 phonglab_target_defaults(phonglab)

@@ -135,7 +135,7 @@ set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp
-                                      app/scene_saving_test.cpp)
+                                      app/scene_saving_test.cpp app/drag_frame_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "

@@ -4,6 +4,7 @@
 #include "bench.h"
 #include "bench_samples.h"
 #include "bench_sweep.h"
+#include "bench_viewer.h"
 
 #include <unistd.h>
 
@@ -439,6 +440,18 @@ int bench_command(const BenchOptions& options) {
         return kExitFailure;
     }
     const Plan plan = plan_for(options);
+    const int viewer_frames = options.frames > 0 ? options.frames : 40;
+    if (options.viewer_frames) {
+        try {
+            HeadlessRenderer gpu(options.context ? *parse_context(*options.context) : context_from_environment());
+            std::printf("GPU frames: %s (%s), %s\n%s", gpu.gl_renderer().c_str(), gpu.gl_version().c_str(),
+                        gpu.platform().c_str(), report_viewer_frames(gpu, base, viewer_frames).c_str());
+            return kExitOk;
+        } catch (const std::exception& failure) {
+            std::cerr << "phonglab bench: " << failure.what() << "\n";
+            return kExitFailure;
+        }
+    }
     const int settings = static_cast<int>(plan.sizes.size()) * 4;
     Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 5);
     std::vector<Row> rows, auto_rows;
@@ -485,6 +498,8 @@ int bench_command(const BenchOptions& options) {
                 }
         const FrameParts parts = measure_frame_parts(renderers, base, plan, progress);
         print_frame_parts(parts);
+        progress.show("viewer-like frames");
+        print("%s", report_viewer_frames(gpu, base, viewer_frames).c_str());
         print(
             "\ntargets (docs/speed-vs-accuracy.md; error target: silhouette within 0.5 px (sil max) and mean error <= "
             "1/255)\n");

@@ -9,6 +9,7 @@ namespace phonglab::app {
 
 struct BenchOptions {
     bool quick = false;                     // fewer N, one size, fewer frames: within 2 minutes on 2 cores
+    bool viewer_frames = false;             // only the table of viewer-like frames (bench_viewer.h)
     std::optional<std::string> scene_file;  // the default scene when empty
     std::string out_dir = "bench-results";  // bench.csv and bench.png go here
     int frames = 0;                         // timed GPU frames per setting; 0: 15 (5 with --quick)

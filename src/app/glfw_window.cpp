@@ -146,8 +146,11 @@ std::string GlfwWindow::display_name() {
     return "";
 }
 
-std::vector<Event> GlfwWindow::wait_events() {
-    glfwWaitEvents();
+std::vector<Event> GlfwWindow::wait_events(double timeout_seconds) {
+    if (timeout_seconds < 0.0)
+        glfwWaitEvents();
+    else
+        glfwWaitEventsTimeout(timeout_seconds);
     return std::exchange(input_->events, {});
 }
 

@@ -38,8 +38,9 @@ public:
     // The display GLFW connects to, for messages: $DISPLAY or $WAYLAND_DISPLAY ("" when neither is set).
     static std::string display_name();
 
-    // Sleeps until input arrives (or the window needs repainting) and returns the input since the last call.
-    std::vector<Event> wait_events();
+    // Sleeps until input arrives (or the window needs repainting), or at most timeout_seconds where that
+    // is ≥ 0, and returns the input since the last call (none after a timeout).
+    std::vector<Event> wait_events(double timeout_seconds = -1.0);
     bool needs_repaint();  // exposed or resized since the last call
 
     bool should_close() const;

@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
         cli.add_subcommand("bench", "the speed/accuracy study: time and error for each N, rate, model, size");
     bench_cli->add_flag("--quick", bench.quick,
                         "fewer N, one size, fewer frames (within 2 minutes on 2 cores)");
+    bench_cli->add_flag("--viewer-frames", bench.viewer_frames,
+                        "only the table of viewer-like frames (still, colour step, drags, help on and off)");
     bench_cli->add_option("--scene", bench.scene_file, "scene file (JSON)")->default_str("the default scene");
     bench_cli->add_option("--out", bench.out_dir, "folder for bench.txt, bench.csv and bench.png");
     bench_cli->add_option("--frames", bench.frames, "timed GPU frames per setting")

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "glfw_window.h"
 #include "phonglab/app/controller.h"
+#include "phonglab/app/drag_frame.h"
 #include "phonglab/app/help_layout.h"
 #include "phonglab/app/scene_saving.h"
 #include "phonglab/core/camera_clearance.h"
@@ -17,13 +18,12 @@
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
+#include "viewer_frame.h"
 
 namespace phonglab::app {
 namespace {
 
 constexpr int kWindowSize = 800;
-// stb_easy_font's glyphs are 7 px high: the help doubles them where the window has room (help_layout.h).
-constexpr float kHelpScale = 2.0f;
 const char* const kDefaultSceneFile = "phonglab-scene.json";
 const char* const kHeadlessImage = "phonglab.png";
 
@@ -119,10 +119,18 @@ public:
             print_line(
                 "the camera is inside the object: GL draws what the inside shows (scroll out to see it)");
         while (!window_.should_close()) {
+            // While a drag keeps N (drag_frame.h), a rest of kSettleSeconds draws the frame with N estimated.
+            bool keeping = keeps_n(state_, renderer_.drawn_tessellation()) && !settled_;
+            std::vector<Event> events = window_.wait_events(keeping ? kSettleSeconds : -1.0);
+            if (!events.empty())
+                settled_ = false;
+            else if (keeping)
+                settled_ = true;
             std::vector<Effect> effects;
-            bool changed = apply(window_.wait_events(), effects);
+            bool changed = apply(events, effects) || (keeping && settled_);
             auto screenshots = std::ranges::count(effects, Effect::save_screenshot);
-            bool drawn = (window_.needs_repaint() || changed || screenshots > 0) && draw_frame(screenshots);
+            bool drawn =
+                (window_.needs_repaint() || changed || screenshots > 0) && draw_frame(screenshots, settled_);
             for (Effect effect : effects) perform(effect, drawn);
         }
     }
@@ -143,35 +151,15 @@ private:
 
     // Draws, takes the screenshots asked for (from the back buffer, before the swap) and shows the
     // frame; false when minimised, with nothing to draw into.
-    bool draw_frame(std::ptrdiff_t screenshots) {
+    bool draw_frame(std::ptrdiff_t screenshots, bool settled) {
         glm::ivec2 size = window_.framebuffer_size();
         if (size.x <= 0 || size.y <= 0) return false;
-        auto start = std::chrono::steady_clock::now();
-        renderer_.set_marker_style({.for_viewer = true, .selected = state_.light});
-        renderer_.draw(state_.scene, size.x, size.y);
-        draw_text(size);
-        renderer_.finish();
-        frame_ms_ =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
+        frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled);
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
         return true;
-    }
-
-    // The help, or without it the no-lights hint, over the untouched image.
-    void draw_text(glm::ivec2 size) {
-        float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
-        std::vector<TextBlock> blocks;
-        if (state_.help) {
-            HelpText help = help_text(state_, {renderer_.drawn_tessellation(), frame_ms_});
-            blocks = help_layout(help, size, kHelpScale * pixels_per_point, gl::TextOverlay::measure);
-        } else if (std::string hint = no_lights_hint(state_); !hint.empty()) {
-            blocks =
-                help_layout({{hint}, {}, {}}, size, kHelpScale * pixels_per_point, gl::TextOverlay::measure);
-        }
-        for (const TextBlock& block : blocks)
-            overlay_.draw(block.text, block.origin, size.x, size.y, block.scale);
     }
 
     void save_screenshot(glm::ivec2 size) {
@@ -212,7 +200,9 @@ private:
     gl::TextOverlay overlay_;
     ViewerState state_;
     SceneSaver saver_;
+    ViewerFrame frame_{renderer_, overlay_};
     double frame_ms_ = 0.0;
+    bool settled_ = false;  // the mouse has rested in this drag since the last motion
     bool told_opaque_ = false;
 };
 

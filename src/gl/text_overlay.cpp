@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include <glad/gl.h>
 #include <stb_easy_font.h>
-#include <glm/vec2.hpp>
 
 #include "shader_program.h"
+#include "shaders/text_copy_frag.h"
 #include "shaders/text_frag.h"
 #include "shaders/text_vert.h"
 
@@ -28,21 +27,6 @@ void append_rect(std::vector<glm::vec2>& triangles, glm::vec2 a, glm::vec2 b) {
         triangles.push_back(corner);
 }
 
-// The text's quads as triangles, scaled and placed at `origin` (framebuffer pixels, y down).
-std::vector<glm::vec2> text_triangles(std::string text, glm::vec2 origin, float scale) {
-    std::vector<FontVertex> quads(text.size() * kFontBytesPerChar / sizeof(FontVertex));
-    int quad_count = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, quads.data(),
-                                         static_cast<int>(quads.size() * sizeof(FontVertex)));
-    std::vector<glm::vec2> triangles;
-    triangles.reserve(static_cast<std::size_t>(quad_count) * 6);
-    for (int q = 0; q < quad_count; ++q) {
-        const FontVertex* v = &quads[static_cast<std::size_t>(q) * 4];
-        append_rect(triangles, origin + scale * glm::vec2(v[0].x, v[0].y),
-                    origin + scale * glm::vec2(v[2].x, v[2].y));
-    }
-    return triangles;
-}
-
 // stb_easy_font indexes its glyph table by (c − 32) unchecked: anything but printable ASCII and
 // newlines would read outside it.
 std::string printable(std::string text) {
@@ -51,29 +35,96 @@ std::string printable(std::string text) {
     return text;
 }
 
+// The text's quads as triangles, scaled and placed at `origin` (framebuffer pixels, y down).
+std::vector<glm::vec2> text_triangles(const TextPlacement& block) {
+    std::string text = printable(block.text);
+    std::vector<FontVertex> quads(text.size() * kFontBytesPerChar / sizeof(FontVertex));
+    int quad_count = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, quads.data(),
+                                         static_cast<int>(quads.size() * sizeof(FontVertex)));
+    std::vector<glm::vec2> triangles;
+    triangles.reserve(static_cast<std::size_t>(quad_count) * 6);
+    for (int q = 0; q < quad_count; ++q) {
+        const FontVertex* v = &quads[static_cast<std::size_t>(q) * 4];
+        append_rect(triangles, block.origin + block.scale * glm::vec2(v[0].x, v[0].y),
+                    block.origin + block.scale * glm::vec2(v[2].x, v[2].y));
+    }
+    return triangles;
+}
+
+// The outline: every glyph rectangle grown by a pixel or two, drawn first in black, so that white
+// letters read over the white highlight and over the black background alike.
+float outline_of(float scale) {
+    return std::max(1.0f, std::round(scale / 2.0f));
+}
+
+std::vector<glm::vec2> outlines_of(const std::vector<glm::vec2>& glyphs, float scale) {
+    float outline = outline_of(scale);
+    std::vector<glm::vec2> outlines;
+    outlines.reserve(glyphs.size());
+    for (std::size_t i = 0; i + 5 < glyphs.size(); i += 6)
+        append_rect(outlines, glyphs[i] - outline, glyphs[i + 2] + outline);
+    return outlines;
+}
+
+// The rectangle a block's letters and outline can cover, a pixel wider on every side.
+void append_cover(std::vector<glm::vec2>& quads, const TextPlacement& block) {
+    float grow = outline_of(block.scale) + 1.0f;
+    glm::vec2 size = block.scale * TextOverlay::measure(block.text);
+    append_rect(quads, block.origin - grow, block.origin + size + grow);
+}
+
+void upload(unsigned vbo, const std::vector<glm::vec2>& points) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(glm::vec2)), points.data(),
+                 GL_STATIC_DRAW);
+}
+
+void make_vertex_array(unsigned& vao, unsigned& vbo) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glEnableVertexAttribArray(kPositionLocation);
+    glVertexAttribPointer(kPositionLocation, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+    glBindVertexArray(0);
+}
+
 }  // namespace
 
 TextOverlay::TextOverlay(GlLoader loader) {
     if (gladLoadGL(reinterpret_cast<GLADloadfunc>(loader)) == 0)
         throw GlError(
             "cannot load OpenGL for the text overlay: the context offers no usable GL entry points");
-    program_ =
-        link_program("text", shader_source({}, {text_vert_source}), shader_source({}, {text_frag_source}));
-    framebuffer_size_ = uniform_location(program_, "framebuffer_size");
-    colour_ = uniform_location(program_, "colour");
-    glGenVertexArrays(1, &vao_);
-    glGenBuffers(1, &vbo_);
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glEnableVertexAttribArray(kPositionLocation);
-    glVertexAttribPointer(kPositionLocation, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
-    glBindVertexArray(0);
+    build();
+}
+
+TextOverlay::TextOverlay() {
+    build();
+}
+
+void TextOverlay::build() {
+    std::string vertex = shader_source({}, {text_vert_source});
+    letters_program_ = link_program("text", vertex, shader_source({}, {text_frag_source}));
+    copy_program_ = link_program("text copy", vertex, shader_source({}, {text_copy_frag_source}));
+    letters_size_ = uniform_location(letters_program_, "framebuffer_size");
+    letters_colour_ = uniform_location(letters_program_, "colour");
+    copy_size_ = uniform_location(copy_program_, "framebuffer_size");
+    copy_letters_ = uniform_location(copy_program_, "letters");
+    make_vertex_array(glyph_vao_, glyph_vbo_);
+    make_vertex_array(quad_vao_, quad_vbo_);
+    glGenTextures(1, &texture_);
+    glGenFramebuffers(1, &framebuffer_);
 }
 
 TextOverlay::~TextOverlay() {
-    glDeleteBuffers(1, &vbo_);
-    glDeleteVertexArrays(1, &vao_);
-    glDeleteProgram(program_);
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteTextures(1, &texture_);
+    glDeleteBuffers(1, &quad_vbo_);
+    glDeleteVertexArrays(1, &quad_vao_);
+    glDeleteBuffers(1, &glyph_vbo_);
+    glDeleteVertexArrays(1, &glyph_vao_);
+    glDeleteProgram(copy_program_);
+    glDeleteProgram(letters_program_);
 }
 
 glm::vec2 TextOverlay::measure(const std::string& text) {
@@ -82,33 +133,55 @@ glm::vec2 TextOverlay::measure(const std::string& text) {
             static_cast<float>(stb_easy_font_height(safe.data()))};
 }
 
-void TextOverlay::draw(const std::string& text, glm::vec2 origin, int width, int height, float scale) {
-    std::string safe = printable(text);
-    std::vector<glm::vec2> glyphs = text_triangles(safe, origin, scale);
-    // The outline: every glyph rectangle grown by a pixel or two, drawn first in black, so that white
-    // letters read over the white highlight and over the black background alike.
-    float outline = std::max(1.0f, std::round(scale / 2.0f));
-    std::vector<glm::vec2> outlines;
-    outlines.reserve(glyphs.size());
-    for (std::size_t i = 0; i + 5 < glyphs.size(); i += 6)
-        append_rect(outlines, glyphs[i] - outline, glyphs[i + 2] + outline);
+// The letters into the texture (the framebuffer's size, transparent where no letter is), and the
+// quads that copy them; the framebuffer that was bound is bound again.
+void TextOverlay::draw_letters(const std::vector<TextPlacement>& blocks, int width, int height) {
+    GLint bound = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    if (drawn_size_ != glm::ivec2(width, height)) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glUseProgram(letters_program_);
+    glUniform2f(letters_size_, static_cast<float>(width), static_cast<float>(height));
+    glBindVertexArray(glyph_vao_);
+    std::vector<glm::vec2> quads;
+    for (const TextPlacement& block : blocks) {
+        std::vector<glm::vec2> glyphs = text_triangles(block);
+        for (const auto& [triangles, shade] : {std::pair{outlines_of(glyphs, block.scale), 0.0f}, {glyphs, 1.0f}}) {
+            upload(glyph_vbo_, triangles);
+            glUniform4f(letters_colour_, shade, shade, shade, 1.0f);
+            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
+        }
+        append_cover(quads, block);
+    }
+    upload(quad_vbo_, quads);
+    quad_vertices_ = static_cast<int>(quads.size());
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound));
+    drawn_ = blocks;
+    drawn_size_ = {width, height};
+    ++letter_draws_;
+}
 
+void TextOverlay::draw(const std::vector<TextPlacement>& blocks, int width, int height) {
+    if (blocks.empty() || width <= 0 || height <= 0) return;
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    glUseProgram(program_);
-    glUniform2f(framebuffer_size_, static_cast<float>(width), static_cast<float>(height));
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    auto draw_triangles = [](const std::vector<glm::vec2>& triangles) {
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::vec2)),
-                     triangles.data(), GL_STREAM_DRAW);
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
-    };
-    glUniform4f(colour_, 0.0f, 0.0f, 0.0f, 1.0f);
-    draw_triangles(outlines);
-    glUniform4f(colour_, 1.0f, 1.0f, 1.0f, 1.0f);
-    draw_triangles(glyphs);
+    if (blocks != drawn_ || drawn_size_ != glm::ivec2(width, height)) draw_letters(blocks, width, height);
+    glUseProgram(copy_program_);
+    glUniform2f(copy_size_, static_cast<float>(width), static_cast<float>(height));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glUniform1i(copy_letters_, 0);
+    glBindVertexArray(quad_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, quad_vertices_);
     glBindVertexArray(0);
     glEnable(GL_DEPTH_TEST);
 }

@@ -67,3 +67,34 @@ TEST_CASE("below 320x240 the keys give way before the status does", "[help]") {
 }
 
 }  // namespace phonglab::app
+
+namespace phonglab::app {
+
+TEST_CASE("the help stays clear of the egg and the markers at every window size from 320x240", "[help]") {
+    for (glm::ivec2 size : {glm::ivec2(800, 800), glm::ivec2(640, 480), glm::ivec2(400, 300),
+                            glm::ivec2(320, 240), glm::ivec2(1920, 1080), glm::ivec2(240, 320)}) {
+        ViewerState s = initial_state(default_scene(), size.x);
+        s.window_height = size.y;
+        SceneMask scene = scene_on_screen(s.scene, size);
+        std::vector<TextBlock> blocks = help_layout(help_text(s, {52, 4.2}), size, 2.0f, monospaced, scene);
+        INFO(size.x << "x" << size.y);
+        REQUIRE_FALSE(blocks.empty());
+        std::string text = all_text(blocks);
+        CHECK(text.find("theta 60.0  phi 20.0  radius 10.00") != std::string::npos);
+        for (const TextBlock& b : blocks) CHECK(scene.clear(b.origin, b.origin + b.scale * monospaced(b.text)));
+    }
+}
+
+TEST_CASE("the scene mask marks the egg in the middle and a marker where it is drawn", "[help]") {
+    Scene scene = default_scene();
+    SceneMask mask = scene_on_screen(scene, {800, 800});
+    CHECK_FALSE(mask.clear({390.0f, 390.0f}, {410.0f, 410.0f}));  // the egg's middle
+    CHECK(mask.clear({0.0f, 0.0f}, {100.0f, 100.0f}));             // a corner
+    CHECK_FALSE(mask.clear({620.0f, 228.0f}, {632.0f, 242.0f}));   // light 0's marker (626, 235)
+    scene.overlays.light_markers = false;
+    CHECK(scene_on_screen(scene, {800, 800}).clear({620.0f, 228.0f}, {632.0f, 242.0f}));
+    scene.camera.eye = {0.0, 0.0, 2.0};  // inside the egg: it may be anywhere
+    CHECK_FALSE(scene_on_screen(scene, {800, 800}).clear({0.0f, 0.0f}, {10.0f, 10.0f}));
+}
+
+}  // namespace phonglab::app

@@ -1,6 +1,9 @@
-// Where the help's text goes in a window: as large as fits, in whole font units, so that it stays
-// readable down to 320×240. The status block is always shown whole; the key list is what gives way
-// (two columns, then the brief keys, then as many lines of them as fit).
+// Where the help's text goes in a window: where the scene is not (scene_mask.h), as large as fits in
+// whole font units, so that it stays readable down to 320×240. The status block and the key list go
+// into the window's corners, each clear of the object, the light markers and the other block. What
+// gives way, in turn: the text's size, the key list (two blocks, then the brief keys), the key list
+// altogether, then the status's last lines (the selected light and its angles stay longest). Only
+// where not even the status's first line is clear of the scene does it go over it, at the top left.
 #pragma once
 
 #include <functional>
@@ -10,6 +13,7 @@
 #include <glm/vec2.hpp>
 
 #include "phonglab/app/controller.h"
+#include "phonglab/app/scene_mask.h"
 
 namespace phonglab::app {
 
@@ -24,8 +28,9 @@ using MeasureText = std::function<glm::vec2(const std::string& text)>;
 
 inline constexpr float kHelpMargin = 6.0f;  // pixels between the text and the window's edges
 
-// The blocks to draw for `help` in a framebuffer of `size`, at most `max_scale` (at least 1).
+// The blocks to draw for `help` in a framebuffer of `size`, at most `max_scale` (at least 1),
+// clear of what `scene` marks.
 std::vector<TextBlock> help_layout(const HelpText& help, glm::ivec2 size, float max_scale,
-                                   const MeasureText& measure);
+                                   const MeasureText& measure, const SceneMask& scene = {});
 
 }  // namespace phonglab::app

@@ -1,7 +1,12 @@
 // Text drawn over the scene (the viewer's help and values) with stb_easy_font's quads, in GL 3.3 core.
+// The letters are drawn into a texture only when the text, where it goes or the framebuffer's size
+// changes; every other frame copies that texture's letters over the scene with one quad per block, so
+// that an unchanged help costs about as much as the pixels it covers, not thousands of small quads.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -9,26 +14,53 @@
 
 namespace phonglab::gl {
 
+// A block of ASCII text ('\n' breaks lines), its top left at `origin` (pixels from the framebuffer's
+// top left), `scale` pixels per font unit.
+struct TextPlacement {
+    std::string text;
+    glm::vec2 origin{0.0f};
+    float scale = 1.0f;
+
+    bool operator==(const TextPlacement&) const = default;
+};
+
 class TextOverlay {
 public:
-    // Loads GL through `loader` and compiles the text program; needs a current 3.3 core context.
+    // Loads GL through `loader` and compiles the text programs; needs a current 3.3 core context.
     explicit TextOverlay(GlLoader loader);
+    // The same in a context whose GL is already loaded (a gl::Renderer was made in it).
+    TextOverlay();
     ~TextOverlay();
     TextOverlay(const TextOverlay&) = delete;
     TextOverlay& operator=(const TextOverlay&) = delete;
 
-    // Draws ASCII `text` ('\n' breaks lines) in white with a black outline, its top left at `origin`
-    // (pixels from the framebuffer's top left), `scale` pixels per font unit, into a width×height
-    // framebuffer. No box and no blending: every pixel outside the letters and their outline keeps
-    // the colour the scene gave it. Covered pixels get alpha 1.
-    void draw(const std::string& text, glm::vec2 origin, int width, int height, float scale);
+    // Draws the blocks in white with a black outline into the bound width×height framebuffer. No box
+    // and no blending: every pixel outside the letters and their outline keeps the colour the scene
+    // gave it. Covered pixels get alpha 1. Nothing to draw costs nothing.
+    void draw(const std::vector<TextPlacement>& blocks, int width, int height);
 
     // The text's width and height at scale 1, in font units (a letter is 7 high, a line 12).
     static glm::vec2 measure(const std::string& text);
 
+    // How many times the letters were drawn into the texture (a frame that changes no text draws none).
+    std::size_t letter_draws() const { return letter_draws_; }
+
+    // The next draw draws the letters again, as if the text had changed (for the bench: what a frame
+    // that draws the letters every time costs).
+    void forget_letters() { drawn_.clear(); }
+
 private:
-    unsigned program_ = 0, vao_ = 0, vbo_ = 0;
-    int framebuffer_size_ = -1, colour_ = -1;
+    void build();
+    void draw_letters(const std::vector<TextPlacement>& blocks, int width, int height);
+
+    unsigned letters_program_ = 0, copy_program_ = 0;
+    unsigned glyph_vao_ = 0, glyph_vbo_ = 0, quad_vao_ = 0, quad_vbo_ = 0;
+    unsigned texture_ = 0, framebuffer_ = 0;
+    int letters_size_ = -1, letters_colour_ = -1, copy_size_ = -1, copy_letters_ = -1;
+    std::vector<TextPlacement> drawn_;  // what the texture holds
+    glm::ivec2 drawn_size_{0};
+    int quad_vertices_ = 0;
+    std::size_t letter_draws_ = 0;
 };
 
 }  // namespace phonglab::gl

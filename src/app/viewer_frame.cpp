@@ -1,0 +1,49 @@
+#include "viewer_frame.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "phonglab/app/drag_frame.h"
+#include "phonglab/app/help_layout.h"
+
+namespace phonglab::app {
+namespace {
+
+// stb_easy_font's glyphs are 7 px high: the help doubles them where the window has room (help_layout.h).
+constexpr float kHelpScale = 2.0f;
+
+std::vector<gl::TextPlacement> placements(const std::vector<TextBlock>& blocks) {
+    std::vector<gl::TextPlacement> placed;
+    for (const TextBlock& block : blocks) placed.push_back({block.text, block.origin, block.scale});
+    return placed;
+}
+
+}  // namespace
+
+double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled) {
+    auto start = std::chrono::steady_clock::now();
+    Scene drawn = scene_to_draw(state, renderer_.drawn_tessellation(), settled);
+    renderer_.set_marker_style({.for_viewer = true, .selected = state.light});
+    renderer_.draw(drawn, size.x, size.y);
+    draw_text(state, drawn, size, pixels_per_point);
+    renderer_.finish();
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (std::abs(ms - shown_ms_) > 0.25 * shown_ms_) shown_ms_ = ms;
+    return ms;
+}
+
+// The help, or without it the no-lights hint, over the untouched image.
+void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point) {
+    float scale = kHelpScale * pixels_per_point;
+    std::vector<TextBlock> blocks;
+    if (state.help) {
+        HelpText help = help_text(state, {renderer_.drawn_tessellation(), shown_ms_});
+        blocks = help_layout(help, size, scale, gl::TextOverlay::measure, scene_on_screen(drawn, size));
+    } else if (std::string hint = no_lights_hint(state); !hint.empty()) {
+        blocks = help_layout({{hint}, {}, {}}, size, scale, gl::TextOverlay::measure, scene_on_screen(drawn, size));
+    }
+    overlay_.draw(placements(blocks), size.x, size.y);
+}
+
+}  // namespace phonglab::app

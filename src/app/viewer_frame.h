@@ -1,0 +1,36 @@
+// One frame of the viewer, as the window shows it and as the bench times it (bench_viewer.cpp): the
+// scene (with the N kept while a drag lasts, drag_frame.h) and over it the help, or the no-lights
+// hint, placed where the scene is not (help_layout.h).
+#pragma once
+
+#include <glm/vec2.hpp>
+
+#include "phonglab/app/controller.h"
+#include "phonglab/gl/renderer.h"
+#include "phonglab/gl/text_overlay.h"
+
+namespace phonglab::app {
+
+class ViewerFrame {
+public:
+    // Both live in the current context, and outlive this.
+    ViewerFrame(gl::Renderer& renderer, gl::TextOverlay& overlay) : renderer_(renderer), overlay_(overlay) {}
+
+    // Draws into the bound framebuffer of `size` pixels and waits for it to finish (glFinish);
+    // `pixels_per_point`: framebuffer pixels per window pixel; `settled`: the mouse rests in a drag.
+    // Returns how long that took, in milliseconds.
+    double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false);
+
+    // What the help says the frame costs: the last frame's time, updated where it moved by more than
+    // a quarter, so that the help's text (and its letters' texture) stays put while nothing changes.
+    double shown_frame_ms() const { return shown_ms_; }
+
+private:
+    void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point);
+
+    gl::Renderer& renderer_;
+    gl::TextOverlay& overlay_;
+    double shown_ms_ = 0.0;
+};
+
+}  // namespace phonglab::app
