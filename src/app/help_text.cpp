@@ -71,7 +71,6 @@ HelpText help_text(const ViewerState& s, const FrameFacts& facts) {
         std::string("shading ") + (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") +
         "  model " + (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") +
         "  samples " + std::to_string(scene.samples));
-    help.status.push_back("last frame " + printed("%.1f", facts.frame_ms) + " ms");
 
     help.keys = key_lines(false);
     for (const char* mouse :

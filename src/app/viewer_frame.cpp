@@ -29,8 +29,17 @@ double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels
     draw_text(state, drawn, size, pixels_per_point);
     renderer_.finish();
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (std::abs(ms - shown_ms_) > 0.25 * shown_ms_) shown_ms_ = ms;
     return ms;
+}
+
+// Where the scene is on screen, worked out again only when the scene or the size changed.
+const SceneMask& ViewerFrame::mask_of(const Scene& scene, glm::ivec2 size) {
+    if (!(mask_scene_ == scene) || mask_size_ != size) {
+        mask_ = scene_on_screen(scene, size);
+        mask_scene_ = scene;
+        mask_size_ = size;
+    }
+    return mask_;
 }
 
 // The help, or without it the no-lights hint, over the untouched image.
@@ -38,10 +47,10 @@ void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::i
     float scale = kHelpScale * pixels_per_point;
     std::vector<TextBlock> blocks;
     if (state.help) {
-        HelpText help = help_text(state, {renderer_.drawn_tessellation(), shown_ms_});
-        blocks = help_layout(help, size, scale, gl::TextOverlay::measure, scene_on_screen(drawn, size));
+        HelpText help = help_text(state, {renderer_.drawn_tessellation()});
+        blocks = help_layout(help, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
     } else if (std::string hint = no_lights_hint(state); !hint.empty()) {
-        blocks = help_layout({{hint}, {}, {}}, size, scale, gl::TextOverlay::measure, scene_on_screen(drawn, size));
+        blocks = help_layout({{hint}, {}, {}}, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
     }
     overlay_.draw(placements(blocks), size.x, size.y);
 }

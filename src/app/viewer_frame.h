@@ -6,6 +6,7 @@
 #include <glm/vec2.hpp>
 
 #include "phonglab/app/controller.h"
+#include "phonglab/app/scene_mask.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 
@@ -21,16 +22,15 @@ public:
     // Returns how long that took, in milliseconds.
     double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false);
 
-    // What the help says the frame costs: the last frame's time, updated where it moved by more than
-    // a quarter, so that the help's text (and its letters' texture) stays put while nothing changes.
-    double shown_frame_ms() const { return shown_ms_; }
-
 private:
     void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point);
+    const SceneMask& mask_of(const Scene& scene, glm::ivec2 size);
 
     gl::Renderer& renderer_;
     gl::TextOverlay& overlay_;
-    double shown_ms_ = 0.0;
+    SceneMask mask_;
+    Scene mask_scene_;
+    glm::ivec2 mask_size_{-1};
 };
 
 }  // namespace phonglab::app

@@ -66,11 +66,19 @@ std::vector<glm::vec2> outlines_of(const std::vector<glm::vec2>& glyphs, float s
     return outlines;
 }
 
-// The rectangle a block's letters and outline can cover, a pixel wider on every side.
+// The rectangles a block's letters and outline can cover, one a line (stb_easy_font's lines are 12
+// units apart), a pixel wider on every side: the copy touches only the pixels of lines of text.
 void append_cover(std::vector<glm::vec2>& quads, const TextPlacement& block) {
+    constexpr float kLineUnits = 12.0f;
     float grow = outline_of(block.scale) + 1.0f;
-    glm::vec2 size = block.scale * TextOverlay::measure(block.text);
-    append_rect(quads, block.origin - grow, block.origin + size + grow);
+    std::size_t start = 0;
+    for (int line = 0; start <= block.text.size(); ++line) {
+        std::size_t end = std::min(block.text.find('\n', start), block.text.size());
+        float width = TextOverlay::measure(block.text.substr(start, end - start)).x;
+        glm::vec2 top = block.origin + glm::vec2(0.0f, block.scale * kLineUnits * static_cast<float>(line));
+        if (width > 0.0f) append_rect(quads, top - grow, top + block.scale * glm::vec2(width, kLineUnits) + grow);
+        start = end + 1;
+    }
 }
 
 void upload(unsigned vbo, const std::vector<glm::vec2>& points) {
@@ -180,9 +188,12 @@ void TextOverlay::draw(const std::vector<TextPlacement>& blocks, int width, int 
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, texture_);
     glUniform1i(copy_letters_, 0);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glBindVertexArray(quad_vao_);
     glDrawArrays(GL_TRIANGLES, 0, quad_vertices_);
     glBindVertexArray(0);
+    glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
 }
 

@@ -404,7 +404,7 @@ TEST_CASE("A cycles the samples per pixel the context offers, Shift+A backwards,
         CHECK(s.scene.samples == 1);
         s = handle_event(s, KeyEvent{Key::a, false, true}).state;
         CHECK(s.scene.samples == 8);
-        CHECK(help_text(s, {42, 1.0}).status[6] == "shading fragment  model phong  samples 8");
+        CHECK(help_text(s, {42}).status[6] == "shading fragment  model phong  samples 8");
     }
     SECTION("a held A does not race round the ring") {
         s.offered_samples = {1, 4};
@@ -642,18 +642,18 @@ TEST_CASE("scrolling in stops outside the object, from every side and for every 
     }
 }
 
-TEST_CASE("the title and the help show the selection, the values, the object, N and the frame time",
+TEST_CASE("the title shows the frame time and the help the selection with its angles and values and the object and N",
           "[controller]") {
     ViewerState s = pressed(pressed(initial_state(two_lights(), 800), Key::tab), Key::c, 4);
     CHECK(window_title(s, 2.345) == "phonglab — light 1 diffuse.G — 2.3 ms");
-    HelpText help = help_text(s, {42, 2.345});
+    HelpText help = help_text(s, {42});
     CHECK(help.status ==
           std::vector<std::string>{"light 1 of 2, diffuse.G selected",
                                    "theta -90.0  phi 0.0  radius 10.00  far side",
                                    "ambient   0.00   0.00   0.10 ",
                                    "diffuse   0.00  [0.30]  0.80 ", "specular  1.00   1.00   1.00 ",
                                    "egg  N = 42 (auto)  normals fixed",
-                                   "shading fragment  model phong  samples 1", "last frame 2.3 ms"});
+                                   "shading fragment  model phong  samples 1"});
     std::string keys;
     for (const std::string& line : help.keys) keys += line + "\n";
     for (const char* key :
@@ -665,14 +665,14 @@ TEST_CASE("the title and the help show the selection, the values, the object, N 
     CHECK(help.short_keys.size() < help.keys.size() / 2);
 
     SECTION("the sphere's own settings, not the egg's") {
-        help = help_text(press(s, Key::o).state, {42, 1.0});
+        help = help_text(press(s, Key::o).state, {42});
         CHECK(help.status[5] == "sphere  r 3.00  slices 10  stacks 10");
     }
     SECTION("a fixed N is shown as it is, and no lights are explained") {
         s.scene.object.tessellation = 13;
-        CHECK(help_text(s, {13, 1.0}).status[5] == "egg  N = 13  normals fixed");
+        CHECK(help_text(s, {13}).status[5] == "egg  N = 13  normals fixed");
         ViewerState none = initial_state(lights(0), 800);
-        CHECK(help_text(none, {42, 1.0}).status[0] == "no lights: the object gets no light");
+        CHECK(help_text(none, {42}).status[0] == "no lights: the object gets no light");
         CHECK(no_lights_hint(none) ==
               "no lights: the object gets no light\nand stays black (the scene file adds them)");
         CHECK(no_lights_hint(s).empty());

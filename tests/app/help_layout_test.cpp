@@ -24,7 +24,7 @@ glm::vec2 monospaced(const std::string& text) {
 HelpText sample() {
     Scene scene = default_scene();
     scene.object.shape = Shape::sphere;  // its status line is the widest
-    return help_text(initial_state(scene, 800), {42, 12.3});
+    return help_text(initial_state(scene, 800), {42});
 }
 
 std::string all_text(const std::vector<TextBlock>& blocks) {
@@ -76,7 +76,7 @@ TEST_CASE("the help stays clear of the egg and the markers at every window size 
         ViewerState s = initial_state(default_scene(), size.x);
         s.window_height = size.y;
         SceneMask scene = scene_on_screen(s.scene, size);
-        std::vector<TextBlock> blocks = help_layout(help_text(s, {52, 4.2}), size, 2.0f, monospaced, scene);
+        std::vector<TextBlock> blocks = help_layout(help_text(s, {52}), size, 2.0f, monospaced, scene);
         INFO(size.x << "x" << size.y);
         REQUIRE_FALSE(blocks.empty());
         std::string text = all_text(blocks);

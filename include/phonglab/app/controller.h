@@ -117,10 +117,11 @@ std::string window_title(const ViewerState& state, double frame_ms);
 // or two per key ("Tab light"), for packing a few to a line.
 std::vector<std::string> key_lines(bool brief);
 
-// What only the renderer knows, for the help: the N it drew and how long the last frame took.
+// What only the renderer knows, for the help: the N it drew. (The frame's time is in the window's
+// title, not in the help: a help that changed with every frame's time would redraw its letters
+// every frame.)
 struct FrameFacts {
     int drawn_tessellation = 0;  // 0: nothing drawn yet
-    double frame_ms = 0.0;
 };
 
 // The H overlay's text in parts that its layout may place apart (help_layout.h): the status (the
