@@ -66,18 +66,28 @@ std::vector<glm::vec2> outlines_of(const std::vector<glm::vec2>& glyphs, float s
     return outlines;
 }
 
-// The rectangles a block's letters and outline can cover, one a line (stb_easy_font's lines are 12
-// units apart), a pixel wider on every side: the copy touches only the pixels of lines of text.
-void append_cover(std::vector<glm::vec2>& quads, const TextPlacement& block) {
-    constexpr float kLineUnits = 12.0f;
-    float grow = outline_of(block.scale) + 1.0f;
-    std::size_t start = 0;
-    for (int line = 0; start <= block.text.size(); ++line) {
-        std::size_t end = std::min(block.text.find('\n', start), block.text.size());
-        float width = TextOverlay::measure(block.text.substr(start, end - start)).x;
-        glm::vec2 top = block.origin + glm::vec2(0.0f, block.scale * kLineUnits * static_cast<float>(line));
-        if (width > 0.0f) append_rect(quads, top - grow, top + block.scale * glm::vec2(width, kLineUnits) + grow);
-        start = end + 1;
+// The rectangles the copy draws: the outlines' rectangles (6 corners each, the first and the third
+// opposite), merged along each line of text into runs that touch or overlap, so that the copy
+// touches the pixels of the words and little else.
+void append_cover(std::vector<glm::vec2>& quads, const std::vector<glm::vec2>& outlines) {
+    struct Box {
+        glm::vec2 low, high;
+    };
+    std::vector<Box> boxes;
+    for (std::size_t i = 0; i + 5 < outlines.size(); i += 6)
+        boxes.push_back({glm::min(outlines[i], outlines[i + 2]), glm::max(outlines[i], outlines[i + 2])});
+    // stb_easy_font emits a line's glyphs left to right, and the lines top to bottom.
+    for (std::size_t i = 0; i < boxes.size();) {
+        Box run = boxes[i];
+        std::size_t j = i + 1;
+        for (; j < boxes.size() && boxes[j].low.x <= run.high.x && boxes[j].low.y < run.high.y &&
+               boxes[j].high.y > run.low.y;
+             ++j) {
+            run.low = glm::min(run.low, boxes[j].low);
+            run.high = glm::max(run.high, boxes[j].high);
+        }
+        append_rect(quads, run.low, run.high);
+        i = j;
     }
 }
 
@@ -167,7 +177,7 @@ void TextOverlay::draw_letters(const std::vector<TextPlacement>& blocks, int wid
             glUniform4f(letters_colour_, shade, shade, shade, 1.0f);
             glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
         }
-        append_cover(quads, block);
+        append_cover(quads, outlines_of(glyphs, block.scale));
     }
     upload(quad_vbo_, quads);
     quad_vertices_ = static_cast<int>(quads.size());
