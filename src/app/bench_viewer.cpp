@@ -21,8 +21,8 @@ struct Action {
     const char* name;
     ViewerState state;
     std::function<void(ViewerState&, int frame)> step;  // the events of one frame
-    bool estimate_every_frame = false;                   // the earlier viewer: N estimated in drags too
-    bool letters_every_frame = false;                    // the earlier viewer: the help's quads every frame
+    bool estimate_every_frame = false;                  // the earlier viewer: N estimated in drags too
+    bool letters_every_frame = false;                   // the earlier viewer: the help's quads every frame
 };
 
 void apply(ViewerState& s, const Event& event) {
@@ -50,12 +50,16 @@ std::vector<Action> actions(const Scene& scene) {
     ViewerState still = initial_state(scene, kSize);
     ViewerState help = still;
     help.help = true;
-    glm::dvec2 middle(kSize / 2.0), marker = light_on_window({scene.camera, {kSize, kSize}}, scene.lights.at(0).orbit)
-                                                 .value_or(middle);
+    glm::dvec2 middle(kSize / 2.0),
+        marker = light_on_window({scene.camera, {kSize, kSize}}, scene.lights.at(0).orbit).value_or(middle);
     auto camera = [middle](ViewerState& s, int f) { apply(s, CursorEvent{on_circle(middle, 60.0, f)}); };
     auto light = [marker](ViewerState& s, int f) { apply(s, CursorEvent{on_circle(marker, 40.0, f)}); };
-    auto camera_drag = [&](ViewerState s) { return dragging(s, MouseButton::right, on_circle(middle, 60.0, 0)); };
-    auto light_drag = [&](ViewerState s) { return dragging(s, MouseButton::left, on_circle(marker, 40.0, 0)); };
+    auto camera_drag = [&](ViewerState s) {
+        return dragging(s, MouseButton::right, on_circle(middle, 60.0, 0));
+    };
+    auto light_drag = [&](ViewerState s) {
+        return dragging(s, MouseButton::left, on_circle(marker, 40.0, 0));
+    };
     return {
         {"still, help off", still, nothing},
         {"colour step, help off", still, colour_step},
@@ -93,14 +97,17 @@ std::string report_viewer_frames(HeadlessRenderer& gpu, const Scene& scene, int 
             }
     std::vector<double> medians;
     for (std::vector<double>& times : ms) {
-        std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+        std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2),
+                         times.end());
         medians.push_back(times[times.size() / 2]);
     }
-    std::string text = "\nviewer-like frames at 800x800: the viewer's frame (scene, help, glFinish); medians of " +
-                       std::to_string(ms[0].size()) + " frames, ratio to a still frame\n";
+    std::string text =
+        "\nviewer-like frames at 800x800: the viewer's frame (scene, help, glFinish); medians of " +
+        std::to_string(ms[0].size()) + " frames, ratio to a still frame\n";
     for (std::size_t a = 0; a < list.size(); ++a) {
         char line[200];
-        std::snprintf(line, sizeof line, "  %-52s %7.2f ms  %5.2f\n", list[a].name, medians[a], medians[a] / medians[0]);
+        std::snprintf(line, sizeof line, "  %-52s %7.2f ms  %5.2f\n", list[a].name, medians[a],
+                      medians[a] / medians[0]);
         text += line;
     }
     return text;

@@ -51,7 +51,8 @@ void step_colour(Update& u, int steps) {
     double before = value;
     value = step_tenths(value, steps);
     if (value != before) return say(u, colour_line(u.state));
-    say(u, colour_line(u.state) + (steps > 0 ? " (clamped: 1.00 is the top)" : " (clamped: 0.00 is the bottom)"));
+    say(u, colour_line(u.state) +
+               (steps > 0 ? " (clamped: 1.00 is the top)" : " (clamped: 0.00 is the bottom)"));
 }
 
 // "light 1 at theta 30.0 phi 20.0 radius 10.00", as the help shows it.

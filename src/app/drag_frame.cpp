@@ -4,8 +4,8 @@ namespace phonglab::app {
 
 bool keeps_n(const ViewerState& state, int drawn_n) {
     const ObjectSettings& object = state.scene.object;
-    return state.drag != Drag::none && object.shape == Shape::egg && object.tessellation == kAutoTessellation &&
-           drawn_n > 0;
+    return state.drag != Drag::none && object.shape == Shape::egg &&
+           object.tessellation == kAutoTessellation && drawn_n > 0;
 }
 
 Scene scene_to_draw(const ViewerState& state, int drawn_n, bool settled) {

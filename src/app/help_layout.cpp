@@ -31,7 +31,8 @@ struct Placing {
 };
 
 bool overlaps(const TextBlock& a, glm::vec2 a_size, glm::vec2 low, glm::vec2 high) {
-    return a.origin.x < high.x && low.x < a.origin.x + a_size.x && a.origin.y < high.y && low.y < a.origin.y + a_size.y;
+    return a.origin.x < high.x && low.x < a.origin.x + a_size.x && a.origin.y < high.y &&
+           low.y < a.origin.y + a_size.y;
 }
 
 // The blocks of a candidate, each in the first corner where it fits clear of the scene and of the
@@ -45,7 +46,8 @@ std::vector<TextBlock> placed(const Candidate& candidate, const Placing& p) {
         glm::vec2 far = p.size - kHelpMargin - extent;
         if (far.x < kHelpMargin || far.y < kHelpMargin) return {};  // larger than the window
         bool done = false;
-        for (glm::vec2 origin : {glm::vec2(kHelpMargin), glm::vec2(far.x, kHelpMargin), glm::vec2(kHelpMargin, far.y), far}) {
+        for (glm::vec2 origin :
+             {glm::vec2(kHelpMargin), glm::vec2(far.x, kHelpMargin), glm::vec2(kHelpMargin, far.y), far}) {
             glm::vec2 low = origin - pad, high = origin + extent + pad;
             if (!p.scene.clear(low, high)) continue;
             if (std::ranges::any_of(std::views::iota(std::size_t{0}, blocks.size()),
@@ -71,14 +73,16 @@ std::vector<std::vector<Candidate>> candidate_groups(const HelpText& help) {
                                                    {help.status, help.short_keys}},
                                                   {}};
     for (std::size_t keep = help.short_keys.size(); keep-- > 1;) {
-        std::vector<std::string> keys(help.short_keys.begin(), help.short_keys.begin() + static_cast<std::ptrdiff_t>(keep));
+        std::vector<std::string> keys(help.short_keys.begin(),
+                                      help.short_keys.begin() + static_cast<std::ptrdiff_t>(keep));
         keys.push_back("(more keys in a larger window)");
         groups[1].push_back({then(help.status, keys)});
     }
     groups.push_back({{help.status}});
     groups.emplace_back();
     for (std::size_t keep = help.status.size() - 1; keep >= 1 && keep < help.status.size(); --keep)
-        groups.back().push_back({std::vector<std::string>(help.status.begin(), help.status.begin() + static_cast<std::ptrdiff_t>(keep))});
+        groups.back().push_back({std::vector<std::string>(
+            help.status.begin(), help.status.begin() + static_cast<std::ptrdiff_t>(keep))});
     return groups;
 }
 
@@ -98,7 +102,8 @@ std::vector<TextBlock> help_layout(const HelpText& help, glm::ivec2 size, float 
     // The status's first lines: as many as fit at any size, then as large as they fit.
     for (const Candidate& c : groups.back())
         for (float scale = largest; scale >= 1.0f; scale -= 1.0f)
-            if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene}); !blocks.empty())
+            if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene});
+                !blocks.empty())
                 return blocks;
     return {{help.status.front(), glm::vec2(kHelpMargin), 1.0f}};  // over the scene: nowhere is clear
 }

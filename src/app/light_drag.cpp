@@ -46,7 +46,8 @@ std::optional<glm::dvec3> rim_point(const Ray& ray, double radius) {
     glm::dvec3 across = ray.direction - glm::dot(ray.direction, towards_eye) * towards_eye;
     if (glm::length(across) < 1e-12) return std::nullopt;
     double cos_angle = radius / distance;  // the angle at the centre between the eye and the rim
-    return radius * (cos_angle * towards_eye + std::sqrt(1.0 - cos_angle * cos_angle) * glm::normalize(across));
+    return radius *
+           (cos_angle * towards_eye + std::sqrt(1.0 - cos_angle * cos_angle) * glm::normalize(across));
 }
 
 }  // namespace

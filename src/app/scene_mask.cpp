@@ -35,7 +35,7 @@ glm::dvec3 surface_point(const ObjectSettings& object, double u, double v) {
     if (object.shape == Shape::egg) return egg_point(u, v);
     double polar = M_PI * u, around = 2.0 * M_PI * v;
     return object.radius * glm::dvec3(std::sin(polar) * std::cos(around), std::sin(polar) * std::sin(around),
-                                       std::cos(polar));
+                                      std::cos(polar));
 }
 
 // Marks the box of the points' projections; false (marking nothing) where one is behind the eye.
@@ -61,10 +61,11 @@ bool mark_object(SceneMask& mask, const Projector& project, const ObjectSettings
 
 bool mark_marker(SceneMask& mask, const Projector& project, glm::dvec3 centre) {
     const double r = kMarkerRadius;
-    return mark_box(mask, project,
-                    {centre + glm::dvec3(-r, -r, -r), centre + glm::dvec3(r, -r, -r), centre + glm::dvec3(-r, r, -r),
-                     centre + glm::dvec3(r, r, -r), centre + glm::dvec3(-r, -r, r), centre + glm::dvec3(r, -r, r),
-                     centre + glm::dvec3(-r, r, r), centre + glm::dvec3(r, r, r)});
+    return mark_box(
+        mask, project,
+        {centre + glm::dvec3(-r, -r, -r), centre + glm::dvec3(r, -r, -r), centre + glm::dvec3(-r, r, -r),
+         centre + glm::dvec3(r, r, -r), centre + glm::dvec3(-r, -r, r), centre + glm::dvec3(r, -r, r),
+         centre + glm::dvec3(-r, r, r), centre + glm::dvec3(r, r, r)});
 }
 
 }  // namespace
@@ -80,7 +81,8 @@ void SceneMask::mark(glm::dvec2 low, glm::dvec2 high) {
     glm::ivec2 to = glm::clamp(glm::ivec2(glm::floor(high / double(kMaskCell))), glm::ivec2(0), cells_ - 1);
     if (high.x < 0 || high.y < 0 || low.x >= size_.x || low.y >= size_.y) return;  // off screen
     for (int y = from.y; y <= to.y; ++y)
-        std::fill_n(marked_.begin() + static_cast<std::ptrdiff_t>(y) * cells_.x + from.x, to.x - from.x + 1, 1);
+        std::fill_n(marked_.begin() + static_cast<std::ptrdiff_t>(y) * cells_.x + from.x, to.x - from.x + 1,
+                    1);
     stale_ = true;
 }
 

@@ -43,7 +43,8 @@ const SceneMask& ViewerFrame::mask_of(const Scene& scene, glm::ivec2 size) {
 }
 
 // The help, or without it the no-lights hint, over the untouched image.
-void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point) {
+void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size,
+                            float pixels_per_point) {
     float scale = kHelpScale * pixels_per_point;
     std::vector<TextBlock> blocks;
     if (state.help) {

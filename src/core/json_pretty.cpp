@@ -7,9 +7,9 @@ namespace phonglab {
 namespace {
 
 bool is_scalar_array(const nlohmann::ordered_json& value) {
-    return value.is_array() && std::none_of(value.begin(), value.end(), [](const nlohmann::ordered_json& element) {
-               return element.is_structured();
-           });
+    return value.is_array() &&
+           std::none_of(value.begin(), value.end(),
+                        [](const nlohmann::ordered_json& element) { return element.is_structured(); });
 }
 
 // 15 significant digits are as many as every double carries through a decimal text and back, so

@@ -279,7 +279,8 @@ void Overlays::draw(const LineProgram& lines, const Scene& scene, const FrameSet
         lines.use(view_projection, kNormalLineColour);
         normal_lines_.draw_lines();
     }
-    if (scene.overlays.light_markers && style.for_viewer) draw_hidden_markers(lines, view_projection, scene, frame);
+    if (scene.overlays.light_markers && style.for_viewer)
+        draw_hidden_markers(lines, view_projection, scene, frame);
     if (scene.overlays.light_markers)
         for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
             draw_marker(lines, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),

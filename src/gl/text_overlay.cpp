@@ -172,7 +172,8 @@ void TextOverlay::draw_letters(const std::vector<TextPlacement>& blocks, int wid
     std::vector<glm::vec2> quads;
     for (const TextPlacement& block : blocks) {
         std::vector<glm::vec2> glyphs = text_triangles(block);
-        for (const auto& [triangles, shade] : {std::pair{outlines_of(glyphs, block.scale), 0.0f}, {glyphs, 1.0f}}) {
+        for (const auto& [triangles, shade] :
+             {std::pair{outlines_of(glyphs, block.scale), 0.0f}, {glyphs, 1.0f}}) {
             upload(glyph_vbo_, triangles);
             glUniform4f(letters_colour_, shade, shade, shade, 1.0f);
             glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));

@@ -481,8 +481,9 @@ TEST_CASE("a left drag puts the selected light under the cursor on its side of t
 
 TEST_CASE("up is up: a light beside the egg climbs as the mouse goes up", "[controller]") {
     ViewerState s = seen_from_the_front(800, 800);
-    s.scene.camera.eye = {0.0, 0.0, 20.0};      // the default scene's camera
-    s.scene.lights[0].orbit = {10.0, 60.0, 0.0};  // beside the egg, where turning about the right axis stalled
+    s.scene.camera.eye = {0.0, 0.0, 20.0};  // the default scene's camera
+    s.scene.lights[0].orbit = {10.0, 60.0,
+                               0.0};  // beside the egg, where turning about the right axis stalled
     glm::dvec2 start = marker_of(s, 0);
     s = handle_event(s, ButtonEvent{MouseButton::left, true, start}).state;
     double phi = 0.0;
@@ -508,7 +509,8 @@ TEST_CASE("a light drag says where the light is every few degrees and once at th
     }
     REQUIRE(lines.size() >= 2);
     CHECK(lines.size() <= 12);  // not a line a pixel
-    for (const std::string& line : lines) CHECK_THAT(line, Catch::Matchers::StartsWith("light 0 moving: theta "));
+    for (const std::string& line : lines)
+        CHECK_THAT(line, Catch::Matchers::StartsWith("light 0 moving: theta "));
     Orbit said = s.said_orbit;
     CHECK(std::abs(said.theta_deg - s.scene.lights[0].orbit.theta_deg) < kLiveStepDeg);
     CHECK(std::abs(said.phi_deg - s.scene.lights[0].orbit.phi_deg) < kLiveStepDeg);
@@ -642,17 +644,18 @@ TEST_CASE("scrolling in stops outside the object, from every side and for every 
     }
 }
 
-TEST_CASE("the title shows the frame time and the help the selection with its angles and values and the object and N",
-          "[controller]") {
+TEST_CASE(
+    "the title shows the frame time and the help the selection with its angles and values and the object and "
+    "N",
+    "[controller]") {
     ViewerState s = pressed(pressed(initial_state(two_lights(), 800), Key::tab), Key::c, 4);
     CHECK(window_title(s, 2.345) == "phonglab — light 1 diffuse.G — 2.3 ms");
     HelpText help = help_text(s, {42});
     CHECK(help.status ==
           std::vector<std::string>{"light 1 of 2, diffuse.G selected",
                                    "theta -90.0  phi 0.0  radius 10.00  far side",
-                                   "ambient   0.00   0.00   0.10 ",
-                                   "diffuse   0.00  [0.30]  0.80 ", "specular  1.00   1.00   1.00 ",
-                                   "egg  N = 42 (auto)  normals fixed",
+                                   "ambient   0.00   0.00   0.10 ", "diffuse   0.00  [0.30]  0.80 ",
+                                   "specular  1.00   1.00   1.00 ", "egg  N = 42 (auto)  normals fixed",
                                    "shading fragment  model phong  samples 1"});
     std::string keys;
     for (const std::string& line : help.keys) keys += line + "\n";

@@ -81,7 +81,8 @@ TEST_CASE("the help stays clear of the egg and the markers at every window size 
         REQUIRE_FALSE(blocks.empty());
         std::string text = all_text(blocks);
         CHECK(text.find("theta 60.0  phi 20.0  radius 10.00") != std::string::npos);
-        for (const TextBlock& b : blocks) CHECK(scene.clear(b.origin, b.origin + b.scale * monospaced(b.text)));
+        for (const TextBlock& b : blocks)
+            CHECK(scene.clear(b.origin, b.origin + b.scale * monospaced(b.text)));
     }
 }
 
@@ -89,8 +90,8 @@ TEST_CASE("the scene mask marks the egg in the middle and a marker where it is d
     Scene scene = default_scene();
     SceneMask mask = scene_on_screen(scene, {800, 800});
     CHECK_FALSE(mask.clear({390.0f, 390.0f}, {410.0f, 410.0f}));  // the egg's middle
-    CHECK(mask.clear({0.0f, 0.0f}, {100.0f, 100.0f}));             // a corner
-    CHECK_FALSE(mask.clear({620.0f, 228.0f}, {632.0f, 242.0f}));   // light 0's marker (626, 235)
+    CHECK(mask.clear({0.0f, 0.0f}, {100.0f, 100.0f}));            // a corner
+    CHECK_FALSE(mask.clear({620.0f, 228.0f}, {632.0f, 242.0f}));  // light 0's marker (626, 235)
     scene.overlays.light_markers = false;
     CHECK(scene_on_screen(scene, {800, 800}).clear({620.0f, 228.0f}, {632.0f, 242.0f}));
     scene.camera.eye = {0.0, 0.0, 2.0};  // inside the egg: it may be anywhere

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <random>
 
-#include "catch_compat.h"
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <glm/vec4.hpp>
+#include "catch_compat.h"
 
 #include "phonglab/app/light_drag.h"
 #include "phonglab/core/frame.h"
@@ -49,8 +49,12 @@ const View kViews[] = {
     {"default camera", {looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {800, 800}}, {10.0, 60.0, 20.0}},
     {"above the pole", {looking_from({0.0, 20.0, 0.0}, {0.0, 0.0, -1.0}), {800, 800}}, {10.0, 60.0, 70.0}},
     {"upside down", {looking_from({0.0, 0.0, 20.0}, {0.0, -1.0, 0.0}), {800, 800}}, {10.0, 60.0, 20.0}},
-    {"far side, from the front", {looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {800, 800}}, {10.0, -60.0, 20.0}},
-    {"oblique, wide window", {looking_from({12.0, -9.0, 14.0}, {0.0, 1.0, 0.0}), {1280, 600}}, {8.0, 40.0, -20.0}},
+    {"far side, from the front",
+     {looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {800, 800}},
+     {10.0, -60.0, 20.0}},
+    {"oblique, wide window",
+     {looking_from({12.0, -9.0, 14.0}, {0.0, 1.0, 0.0}), {1280, 600}},
+     {8.0, 40.0, -20.0}},
     {"inside the orbit", {looking_from({0.0, 2.0, 6.0}, {0.0, 1.0, 0.0}), {640, 480}}, {10.0, -80.0, 10.0}},
 };
 
@@ -86,15 +90,17 @@ TEST_CASE("a press beside the marker moves it by the cursor's motion without a j
 TEST_CASE("past the orbit's outline the light stays on it in the cursor's direction", "[drag]") {
     for (const View& v : kViews) {
         if (glm::length(v.view.camera.eye) <= v.light.radius) continue;  // no outline from inside
-        glm::dvec2 centre = drawn_at(v.view, Orbit{1e-9, 0.0, 0.0});  // where the orbit's centre appears
-        for (glm::dvec2 far_away : {glm::dvec2(-5000.0, 0.0), glm::dvec2(100.0, -4000.0), glm::dvec2(3000.0, 3000.0)}) {
+        glm::dvec2 centre = drawn_at(v.view, Orbit{1e-9, 0.0, 0.0});     // where the orbit's centre appears
+        for (glm::dvec2 far_away :
+             {glm::dvec2(-5000.0, 0.0), glm::dvec2(100.0, -4000.0), glm::dvec2(3000.0, 3000.0)}) {
             Orbit moved = dragged_to(v.view, v.light, centre + far_away);
             glm::dvec3 at = orbit_offset(moved);
             INFO(v.name << ": towards (" << far_away.x << ", " << far_away.y << ")");
             // On the outline: the line of sight touches the sphere there (it is perpendicular to the radius).
             CHECK(glm::dot(at, at - v.view.camera.eye) == Approx(0.0).margin(1e-9 * glm::dot(at, at)));
             glm::dvec2 seen = drawn_at(v.view, moved) - centre;
-            CHECK(std::abs(seen.x * far_away.y - seen.y * far_away.x) < 1e-6 * glm::length(far_away) * glm::length(seen));
+            CHECK(std::abs(seen.x * far_away.y - seen.y * far_away.x) <
+                  1e-6 * glm::length(far_away) * glm::length(seen));
             CHECK(glm::dot(seen, far_away) > 0.0);
         }
     }
@@ -120,8 +126,8 @@ TEST_CASE("over a seeded sweep of cameras lights and cursors the marker lands un
         far_side += on_far_side(view.camera, light) ? 1 : 0;
         double miss = glm::length(drawn_at(view, moved) - cursor);
         worst = std::max(worst, miss);
-        INFO("camera " << eye_orbit.radius << " " << eye_orbit.theta_deg << " " << eye_orbit.phi_deg << ", light "
-                       << light.theta_deg << " " << light.phi_deg);
+        INFO("camera " << eye_orbit.radius << " " << eye_orbit.theta_deg << " " << eye_orbit.phi_deg
+                       << ", light " << light.theta_deg << " " << light.phi_deg);
         REQUIRE(miss < kPixelTolerance);
     }
     CHECK(far_side > 200);  // both hemispheres were tried

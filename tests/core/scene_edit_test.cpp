@@ -40,7 +40,8 @@ TEST_CASE("an unchanged scene is written back with the file's own keys only", "[
     CHECK(line_count(text) < 30);
 }
 
-TEST_CASE("a moved light and a recoloured one write only what changed into the file's layout", "[scene_edit]") {
+TEST_CASE("a moved light and a recoloured one write only what changed into the file's layout",
+          "[scene_edit]") {
     Scene start = parse_scene(kStudentFile, "student.json");
     Scene now = start;
     now.lights[0].orbit.theta_deg = 15.5;
