@@ -27,7 +27,7 @@ struct KeyEvent {
     Key key;
     bool repeat = false;  // the window system's auto-repeat of a held key
     bool shift = false;   // Shift held: Tab, C and A go backwards
-    std::string name;     // an unbound key's name as the keyboard shows it ("k", "5"), or empty
+    std::string name{};   // an unbound key's name as the keyboard shows it ("k", "5"), or empty
 };
 struct ButtonEvent {
     MouseButton button;
