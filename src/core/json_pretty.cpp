@@ -32,16 +32,22 @@ void write_scalar(std::string& out, const nlohmann::ordered_json& value, NumberT
 void write_pretty(std::string& out, const nlohmann::ordered_json& value, int indent, NumberText numbers) {
     if (!value.is_structured() || value.empty()) return write_scalar(out, value, numbers);
     const bool scalars = is_scalar_array(value);
-    const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
+    const auto new_line = [&out](int spaces) {
+        out += '\n';
+        out.append(static_cast<std::size_t>(spaces), ' ');
+    };
     out += value.is_object() ? "{" : "[";
     bool first = true;
     for (auto it = value.begin(); it != value.end(); ++it, first = false) {
         out += first ? "" : ",";
-        out += scalars ? (first ? "" : " ") : "\n" + inner;
+        if (!scalars)
+            new_line(indent + 2);
+        else if (!first)
+            out += ' ';
         if (value.is_object()) out += nlohmann::ordered_json(it.key()).dump() + ": ";
         write_pretty(out, *it, indent + 2, numbers);
     }
-    out += scalars ? "" : "\n" + std::string(static_cast<std::size_t>(indent), ' ');
+    if (!scalars) new_line(indent);
     out += value.is_object() ? "}" : "]";
 }
 
