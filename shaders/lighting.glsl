@@ -30,43 +30,64 @@ float attenuation_factor(Attenuation attenuation, float d) {
 // pow(x, y) is undefined for x < 0, and for x = 0 with y <= 0: never call it so.
 float specular_power(float x, float n) { return n == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : pow(x, n)); }
 
-vec3 phong_light(Material material, PointLight light, vec3 position, vec3 normal, int distance_to) {
+// One light's terms, each as the equation writes it before the attenuation (lighting.h's LightTerms).
+struct LightTerms {
+    vec3 light_position; float distance; float attenuation; float n_dot_l; float specular_dot;
+    vec3 ambient; vec3 diffuse; vec3 specular; vec3 contribution;
+};
+
+LightTerms phong_light_terms(Material material, PointLight light, vec3 position, vec3 normal, int distance_to) {
+    LightTerms t;
+    t.light_position = light.position;
     vec3 light_dir = safe_normalize(light.position - position);  // zero when the light is at the point
     vec3 view_dir = safe_normalize(-position);
-    float distance = distance_to == ATTENUATION_DISTANCE_VIEWER ? length(position)
-                                                                : length(light.position - position);
-    float attenuation = attenuation_factor(light.attenuation, distance);
+    t.distance = distance_to == ATTENUATION_DISTANCE_VIEWER ? length(position) : length(light.position - position);
+    t.attenuation = attenuation_factor(light.attenuation, t.distance);
     // ambient
-    vec3 ambient = material.ambient * light.ambient;
+    t.ambient = material.ambient * light.ambient;
     // diffuse
-    float n_dot_l = dot(normal, light_dir);
-    vec3 diffuse = material.diffuse * light.diffuse * max(n_dot_l, 0.0);
+    t.n_dot_l = dot(normal, light_dir);
+    t.diffuse = material.diffuse * light.diffuse * max(t.n_dot_l, 0.0);
     // specular: s = 0 on the unlit side, tested before the power: shininess 0 (x⁰ = 1) stays dark there
-    vec3 reflect_dir = 2.0 * n_dot_l * normal - light_dir;
-    float spec = n_dot_l > 0.0 ? specular_power(dot(reflect_dir, view_dir), material.shininess) : 0.0;
-    vec3 specular = material.specular * light.specular * spec;
-    return ambient + (diffuse + specular) * attenuation;
+    vec3 reflect_dir = 2.0 * t.n_dot_l * normal - light_dir;
+    t.specular_dot = dot(reflect_dir, view_dir);
+    float spec = t.n_dot_l > 0.0 ? specular_power(t.specular_dot, material.shininess) : 0.0;
+    t.specular = material.specular * light.specular * spec;
+    t.contribution = t.ambient + (t.diffuse + t.specular) * t.attenuation;
+    return t;
+}
+
+LightTerms fixed_function_light_terms(Material material, PointLight light, vec3 position, vec3 normal) {
+    LightTerms t;
+    t.light_position = light.position;
+    vec3 light_dir = safe_normalize(light.position - position);
+    vec3 halfway_dir = safe_normalize(light_dir + vec3(0.0, 0.0, 1.0));  // infinite viewer
+    t.distance = length(light.position - position);
+    t.attenuation = attenuation_factor(light.attenuation, t.distance);
+    // ambient
+    t.ambient = material.ambient * light.ambient;
+    // diffuse
+    t.n_dot_l = dot(normal, light_dir);
+    t.diffuse = material.diffuse * light.diffuse * max(t.n_dot_l, 0.0);
+    // specular: f = 0 on the unlit side, and no highlight where L + (0, 0, 1) = 0 leaves H undefined
+    bool has_halfway = halfway_dir != vec3(0.0);
+    t.specular_dot = dot(normal, halfway_dir);
+    float spec = t.n_dot_l > 0.0 && has_halfway ? specular_power(t.specular_dot, material.shininess) : 0.0;
+    t.specular = material.specular * light.specular * spec;
+    t.contribution = t.attenuation * (t.ambient + t.diffuse + t.specular);
+    return t;
+}
+
+vec3 phong_light(Material material, PointLight light, vec3 position, vec3 normal, int distance_to) {
+    return phong_light_terms(material, light, position, normal, distance_to).contribution;
 }
 
 vec3 fixed_function_light(Material material, PointLight light, vec3 position, vec3 normal) {
-    vec3 light_dir = safe_normalize(light.position - position);
-    vec3 halfway_dir = safe_normalize(light_dir + vec3(0.0, 0.0, 1.0));  // infinite viewer
-    float distance = length(light.position - position);
-    float attenuation = attenuation_factor(light.attenuation, distance);
-    // ambient
-    vec3 ambient = material.ambient * light.ambient;
-    // diffuse
-    float n_dot_l = dot(normal, light_dir);
-    vec3 diffuse = material.diffuse * light.diffuse * max(n_dot_l, 0.0);
-    // specular: f = 0 on the unlit side, and no highlight where L + (0, 0, 1) = 0 leaves H undefined
-    bool has_halfway = halfway_dir != vec3(0.0);
-    float spec = n_dot_l > 0.0 && has_halfway
-                     ? specular_power(dot(normal, halfway_dir), material.shininess)
-                     : 0.0;
-    vec3 specular = material.specular * light.specular * spec;
-    return attenuation * (ambient + diffuse + specular);
+    return fixed_function_light_terms(material, light, position, normal).contribution;
 }
 
+// lighting.cpp's unlit_base and light_terms are written out in shade() here, so that a program built
+// for one model (ONLY_LIGHTING_MODEL) compiles the other away.
 vec3 shade(Material material, PointLight lights[MAX_LIGHTS], int light_count, LightingModelSettings settings,
            vec3 position, vec3 normal) {
     vec3 unit_normal = safe_normalize(normal);  // interpolated normals are not unit; zero stays zero

@@ -20,6 +20,7 @@ add_executable(phonglab_core_tests
   core/orbit_test.cpp
   core/camera_test.cpp
   core/lighting_test.cpp
+  core/lighting_terms_test.cpp
   core/scene_json_test.cpp
   core/atomic_file_test.cpp
   core/image_test.cpp

@@ -9,6 +9,7 @@
 #include "bench.h"
 #include "command_line.h"
 #include "commands.h"
+#include "inspect_command.h"
 #include "phonglab/headless/headless_renderer.h"
 #include "verify.h"
 #include "viewer.h"
@@ -102,6 +103,17 @@ int main(int argc, char** argv) {
                                   ->default_str("the default scene");
     scene_cli->add_flag("--default", scene.default_scene, "the default scene")->excludes(scene_file);
 
+    InspectOptions inspect;
+    CLI::App* inspect_cli = cli.add_subcommand(
+        "inspect", "the lighting equation at one pixel, term by term, beside the GPU, reference and exact colours");
+    inspect_cli->add_option("--pixel", inspect.pixel, "X,Y: the pixel, row 0 at the top")->required();
+    inspect_cli->add_option("--scene", inspect.scene_file, "scene file (JSON)")->default_str("the default scene");
+    inspect_cli->add_option("--size", inspect.size, "WxH of the image the pixel is in, each in [1, 16384]");
+    inspect_cli->add_flag("--json", inspect.json, "print JSON: colour, gpu, base, lights[].contribution, ...");
+    inspect_cli->add_option("--context", inspect.context, "the GPU's headless context: egl or osmesa")
+        ->check(CLI::IsMember({"egl", "osmesa"}))
+        ->default_str(default_context);
+
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -109,7 +121,7 @@ int main(int argc, char** argv) {
         return status == 0 ? kExitOk : kExitBadInput;
     }
     if (auto misplaced =
-            misplaced_argument(cli, {render_cli, bench_cli, verify_cli, compare_cli, scene_cli})) {
+            misplaced_argument(cli, {render_cli, bench_cli, verify_cli, compare_cli, scene_cli, inspect_cli})) {
         std::cerr << *misplaced << "\n";
         return kExitBadInput;
     }
@@ -128,5 +140,6 @@ int main(int argc, char** argv) {
     if (*verify_cli) return verify_command(verify);
     if (*compare_cli) return compare_command(compare);
     if (*scene_cli) return scene_command(scene);
+    if (*inspect_cli) return inspect_command(inspect);
     return viewer_command(viewer);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -58,6 +59,27 @@ double attenuation_factor(const Attenuation& attenuation, double d);
 // max(x, 0)ⁿ with 0⁰ = 1, never calling pow(0, 0).
 double specular_power(double x, double n);
 
+// One light's terms at a point, each as the equation writes it before the attenuation: what the light
+// adds there is `contribution`, attenuation included. The *_light_terms functions compute them; the
+// *_light functions and shade() add up nothing else, so the equation is written once.
+struct LightTerms {
+    glm::dvec3 light_position{0.0};  // eye space
+    double distance = 0.0;           // d
+    double attenuation = 0.0;        // 1 / (a + b·d + c·d²)
+    double n_dot_l = 0.0;            // N·L
+    double specular_dot = 0.0;       // R·V (phong) or N·H (fixed-function), before max(·, 0)ⁿ
+    glm::dvec3 ambient{0.0};         // ka·Ia
+    glm::dvec3 diffuse{0.0};         // kd·Id·max(N·L, 0)
+    glm::dvec3 specular{0.0};        // s·ks·Is·max(R·V, 0)ⁿ, or f·ks·Is·max(N·H, 0)ⁿ
+    glm::dvec3 contribution{0.0};    // phong: ambient + (diffuse + specular)·att; fixed: att·(sum of the three)
+};
+
+// The terms of phong_light and fixed_function_light below.
+LightTerms phong_light_terms(const Material& material, const PointLight& light, glm::dvec3 position,
+                             glm::dvec3 normal, AttenuationDistance distance);
+LightTerms fixed_function_light_terms(const Material& material, const PointLight& light, glm::dvec3 position,
+                                      glm::dvec3 normal);
+
 // One light's share of the seed's Phong equation at a point with unit normal `normal`:
 // ka·Ia + (kd·Id·max(N·L, 0) + s·ks·Is·max(R·V, 0)ⁿ) / (a + b·d + c·d²), not clamped.
 glm::dvec3 phong_light(const Material& material, const PointLight& light, glm::dvec3 position,
@@ -68,9 +90,27 @@ glm::dvec3 phong_light(const Material& material, const PointLight& light, glm::d
 glm::dvec3 fixed_function_light(const Material& material, const PointLight& light, glm::dvec3 position,
                                 glm::dvec3 normal);
 
+// What no light adds: ka·Ga for the fixed-function model, zero for phong.
+glm::dvec3 unlit_base(const Material& material, const LightingModelSettings& settings);
+
+// One light's terms in the settings' model, at a unit normal.
+LightTerms light_terms(const Material& material, const PointLight& light, const LightingModelSettings& settings,
+                       glm::dvec3 position, glm::dvec3 unit_normal);
+
 // The colour of a point: the sum over the lights (plus ka·Ga for fixed-function), each channel
 // clamped to [0, 1]. `normal` is renormalised here (safe_normalize), as the fragment shader does.
 glm::dvec3 shade(const Material& material, std::span<const PointLight> lights,
                  const LightingModelSettings& settings, glm::dvec3 position, glm::dvec3 normal);
+
+// Everything shade() adds up at a point: the base, each light's terms, and their clamped sum, which
+// is shade()'s colour bit for bit (the same sum in the same order).
+struct ShadeTerms {
+    glm::dvec3 unit_normal{0.0};  // the normal the equation used: `normal` renormalised
+    glm::dvec3 base{0.0};
+    std::vector<LightTerms> lights;
+    glm::dvec3 colour{0.0};  // clamp(base + Σ contribution, 0, 1)
+};
+ShadeTerms shade_terms(const Material& material, std::span<const PointLight> lights,
+                       const LightingModelSettings& settings, glm::dvec3 position, glm::dvec3 normal);
 
 }  // namespace phonglab
