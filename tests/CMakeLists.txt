@@ -130,6 +130,14 @@ foreach(section bad-input command-line gl-faults saving no-lights depth-ties)
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endforeach()
 
+# phonglab inspect: bad input, and the terms summing to the colour for both models and shading rates.
+foreach(section bad-input terms)
+  add_test(NAME "cli: inspect ${section}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_test.sh $<TARGET_FILE:phonglab> ${section}
+                   "${gpu_context_words}")
+  set_tests_properties("cli: inspect ${section}" PROPERTIES LABELS cli)
+endforeach()
+
 add_test(NAME "cli: verify" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_test.sh $<TARGET_FILE:phonglab>)
 set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 
