@@ -11,7 +11,17 @@ const int LIGHTING_MODEL_FIXED_FUNCTION = 1;
 const int ATTENUATION_DISTANCE_LIGHT = 0;
 const int ATTENUATION_DISTANCE_VIEWER = 1;
 
-struct LightingModelSettings { int model; int attenuation_distance; vec3 global_ambient; };
+// LightingTerm: what shade() returns, the colour or one term alone (0, the colour, where unset).
+const int TERM_COLOUR = 0;
+const int TERM_AMBIENT = 1;
+const int TERM_DIFFUSE = 2;
+const int TERM_SPECULAR = 3;
+const int TERM_ATTENUATION = 4;
+const int TERM_N_DOT_L = 5;
+
+struct LightingModelSettings {
+    int model; int attenuation_distance; vec3 global_ambient; int term; float term_scale;
+};
 
 vec3 safe_normalize(vec3 v) {
     // Divide by the largest component first: |v|² would underflow for tiny v and overflow for huge v.
@@ -86,6 +96,15 @@ vec3 fixed_function_light(Material material, PointLight light, vec3 position, ve
     return fixed_function_light_terms(material, light, position, normal).contribution;
 }
 
+vec3 term_value(LightTerms terms, int term) {
+    if (term == TERM_AMBIENT) return terms.ambient;
+    if (term == TERM_DIFFUSE) return terms.diffuse;
+    if (term == TERM_SPECULAR) return terms.specular;
+    if (term == TERM_ATTENUATION) return vec3(terms.attenuation);
+    if (term == TERM_N_DOT_L) return vec3(max(terms.n_dot_l, 0.0));
+    return terms.contribution;
+}
+
 // lighting.cpp's unlit_base and light_terms are written out in shade() here, so that a program built
 // for one model (ONLY_LIGHTING_MODEL) compiles the other away.
 vec3 shade(Material material, PointLight lights[MAX_LIGHTS], int light_count, LightingModelSettings settings,
@@ -102,9 +121,14 @@ vec3 shade(Material material, PointLight lights[MAX_LIGHTS], int light_count, Li
 #else
     int count = light_count;
 #endif
-    for (int i = 0; i < min(count, MAX_LIGHTS); ++i)  // never index past the array
-        color += fixed_function
-                     ? fixed_function_light(material, lights[i], position, unit_normal)
-                     : phong_light(material, lights[i], position, unit_normal, settings.attenuation_distance);
-    return clamp(color, 0.0, 1.0);
+    vec3 view = vec3(0.0);  // the term view's sum
+    for (int i = 0; i < min(count, MAX_LIGHTS); ++i) {  // never index past the array
+        LightTerms terms =
+            fixed_function
+                ? fixed_function_light_terms(material, lights[i], position, unit_normal)
+                : phong_light_terms(material, lights[i], position, unit_normal, settings.attenuation_distance);
+        color += terms.contribution;
+        view += term_value(terms, settings.term);
+    }
+    return clamp(settings.term == TERM_COLOUR ? color : view * settings.term_scale, 0.0, 1.0);
 }

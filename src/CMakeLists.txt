@@ -12,6 +12,7 @@ add_library(phonglab_core STATIC
   core/frame.cpp
   core/lighting.cpp
   core/pixel_inspection.cpp
+  core/term_view.cpp
   core/scene.cpp
   core/scene_json.cpp
   core/scene_check.cpp

@@ -64,7 +64,8 @@ add_executable(phonglab_gpu_tests
   gpu/scene_space_test.cpp
   gpu/multisample_test.cpp
   gpu/sample_pattern_test.cpp
-  gpu/multisample_match_test.cpp)
+  gpu/multisample_match_test.cpp
+  gpu/term_views_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"

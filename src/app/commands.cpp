@@ -16,6 +16,7 @@
 #include "phonglab/core/reference_renderer.h"
 #include "phonglab/core/sample_pattern.h"
 #include "phonglab/core/scene_json.h"
+#include "phonglab/core/term_view.h"
 #include "phonglab/headless/headless_renderer.h"
 #include "timing.h"
 
@@ -125,6 +126,7 @@ int render_command(const RenderOptions& options) {
     try {
         scene = scene_of(options.scene_file);
         if (options.samples) scene.samples = *options.samples;
+        if (options.term) scene = with_term_view(scene, *parse_term(*options.term));
     } catch (const SceneError& error) {
         std::cerr << error.what() << "\n";
         return kExitBadInput;
@@ -167,6 +169,7 @@ int render_command(const RenderOptions& options) {
               << options.backend << " backend at " << options.width << "x" << options.height << " to "
               << output << "\n";
     if (!gl_context.empty()) std::cout << "GL renderer: " << gl_context << "\n";
+    if (options.term) std::cout << "term view: " << term_description(scene) << "\n";
     if (scene.object.shape == Shape::egg && options.backend != "exact")
         std::cout << "egg tessellation: N = "
                   << resolved_object(scene, options.width, options.height).tessellation

@@ -20,6 +20,7 @@ struct RenderOptions {
     int frames = 0;                     // > 0: also print the median time of that many frames after a warm-up
     std::optional<std::string> context;  // gl: egl | osmesa; empty: PHONGLAB_CONTEXT, else egl
     std::optional<int> samples;          // samples per pixel, over the scene's "samples"
+    std::optional<std::string> term;     // one term alone (term_view.h's names); the colour when empty
 };
 int render_command(const RenderOptions& options);
 

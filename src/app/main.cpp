@@ -55,6 +55,12 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 256))
         ->default_str("the scene's, 1 by default");
     render_cli
+        ->add_option("--term", render.term,
+                     "draw one term alone, scaled to be seen (the scale is printed): ambient, diffuse, "
+                     "specular, attenuation, n-dot-l")
+        ->check(CLI::IsMember({"ambient", "diffuse", "specular", "attenuation", "n-dot-l"}))
+        ->default_str("none: the colour");
+    render_cli
         ->add_option("--frames", render.frames,
                      "also print the median time of K frames after a warm-up (0: none)")
         ->check(CLI::Range(0, 100000));

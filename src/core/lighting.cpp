@@ -96,13 +96,29 @@ LightTerms light_terms(const Material& material, const PointLight& light, const 
                : phong_light_terms(material, light, position, unit_normal, settings.attenuation_distance);
 }
 
+glm::dvec3 term_value(const LightTerms& terms, LightingTerm term) {
+    switch (term) {
+        case LightingTerm::ambient: return terms.ambient;
+        case LightingTerm::diffuse: return terms.diffuse;
+        case LightingTerm::specular: return terms.specular;
+        case LightingTerm::attenuation: return glm::dvec3(terms.attenuation);
+        case LightingTerm::n_dot_l: return glm::dvec3(std::max(terms.n_dot_l, 0.0));
+        case LightingTerm::colour: break;
+    }
+    return terms.contribution;
+}
+
 glm::dvec3 shade(const Material& material, std::span<const PointLight> lights,
                  const LightingModelSettings& settings, glm::dvec3 position, glm::dvec3 normal) {
     glm::dvec3 unit_normal = safe_normalize(normal);  // interpolated normals are not unit; zero stays zero
     glm::dvec3 color = unlit_base(material, settings);
-    for (const PointLight& light : lights)
-        color += light_terms(material, light, settings, position, unit_normal).contribution;
-    return glm::clamp(color, 0.0, 1.0);
+    glm::dvec3 view(0.0);  // the term view's sum
+    for (const PointLight& light : lights) {
+        LightTerms terms = light_terms(material, light, settings, position, unit_normal);
+        color += terms.contribution;
+        view += term_value(terms, settings.term);
+    }
+    return glm::clamp(settings.term == LightingTerm::colour ? color : view * settings.term_scale, 0.0, 1.0);
 }
 
 ShadeTerms shade_terms(const Material& material, std::span<const PointLight> lights,

@@ -33,7 +33,7 @@ struct ObjectUniforms {
     GLint material_ambient, material_diffuse, material_specular, material_shininess;
     GLint light_count;
     Light lights[kMaxLights];
-    GLint model, attenuation_distance, global_ambient;
+    GLint model, attenuation_distance, global_ambient, term, term_scale;
 
     explicit ObjectUniforms(GLuint program) {
         auto at = [program](const std::string& name) { return uniform_location(program, name); };
@@ -58,6 +58,8 @@ struct ObjectUniforms {
         model = at("lighting.model");
         attenuation_distance = at("lighting.attenuation_distance");
         global_ambient = at("lighting.global_ambient");
+        term = at("lighting.term");
+        term_scale = at("lighting.term_scale");
     }
 };
 
@@ -235,6 +237,8 @@ void ObjectPrograms::use(const ProgramKey& key, const Scene& scene, const FrameS
     glUniform1i(u.model, settings.model == LightingModel::phong ? 0 : 1);
     glUniform1i(u.attenuation_distance, settings.attenuation_distance == AttenuationDistance::light ? 0 : 1);
     set_vec3(u.global_ambient, settings.global_ambient);
+    glUniform1i(u.term, static_cast<int>(settings.term));  // LightingTerm's order is the shader's TERM_*
+    glUniform1f(u.term_scale, static_cast<float>(settings.term_scale));
 }
 
 // ---- LineProgram ----

@@ -71,3 +71,21 @@ TEST_CASE("lighting terms: base plus contributions clamped is shade for both mod
         }
     }
 }
+
+TEST_CASE("lighting terms: a term view is the scaled sum of that term over the lights", "[lighting][terms]") {
+    LightingModelSettings settings;
+    std::vector<PointLight> lights{kLight, kLight};
+    LightTerms t = phong_light_terms(kMaterial, kLight, kPoint, kNormal, AttenuationDistance::light);
+    settings.term_scale = 0.5;
+    settings.term = LightingTerm::diffuse;
+    CHECK(shade(kMaterial, lights, settings, kPoint, kNormal).r == Approx(t.diffuse.r));
+    settings.term = LightingTerm::attenuation;
+    CHECK(shade(kMaterial, lights, settings, kPoint, kNormal) == glm::dvec3(t.attenuation));
+    settings.term = LightingTerm::n_dot_l;
+    CHECK(shade(kMaterial, lights, settings, kPoint, kNormal).g == Approx(0.8));
+    settings.term = LightingTerm::specular;
+    CHECK(shade(kMaterial, lights, settings, kPoint, kNormal).r == Approx(t.specular.r));
+    settings.term = LightingTerm::ambient;
+    settings.term_scale = 10.0;  // 2 × 0.1 × 10 = 2: clamped as the colour is
+    CHECK(shade(kMaterial, lights, settings, kPoint, kNormal).g == 1.0);
+}

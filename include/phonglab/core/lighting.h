@@ -38,10 +38,18 @@ struct PointLight {
 enum class LightingModel { phong, fixed_function };
 enum class AttenuationDistance { light, viewer };  // d: point to light (GL), or point to eye (the slide)
 
+// What shade() returns: the equation's colour, or one of its terms alone (a term view), summed over
+// the lights and multiplied by LightingModelSettings::term_scale: ka·Ia, kd·Id·max(N·L, 0), the
+// specular term, the attenuation factor 1 / (a + b·d + c·d²), or max(N·L, 0), each before the
+// attenuation, each clamped to [0, 1] as the colour is. A view, not part of the scene file.
+enum class LightingTerm { colour, ambient, diffuse, specular, attenuation, n_dot_l };
+
 struct LightingModelSettings {
     LightingModel model = LightingModel::phong;
     AttenuationDistance attenuation_distance = AttenuationDistance::light;
     glm::dvec3 global_ambient{0.2};  // Ga, used by the fixed-function model only
+    LightingTerm term = LightingTerm::colour;
+    double term_scale = 1.0;  // what a term view multiplies its sum by, so that it can be seen
 
     bool operator==(const LightingModelSettings&) const = default;
 };
@@ -97,8 +105,12 @@ glm::dvec3 unlit_base(const Material& material, const LightingModelSettings& set
 LightTerms light_terms(const Material& material, const PointLight& light, const LightingModelSettings& settings,
                        glm::dvec3 position, glm::dvec3 unit_normal);
 
+// One light's share of a term view: the term `term` names (its contribution for the colour).
+glm::dvec3 term_value(const LightTerms& terms, LightingTerm term);
+
 // The colour of a point: the sum over the lights (plus ka·Ga for fixed-function), each channel
-// clamped to [0, 1]. `normal` is renormalised here (safe_normalize), as the fragment shader does.
+// clamped to [0, 1]; or the term view settings.term asks for. `normal` is renormalised here
+// (safe_normalize), as the fragment shader does.
 glm::dvec3 shade(const Material& material, std::span<const PointLight> lights,
                  const LightingModelSettings& settings, glm::dvec3 position, glm::dvec3 normal);
 
