@@ -269,7 +269,7 @@ command_line() {
   refused 2 'phonglab render: unexpected argument `out.png` (phonglab render --help)' \
     "$phonglab" render --size 32x32 out.png
   new_case "misplaced: a command misspelt"
-  refused 2 'phonglab: `rendr` is not a command (the commands: render, bench, verify, compare, scene)' \
+  refused 2 'phonglab: `rendr` is not a command (the commands: render, bench, verify, compare, scene, inspect)' \
     env -u DISPLAY "$phonglab" rendr -o out.png
   new_case "scene: --default and --scene together"
   refused 2 "--scene excludes --default" "$phonglab" scene --default --scene out.png
