@@ -9,6 +9,7 @@
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
 #include "phonglab/core/camera_clearance.h"
+#include "phonglab/core/term_view.h"
 
 namespace phonglab::app {
 namespace {
@@ -147,6 +148,16 @@ void next_samples(Update& u, bool backwards) {
                         : "samples: " + std::to_string(samples) + " per pixel (multisampled)");
 }
 
+// The next term view (Shift: the previous), round the ring colour, ambient, diffuse, specular,
+// attenuation, N·L, each at its default scale; the line says what is drawn and at what scale.
+void next_term(Update& u, bool backwards) {
+    constexpr int kViews = 6;
+    int term = static_cast<int>(u.state.scene.lighting.model.term);
+    term = (term + (backwards ? kViews - 1 : 1)) % kViews;
+    u.state.scene = with_term_view(std::move(u.state.scene), static_cast<LightingTerm>(term));
+    say(u, "term view: " + term_description(u.state.scene));
+}
+
 void toggle_help(Update& u) {
     u.state.help = !u.state.help;
     say(u, u.state.help ? "help: shown" : "help: hidden");
@@ -197,6 +208,7 @@ const Binding kBindings[] = {
     {{Key::right_bracket, Key::right_bracket}, "]",      "egg N doubled",                    "] N*2",       false, finer},
     {{Key::l, Key::l},                         "L",      "light markers on/off",             "L markers",   false, plain<toggle_markers>},
     {{Key::a, Key::a},                         "A",      "samples per pixel (Shift: back)" , "A samples",   false, next_samples},
+    {{Key::t, Key::t},                         "T",      "term view (Shift: back)",          "T term",      false, next_term},
     {{Key::p, Key::p},                         "P",      "save a screenshot",                "P shot",      false, ask_screenshot},
     {{Key::s, Key::s},                         "S",      "save the scene",                   "S save",      false, ask_save_scene},
     {{Key::r, Key::r},                         "R",      "reset scene and selection",        "R reset",     false, plain<reset>},

@@ -54,6 +54,7 @@ std::optional<Key> key_of(int glfw_key) {
         {GLFW_KEY_H, Key::h},
         {GLFW_KEY_ESCAPE, Key::escape},
         {GLFW_KEY_Q, Key::q},
+        {GLFW_KEY_T, Key::t},
     };
     for (auto [glfw, key] : kKeys)
         if (glfw == glfw_key) return key;

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "phonglab/app/controller.h"
+#include "phonglab/core/term_view.h"
 
 namespace phonglab::app {
 namespace {
@@ -67,6 +68,8 @@ HelpText help_text(const ViewerState& s, const FrameFacts& facts) {
         std::string("shading ") + (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") +
         "  model " + (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") +
         "  samples " + std::to_string(scene.samples));
+    if (scene.lighting.model.term != LightingTerm::colour)
+        help.status.push_back("term view: " + term_description(scene));
     help.status.push_back("last frame " + printed("%.1f", facts.frame_ms) + " ms");
 
     help.keys = key_lines(false);

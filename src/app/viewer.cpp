@@ -13,6 +13,7 @@
 #include "phonglab/app/help_layout.h"
 #include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/scene_json.h"
+#include "phonglab/core/term_view.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
@@ -166,6 +167,9 @@ private:
         } else if (std::string hint = no_lights_hint(state_); !hint.empty()) {
             blocks =
                 help_layout({{hint}, {}, {}}, size, kHelpScale * pixels_per_point, gl::TextOverlay::measure);
+        } else if (state_.scene.lighting.model.term != LightingTerm::colour) {  // what a term view shows
+            blocks = help_layout({{"term view: " + term_description(state_.scene)}, {}, {}}, size,
+                                 kHelpScale * pixels_per_point, gl::TextOverlay::measure);
         }
         for (const TextBlock& block : blocks)
             overlay_.draw(block.text, block.origin, size.x, size.y, block.scale);

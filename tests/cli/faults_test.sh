@@ -253,14 +253,14 @@ command_line() {
   new_case "misplaced: bench's --quick on render, as --quick=1"
   refused 2 'phonglab render: --quick is not `render`'"'"'s; it is `bench`'"'"'s (phonglab bench --quick)' \
     "$phonglab" render --size 32x32 --quick=1 -o out.png
-  new_case "misplaced: --scene on compare belongs to four others"
-  refused 2 'phonglab compare: --scene is not `compare`'"'"'s; it is the viewer'"'"'s (phonglab --scene), `render`'"'"'s (phonglab render --scene), `bench`'"'"'s (phonglab bench --scene) or `scene`'"'"'s (phonglab scene --scene)' \
+  new_case "misplaced: --scene on compare belongs to five others"
+  refused 2 'phonglab compare: --scene is not `compare`'"'"'s; it is the viewer'"'"'s (phonglab --scene), `render`'"'"'s (phonglab render --scene), `bench`'"'"'s (phonglab bench --scene), `scene`'"'"'s (phonglab scene --scene) or `inspect`'"'"'s (phonglab inspect --scene)' \
     "$phonglab" compare out.png out.png --scene x.json
   new_case "misplaced: render's --context before render"
   refused 2 'phonglab: --context before `render` is `render`'"'"'s; put it after `render`' \
     "$phonglab" --context osmesa render --size 32x32 -o out.png
-  new_case "misplaced: --context on compare belongs to render and bench"
-  refused 2 'phonglab compare: --context is not `compare`'"'"'s; it is `render`'"'"'s (phonglab render --context) or `bench`'"'"'s (phonglab bench --context)' \
+  new_case "misplaced: --context on compare belongs to render, bench and inspect"
+  refused 2 'phonglab compare: --context is not `compare`'"'"'s; it is `render`'"'"'s (phonglab render --context), `bench`'"'"'s (phonglab bench --context) or `inspect`'"'"'s (phonglab inspect --context)' \
     "$phonglab" compare out.png out.png --context egl
   new_case "misplaced: an option no command has"
   refused 2 'phonglab render: --colour is no option of phonglab'"'"'s (phonglab render --help lists `render`'"'"'s)' \

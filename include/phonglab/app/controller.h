@@ -16,7 +16,7 @@ namespace phonglab::app {
 // The keys the viewer binds, independent of any window library.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t
 };
 // clang-format on
 enum class MouseButton { left, right };
