@@ -86,7 +86,7 @@ add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/inspect_command.cpp app/inspect_report.cpp app/verify.cpp app/viewer.cpp app/glfw_window.cpp)
+add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/inspect_command.cpp app/inspect_report.cpp app/viewer_inspect.cpp app/verify.cpp app/viewer.cpp app/glfw_window.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench glfw CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # `phonglab bench`, with scripts/plot_bench.gp and plot_frontier.gp embedded like the shaders so that it

@@ -192,6 +192,7 @@ void finer(Update& u, bool) { step_tessellation(u, +1); }
 void ask_screenshot(Update& u, bool) { u.effects.push_back(Effect::save_screenshot); }
 void ask_save_scene(Update& u, bool) { u.effects.push_back(Effect::save_scene); }
 void ask_quit(Update& u, bool) { u.effects.push_back(Effect::quit); }
+void ask_inspect(Update& u, bool) { u.effects.push_back(Effect::inspect_pixel); }
 template <void (*toggle)(Update&)> void plain(Update& u, bool) { toggle(u); }
 
 const Binding kBindings[] = {
@@ -209,6 +210,7 @@ const Binding kBindings[] = {
     {{Key::l, Key::l},                         "L",      "light markers on/off",             "L markers",   false, plain<toggle_markers>},
     {{Key::a, Key::a},                         "A",      "samples per pixel (Shift: back)" , "A samples",   false, next_samples},
     {{Key::t, Key::t},                         "T",      "term view (Shift: back)",          "T term",      false, next_term},
+    {{Key::i, Key::i},                         "I",      "inspect the pixel under the cursor", "I inspect", false, ask_inspect},
     {{Key::p, Key::p},                         "P",      "save a screenshot",                "P shot",      false, ask_screenshot},
     {{Key::s, Key::s},                         "S",      "save the scene",                   "S save",      false, ask_save_scene},
     {{Key::r, Key::r},                         "R",      "reset scene and selection",        "R reset",     false, plain<reset>},

@@ -55,6 +55,7 @@ std::optional<Key> key_of(int glfw_key) {
         {GLFW_KEY_ESCAPE, Key::escape},
         {GLFW_KEY_Q, Key::q},
         {GLFW_KEY_T, Key::t},
+        {GLFW_KEY_I, Key::i},
     };
     for (auto [glfw, key] : kKeys)
         if (glfw == glfw_key) return key;

@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "phonglab/core/term_view.h"
+
 namespace phonglab::app {
 namespace {
 
@@ -45,7 +47,7 @@ void light_text(std::ostream& out, const Scene& scene, const LightTerms& t, glm:
     const bool ff = fixed_function(scene);
     char head[256];
     std::snprintf(head, sizeof head, "light %d at %s (world): d = %.4f, attenuation 1/(a + b*d + c*d^2) = %.4f, "
-                  "N.L = %.4f, %s = %.4f\n", index + 1, vec(world).c_str(), t.distance, t.attenuation, t.n_dot_l,
+                  "N.L = %.4f, %s = %.4f\n", index, vec(world).c_str(), t.distance, t.attenuation, t.n_dot_l,
                   ff ? "N.H" : "R.V", t.specular_dot);
     out << head;
     out << "  ambient   ka*Ia                 " << vec(t.ambient) << "\n";
@@ -60,7 +62,7 @@ void vertices_text(std::ostream& out, const PixelInspection& in) {
     for (int c = 0; c < 3; ++c) {
         const InspectedVertex& v = in.vertices[c];
         char line[200];
-        std::snprintf(line, sizeof line, "  vertex %d at %s: weight %.4f, colour %s\n", c + 1,
+        std::snprintf(line, sizeof line, "  vertex %d at %s: weight %.4f, colour %s\n", c,
                       vec(v.world_position).c_str(), v.weight, vec(v.terms.colour).c_str());
         out << line;
     }
@@ -84,12 +86,12 @@ std::string inspection_text(const Scene& scene, const PixelInspection& in, const
     if (in.per_vertex) {
         vertices_text(out, in);
         for (int c = 0; c < 3; ++c) {
-            out << "vertex " << c + 1 << ":\n";
+            out << "vertex " << c << ":\n";
             for (std::size_t l = 0; l < in.vertices[c].terms.lights.size(); ++l)
                 light_text(out, scene, in.vertices[c].terms.lights[l], in.light_world_positions[l], int(l));
         }
         for (std::size_t l = 0; l < in.terms.lights.size(); ++l)
-            out << "light " << l + 1 << " adds at the pixel (weighted): " << vec(in.terms.lights[l].contribution) << "\n";
+            out << "light " << l << " adds at the pixel (weighted): " << vec(in.terms.lights[l].contribution) << "\n";
     } else {
         for (std::size_t l = 0; l < in.terms.lights.size(); ++l)
             light_text(out, scene, in.terms.lights[l], in.light_world_positions[l], int(l));
@@ -99,6 +101,9 @@ std::string inspection_text(const Scene& scene, const PixelInspection& in, const
     out << "base (" << (fixed_function(scene) ? "ka*Ga" : "none in phong") << "): " << vec(in.terms.base) << "\n";
     out << "sum: " << vec(sum) << ", clamped: " << vec(glm::clamp(sum, 0.0, 1.0)) << "\n";
     out << "colour (reference): " << vec(in.terms.colour) << " = " << bytes(in.terms.colour) << "\n";
+    if (scene.lighting.model.term != LightingTerm::colour)
+        out << "drawn as a term view (" << term_description(scene)
+            << "): the reference and the GPU below drew that view, the terms above make the colour\n";
     out << "reference drew:     " << bytes(drawn.reference) << ", " << diff255(drawn.reference, in.terms.colour) << " from the colour\n";
     if (drawn.gpu)
         out << "GPU drew:           " << bytes(*drawn.gpu) << ", " << diff255(*drawn.gpu, drawn.reference)

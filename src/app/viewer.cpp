@@ -17,6 +17,7 @@
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
+#include "viewer_inspect.h"
 
 namespace phonglab::app {
 namespace {
@@ -129,6 +130,7 @@ private:
     // Hands the events to the controller; true when the picture may have changed.
     bool apply(const std::vector<Event>& events, std::vector<Effect>& effects) {
         bool changed = false;
+        const Scene before = state_.scene;
         for (const Event& event : events) {
             Update update = handle_event(std::move(state_), event);
             state_ = std::move(update.state);
@@ -136,6 +138,8 @@ private:
             effects.insert(effects.end(), update.effects.begin(), update.effects.end());
             changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
         }
+        // The inspected pixel follows the scene: told again after each change, once a drag ends.
+        if (inspected_ && state_.scene != before && state_.drag == Drag::none) inspect_due_ = true;
         return changed;
     }
 
@@ -147,6 +151,7 @@ private:
         auto start = std::chrono::steady_clock::now();
         renderer_.set_marker_style({.for_viewer = true, .selected = state_.light});
         renderer_.draw(state_.scene, size.x, size.y);
+        if (inspected_ && inspect_due_) inspect(size);
         draw_text(size);
         renderer_.finish();
         frame_ms_ =
@@ -167,12 +172,29 @@ private:
         } else if (std::string hint = no_lights_hint(state_); !hint.empty()) {
             blocks =
                 help_layout({{hint}, {}, {}}, size, kHelpScale * pixels_per_point, gl::TextOverlay::measure);
-        } else if (state_.scene.lighting.model.term != LightingTerm::colour) {  // what a term view shows
-            blocks = help_layout({{"term view: " + term_description(state_.scene)}, {}, {}}, size,
-                                 kHelpScale * pixels_per_point, gl::TextOverlay::measure);
+        } else if (std::vector<std::string> lines = view_lines(); !lines.empty()) {
+            blocks = help_layout({lines, {}, {}}, size, kHelpScale * pixels_per_point, gl::TextOverlay::measure);
         }
         for (const TextBlock& block : blocks)
             overlay_.draw(block.text, block.origin, size.x, size.y, block.scale);
+    }
+
+    // What a term view shows, and the inspected pixel's summary.
+    std::vector<std::string> view_lines() const {
+        std::vector<std::string> lines;
+        if (state_.scene.lighting.model.term != LightingTerm::colour)
+            lines.push_back("term view: " + term_description(state_.scene));
+        lines.insert(lines.end(), inspect_screen_.begin(), inspect_screen_.end());
+        return lines;
+    }
+
+    // The inspected pixel of the frame just drawn (before the text goes over it), to the console.
+    void inspect(glm::ivec2 size) {
+        std::string console;
+        inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x, inspected_->y,
+                          console, inspect_screen_);
+        std::cout << console << std::flush;
+        inspect_due_ = false;
     }
 
     void save_screenshot(glm::ivec2 size) {
@@ -206,6 +228,14 @@ private:
             case Effect::quit:
                 window_.close();
                 break;
+            case Effect::inspect_pixel: {  // the cursor in framebuffer pixels, drawn again to read it
+                glm::dvec2 scale = glm::dvec2(window_.framebuffer_size()) /
+                                   glm::max(glm::dvec2(window_.window_size()), glm::dvec2(1.0));
+                inspected_ = glm::ivec2(glm::floor(state_.cursor * scale));
+                inspect_due_ = true;
+                draw_frame(0);
+                break;
+            }
         }
     }
 
@@ -216,6 +246,9 @@ private:
     std::string scene_file_;
     double frame_ms_ = 0.0;
     bool told_opaque_ = false;
+    std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
+    bool inspect_due_ = false;             // to be inspected again in the next frame
+    std::vector<std::string> inspect_screen_;
 };
 
 }  // namespace

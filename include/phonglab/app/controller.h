@@ -16,7 +16,7 @@ namespace phonglab::app {
 // The keys the viewer binds, independent of any window library.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i
 };
 // clang-format on
 enum class MouseButton { left, right };
@@ -44,7 +44,7 @@ struct ResizeEvent {
 using Event = std::variant<KeyEvent, ButtonEvent, CursorEvent, ScrollEvent, ResizeEvent>;
 
 // What the controller asks the viewer to do; the viewer prints what came of it.
-enum class Effect { save_scene, save_screenshot, quit };
+enum class Effect { save_scene, save_screenshot, quit, inspect_pixel };
 
 enum class Drag { none, light, camera };
 
