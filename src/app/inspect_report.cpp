@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <nlohmann/json.hpp>
 
 #include "phonglab/core/term_view.h"
@@ -100,6 +101,9 @@ std::string inspection_text(const Scene& scene, const PixelInspection& in, const
     for (const LightTerms& t : in.terms.lights) sum += t.contribution;
     out << "base (" << (fixed_function(scene) ? "ka*Ga" : "none in phong") << "): " << vec(in.terms.base) << "\n";
     out << "sum: " << vec(sum) << ", clamped: " << vec(glm::clamp(sum, 0.0, 1.0)) << "\n";
+    if (in.per_vertex && glm::any(glm::greaterThan(glm::abs(glm::clamp(sum, 0.0, 1.0) - in.terms.colour), glm::dvec3(1e-9))))
+        out << "a vertex colour was clamped before the blend: the colour is the weighted vertex colours, not the "
+               "clamped sum of the weighted contributions\n";
     out << "colour (reference): " << vec(in.terms.colour) << " = " << bytes(in.terms.colour) << "\n";
     if (scene.lighting.model.term != LightingTerm::colour)
         out << "drawn as a term view (" << term_description(scene)
