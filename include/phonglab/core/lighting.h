@@ -115,7 +115,7 @@ glm::dvec3 shade(const Material& material, std::span<const PointLight> lights,
                  const LightingModelSettings& settings, glm::dvec3 position, glm::dvec3 normal);
 
 // Everything shade() adds up at a point: the base, each light's terms, and their clamped sum, which
-// is shade()'s colour bit for bit (the same sum in the same order).
+// is shade()'s colour bit for bit (the same sum in the same order) where settings.term is the colour.
 struct ShadeTerms {
     glm::dvec3 unit_normal{0.0};  // the normal the equation used: `normal` renormalised
     glm::dvec3 base{0.0};
