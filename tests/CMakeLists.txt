@@ -20,6 +20,7 @@ add_executable(phonglab_core_tests
   core/orbit_test.cpp
   core/camera_test.cpp
   core/lighting_test.cpp
+  core/lighting_terms_test.cpp
   core/scene_json_test.cpp
   core/atomic_file_test.cpp
   core/image_test.cpp
@@ -66,7 +67,8 @@ add_executable(phonglab_gpu_tests
   gpu/multisample_test.cpp
   gpu/sample_pattern_test.cpp
   gpu/multisample_match_test.cpp
-  gpu/conformant_level_test.cpp)
+  gpu/conformant_level_test.cpp
+  gpu/term_views_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
@@ -145,12 +147,20 @@ foreach(section bad-input command-line gl-faults saving no-lights depth-ties lev
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endforeach()
 
+# phonglab inspect: bad input, and the terms summing to the colour for both models and shading rates.
+foreach(section bad-input terms)
+  add_test(NAME "cli: inspect ${section}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_test.sh $<TARGET_FILE:phonglab> ${section}
+                   "${gpu_context_words}")
+  set_tests_properties("cli: inspect ${section}" PROPERTIES LABELS cli)
+endforeach()
+
 add_test(NAME "cli: verify" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_test.sh $<TARGET_FILE:phonglab>)
 set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp
-                                      app/scene_saving_test.cpp app/drag_frame_test.cpp)
+                                      app/scene_saving_test.cpp app/drag_frame_test.cpp app/inspect_keys_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "

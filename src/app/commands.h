@@ -23,6 +23,7 @@ struct RenderOptions {
     std::optional<std::string> context;  // gl: egl | osmesa; empty: PHONGLAB_CONTEXT, else egl
     std::optional<int> samples;          // samples per pixel, over the scene's "samples"
     int subpixel_bits = 4;               // reference: the precision its conformant ties allow for
+    std::optional<std::string> term;     // one term alone (term_view.h's names); the colour when empty
 };
 int render_command(const RenderOptions& options);
 

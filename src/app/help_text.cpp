@@ -3,6 +3,7 @@
 
 #include "phonglab/app/controller.h"
 #include "phonglab/app/light_drag.h"
+#include "phonglab/core/term_view.h"
 
 namespace phonglab::app {
 namespace {
@@ -71,6 +72,8 @@ HelpText help_text(const ViewerState& s, const FrameFacts& facts) {
         std::string("shading ") + (scene.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex") +
         "  model " + (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") +
         "  samples " + std::to_string(scene.samples));
+    if (scene.lighting.model.term != LightingTerm::colour)
+        help.status.push_back("term view: " + term_description(scene));
 
     help.keys = key_lines(false);
     for (const char* mouse :

@@ -15,10 +15,12 @@
 #include "phonglab/app/scene_saving.h"
 #include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/scene_json.h"
+#include "phonglab/core/term_view.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
 #include "viewer_frame.h"
+#include "viewer_inspect.h"
 
 namespace phonglab::app {
 namespace {
@@ -139,6 +141,7 @@ private:
     // Hands the events to the controller; true when the picture may have changed.
     bool apply(const std::vector<Event>& events, std::vector<Effect>& effects) {
         bool changed = false;
+        const Scene before = state_.scene;
         for (const Event& event : events) {
             Update update = handle_event(std::move(state_), event);
             state_ = std::move(update.state);
@@ -146,6 +149,8 @@ private:
             effects.insert(effects.end(), update.effects.begin(), update.effects.end());
             changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
         }
+        // The inspected pixel follows the scene: told again after each change, once a drag ends.
+        if (inspected_ && state_.scene != before && state_.drag == Drag::none) inspect_due_ = true;
         return changed;
     }
 
@@ -155,11 +160,31 @@ private:
         glm::ivec2 size = window_.framebuffer_size();
         if (size.x <= 0 || size.y <= 0) return false;
         float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
-        frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled);
+        frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled, [&] {
+            if (inspected_ && inspect_due_) inspect(size);
+        }, view_lines());
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
         return true;
+    }
+
+    // What a term view shows, and the inspected pixel's summary.
+    std::vector<std::string> view_lines() const {
+        std::vector<std::string> lines;
+        if (state_.scene.lighting.model.term != LightingTerm::colour)
+            lines.push_back("term view: " + term_description(state_.scene));
+        lines.insert(lines.end(), inspect_screen_.begin(), inspect_screen_.end());
+        return lines;
+    }
+
+    // The inspected pixel of the frame just drawn (before the text goes over it), to the console.
+    void inspect(glm::ivec2 size) {
+        std::string console;
+        inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x, inspected_->y,
+                          console, inspect_screen_);
+        std::cout << console << std::flush;
+        inspect_due_ = false;
     }
 
     void save_screenshot(glm::ivec2 size) {
@@ -192,6 +217,14 @@ private:
             case Effect::quit:
                 window_.close();
                 break;
+            case Effect::inspect_pixel: {  // the cursor in framebuffer pixels, drawn again to read it
+                glm::dvec2 scale = glm::dvec2(window_.framebuffer_size()) /
+                                   glm::max(glm::dvec2(window_.window_size()), glm::dvec2(1.0));
+                inspected_ = glm::ivec2(glm::floor(state_.cursor * scale));
+                inspect_due_ = true;
+                draw_frame(0, false);
+                break;
+            }
         }
     }
 
@@ -204,6 +237,9 @@ private:
     double frame_ms_ = 0.0;
     bool settled_ = false;  // the mouse has rested in this drag since the last motion
     bool told_opaque_ = false;
+    std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
+    bool inspect_due_ = false;             // to be inspected again in the next frame
+    std::vector<std::string> inspect_screen_;
 };
 
 }  // namespace

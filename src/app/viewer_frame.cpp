@@ -21,12 +21,14 @@ std::vector<gl::TextPlacement> placements(const std::vector<TextBlock>& blocks) 
 
 }  // namespace
 
-double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled) {
+double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled,
+                         const std::function<void()>& after_scene, const std::vector<std::string>& view_lines) {
     auto start = std::chrono::steady_clock::now();
     Scene drawn = scene_to_draw(state, renderer_.drawn_tessellation(), settled);
     renderer_.set_marker_style({.for_viewer = true, .selected = state.light});
     renderer_.draw(drawn, size.x, size.y);
-    draw_text(state, drawn, size, pixels_per_point);
+    if (after_scene) after_scene();
+    draw_text(state, drawn, size, pixels_per_point, view_lines);
     renderer_.finish();
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return ms;
@@ -42,9 +44,9 @@ const SceneMask& ViewerFrame::mask_of(const Scene& scene, glm::ivec2 size) {
     return mask_;
 }
 
-// The help, or without it the no-lights hint, over the untouched image.
+// The help, or without it the no-lights hint or else the view's lines, over the untouched image.
 void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size,
-                            float pixels_per_point) {
+                            float pixels_per_point, const std::vector<std::string>& view_lines) {
     float scale = kHelpScale * pixels_per_point;
     std::vector<TextBlock> blocks;
     if (state.help) {
@@ -52,6 +54,8 @@ void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::i
         blocks = help_layout(help, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
     } else if (std::string hint = no_lights_hint(state); !hint.empty()) {
         blocks = help_layout({{hint}, {}, {}}, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
+    } else if (!view_lines.empty()) {
+        blocks = help_layout({view_lines, {}, {}}, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
     }
     overlay_.draw(placements(blocks), size.x, size.y);
 }

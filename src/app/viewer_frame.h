@@ -3,6 +3,10 @@
 // hint, placed where the scene is not (help_layout.h).
 #pragma once
 
+#include <functional>
+#include <string>
+#include <vector>
+
 #include <glm/vec2.hpp>
 
 #include "phonglab/app/controller.h"
@@ -18,12 +22,16 @@ public:
     ViewerFrame(gl::Renderer& renderer, gl::TextOverlay& overlay) : renderer_(renderer), overlay_(overlay) {}
 
     // Draws into the bound framebuffer of `size` pixels and waits for it to finish (glFinish);
-    // `pixels_per_point`: framebuffer pixels per window pixel; `settled`: the mouse rests in a drag.
-    // Returns how long that took, in milliseconds.
-    double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false);
+    // `pixels_per_point`: framebuffer pixels per window pixel; `settled`: the mouse rests in a drag;
+    // `after_scene`: called once the scene is drawn, before any text goes over it (the inspector reads
+    // the frame there); `view_lines`: shown, where the help is off, in its place (a term view, an
+    // inspected pixel). Returns how long that took, in milliseconds.
+    double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false,
+                const std::function<void()>& after_scene = {}, const std::vector<std::string>& view_lines = {});
 
 private:
-    void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point);
+    void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point,
+                   const std::vector<std::string>& view_lines);
     const SceneMask& mask_of(const Scene& scene, glm::ivec2 size);
 
     gl::Renderer& renderer_;
