@@ -4,3 +4,7 @@
 add_executable(phonglab_mesh_bench mesh_build_bench.cpp)
 target_link_libraries(phonglab_mesh_bench PRIVATE phonglab_bench)
 phonglab_target_defaults(phonglab_mesh_bench)
+
+add_executable(phonglab_outline_band_bench outline_band_bench.cpp)
+target_link_libraries(phonglab_outline_band_bench PRIVATE phonglab_bench)
+phonglab_target_defaults(phonglab_outline_band_bench)

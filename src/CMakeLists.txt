@@ -24,6 +24,7 @@ add_library(phonglab_core STATIC
   core/reference_renderer.cpp
   core/exact_renderer.cpp
   core/render_error.cpp
+  core/area_truth.cpp
   core/auto_tessellation.cpp
   core/camera_clearance.cpp
   core/verification_sweep.cpp

@@ -37,6 +37,7 @@ add_executable(phonglab_core_tests
   core/auto_tessellation_test.cpp
   core/verification_sweep_test.cpp
   core/triangle_clusters_test.cpp
+  core/near_plane_test.cpp
   core/scene_file_doc_test.cpp)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json phonglab_catch)
 phonglab_target_defaults(phonglab_core_tests)

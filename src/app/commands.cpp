@@ -175,9 +175,8 @@ int render_command(const RenderOptions& options) {
         !estimate_tessellation(scene, options.width, options.height).target_met)
         std::cout << "auto tessellation: even N = " << kMaxTessellation
                   << " is predicted to miss the error target in this view\n";
-    if (camera_inside_object(scene))
-        std::cout
-            << "the camera is inside the object: GL draws what the inside shows (back faces are culled)\n";
+    if (std::string why = near_plane_warning(scene, options.width, options.height); !why.empty())
+        std::cout << why << "\n";
     if (options.backend == "exact" && scene.samples > 1)
         std::cout << "area-sampled: " << scene.samples << " jittered rays per pixel, averaged\n";
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))

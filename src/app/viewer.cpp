@@ -112,9 +112,9 @@ public:
         std::string hint = no_lights_hint(state_);
         std::replace(hint.begin(), hint.end(), '\n', ' ');
         print_line(state_.scene.lights.empty() ? hint : colour_line(state_));
-        if (camera_inside_object(state_.scene))
-            print_line(
-                "the camera is inside the object: GL draws what the inside shows (scroll out to see it)");
+        glm::ivec2 size = window_.framebuffer_size();
+        if (std::string why = near_plane_warning(state_.scene, size.x, std::max(1, size.y)); !why.empty())
+            print_line(why + " (scroll out to see it)");
         while (!window_.should_close()) {
             std::vector<Effect> effects;
             bool changed = apply(window_.wait_events(), effects);

@@ -481,6 +481,20 @@ TessellationEstimate estimate_tessellation(const Scene& scene, int width, int he
     return estimate;
 }
 
+double outline_target(int samples) {
+    return ErrorTarget{}.max_silhouette_deviation / std::max(samples, 1);
+}
+
+ErrorTarget error_target(const Scene& scene) {
+    ErrorTarget target;
+    target.max_silhouette_deviation = outline_target(scene.samples);
+    return target;
+}
+
+TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height) {
+    return estimate_tessellation(scene, width, height, error_target(scene));
+}
+
 ObjectSettings resolved_object(const Scene& scene, int width, int height) {
     ObjectSettings object = scene.object;
     if (object.shape == Shape::egg && object.tessellation == kAutoTessellation)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -48,6 +49,25 @@ bool camera_inside_object(const Scene& scene) {
 double near_plane_reach(const Camera& camera, double aspect) {
     double half = std::tan(camera.fovy_deg * std::numbers::pi / 360.0);
     return camera.near * std::sqrt(1.0 + half * half * (1.0 + aspect * aspect));
+}
+
+bool near_plane_clear(const Scene& scene, int width, int height) {
+    const double aspect = static_cast<double>(width) / height;
+    return distance_to_object(scene.object, scene.camera.eye) > near_plane_reach(scene.camera, aspect);
+}
+
+std::string near_plane_warning(const Scene& scene, int width, int height) {
+    if (near_plane_clear(scene, width, height)) return {};
+    const double distance = distance_to_object(scene.object, scene.camera.eye);
+    char text[256];
+    if (distance <= 0.0)
+        std::snprintf(text, sizeof text, "the camera is inside the object (%.3g from its surface): nothing of "
+                      "it is drawn", -distance);
+    else
+        std::snprintf(text, sizeof text, "the near plane reaches the object (the eye %.3g from its surface, "
+                      "the near plane's corners %.3g from the eye): nothing of it is drawn", distance,
+                      near_plane_reach(scene.camera, static_cast<double>(width) / height));
+    return text;
 }
 
 double closest_camera_distance(const Scene& scene, glm::dvec3 target, glm::dvec3 direction, double aspect) {

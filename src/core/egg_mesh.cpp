@@ -1,4 +1,5 @@
-// The egg as an indexed triangle mesh: an (n+1)² grid in (u, v), evaluated once per row and column.
+// The egg as an indexed triangle mesh: an (n+1)² grid in (u, v), evaluated once per row and column,
+// plus the top pole for odd n (whose grid has no row at u = ½).
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -54,13 +55,24 @@ void write_vertices(int n, NormalMode normals, Vertex* out) {
             *out = {{r.f * c, r.g, r.f * s}, {r.radial * c, r.up, r.radial * s}};
         }
     }
+    // Odd n: the grid misses u = ½, so the top pole is a vertex of its own after the grid, with the
+    // normal the even grids give it there (vertical for fixed normals, zero for raw ones).
+    if (n % 2 != 0) {
+        RowCoefficients top = row_coefficients(egg_profile(0.5), normals);
+        *out = {{0.0f, top.g, 0.0f}, {0.0f, top.up, 0.0f}};
+    }
+}
+
+std::size_t vertex_count(int n) {
+    std::size_t side = static_cast<std::size_t>(n) + 1;
+    return side * side + (n % 2 != 0 ? 1 : 0);
 }
 
 // 2n² − 4n for even n: four pole row pairs (u = 0, ½ from both sides, 1) keep one triangle per quad.
-// 2n² − 2n − 2 for odd n: two pole row pairs, and the bridge row pair is a flat 2n-gon of 2n − 2.
+// 2n² − 2n for odd n: two pole row pairs, and the bridge row pair is a fan of 2n around the pole.
 std::size_t triangle_count(int n) {
     std::size_t nn = static_cast<std::size_t>(n);
-    return n % 2 == 0 ? 2 * nn * nn - 4 * nn : 2 * nn * nn - 2 * nn - 2;
+    return n % 2 == 0 ? 2 * nn * nn - 4 * nn : 2 * nn * nn - 2 * nn;
 }
 
 struct IndexWriter {
@@ -110,16 +122,18 @@ void write_row_pair(int i, int n, Columns columns, IndexWriter& w) {
 }
 
 // Odd n: rows i and i+1 straddle u = ½ at the same height, on opposite sides of the axis (f has
-// opposite signs), so their grid quads would be bowties through the axis. Instead fill the flat cap:
-// P_j = (i, j) and Q_j = (i+1, n−j) are mirror images across z = 0, and the strips P_j P_{j+1} Q_{j+1}
-// Q_j tile the regular 2n-gon, counter-clockwise seen from above. P_0 = Q_0 and P_n = Q_n (the seam).
+// opposite signs), so their grid quads would be bowties through the axis. Instead a fan joins the
+// 2n-gon around them to the top pole T (the vertex after the grid): P_j = (i, j) and
+// Q_j = (i+1, n−j) are mirror images across z = 0, and counter-clockwise seen from above the polygon
+// runs Q_0 … Q_n = P_n … P_0 = Q_0, so the triangles are (T, Q_j, Q_{j+1}) and (T, P_{j+1}, P_j).
 void write_bridge(int i, int n, Columns columns, IndexWriter& w) {
     const std::uint32_t row = static_cast<std::uint32_t>(n + 1), last = static_cast<std::uint32_t>(n);
+    const std::uint32_t top = row * row;
     auto p = [&](std::uint32_t j) { return i * row + j; };
     auto q = [&](std::uint32_t j) { return (i + 1) * row + (last - j); };
     for (std::uint32_t j = columns.first; j < columns.end; ++j) {
-        if (j != 0) w.triangle(p(j), q(j), q(j + 1));
-        if (j + 1 != last) w.triangle(p(j), q(j + 1), p(j + 1));
+        w.triangle(top, q(j), q(j + 1));
+        w.triangle(top, p(j + 1), p(j));
     }
 }
 
@@ -161,8 +175,7 @@ Mesh build_egg_mesh(int n, NormalMode normals) {
                                     std::to_string(kMinTessellation) + ", " +
                                     std::to_string(kMaxTessellation) + "]");
     Mesh mesh;
-    std::size_t side = static_cast<std::size_t>(n) + 1;
-    mesh.vertices.resize(side * side);
+    mesh.vertices.resize(vertex_count(n));
     mesh.indices.resize(3 * triangle_count(n));
     write_vertices(n, normals, mesh.vertices.data());
     write_indices(n, mesh.indices.data());

@@ -17,6 +17,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/egg.h"
 #include "phonglab/core/lighting.h"
 
@@ -301,8 +302,10 @@ Image render_exact(const Scene& scene, int width, int height) {
     PixelRays rays(frame, width, height);
     glm::dmat3 normal_matrix(frame.view);  // a rotation: its own inverse transpose
     // The colour a ray brings back, clamped as a sample of the 8-bit framebuffer is; none on a miss.
+    // The object only where the near plane is clear of it, as the GPU and the reference draw it.
+    const bool drawn = near_plane_clear(scene, width, height);
     auto ray_colour = [&](const Ray& ray) -> std::optional<glm::dvec3> {
-        std::optional<SurfaceHit> hit = intersect_object(ray, scene.object);
+        std::optional<SurfaceHit> hit = drawn ? intersect_object(ray, scene.object) : std::nullopt;
         if (!hit) return std::nullopt;
         glm::dvec3 position(frame.view * glm::dvec4(hit->position, 1.0));
         glm::dvec3 colour =

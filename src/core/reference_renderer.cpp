@@ -15,6 +15,7 @@
 #include <glm/vec4.hpp>
 
 #include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
 #include "phonglab/core/rasterizer.h"
@@ -271,7 +272,8 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
     const SampleLayout samples = sample_layout(sample_positions);
     FrameSetup frame = frame_setup(scene, width, height);
     Framebuffer framebuffer(width, height, scene.background, samples);
-    draw_object(mesh, scene, frame, framebuffer, width, height, samples);
+    if (near_plane_clear(scene, width, height))  // what the scene shows: camera_clearance.h
+        draw_object(mesh, scene, frame, framebuffer, width, height, samples);
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals)
         draw_lines(normal_lines(mesh, static_cast<float>(scene.overlays.normal_length)), view_projection,

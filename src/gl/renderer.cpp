@@ -6,6 +6,7 @@
 #include <glad/gl.h>
 
 #include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/triangle_clusters.h"
 #include "phonglab/gl/draw_pieces.h"
@@ -100,7 +101,8 @@ void Renderer::draw(const Scene& scene, int width, int height) {
     s.update_meshes(scene, width, height);
     FrameSetup frame = frame_setup(scene, width, height);
     begin_frame(scene, width, height);
-    s.draw_object(scene, frame);
+    s.sent_indices = 0;
+    if (near_plane_clear(scene, width, height)) s.draw_object(scene, frame);  // camera_clearance.h
     s.overlays.draw(s.lines, scene, frame, width, height, s.marker_style);
     if (multisampled) s.multisample.resolve();
 }

@@ -13,6 +13,7 @@
 
 #include "glm_catch.h"
 #include "phonglab/core/egg.h"
+#include "phonglab/core/lines.h"
 #include "phonglab/core/mesh.h"
 
 using namespace phonglab;
@@ -21,10 +22,15 @@ namespace {
 
 // By hand: N² grid quads make 2N² triangles. Even N has four pole row pairs (u = 0, both sides of
 // u = ½, u = 1), each keeping one triangle of each of its N quads: 2N² − 4N. Odd N has two, and its
-// bridge row pair becomes a flat 2N-gon of 2N − 2 triangles instead of 2N: 2N² − 2N − 2.
+// bridge row pair becomes a fan of 2N triangles around the added top pole: 2N² − 2N.
 std::size_t expected_triangles(int n) {
     std::size_t nn = static_cast<std::size_t>(n);
-    return n % 2 == 0 ? 2 * nn * nn - 4 * nn : 2 * nn * nn - 2 * nn - 2;
+    return n % 2 == 0 ? 2 * nn * nn - 4 * nn : 2 * nn * nn - 2 * nn;
+}
+
+// The (N+1)² grid, and for odd N the top pole after it.
+std::size_t expected_vertices(int n) {
+    return static_cast<std::size_t>((n + 1) * (n + 1) + n % 2);
 }
 
 const Vertex& grid_vertex(const Mesh& mesh, int n, int i, int j) {
@@ -59,11 +65,12 @@ TEST_CASE("build_egg_mesh rejects N outside [2, 2048] and names it", "[mesh]") {
     CHECK_NOTHROW(build_egg_mesh(kMinTessellation, NormalMode::fixed));
 }
 
-TEST_CASE("egg mesh layout: (N+1)² vertices, the triangle counts, the bytes", "[mesh]") {
+TEST_CASE("egg mesh layout: (N+1)² vertices and the pole for odd N, the triangle counts, the bytes",
+          "[mesh]") {
     for (int n : {2, 3, 4, 5, 7, 8, 64, 65}) {
         CAPTURE(n);
         Mesh mesh = build_egg_mesh(n, NormalMode::fixed);
-        CHECK(mesh.vertices.size() == static_cast<std::size_t>((n + 1) * (n + 1)));
+        CHECK(mesh.vertices.size() == expected_vertices(n));
         CHECK(mesh.indices.size() == 3 * expected_triangles(n));
         for (std::uint32_t index : mesh.indices) REQUIRE(index < mesh.vertices.size());
     }
@@ -153,30 +160,48 @@ TEST_CASE("every egg mesh triangle is counter-clockwise seen from outside, none 
     }
 }
 
-TEST_CASE("odd N: the bridge across the top is the flat 2N-gon, covered once", "[mesh]") {
+TEST_CASE("both poles at every N: vertices at (0, ±5, 0) with vertical normals and normal lines",
+          "[mesh]") {
+    // Lab task 5.0 checks the top pole vertex and its vertical normal line: odd N (13 is 52 halved
+    // twice) has no grid row at u = ½, so the pole is a vertex of its own there.
+    for (int n : {3, 4, 7, 13, 26, 65}) {
+        CAPTURE(n);
+        Mesh mesh = build_egg_mesh(n, NormalMode::fixed);
+        for (float y : {5.0f, -5.0f}) {
+            std::size_t poles = 0;
+            for (const Vertex& v : mesh.vertices)
+                poles += v.position == glm::vec3(0.0f, y, 0.0f) && v.normal == glm::vec3(0.0f, y / 5.0f, 0.0f);
+            CHECK(poles > 0);
+        }
+        std::vector<glm::vec3> lines = normal_lines(mesh, 1.0f);
+        bool vertical = false;
+        for (std::size_t k = 0; k + 1 < lines.size(); k += 2)
+            vertical = vertical || (lines[k] == glm::vec3(0.0f, 5.0f, 0.0f) &&
+                                    lines[k + 1] == glm::vec3(0.0f, 6.0f, 0.0f));
+        CHECK(vertical);
+    }
+}
+
+TEST_CASE("odd N: the fan across the top covers the cap once and is used by every triangle there",
+          "[mesh]") {
     for (int n : {3, 7, 65}) {
         CAPTURE(n);
         Mesh mesh = build_egg_mesh(n, NormalMode::fixed);
-        const int i = (n - 1) / 2;  // rows i and i+1 straddle u = ½ at the same height
-        auto in_bridge = [&](std::uint32_t index) {
-            int row = static_cast<int>(index) / (n + 1);
-            return row == i || row == i + 1;
-        };
+        const std::uint32_t top = static_cast<std::uint32_t>((n + 1) * (n + 1));
+        REQUIRE(mesh.vertices.size() == top + 1);
         std::size_t count = 0;
-        double area = 0.0;
+        double area = 0.0;  // projected onto the plane y = 0
         for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-            if (!in_bridge(mesh.indices[3 * t]) || !in_bridge(mesh.indices[3 * t + 1]) ||
-                !in_bridge(mesh.indices[3 * t + 2]))
+            if (mesh.indices[3 * t] != top && mesh.indices[3 * t + 1] != top && mesh.indices[3 * t + 2] != top)
                 continue;
             ++count;
             glm::vec3 cross = triangle(mesh, t).cross();
-            CHECK(cross.x == 0.0f);  // flat: both rows have bit-for-bit the same height
-            CHECK(cross.z == 0.0f);
             CHECK(cross.y > 0.0f);  // facing up, out of the egg
             area += 0.5 * cross.y;
         }
-        CHECK(count == static_cast<std::size_t>(2 * n - 2));
-        // Covered once, no bowtie overlaps: the area of the regular 2N-gon of circumradius |f(u_i)|.
+        CHECK(count == static_cast<std::size_t>(2 * n));
+        // Covered once, no overlaps: the area of the regular 2N-gon of circumradius |f(u_i)|.
+        const int i = (n - 1) / 2;  // rows i and i+1 straddle u = ½ at the same height
         double r = std::abs(egg_profile(static_cast<double>(i) / n).f);
         CHECK(area == Approx(n * r * r * std::sin(std::numbers::pi / n)).epsilon(1e-5));
     }

@@ -38,10 +38,21 @@ struct TessellationEstimate {
     bool target_met = true;
 };
 
+// The outline's target for `samples` per pixel, in pixels: ½ at one sample, where the one-pixel
+// staircase of the coverage hides a smaller polygon error; several samples resolve the outline finer
+// (their average blends the background in steps of 1/samples of a pixel), so the mesh's outline must
+// come as much closer to the true one for the samples to pay off: ½ / samples.
+double outline_target(int samples);
+
+// The scene's target: the outline's for its samples per pixel, the mean's 1/255.
+ErrorTarget error_target(const Scene& scene);
+
 // For the egg. The silhouette bound holds everywhere, so the measured mean deviation (RenderError's)
 // comes out below it; the shading prediction keeps a 10 % margin for its own sampling error.
 TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height,
-                                           const ErrorTarget& target = {});
+                                           const ErrorTarget& target);
+// With the scene's own target, error_target(scene): what "auto" resolves to.
+TessellationEstimate estimate_tessellation(const Scene& scene, int width, int height);
 
 // The scene's object with "auto" replaced by estimate_tessellation's N for this target size; any
 // other object is returned as it is. build_object_mesh takes what this returns.

@@ -2,6 +2,8 @@
 // the object never vanishes into the near clip or around the eye without a word.
 #pragma once
 
+#include <string>
+
 #include <glm/vec3.hpp>
 
 #include "phonglab/core/scene.h"
@@ -12,12 +14,21 @@ namespace phonglab {
 // 1e-3 of its size: its profile as 512 chords).
 double distance_to_object(const ObjectSettings& object, glm::dvec3 point);
 
-// The eye inside the object or on its surface: GL then draws what the inside shows (nothing of the
-// egg, whose back faces are culled), and render and the viewer say so.
+// The eye inside the object or on its surface.
 bool camera_inside_object(const Scene& scene);
 
 // The radius of the near plane's corners around the eye: near · √(1 + tan²(fovy/2)·(1 + aspect²)).
 double near_plane_reach(const Camera& camera, double aspect);
+
+// What a scene shows, for the GPU, the reference and the exact renderer alike: the object only where
+// the eye is outside it with its whole near plane clear of it (farther from the surface than the near
+// plane's reach). Closer, the near plane would cut the surface, and the mesh (inside the surface by
+// its chords' sagitta) and the exact surface would be clipped differently: all three draw the
+// background alone there, and render and the viewer say so (near_plane_warning).
+bool near_plane_clear(const Scene& scene, int width, int height);
+
+// The line render and the viewer print where near_plane_clear is false, empty where it is true.
+std::string near_plane_warning(const Scene& scene, int width, int height);
 
 // The smallest distance from `target` along the unit `direction` beyond which the eye stays outside
 // the object with its whole near plane clear of it (the near plane's reach plus 1 % of it): the

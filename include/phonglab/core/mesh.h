@@ -61,8 +61,9 @@ inline constexpr int kMaxTessellation = 2048;  // (N+1)² vertices: about 200 MB
 inline constexpr std::uint32_t kEggColumnBlocks = 16;  // the index buffer's order: see build_egg_mesh
 
 // The egg as an (n+1)×(n+1) grid, u = i/n (rows), v = j/n (columns), vertex i·(n+1) + j.
-// Degenerate triangles at the poles are left out; for odd n the two rows straddling u = ½ are joined
-// by the flat 2n-gon between them, not by grid quads. Throws std::invalid_argument outside
+// Degenerate triangles at the poles are left out; for odd n, whose grid has no row at u = ½, the top
+// pole is one more vertex, (n+1)², and the two rows straddling u = ½ are joined to it by a fan of
+// 2n triangles, not by grid quads: every n draws both poles. Throws std::invalid_argument outside
 // [kMinTessellation, kMaxTessellation]. The triangles come in kEggColumnBlocks blocks of columns
 // (fewer when n is smaller), each block row pair by row pair from u = 0 to u = 1: consecutive
 // triangles are neighbours on the surface (see triangle_clusters).
