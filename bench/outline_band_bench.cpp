@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
         std::printf("\n%dx%d, band %zu pixels\n| N (1 / 4 samples) | 1 sample | 4 samples | 4 over 1 |\n"
                     "| --- | ---: | ---: | ---: |\n",
                     size, size, outline_band_error(truth, truth).pixels);
-        for (int n : {0, 32, 64, 96, 128, 256}) print_row(gpu, truth, size, n);
+        Scene one_sample = base_scene();
+        const int auto_one = resolved_object(one_sample, size, size).tessellation;  // auto at 1 sample
+        for (int n : {0, auto_one, 48, 64, 72, 84, 96, 128, 256}) print_row(gpu, truth, size, n);
     }
 }

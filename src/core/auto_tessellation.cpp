@@ -482,7 +482,8 @@ TessellationEstimate estimate_tessellation(const Scene& scene, int width, int he
 }
 
 double outline_target(int samples) {
-    return ErrorTarget{}.max_silhouette_deviation / std::max(samples, 1);
+    if (samples <= 1) return ErrorTarget{}.max_silhouette_deviation;
+    return 0.25 / samples;
 }
 
 ErrorTarget error_target(const Scene& scene) {

@@ -38,10 +38,10 @@ struct TessellationEstimate {
     bool target_met = true;
 };
 
-// The outline's target for `samples` per pixel, in pixels: ½ at one sample, where the one-pixel
-// staircase of the coverage hides a smaller polygon error; several samples resolve the outline finer
-// (their average blends the background in steps of 1/samples of a pixel), so the mesh's outline must
-// come as much closer to the true one for the samples to pay off: ½ / samples.
+// The outline's target for K samples per pixel, in pixels. One sample: ½, since the one-pixel
+// staircase of the coverage hides a smaller polygon error. K > 1: the resolve blends the background
+// in steps of 1/K of a pixel, so the mesh's outline must stay within a quarter of that step, 1/(4K),
+// for the samples to pay off (docs/auto-tessellation.md has the measurements behind the quarter).
 double outline_target(int samples);
 
 // The scene's target: the outline's for its samples per pixel, the mean's 1/255.
