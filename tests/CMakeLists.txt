@@ -44,7 +44,8 @@ phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
 target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                                                        PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
-                                                       PHONGLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+                                                       PHONGLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+                                                       PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
                      PROPERTIES LABELS core FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 

@@ -238,6 +238,7 @@ public:
         ray.t_min = scene.camera.near;
         ray.t_max = scene.camera.far;
         const Span columns = span_of(0, width), rows = span_of(1, height);
+        at_pixel_centres_ = columns.centres && rows.centres;
         for (int k = 0; k < columns.count * rows.count; ++k) {
             double ndc_x = 2.0 * columns.at(k % columns.count, 0.7548776662466927 * k) / width - 1.0;
             double ndc_y = 2.0 * rows.at(k / columns.count, 0.5698402909980532 * k) / height - 1.0;
@@ -260,6 +261,10 @@ public:
                                 colour(view_.eye_space(egg_point(uv->x, uv->y)), normal_matrix_ * normal)});
         }
     }
+
+    // Whether the egg's part of the image spans at most kGrid pixels each way, so that the samples
+    // are its pixel centres themselves: few, where the egg is small.
+    bool at_pixel_centres() const { return at_pixel_centres_; }
 
     // Mean |mesh − exact| per channel over the samples, in 1/255 units: on each sample's ray, the
     // N-mesh's triangle there interpolated as GL does (per fragment the position and the normal,
@@ -420,6 +425,7 @@ private:
     glm::dmat3 normal_matrix_;
     std::vector<PointLight> lights_;
     std::vector<PixelSample> samples_;
+    bool at_pixel_centres_ = false;
 };
 
 // The sampled prediction lands within about 15 % of the measured mean: aim that far below the target
@@ -477,6 +483,7 @@ TessellationEstimate estimate_tessellation(const Scene& scene, int width, int he
                                                       [&](int n) { return probe.mean_error(n); });
     estimate.shading_n = shading_n.value_or(kMaxTessellation);
     estimate.n = std::max(estimate.silhouette_n, estimate.shading_n);
+    if (probe.at_pixel_centres()) estimate.n = std::max(estimate.n, kSmallObjectTessellation);
     estimate.target_met = silhouette_met && shading_n.has_value();
     return estimate;
 }

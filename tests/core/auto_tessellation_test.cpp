@@ -201,10 +201,11 @@ TEST_CASE("auto N meets its target: the default scene, a close-up and a far-away
             CHECK(meets(error));
         }
     }
-    // Nearer means larger on screen means finer; Gouraud needs at least what Phong shading does.
+    // Nearer means larger on screen means finer; Gouraud needs at least what Phong shading does. The
+    // far-away egg spans fewer than 32 pixels: it takes the small-object floor.
     for (int rate = 0; rate < 2; ++rate) {
         CHECK(n_of[1][rate] > n_of[0][rate]);
-        CHECK(n_of[0][rate] > n_of[2][rate]);
+        CHECK(n_of[2][rate] == kSmallObjectTessellation);
     }
     for (int c = 0; c < 3; ++c) CHECK(n_of[c][1] >= n_of[c][0]);
     // And a larger output needs at least as fine a mesh.
@@ -223,4 +224,40 @@ TEST_CASE("TessellationResolver gives resolved_object's answer and re-estimates 
     CHECK(resolver.resolve(scene, 900, 900) == resolved_object(scene, 900, 900));
     scene.lighting.shading = ShadingRate::vertex;
     CHECK(resolver.resolve(scene, 900, 900) == resolved_object(scene, 900, 900));
+}
+
+// A tiny egg seen from 40 above at fovy 100 (21 pixels of 325 × 73), per vertex with two lights and
+// shininess 1: the shading prediction, over those few pixel centres, was content with N = 8, whose
+// image is off by 40/255 at one pixel. The small-object floor takes N = 64.
+TEST_CASE("auto: a tiny egg takes the small-object floor and its worst pixel comes close", "[auto]") {
+    Scene scene = load_scene(std::string(PHONGLAB_REGRESSION_DIR) +
+                             "/tiny-egg-per-vertex-highlight-from-above-325x73.json");
+    const int width = 325, height = 73;
+    TessellationEstimate e = estimate_tessellation(scene, width, height);
+    CAPTURE(e.silhouette_n, e.shading_n, e.n);
+    CHECK(e.shading_n < kSmallObjectTessellation);  // what the prediction alone would take
+    CHECK(e.n >= kSmallObjectTessellation);
+    Image exact = render_exact(scene, width, height);
+    auto largest_error = [&](int n) {
+        Scene fixed = scene;
+        fixed.object.tessellation = n;
+        Image mesh = render_reference(fixed, build_object_mesh(fixed.object), width, height).image;
+        return render_error(mesh, exact).max;
+    };
+    CHECK(largest_error(e.n) <= 8);
+    CHECK(largest_error(e.shading_n) > 8);  // the check tells the prediction's N apart
+}
+
+TEST_CASE("auto: the outline target tightens with the samples per pixel", "[auto]") {
+    CHECK(outline_target(1) == 0.5);
+    CHECK(outline_target(4) == 1.0 / 16.0);
+    Scene scene = default_scene();
+    scene.overlays.light_markers = false;
+    int one = estimate_tessellation(scene, 256, 256).silhouette_n;
+    scene.samples = 4;
+    TessellationEstimate four = estimate_tessellation(scene, 256, 256);
+    CAPTURE(one, four.silhouette_n);
+    // The sagitta falls as 1/N²: an eighth of the deviation takes √8 times N.
+    CHECK(four.silhouette_n == Approx(one * std::sqrt(8.0)).epsilon(0.1));
+    CHECK(predicted_silhouette_deviation(scene, four.silhouette_n, 256, 256) <= outline_target(4));
 }

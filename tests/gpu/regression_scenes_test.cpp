@@ -1,6 +1,7 @@
 // Every view the sweep (or a user) once found failing, kept in tests/regression/ as NAME-WxH.json:
 // the GPU matches the reference there (with "samples": 4 also multisampled) and the auto N meets the
-// error target against the exact image.
+// error target against the exact image; where the eye is at the surface (camera_clearance.h), all
+// three draw nothing.
 // The checks themselves are shown to fail in verification_sweep_gpu_test.cpp.
 #include "catch_compat.h"
 
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "gpu_test_support.h"
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/core/verification_sweep.h"
 
@@ -22,6 +24,13 @@ TEST_CASE("the regression scenes match the reference and meet the target at thei
         SweepResult r = check_case(
             c, [](const Scene& scene, int w, int h) { return test::headless().render(scene, w, h); });
         CAPTURE(stem, r.n, r.error.silhouette_max.value_or(-1.0), r.error.mean);
+        ++scenes;
+        if (!near_plane_clear(c.scene, c.width, c.height)) {  // the eye at the surface: nothing drawn
+            CHECK(r.gpu_covered == 0);
+            CHECK(r.exact_covered == 0);
+            CHECK(r.matches());
+            continue;
+        }
         INFO(describe(r.gpu_vs_reference));
         std::string multisampled = r.multisampled_vs_reference
                                        ? "at " + std::to_string(c.scene.samples) + " samples per pixel:\n" +
@@ -32,9 +41,8 @@ TEST_CASE("the regression scenes match the reference and meet the target at thei
         CHECK(r.meets_outline());
         CHECK(r.meets_mean());
         CHECK(r.gpu_covered > 0);
-        ++scenes;
     }
-    CHECK(scenes >= 7);
+    CHECK(scenes >= 17);
 }
 
 }  // namespace phonglab

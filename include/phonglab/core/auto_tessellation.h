@@ -12,6 +12,12 @@ namespace phonglab {
 // handful of facets, whatever the view.
 inline constexpr int kMinAutoTessellation = 8;
 
+// The least N "auto" picks for a small egg, one whose part of the image spans at most 32 × 32 pixels:
+// the shading prediction then samples its pixel centres alone, a handful for a tiny egg, and misses
+// what lies between them (a per-vertex highlight over 21 pixels measured 40/255 at one of them at
+// N = 8, 5/255 at 64). At this size the mesh's cost hardly matters: 8k triangles.
+inline constexpr int kSmallObjectTessellation = 64;
+
 // The largest distance, in pixels, between the egg's true silhouette and the N-mesh's where the
 // mesh's outline is in the image (or within a pixel of it): the chord sagitta (|II(Δ)| / 8 for a
 // triangle's diagonal Δ = (1/N, 1/N), the profile's and the circle's curvature together) at each
@@ -32,7 +38,9 @@ struct TessellationEstimate {
     // an even N ≥ silhouette_n with predicted_shading_error ≤ 0.9 · target.max_mean, within 6 % of the
     // smallest
     int shading_n = 0;
-    int n = 0;  // the larger of the two, within [kMinAutoTessellation, kMaxTessellation]
+    // the larger of the two, and at least kSmallObjectTessellation for a small egg, within
+    // [kMinAutoTessellation, kMaxTessellation]
+    int n = 0;
     // False when even kMaxTessellation is predicted to miss the target (n is then kMaxTessellation or
     // what the silhouette allows): render and the viewer say so.
     bool target_met = true;
