@@ -25,6 +25,7 @@ add_library(phonglab_core STATIC
   core/exact_renderer.cpp
   core/render_error.cpp
   core/area_truth.cpp
+  core/outline_band_check.cpp
   core/auto_tessellation.cpp
   core/camera_clearance.cpp
   core/verification_sweep.cpp

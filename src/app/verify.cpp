@@ -44,6 +44,32 @@ double median_estimate_ms(const std::vector<Row>& rows) {
     return times[times.size() / 2];
 }
 
+// The multisampled egg views' outline band against the area-sampled truth: how many keep within
+// 20 % of N = 256, the mean of the two RMSEs and the worst ratio.
+void print_band_summary(const std::vector<Row>& rows) {
+    std::size_t views = 0, held = 0;
+    double auto_sum = 0.0, fine_sum = 0.0;
+    const Row* worst = nullptr;
+    auto ratio = [](const OutlineBandCheck& b) { return b.auto_rmse / std::max(b.fine_rmse, 1e-9); };
+    for (const Row& row : rows) {
+        const std::optional<OutlineBandCheck>& band = row.result.band;
+        if (!band || band->pixels == 0) continue;
+        ++views;
+        held += band->holds();
+        auto_sum += band->auto_rmse, fine_sum += band->fine_rmse;
+        if (!worst || ratio(*band) > ratio(*worst->result.band)) worst = &row;
+    }
+    std::printf("auto N at several samples, egg views against the area-sampled truth  %zu\n", views);
+    std::printf("  outline band within 20 %% of N = 256's  %s\n", percent(held, views).c_str());
+    if (!worst) return;
+    std::printf("  band RMSE, mean over the views  auto %.2f/255, N = 256 %.2f/255\n", auto_sum / views,
+                fine_sum / views);
+    const OutlineBandCheck& b = *worst->result.band;
+    std::printf("  worst ratio  %.2f (%.2f/255 against %.2f/255, %zu band pixels)  case %d (N = %d): %s\n",
+                ratio(b), b.auto_rmse, b.fine_rmse, b.pixels, worst->index, worst->result.n,
+                describe_case(worst->sweep_case).c_str());
+}
+
 }  // namespace
 
 int verify_command(const VerifyOptions& options) {
@@ -100,6 +126,7 @@ int verify_command(const VerifyOptions& options) {
         std::printf("worst outline  %.3f px   case %d (N = %d): %s\n",
                     worst_outline->result.error.silhouette_max.value_or(0.0), worst_outline->index,
                     worst_outline->result.n, describe_case(worst_outline->sweep_case).c_str());
+    print_band_summary(rows);
     std::printf("auto estimate at 1024x1024: median %.2f ms over the egg views\n", median_estimate_ms(rows));
 
     for (const Row& row : rows)

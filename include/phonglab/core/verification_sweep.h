@@ -29,6 +29,16 @@ struct SweepCase {
 // max_side caps the size (the test suite's slice keeps it small); sizes run from 64 to max_side.
 SweepCase sweep_case(std::uint64_t seed, int index, int max_side = 1024);
 
+// A view with several samples per pixel, judged where they change anything: the outline band's RMSE
+// (outline_band_error) against the area-sampled truth, at the auto N and at N = 256. The auto N holds
+// when it comes within 20 % of N = 256 (plus ½/255 for the 8-bit rounding of small bands).
+struct OutlineBandCheck {
+    int truth_factor = 0;  // the truth's rays per pixel along each axis (area_truth)
+    std::size_t pixels = 0;
+    double auto_rmse = 0.0, fine_rmse = 0.0;
+    bool holds() const { return pixels == 0 || auto_rmse <= 1.2 * fine_rmse + 0.5; }
+};
+
 struct SweepResult {
     int n = 0;                     // the egg's resolved N (0 for the sphere)
     bool target_predicted = true;  // the estimate's target_met
@@ -39,6 +49,7 @@ struct SweepResult {
     // Pixels covered, for the egg, and for the sphere where nothing was drawn: an empty mesh shows as
     // 0 of many; a view where the object covers no pixel centre shows as 0 and 0.
     std::size_t exact_covered = 0, gpu_covered = 0;
+    std::optional<OutlineBandCheck> band;  // egg views with several samples per pixel
     // Two empty images never match (they would prove nothing); in a view where the exact image is
     // empty too, the object reaches no pixel centre, all three renderers agree, and that is no failure.
     bool nothing_to_see(const Comparison& comparison) const {
@@ -54,12 +65,19 @@ struct SweepResult {
     bool matches() const {
         return holds(gpu_vs_reference) && (!multisampled_vs_reference || holds(*multisampled_vs_reference));
     }
-    bool passes() const { return matches() && (!egg || (meets_outline() && meets_mean())); }
+    bool passes() const {
+        return matches() && (!egg || (meets_outline() && meets_mean())) && (!band || band->holds());
+    }
 };
 
 using GpuRender = std::function<Image(const Scene& scene, int width, int height)>;
 
 SweepResult check_case(const SweepCase& sweep_case, const GpuRender& gpu);
+
+// The OutlineBandCheck of an egg view at its samples per pixel, against area_truth at 8 rays per
+// pixel each way, or 4 where the view's longer side is over 512 (the truth's cost); none for the
+// sphere, a view of one sample or one whose near plane is not clear of the egg.
+std::optional<OutlineBandCheck> check_outline_band(const SweepCase& sweep_case, const GpuRender& gpu);
 
 // One line that says what the case is: "640x480 egg fixed phong/vertex 3 lights fovy 12.5 distance 0.31".
 std::string describe_case(const SweepCase& sweep_case);
