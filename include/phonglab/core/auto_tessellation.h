@@ -15,7 +15,7 @@ inline constexpr int kMinAutoTessellation = 8;
 // The least N "auto" picks for a small egg, one whose part of the image spans at most 32 × 32 pixels:
 // the shading prediction then samples its pixel centres alone, a handful for a tiny egg, and misses
 // what lies between them (a per-vertex highlight over 21 pixels measured 40/255 at one of them at
-// N = 8, 5/255 at 64). At this size the mesh's cost hardly matters: 8k triangles.
+// N = 8, 0/255 from N = 16 up). At this size the mesh's cost hardly matters: 8k triangles.
 inline constexpr int kSmallObjectTessellation = 64;
 
 // The largest distance, in pixels, between the egg's true silhouette and the N-mesh's where the
