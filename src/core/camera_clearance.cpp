@@ -65,7 +65,7 @@ std::string near_plane_warning(const Scene& scene, int width, int height) {
                       "it is drawn", -distance);
     else
         std::snprintf(text, sizeof text, "the near plane reaches the object (the eye %.3g from its surface, "
-                      "the near plane's corners %.3g from the eye): nothing of it is drawn", distance,
+                      "the near plane's corners %.3g from the eye): what lies nearer is clipped", distance,
                       near_plane_reach(scene.camera, static_cast<double>(width) / height));
     return text;
 }

@@ -302,8 +302,8 @@ Image render_exact(const Scene& scene, int width, int height) {
     PixelRays rays(frame, width, height);
     glm::dmat3 normal_matrix(frame.view);  // a rotation: its own inverse transpose
     // The colour a ray brings back, clamped as a sample of the 8-bit framebuffer is; none on a miss.
-    // The object only where the near plane is clear of it, as the GPU and the reference draw it.
-    const bool drawn = near_plane_clear(scene, width, height);
+    // Nothing of the object with the eye inside it, as the GPU and the reference draw it.
+    const bool drawn = !camera_inside_object(scene);
     auto ray_colour = [&](const Ray& ray) -> std::optional<glm::dvec3> {
         std::optional<SurfaceHit> hit = drawn ? intersect_object(ray, scene.object) : std::nullopt;
         if (!hit) return std::nullopt;

@@ -272,7 +272,7 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
     const SampleLayout samples = sample_layout(sample_positions);
     FrameSetup frame = frame_setup(scene, width, height);
     Framebuffer framebuffer(width, height, scene.background, samples);
-    if (near_plane_clear(scene, width, height))  // what the scene shows: camera_clearance.h
+    if (!camera_inside_object(scene))  // what the scene shows: camera_clearance.h
         draw_object(mesh, scene, frame, framebuffer, width, height, samples);
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals)

@@ -102,7 +102,7 @@ void Renderer::draw(const Scene& scene, int width, int height) {
     FrameSetup frame = frame_setup(scene, width, height);
     begin_frame(scene, width, height);
     s.sent_indices = 0;
-    if (near_plane_clear(scene, width, height)) s.draw_object(scene, frame);  // camera_clearance.h
+    if (!camera_inside_object(scene)) s.draw_object(scene, frame);  // camera_clearance.h
     s.overlays.draw(s.lines, scene, frame, width, height, s.marker_style);
     if (multisampled) s.multisample.resolve();
 }

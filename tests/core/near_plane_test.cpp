@@ -1,5 +1,5 @@
-// What a scene shows with the eye at the surface: the object only where the near plane is clear of
-// it, for the reference and the exact renderer alike, and a line saying so where it is not.
+// What a scene shows with the eye at the surface: nothing of the object with the eye inside it, for
+// the reference and the exact renderer alike, and a line wherever the near plane is not clear of it.
 #include "catch_compat.h"
 
 #include <glm/geometric.hpp>
@@ -38,6 +38,7 @@ constexpr int kWidth = 236, kHeight = 250;
 TEST_CASE("the eye at the lower cap: the reference and the exact image both show the background alone",
           "[clearance]") {
     Scene scene = eye_at_the_lower_cap();
+    CHECK(camera_inside_object(scene));
     CHECK_FALSE(near_plane_clear(scene, kWidth, kHeight));
     CHECK(covered(render_exact(scene, kWidth, kHeight)) == 0);
     CHECK(covered(render_reference(scene, kWidth, kHeight).image) == 0);
@@ -59,7 +60,7 @@ TEST_CASE("the same view with the near plane just clear of the egg draws it in b
     CHECK(covered(render_reference(scene, kWidth, kHeight).image) == kWidth * kHeight);
 }
 
-TEST_CASE("an eye outside the object whose near plane reaches it: nothing drawn and the line says why",
+TEST_CASE("an eye outside the object whose near plane reaches it: drawn clipped and the line says so",
           "[clearance]") {
     Scene scene = default_scene();
     scene.overlays.light_markers = false;
@@ -70,9 +71,19 @@ TEST_CASE("an eye outside the object whose near plane reaches it: nothing drawn 
     double gap = 0.5 * reach;  // outside, closer than the near plane's corners
     scene.camera.eye = (closest_camera_distance(scene, glm::dvec3(0.0), side, 1.0) - 1.01 * reach + gap) * side;
     REQUIRE(distance_to_object(scene.object, scene.camera.eye) > 0.0);
+    CHECK_FALSE(camera_inside_object(scene));
     CHECK_FALSE(near_plane_clear(scene, 64, 64));
+    // The near plane lies inside the surface everywhere: GL's clip and the exact renderer's rays,
+    // which start at the near plane, leave nothing of it. The mesh lies inside the surface by its
+    // sagitta, so only a fine one is clipped alike (a coarse one is clipped less: the line's warning).
+    scene.object.tessellation = 512;
     CHECK(covered(render_exact(scene, 64, 64)) == 0);
     CHECK(covered(render_reference(scene, 64, 64).image) == 0);
+    scene.camera.eye *= 1.05;  // clear of it the same view draws the egg in both
+    CHECK(covered(render_exact(scene, 64, 64)) == 64 * 64);
+    CHECK(covered(render_reference(scene, 64, 64).image) == 64 * 64);
     using Catch::Matchers::ContainsSubstring;
-    CHECK_THAT(near_plane_warning(scene, 64, 64), ContainsSubstring("the near plane reaches the object"));
+    scene.camera.eye /= 1.05;
+    CHECK_THAT(near_plane_warning(scene, 64, 64),
+               ContainsSubstring("the near plane reaches the object") && ContainsSubstring("clipped"));
 }

@@ -104,6 +104,9 @@ TEST_CASE("4 samples: triangle ties take the GPU's outcome there, and only there
                              "4-samples-float-vertex-at-a-sample-451x451.json");
     REQUIRE(scene.samples == kSamples);
     constexpr int kSide = 451;
+    // The N it was found at: auto's under the one-sample outline target (at 4 samples auto now
+    // takes a finer mesh, whose vertices fall elsewhere).
+    scene.object.tessellation = estimate_tessellation(scene, kSide, kSide, ErrorTarget{}).n;
     const Image gpu = test::headless().render(scene, kSide, kSide);
     const ReferenceRender reference = render_reference(scene, kSide, kSide);
     CHECK(reference.depth_ties() > 0);

@@ -1,7 +1,7 @@
 // Every view the sweep (or a user) once found failing, kept in tests/regression/ as NAME-WxH.json:
 // the GPU matches the reference there (with "samples": 4 also multisampled) and the auto N meets the
-// error target against the exact image; where the eye is at the surface (camera_clearance.h), all
-// three draw nothing.
+// error target against the exact image; where the eye is inside the surface (camera_clearance.h),
+// all three draw nothing.
 // The checks themselves are shown to fail in verification_sweep_gpu_test.cpp.
 #include "catch_compat.h"
 
@@ -25,7 +25,7 @@ TEST_CASE("the regression scenes match the reference and meet the target at thei
             c, [](const Scene& scene, int w, int h) { return test::headless().render(scene, w, h); });
         CAPTURE(stem, r.n, r.error.silhouette_max.value_or(-1.0), r.error.mean);
         ++scenes;
-        if (!near_plane_clear(c.scene, c.width, c.height)) {  // the eye at the surface: nothing drawn
+        if (camera_inside_object(c.scene)) {  // the eye inside the surface: nothing drawn
             CHECK(r.gpu_covered == 0);
             CHECK(r.exact_covered == 0);
             CHECK(r.matches());

@@ -14,21 +14,24 @@ namespace phonglab {
 // 1e-3 of its size: its profile as 512 chords).
 double distance_to_object(const ObjectSettings& object, glm::dvec3 point);
 
-// The eye inside the object or on its surface.
+// The eye inside the object or on its surface. What a scene shows, for the GPU, the reference and
+// the exact renderer alike: nothing of the object there. From inside, the exact surface faces away
+// everywhere; the mesh lies inside the surface by its chords' sagitta, so an eye just inside the
+// surface may be outside the mesh and see its front faces: the GPU and the reference leave the
+// object out instead, and render and the viewer say so (near_plane_warning).
 bool camera_inside_object(const Scene& scene);
+
+// The eye outside the object with its whole near plane clear of it (farther from the surface than
+// the near plane's reach): nothing of the object is clipped by the near plane.
+bool near_plane_clear(const Scene& scene, int width, int height);
+
+// The line render and the viewer print where near_plane_clear is false: the eye inside the object
+// (nothing of it is drawn), or the near plane reaching it (what lies nearer is clipped, by GL and
+// by the exact renderer's rays, which start at the near plane); empty where it is clear.
+std::string near_plane_warning(const Scene& scene, int width, int height);
 
 // The radius of the near plane's corners around the eye: near · √(1 + tan²(fovy/2)·(1 + aspect²)).
 double near_plane_reach(const Camera& camera, double aspect);
-
-// What a scene shows, for the GPU, the reference and the exact renderer alike: the object only where
-// the eye is outside it with its whole near plane clear of it (farther from the surface than the near
-// plane's reach). Closer, the near plane would cut the surface, and the mesh (inside the surface by
-// its chords' sagitta) and the exact surface would be clipped differently: all three draw the
-// background alone there, and render and the viewer say so (near_plane_warning).
-bool near_plane_clear(const Scene& scene, int width, int height);
-
-// The line render and the viewer print where near_plane_clear is false, empty where it is true.
-std::string near_plane_warning(const Scene& scene, int width, int height);
 
 // The smallest distance from `target` along the unit `direction` beyond which the eye stays outside
 // the object with its whole near plane clear of it (the near plane's reach plus 1 % of it): the
