@@ -32,6 +32,8 @@ add_library(phonglab_core STATIC
   core/mesh_edges.cpp
   core/exact_renderer.cpp
   core/render_error.cpp
+  core/area_truth.cpp
+  core/outline_band_check.cpp
   core/auto_tessellation.cpp
   core/camera_clearance.cpp
   core/verification_sweep.cpp

@@ -16,6 +16,7 @@
 #include <glm/vec4.hpp>
 
 #include "phonglab/core/auto_tessellation.h"
+#include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/frame.h"
 #include "phonglab/core/lines.h"
 #include "phonglab/core/mesh_edges.h"
@@ -359,7 +360,8 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
     FrameSetup frame = frame_setup(scene, width, height);
     Framebuffer framebuffer(width, height, scene.background, samples);
     framebuffer.set_conformant(conformance.has_value());
-    draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance);
+    if (!camera_inside_object(scene))  // what the scene shows: camera_clearance.h
+        draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance);
     const bool conformant = conformance.has_value();
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals)
