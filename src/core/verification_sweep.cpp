@@ -176,7 +176,7 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu, const SweepCont
         result.exact_covered = covered_pixels(exact);
         result.gpu_covered = covered_pixels(image);
         result.error = render_error(image, exact, exact_outline_distance(point_sampled, c.width, c.height));
-        result.band = check_outline_band(c, gpu);
+        if (!result.multisample_skipped) result.band = check_outline_band(c, gpu);  // needs the samples
     } else if (result.gpu_vs_reference.both_empty()) {
         result.exact_covered = covered_pixels(render_exact(point_sampled, c.width, c.height));
     }
