@@ -170,8 +170,9 @@ echo "the sphere session's console, from O on:"
 tail -n "+$sphere_from" console.txt | sed 's/^/  /'
 quit_viewer
 
-# 13. Samples per pixel. The scene has no markers, so every edge in the image is the egg's outline.
-echo '{"overlays": {"light_markers": false}}' > plain.json
+# 13. Samples per pixel. The scene has no markers, so every edge in the image is the egg's outline;
+# its N is fixed, since "auto" takes a finer mesh for more samples and that changes the inside too.
+echo '{"object": {"tessellation": 64}, "overlays": {"light_markers": false}}' > plain.json
 start_viewer plain.json console-before-samples
 expect "phonglab viewer: H shows the keys, Esc or Q quits"
 next_line
