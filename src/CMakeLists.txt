@@ -12,6 +12,7 @@ add_library(phonglab_core STATIC
   core/frame.cpp
   core/lighting.cpp
   core/pixel_inspection.cpp
+  core/inspection_arrows.cpp
   core/term_view.cpp
   core/scene.cpp
   core/scene_json.cpp
@@ -61,7 +62,7 @@ foreach(shader ${SHADER_FILES})
   list(APPEND EMBEDDED_HEADERS ${header})
 endforeach()
 
-add_library(phonglab_gl STATIC gl/renderer.cpp gl/draw_pieces.cpp gl/multisample_target.cpp gl/shader_program.cpp
+add_library(phonglab_gl STATIC gl/renderer.cpp gl/draw_pieces.cpp gl/annotation_lines.cpp gl/multisample_target.cpp gl/shader_program.cpp
                             gl/text_overlay.cpp ${EMBEDDED_HEADERS})
 target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
 target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})
@@ -90,7 +91,7 @@ target_link_libraries(phonglab_bench PUBLIC phonglab_headless)
 phonglab_target_defaults(phonglab_bench)
 
 # The viewer's input handling, GL-free so that its tests need no window.
-add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp
+add_library(phonglab_controller STATIC app/controller.cpp app/coefficient_keys.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp
                                        app/drag_frame.cpp app/scene_mask.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)

@@ -21,6 +21,7 @@ add_executable(phonglab_core_tests
   core/camera_test.cpp
   core/lighting_test.cpp
   core/lighting_terms_test.cpp
+  core/inspection_arrows_test.cpp
   core/scene_json_test.cpp
   core/atomic_file_test.cpp
   core/image_test.cpp
@@ -162,7 +163,8 @@ set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp
-                                      app/scene_saving_test.cpp app/drag_frame_test.cpp app/inspect_keys_test.cpp)
+                                      app/scene_saving_test.cpp app/drag_frame_test.cpp app/inspect_keys_test.cpp
+                                      app/coefficient_keys_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "

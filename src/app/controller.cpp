@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "phonglab/app/coefficient_keys.h"
 #include "phonglab/app/light_drag.h"
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera.h"
@@ -56,6 +57,25 @@ void step_colour(Update& u, int steps) {
                (steps > 0 ? " (clamped: 1.00 is the top)" : " (clamped: 0.00 is the bottom)"));
 }
 
+// The line that shows a coefficient: the material's, or the selected light's a, b, c and radius.
+std::string coefficient_line(const ViewerState& s) {
+    return s.coefficient <= kShininessCoefficient ? material_line(s.scene, s.coefficient)
+                                                  : attenuation_line(s.scene, s.light, s.coefficient);
+}
+
+void tune_coefficient(Update& u, int steps) {
+    ViewerState& s = u.state;
+    if (s.coefficient > kShininessCoefficient && !selected_light(s))
+        return say(u, "no lights in the scene: " + coefficient_name(s.coefficient) + " belongs to a light");
+    Step step = step_coefficient(s.scene, s.light, s.coefficient, steps);
+    coefficient_value(s.scene, s.light, s.coefficient) = step.value;
+    say(u, coefficient_line(s) + (step.clamp.empty() ? "" : " (" + step.clamp + ")"));
+}
+
+void step_selected(Update& u, int steps) {
+    u.state.tuning_coefficient ? tune_coefficient(u, steps) : step_colour(u, steps);
+}
+
 // "light 1 at theta 30.0 phi 20.0 radius 10.00", as the help shows it.
 std::string orbit_line(const ViewerState& s) {
     const Orbit& orbit = s.scene.lights.at(s.light).orbit;
@@ -63,7 +83,8 @@ std::string orbit_line(const ViewerState& s) {
            fixed1(orbit.phi_deg) + " radius " + fixed2(orbit.radius);
 }
 
-// Shift goes backwards: Shift+Tab the previous light, Shift+C the previous component.
+// Shift goes backwards: Shift+Tab the previous light, Shift+C the previous component, Shift+K the
+// previous coefficient.
 void next_light(Update& u, bool backwards) {
     int count = static_cast<int>(u.state.scene.lights.size());
     if (count == 0) return say(u, "no lights to select: the scene has none");
@@ -71,12 +92,29 @@ void next_light(Update& u, bool backwards) {
     say(u, "selected light " + std::to_string(u.state.light) + (count == 1 ? " (the only light)" : ""));
     say(u, orbit_line(u.state));
     say(u, colour_line(u.state));
+    say(u, attenuation_line(u.state.scene, u.state.light, u.state.tuning_coefficient ? u.state.coefficient : -1));
 }
 
+// C after K goes back to the colour component it had; after that it steps round the nine.
 void next_component(Update& u, bool backwards) {
-    u.state.component = (u.state.component + (backwards ? kComponentCount - 1 : 1)) % kComponentCount;
+    if (u.state.tuning_coefficient)
+        u.state.tuning_coefficient = false;
+    else
+        u.state.component = (u.state.component + (backwards ? kComponentCount - 1 : 1)) % kComponentCount;
     if (selected_light(u.state)) return say(u, colour_line(u.state));
     say(u, "selected " + component_name(u.state.component) + " (the scene has no lights)");
+}
+
+// K selects the coefficient it had (first k_a.R); after that it steps round k_a, k_d, k_s, n, a, b,
+// c and the radius.
+void next_coefficient(Update& u, bool backwards) {
+    ViewerState& s = u.state;
+    if (!s.tuning_coefficient)
+        s.tuning_coefficient = true;
+    else
+        s.coefficient = (s.coefficient + (backwards ? kCoefficientCount - 1 : 1)) % kCoefficientCount;
+    if (s.coefficient <= kShininessCoefficient || selected_light(s)) return say(u, coefficient_line(s));
+    say(u, "selected " + coefficient_name(s.coefficient) + " (the scene has no lights)");
 }
 
 void toggle_normals(Update& u) {
@@ -187,6 +225,8 @@ void reset(Update& u) {
     s.steps = {};
     s.light = 0;
     s.component = 0;
+    s.tuning_coefficient = false;
+    s.coefficient = 0;
     say(u, "reset: " + s.scene_name + " as it was loaded (lights, colours, camera, object, switches); " +
                (s.scene.lights.empty() ? "no lights to select" : "selected light 0, ambient.R"));
 }
@@ -201,8 +241,8 @@ struct Binding {
 };
 
 // clang-format off
-void raise(Update& u, bool) { step_colour(u, +1); }
-void lower(Update& u, bool) { step_colour(u, -1); }
+void raise(Update& u, bool) { step_selected(u, +1); }
+void lower(Update& u, bool) { step_selected(u, -1); }
 void coarser(Update& u, bool) { step_tessellation(u, -1); }
 void finer(Update& u, bool) { step_tessellation(u, +1); }
 void ask_screenshot(Update& u, bool) { u.effects.push_back(Effect::save_screenshot); }
@@ -213,9 +253,10 @@ template <void (*toggle)(Update&)> void plain(Update& u, bool) { toggle(u); }
 
 const Binding kBindings[] = {
     {{Key::tab, Key::tab},                     "Tab",    "next light (Shift: previous)",     "Tab light",   false, next_light},
-    {{Key::c, Key::c},                         "C",      "next component (Shift: previous)", "C component", false, next_component},
-    {{Key::up, Key::equal},                    "Up =",   "component + 0.1",                  "Up +0.1",     true,  raise},
-    {{Key::down, Key::minus},                  "Down -", "component - 0.1",                  "Down -0.1",   true,  lower},
+    {{Key::c, Key::c},                         "C",      "next component (Shift: previous)", "C colour",    false, next_component},
+    {{Key::k, Key::k},                         "K",      "next coefficient (Shift: back)",   "K coeff.",    false, next_coefficient},
+    {{Key::up, Key::equal},                    "Up =",   "selected value up (colours + 0.1)", "Up +",       true,  raise},
+    {{Key::down, Key::minus},                  "Down -", "selected value down",              "Down -",      true,  lower},
     {{Key::n, Key::n},                         "N",      "normal lines on/off",              "N lines",     false, plain<toggle_normals>},
     {{Key::f, Key::f},                         "F",      "egg normals fixed/raw",            "F fix",       false, plain<toggle_fixed>},
     {{Key::g, Key::g},                         "G",      "shading fragment/vertex",          "G shading",   false, plain<toggle_shading>},
@@ -247,10 +288,10 @@ void on_key(Update& u, const KeyEvent& e) {
     for (const Binding& b : kBindings) {
         if (b.keys[0] != e.key && b.keys[1] != e.key) continue;
         if (e.repeat && !b.repeats) return;
-        std::vector<SceneLight> before = u.state.scene.lights;
+        Scene before = u.state.scene;
         b.act(u, e.shift);
         // A key held at the end of the range: its first press said so, the repeats stay quiet.
-        if (e.repeat && u.state.scene.lights == before) u.lines.clear();
+        if (e.repeat && u.state.scene == before) u.lines.clear();
         return;
     }
 }
@@ -390,10 +431,14 @@ std::string colour_line(const ViewerState& s) {
            component_name(s.component) + "]";
 }
 
+std::string selection_name(const ViewerState& s) {
+    return s.tuning_coefficient ? coefficient_name(s.coefficient) : component_name(s.component);
+}
+
 std::string window_title(const ViewerState& s, double frame_ms) {
     std::string selection = s.scene.lights.empty()
                                 ? "no lights"
-                                : "light " + std::to_string(s.light) + " " + component_name(s.component);
+                                : "light " + std::to_string(s.light) + " " + selection_name(s);
     return "phonglab — " + selection + " — " + fixed1(frame_ms) + " ms";
 }
 

@@ -1,6 +1,7 @@
 // The H overlay's text (controller.h): the status block, always shown, and the key lists.
 #include <cstdio>
 
+#include "phonglab/app/coefficient_keys.h"
 #include "phonglab/app/controller.h"
 #include "phonglab/app/light_drag.h"
 #include "phonglab/core/term_view.h"
@@ -14,7 +15,39 @@ std::string printed(const char* format, double value) {
     return text;
 }
 
-// The selected light and its colours, one per line, the selected value in brackets.
+// A value as the status shows it, in brackets where it is what the ± keys change.
+std::string marked(const std::string& value, bool selected) {
+    return selected ? " [" + value + "]" : "  " + value + " ";
+}
+
+// A single value, bracketed where selected: "radius [10.00]".
+std::string tagged(const std::string& value, bool selected) {
+    return selected ? "[" + value + "]" : value;
+}
+
+bool coefficient_selected(const ViewerState& s, int coefficient) {
+    return s.tuning_coefficient && s.coefficient == coefficient;
+}
+
+// The material's k_a, k_d and k_s a line each, n after k_a.
+void material_lines(const ViewerState& s, std::vector<std::string>& lines) {
+    const char* names[] = {"k_a", "k_d", "k_s"};
+    const glm::dvec3* colours[] = {&s.scene.material.ambient, &s.scene.material.diffuse,
+                                   &s.scene.material.specular};
+    for (int colour = 0; colour < 3; ++colour) {
+        std::string line = std::string("material ") + names[colour];
+        for (int channel = 0; channel < 3; ++channel)
+            line += marked(printed("%.2f", (*colours[colour])[channel]),
+                           coefficient_selected(s, colour * 3 + channel));
+        if (colour == 0)
+            line += "  n " + tagged(short_number(s.scene.material.shininess),
+                                    coefficient_selected(s, kShininessCoefficient));
+        lines.push_back(line);
+    }
+}
+
+// The selected light and its colours, one per line, the selected value in brackets; after K, its
+// attenuation instead of the colours (the window has room for the one block or the other).
 void light_lines(const ViewerState& s, std::vector<std::string>& lines) {
     if (s.scene.lights.empty()) {
         std::string hint = no_lights_hint(s);
@@ -24,18 +57,27 @@ void light_lines(const ViewerState& s, std::vector<std::string>& lines) {
         return;
     }
     const SceneLight& light = s.scene.lights[static_cast<std::size_t>(s.light)];
-    lines.push_back("light " + std::to_string(s.light) + " of " + std::to_string(s.scene.lights.size()) +
-                    ", " + component_name(s.component) + " selected");
+    std::string which = "light " + std::to_string(s.light) + " of " + std::to_string(s.scene.lights.size());
+    const Attenuation& fade = light.attenuation;
+    // After K the first line gives the light's a, b, c (the selection is bracketed), so that the
+    // status keeps its length: the material's three lines take the colours' place.
+    lines.push_back(s.tuning_coefficient
+                        ? which + "  a " + tagged(short_number(fade.constant), coefficient_selected(s, 10)) +
+                              "  b " + tagged(short_number(fade.linear), coefficient_selected(s, 11)) + "  c " +
+                              tagged(short_number(fade.quadratic), coefficient_selected(s, 12))
+                        : which + ", " + selection_name(s) + " selected");
     lines.push_back("theta " + printed("%.1f", light.orbit.theta_deg) + "  phi " +
-                    printed("%.1f", light.orbit.phi_deg) + "  radius " + printed("%.2f", light.orbit.radius) +
+                    printed("%.1f", light.orbit.phi_deg) + "  radius " +
+                    tagged(printed("%.2f", light.orbit.radius), coefficient_selected(s, kRadiusCoefficient)) +
                     (on_far_side(s.scene.camera, light.orbit) ? "  far side" : ""));
+    if (s.tuning_coefficient) return;  // the material follows (material_lines)
     const char* names[] = {"ambient ", "diffuse ", "specular"};
     const glm::dvec3* colours[] = {&light.ambient, &light.diffuse, &light.specular};
     for (int colour = 0; colour < 3; ++colour) {
         std::string line = names[colour];
         for (int channel = 0; channel < 3; ++channel) {
             std::string value = printed("%.2f", (*colours[colour])[channel]);
-            line += s.component == colour * 3 + channel ? " [" + value + "]" : "  " + value + " ";
+            line += marked(value, !s.tuning_coefficient && s.component == colour * 3 + channel);
         }
         lines.push_back(line);
     }
@@ -66,6 +108,7 @@ std::string no_lights_hint(const ViewerState& s) {
 HelpText help_text(const ViewerState& s, const FrameFacts& facts) {
     HelpText help;
     light_lines(s, help.status);
+    if (s.tuning_coefficient) material_lines(s, help.status);
     const Scene& scene = s.scene;
     help.status.push_back(object_line(scene.object, facts.drawn_tessellation));
     help.status.push_back(

@@ -16,6 +16,7 @@
 #include "phonglab/core/camera_clearance.h"
 #include "phonglab/core/scene_json.h"
 #include "phonglab/core/term_view.h"
+#include "phonglab/gl/annotation_lines.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
@@ -142,6 +143,7 @@ private:
     bool apply(const std::vector<Event>& events, std::vector<Effect>& effects) {
         bool changed = false;
         const Scene before = state_.scene;
+        const int light_before = state_.light;
         for (const Event& event : events) {
             Update update = handle_event(std::move(state_), event);
             state_ = std::move(update.state);
@@ -150,7 +152,13 @@ private:
             changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
         }
         // The inspected pixel follows the scene: told again after each change, once a drag ends.
-        if (inspected_ && state_.scene != before && state_.drag == Drag::none) inspect_due_ = true;
+        // The arrows follow the selected light. A drag's release may come in a batch of its own, so a
+        // change during the drag is remembered until it ends.
+        if (inspected_ && (state_.scene != before || state_.light != light_before)) inspect_stale_ = true;
+        if (inspect_stale_ && state_.drag == Drag::none) {
+            inspect_due_ = true;
+            inspect_stale_ = false;
+        }
         return changed;
     }
 
@@ -162,6 +170,7 @@ private:
         float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
         frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled, [&] {
             if (inspected_ && inspect_due_) inspect(size);
+            arrow_lines_.draw(inspect_arrows_, state_.scene, size.x, size.y);  // after the read-back
         }, view_lines());
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
         window_.swap_buffers();
@@ -181,8 +190,12 @@ private:
     // The inspected pixel of the frame just drawn (before the text goes over it), to the console.
     void inspect(glm::ivec2 size) {
         std::string console;
+        std::vector<Arrow> arrows;
         inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x, inspected_->y,
-                          console, inspect_screen_);
+                          state_.light, console, inspect_screen_, arrows);
+        inspect_arrows_.clear();
+        for (const Arrow& arrow : arrows)
+            inspect_arrows_.push_back({arrow_lines(arrow, arrow_length(state_.scene, arrow.from)), arrow.colour});
         std::cout << console << std::flush;
         inspect_due_ = false;
     }
@@ -239,7 +252,10 @@ private:
     bool told_opaque_ = false;
     std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
     bool inspect_due_ = false;             // to be inspected again in the next frame
+    bool inspect_stale_ = false;           // the scene changed since, in a drag not yet ended
     std::vector<std::string> inspect_screen_;
+    gl::AnnotationLines arrow_lines_;
+    std::vector<gl::ColouredLines> inspect_arrows_;  // the inspected point's N, V, L, R (or H)
 };
 
 }  // namespace

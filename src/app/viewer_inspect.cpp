@@ -22,9 +22,10 @@ glm::dvec3 frame_colour(const Image& frame, int x, int row) {
 
 }  // namespace
 
-bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, std::string& console,
-                       std::vector<std::string>& screen) {
+bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, int light, std::string& console,
+                       std::vector<std::string>& screen, std::vector<Arrow>& arrows) {
     screen.clear();
+    arrows.clear();
     if (x < 0 || row < 0 || x >= frame.width || row >= frame.height) {
         console = "inspect: the cursor is outside the window\n";
         return false;
@@ -52,6 +53,10 @@ bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, s
     for (std::size_t l = 0; l < in->terms.lights.size(); ++l)
         screen.push_back("light " + std::to_string(l) + " adds " + rgb255(in->terms.lights[l].contribution) + " /255");
     screen.push_back("GPU drew " + rgb255(*drawn.gpu) + ", reference " + rgb255(drawn.reference));
+    arrows = inspection_arrows(scene, *in, light);
+    std::string legend = "arrows";
+    for (const Arrow& arrow : arrows) legend += "  " + arrow.name + " " + arrow.colour_name;
+    screen.push_back(legend + (arrows.size() > 2 ? "  (light " + std::to_string(light) + ")" : ""));
     return true;
 }
 

@@ -187,7 +187,7 @@ TEST_CASE("a held key repeats the ± steps only", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
     CHECK(press(s, Key::up, true).state.scene.lights[0].ambient.r == 0.2);
     CHECK(press(s, Key::minus, true).state.scene.lights[0].ambient.r == 0.0);
-    for (Key key : {Key::tab, Key::c, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket,
+    for (Key key : {Key::tab, Key::c, Key::k, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket,
                     Key::right_bracket, Key::l, Key::p, Key::s, Key::r, Key::h, Key::escape, Key::q}) {
         Update u = press(s, key, true);
         INFO("key " << static_cast<int>(key));
@@ -214,7 +214,8 @@ TEST_CASE("Tab says where the selected light is and its colours", "[controller]"
     CHECK(u.lines == std::vector<std::string>{
                          "selected light 1", "light 1 at theta -90.0 phi 0.0 radius 10.00",
                          "light 1  ambient 0.00 0.00 0.10  diffuse 0.00 0.30 0.80  specular 1.00 1.00 1.00  "
-                         "[ambient.R]"});
+                         "[ambient.R]",
+                         "light 1  a 1  b 0.05  c 0.001  radius 10.00"});
 }
 
 TEST_CASE("a step at the end of the range says it is clamped", "[controller]") {
@@ -233,8 +234,8 @@ TEST_CASE("a step at the end of the range says it is clamped", "[controller]") {
 
 TEST_CASE("an unbound key says that H shows the keys and changes nothing", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
-    Update u = handle_event(s, KeyEvent{Key::other, false, false, "k"});
-    CHECK(only_line(u) == "the key k does nothing here: H shows the keys");
+    Update u = handle_event(s, KeyEvent{Key::other, false, false, "j"});
+    CHECK(only_line(u) == "the key j does nothing here: H shows the keys");
     CHECK(u.state.scene == s.scene);
     CHECK(u.effects.empty());
     CHECK(only_line(handle_event(s, KeyEvent{Key::other})) == "that key does nothing here: H shows the keys");
@@ -262,7 +263,7 @@ TEST_CASE("Tab with one light stays on it, with eight cycles through all, with n
             Update u = press(s, Key::tab);
             s = u.state;
             CHECK(s.light == i % 8);
-            REQUIRE(u.lines.size() == 3);
+            REQUIRE(u.lines.size() == 4);
             CHECK(u.lines[0] == "selected light " + std::to_string(i % 8));
         }
     }
@@ -660,7 +661,7 @@ TEST_CASE(
     std::string keys;
     for (const std::string& line : help.keys) keys += line + "\n";
     for (const char* key :
-         {"Tab", "C ", "Up =", "Down -", "N ", "F ", "G ",    "M ",        "O ",         "[ ",    "] ",
+         {"Tab", "C ", "K ", "Up =", "Down -", "N ", "F ", "G ",    "M ",        "O ",         "[ ",    "] ",
           "L ",  "A ", "P ",   "S ",     "R ", "H ", "Esc Q", "left drag", "right drag", "scroll"}) {
         INFO(key);
         CHECK(keys.find(key) != std::string::npos);

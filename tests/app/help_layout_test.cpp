@@ -21,10 +21,13 @@ glm::vec2 monospaced(const std::string& text) {
     return {widest, 12.0f * lines};
 }
 
-HelpText sample() {
+// `tuning`: after K, the material's lines in the light colours' place (one more line).
+HelpText sample(bool tuning = false) {
     Scene scene = default_scene();
     scene.object.shape = Shape::sphere;  // its status line is the widest
-    return help_text(initial_state(scene, 800), {42});
+    ViewerState s = initial_state(scene, 800);
+    s.tuning_coefficient = tuning;
+    return help_text(s, {42});
 }
 
 std::string all_text(const std::vector<TextBlock>& blocks) {
@@ -36,7 +39,9 @@ std::string all_text(const std::vector<TextBlock>& blocks) {
 }  // namespace
 
 TEST_CASE("the help fits every window from 320x240 up, the status always whole", "[help]") {
-    HelpText help = sample();
+    bool tuning = GENERATE(false, true);
+    HelpText help = sample(tuning);
+    INFO((tuning ? "after K" : "after C"));
     for (glm::ivec2 size : {glm::ivec2(800, 800), glm::ivec2(640, 480), glm::ivec2(400, 300),
                             glm::ivec2(320, 240), glm::ivec2(1920, 1080)}) {
         std::vector<TextBlock> blocks = help_layout(help, size, 2.0f, monospaced);

@@ -141,12 +141,14 @@ drag() {  # drags with button $1 from ($2, $3) by ($4, $5) pixels in five steps
     done
     xdotool mouseup "$1"
 }
-selected() {  # Tab's three lines: the light selected, where it is, its colours
+selected() {  # Tab's four lines: the light selected, where it is, its colours, its a, b, c and radius
     expect "selected light $1"
     next_line
     [[ "$line" =~ ^light\ $1\ at\ theta\ -?[0-9.]+\ phi\ -?[0-9.]+\ radius\ [0-9.]+$ ]] || fail "Tab printed '$line'"
     next_line
     [[ "$line" =~ ^light\ $1\ \ ambient\  ]] || fail "Tab printed '$line'"
+    next_line
+    [[ "$line" =~ ^light\ $1\ \ a\ [0-9.e+-]+\ \ b\  ]] || fail "Tab printed '$line'"
 }
 differ() {  # phonglab compare exits 1 when two renders differ
     local status=0

@@ -61,6 +61,6 @@ echo "a light behind the egg: $dimmed pixels of its dimmed marker over the egg"
 [ "$dimmed" -gt 30 ] || fail "the marker of a light behind the egg cannot be seen ($dimmed pixels)"
 
 # 16. An unbound key.
-press k
-expect "the key k does nothing here: H shows the keys"
+press j
+expect "the key j does nothing here: H shows the keys"
 quit_viewer

@@ -17,7 +17,7 @@ namespace phonglab::app {
 // The keys the viewer binds, independent of any window library; `other` is any key it does not bind.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i,
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i, k,
     other
 };
 // clang-format on
@@ -26,7 +26,7 @@ enum class MouseButton { left, right };
 struct KeyEvent {
     Key key;
     bool repeat = false;  // the window system's auto-repeat of a held key
-    bool shift = false;   // Shift held: Tab, C and A go backwards
+    bool shift = false;   // Shift held: Tab, C, K, A and T go backwards
     std::string name{};   // an unbound key's name as the keyboard shows it ("k", "5"), or empty
 };
 struct ButtonEvent {
@@ -80,6 +80,10 @@ struct ViewerState {
     Orbit camera;            // scene.camera's eye on its orbit, kept so that dragging never drifts
     int light = 0;           // selected light
     int component = 0;       // selected colour component, 0 … kComponentCount − 1
+    // K selects a coefficient (coefficient_keys.h) for the ± keys instead of the colour component; C
+    // goes back to the component.
+    bool tuning_coefficient = false;
+    int coefficient = 0;  // 0 … kCoefficientCount − 1
     Drag drag = Drag::none;
     glm::dvec2 cursor{0.0};  // where the drag last was
     // A light drag's offset from the cursor to the marker and the light's hemisphere, taken when the
@@ -107,6 +111,9 @@ Update handle_event(ViewerState state, const Event& event);
 // "ambient.R", "diffuse.G", …
 std::string component_name(int component);
 
+// What the ± keys change: "diffuse.G", or with K "k_d.G", "n", "radius".
+std::string selection_name(const ViewerState& state);
+
 // light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.70 0.00  specular 1.00 1.00 1.00  [diffuse.G]
 std::string colour_line(const ViewerState& state);
 
@@ -131,6 +138,8 @@ struct HelpText {
     std::vector<std::string> status;
     std::vector<std::string> keys;
     std::vector<std::string> short_keys;
+
+    bool operator==(const HelpText&) const = default;
 };
 HelpText help_text(const ViewerState& state, const FrameFacts& facts);
 

@@ -1,0 +1,167 @@
+#include "phonglab/app/coefficient_keys.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "phonglab/app/controller.h"
+#include "phonglab/core/camera_clearance.h"
+#include "phonglab/core/lines.h"
+
+namespace phonglab::app {
+namespace {
+
+// The scene file's limits (docs/scene-file.md, scene_check.h): n in [0, 10000], at most 128 with the
+// fixed-function model; a, b, c 0 or in [10⁻⁶, 10⁶]; the orbit radius in (0, 10⁶].
+constexpr double kHighestShininess = 10000.0;
+constexpr double kLowestAttenuation = 1e-6;
+constexpr double kHighestAttenuation = 1e6;
+constexpr double kHighestRadius = 1e6;
+
+// "[n]": built by appending, since "[" + name trips GCC 12's -Wrestrict (PR 105329).
+std::string bracketed(const std::string& name) {
+    return std::string("[").append(name).append("]");
+}
+
+std::string printed(const char* format, double value) {
+    char text[48];
+    std::snprintf(text, sizeof text, format, value);
+    return text;
+}
+
+// m·10^e as the double nearest to it: 5/100 is the 0.05 a scene file reads, 5·0.01 need not be.
+double ladder_value(int mantissa, int exponent) {
+    return exponent >= 0 ? mantissa * std::pow(10.0, exponent) : mantissa / std::pow(10.0, -exponent);
+}
+
+double& attenuation_value(Attenuation& attenuation, int which) {
+    double* values[] = {&attenuation.constant, &attenuation.linear, &attenuation.quadratic};
+    return *values[which];
+}
+
+Step colour_step(double value, int steps) {
+    double next = step_tenths(value, steps);
+    if (next != value) return {next, ""};
+    return {next, steps > 0 ? "clamped: 1.00 is the top" : "clamped: 0.00 is the bottom"};
+}
+
+Step shininess_step(const Scene& scene, double value, int steps) {
+    double next = step_one_two_five(value, steps, 1.0, kHighestShininess);
+    bool fixed = scene.lighting.model.model == LightingModel::fixed_function;
+    if (fixed && next > kMaxFixedFunctionShininess)
+        return {std::max(value, kMaxFixedFunctionShininess), "clamped: 128 is the fixed-function model's top"};
+    if (next != value) return {next, ""};
+    return {value, steps > 0 ? "clamped: 10000 is the top" : "clamped: 0 is the bottom"};
+}
+
+Step attenuation_step(const Attenuation& attenuation, int which, int steps) {
+    Attenuation changed = attenuation;
+    double& value = attenuation_value(changed, which);
+    double before = value;
+    value = step_one_two_five(before, steps, kLowestAttenuation, kHighestAttenuation);
+    if (changed.constant == 0.0 && changed.linear == 0.0 && changed.quadratic == 0.0)
+        return {before, "clamped: a, b and c cannot all be 0 (the light would be infinitely bright)"};
+    if (value != before) return {value, ""};
+    return {before, steps > 0 ? "clamped: 1e+06 is the top" : "clamped: 0 is the bottom"};
+}
+
+// Whole units, like the colours' tenths: a value off the grid goes to the next whole number.
+Step radius_step(const Scene& scene, const Orbit& orbit, int steps) {
+    constexpr double kSlack = 1e-9;
+    double value = orbit.radius;
+    double next = steps > 0 ? std::floor(value + kSlack) + 1.0 : std::ceil(value - kSlack) - 1.0;
+    if (steps > 0) {
+        if (value >= kHighestRadius) return {value, "clamped: 1000000 is the top"};
+        return {std::min(next, kHighestRadius), ""};
+    }
+    double lowest = lowest_light_radius(scene.object, orbit);
+    if (value <= lowest)
+        return {value, "clamped: the marker would touch the " +
+                           std::string(scene.object.shape == Shape::egg ? "egg" : "sphere") + " below radius " +
+                           printed("%.0f", lowest)};
+    return {std::max(next, lowest), ""};
+}
+
+}  // namespace
+
+std::string coefficient_name(int coefficient) {
+    static const char* const kNames[] = {"k_a.R", "k_a.G", "k_a.B", "k_d.R", "k_d.G", "k_d.B", "k_s.R",
+                                         "k_s.G", "k_s.B", "n",     "a",     "b",     "c",     "radius"};
+    return kNames[coefficient];
+}
+
+double& coefficient_value(Scene& scene, int light, int coefficient) {
+    Material& material = scene.material;
+    if (coefficient < kShininessCoefficient) {
+        glm::dvec3* colours[] = {&material.ambient, &material.diffuse, &material.specular};
+        return (*colours[coefficient / 3])[coefficient % 3];
+    }
+    if (coefficient == kShininessCoefficient) return material.shininess;
+    SceneLight& selected = scene.lights.at(static_cast<std::size_t>(light));
+    if (coefficient == kRadiusCoefficient) return selected.orbit.radius;
+    return attenuation_value(selected.attenuation, coefficient - kShininessCoefficient - 1);
+}
+
+Step step_coefficient(const Scene& scene, int light, int coefficient, int steps) {
+    Scene copy = scene;
+    double value = coefficient_value(copy, light, coefficient);
+    if (coefficient < kShininessCoefficient) return colour_step(value, steps);
+    if (coefficient == kShininessCoefficient) return shininess_step(scene, value, steps);
+    const SceneLight& selected = scene.lights.at(static_cast<std::size_t>(light));
+    if (coefficient == kRadiusCoefficient) return radius_step(scene, selected.orbit, steps);
+    return attenuation_step(selected.attenuation, coefficient - kShininessCoefficient - 1, steps);
+}
+
+double step_one_two_five(double value, int steps, double lowest, double highest) {
+    constexpr double kSlack = 1e-9;  // relative: a value read from a file as 0.05 is on the ladder
+    std::vector<double> ladder{0.0};
+    for (int exponent = -6; exponent <= 6; ++exponent)
+        for (int mantissa : {1, 2, 5}) {
+            double rung = ladder_value(mantissa, exponent);
+            if (rung >= lowest * (1.0 - kSlack) && rung <= highest * (1.0 + kSlack)) ladder.push_back(rung);
+        }
+    if (steps > 0) {
+        for (double rung : ladder)
+            if (rung > value * (1.0 + kSlack)) return rung;
+        return value;
+    }
+    for (auto rung = ladder.rbegin(); rung != ladder.rend(); ++rung)
+        if (*rung < value * (1.0 - kSlack)) return *rung;
+    return 0.0;
+}
+
+double lowest_light_radius(const ObjectSettings& object, const Orbit& orbit) {
+    glm::dvec3 direction = glm::normalize(orbit_offset({1.0, orbit.theta_deg, orbit.phi_deg}));
+    double radius = 1.0;
+    while (radius < kHighestRadius && distance_to_object(object, radius * direction) <= kMarkerRadius)
+        radius += 1.0;
+    return radius;
+}
+
+std::string short_number(double value) {
+    return printed("%.6g", value);
+}
+
+std::string material_line(const Scene& scene, int selected) {
+    const Material& m = scene.material;
+    auto group = [](const char* name, glm::dvec3 c) {
+        return std::string(name) + " " + printed("%.2f", c.r) + " " + printed("%.2f", c.g) + " " +
+               printed("%.2f", c.b) + "  ";
+    };
+    std::string tag = selected >= 0 && selected <= kShininessCoefficient ? bracketed(coefficient_name(selected)) : "";
+    std::string line = "material  " + group("k_a", m.ambient) + group("k_d", m.diffuse) + group("k_s", m.specular) +
+                       "n " + short_number(m.shininess);
+    return tag.empty() ? line : line + "  " + tag;
+}
+
+std::string attenuation_line(const Scene& scene, int light, int selected) {
+    const SceneLight& l = scene.lights.at(static_cast<std::size_t>(light));
+    std::string tag = selected > kShininessCoefficient ? bracketed(coefficient_name(selected)) : "";
+    std::string line = "light " + std::to_string(light) + "  a " + short_number(l.attenuation.constant) + "  b " +
+                       short_number(l.attenuation.linear) + "  c " + short_number(l.attenuation.quadratic) +
+                       "  radius " + printed("%.2f", l.orbit.radius);
+    return tag.empty() ? line : line + "  " + tag;
+}
+
+}  // namespace phonglab::app
