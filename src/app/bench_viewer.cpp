@@ -23,6 +23,7 @@ struct Action {
     std::function<void(ViewerState&, int frame)> step;  // the events of one frame
     bool estimate_every_frame = false;                  // the earlier viewer: N estimated in drags too
     bool letters_every_frame = false;                   // the earlier viewer: the help's quads every frame
+    bool layout_every_frame = false;                    // the earlier viewer: the help laid out every frame
 };
 
 void apply(ViewerState& s, const Event& event) {
@@ -71,7 +72,8 @@ std::vector<Action> actions(const Scene& scene) {
         {"light drag, help on", light_drag(help), light},
         {"earlier: camera drag, N estimated every frame", camera_drag(still), camera, true},
         {"earlier: light drag, N estimated every frame", light_drag(still), light, true},
-        {"earlier: still, help on, letters drawn every frame", help, nothing, false, true},
+        {"earlier: still, help on, letters drawn every frame", help, nothing, false, true, true},
+        {"earlier: still, help on, laid out every frame", help, nothing, false, false, true},
     };
 }
 
@@ -92,6 +94,7 @@ std::string report_viewer_frames(HeadlessRenderer& gpu, const Scene& scene, int 
                 Action& action = list[a];
                 action.step(action.state, steps[a]++);
                 if (action.letters_every_frame) overlay.forget_letters();
+                if (action.layout_every_frame) frame.forget_layout();
                 double took = frame.draw(action.state, {kSize, kSize}, 1.0f, action.estimate_every_frame);
                 if (k > 0) ms[a].push_back(took);
             }

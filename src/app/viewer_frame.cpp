@@ -40,24 +40,35 @@ const SceneMask& ViewerFrame::mask_of(const Scene& scene, glm::ivec2 size) {
         mask_ = scene_on_screen(scene, size);
         mask_scene_ = scene;
         mask_size_ = size;
+        ++mask_count_;
     }
     return mask_;
+}
+
+// The text laid out where the scene is not, again only when the text, the window or the mask changed.
+const std::vector<gl::TextPlacement>& ViewerFrame::laid_out(const HelpText& text, const Scene& drawn,
+                                                            glm::ivec2 size, float scale) {
+    const SceneMask& mask = mask_of(drawn, size);
+    if (!laid_out_ || !(laid_out_->text == text) || laid_out_->size != size || laid_out_->scale != scale ||
+        laid_out_->mask != mask_count_)
+        laid_out_ = Layout{text, size, scale, mask_count_,
+                           placements(help_layout(text, size, scale, gl::TextOverlay::measure, mask))};
+    return laid_out_->placed;
 }
 
 // The help, or without it the no-lights hint or else the view's lines, over the untouched image.
 void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size,
                             float pixels_per_point, const std::vector<std::string>& view_lines) {
     float scale = kHelpScale * pixels_per_point;
-    std::vector<TextBlock> blocks;
-    if (state.help) {
-        HelpText help = help_text(state, {renderer_.drawn_tessellation()});
-        blocks = help_layout(help, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
-    } else if (std::string hint = no_lights_hint(state); !hint.empty()) {
-        blocks = help_layout({{hint}, {}, {}}, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
-    } else if (!view_lines.empty()) {
-        blocks = help_layout({view_lines, {}, {}}, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
-    }
-    overlay_.draw(placements(blocks), size.x, size.y);
+    HelpText text;
+    if (state.help)
+        text = help_text(state, {renderer_.drawn_tessellation()});
+    else if (std::string hint = no_lights_hint(state); !hint.empty())
+        text = {{hint}, {}, {}};
+    else if (!view_lines.empty())
+        text = {view_lines, {}, {}};
+    if (text.status.empty()) return;
+    overlay_.draw(laid_out(text, drawn, size, scale), size.x, size.y);
 }
 
 }  // namespace phonglab::app

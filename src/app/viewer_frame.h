@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,10 +30,29 @@ public:
     double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false,
                 const std::function<void()>& after_scene = {}, const std::vector<std::string>& view_lines = {});
 
+    // The next frame lays its text out again, as if it had changed (for the bench: what a frame that
+    // lays the help out every time costs).
+    void forget_layout() { laid_out_.reset(); }
+
 private:
     void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point,
                    const std::vector<std::string>& view_lines);
     const SceneMask& mask_of(const Scene& scene, glm::ivec2 size);
+    const std::vector<gl::TextPlacement>& laid_out(const HelpText& text, const Scene& drawn, glm::ivec2 size,
+                                                   float scale);
+
+    // The text's placement, kept while the text, the window and where the scene lies stay the same:
+    // laying it out measures and tries every corner at every size, each frame it would cost more
+    // than drawing the letters does.
+    struct Layout {
+        HelpText text;
+        glm::ivec2 size;
+        float scale;
+        std::size_t mask;  // mask_count_ when it was laid out
+        std::vector<gl::TextPlacement> placed;
+    };
+    std::optional<Layout> laid_out_;
+    std::size_t mask_count_ = 0;  // how many masks were worked out
 
     gl::Renderer& renderer_;
     gl::TextOverlay& overlay_;
