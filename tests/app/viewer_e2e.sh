@@ -259,6 +259,7 @@ quit_viewer
 
 source "$here/viewer_e2e_student.sh"
 source "$here/viewer_e2e_drag.sh"
+source "$here/viewer_e2e_inspect.sh"
 
 passed=1
 echo "viewer end to end: all checks passed"

@@ -1,0 +1,59 @@
+# Sourced by viewer_e2e.sh after viewer_e2e_drag.sh (its helpers and its X server).
+# 17. The inspector: I over the egg prints the pixel's breakdown, whose base and contributions add up
+#     to its sum and whose GPU value is the reference's (inspect_sum_check.py, shown to catch a wrong
+#     sum); it follows the scene through M (fixed-function) and G (per vertex); the arrows are drawn.
+
+check_inspection() {  # reads the next breakdown from the console into $1.txt and checks it
+    : > "$1.txt"
+    next_line
+    [[ "$line" =~ ^pixel\ 432,378\ \(row\ 0\ at\ the\ top\) ]] || fail "I printed '$line'"
+    echo "$line" >> "$1.txt"
+    while [[ ! "$line" =~ ^exact\ surface: ]]; do
+        next_line
+        echo "$line" >> "$1.txt"
+    done
+    grep -q "^model: $2, shading: $3" "$1.txt" || fail "the $1 breakdown is not for $2 $3: $(sed -n 2p "$1.txt")"
+    python3 "$here/inspect_sum_check.py" < "$1.txt" > "$1-check.txt" || fail "$1: $(cat "$1-check.txt")"
+    echo "$1: $(cat "$1-check.txt")"
+}
+arrow_pixels() {  # pixels of the N arrow's cyan and of the R or H arrow's magenta around the point in $1.png
+    echo $(($(python3 "$pixels" "$1.png" 0 255 255 232 178 632 578 | sed -n 's/.*matching=\([0-9]*\).*/\1/p') +
+            $(python3 "$pixels" "$1.png" 255 64 255 232 178 632 578 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')))
+}
+
+cp "$here/../../scenes/default-lab5.json" inspect.json
+start_viewer inspect.json console-before-inspect
+expect "phonglab viewer: H shows the keys, Esc or Q quits"
+next_line
+shoot before-inspect
+xdotool mousemove --window "$window" 432 378
+sleep 0.3
+press i
+check_inspection inspect-phong "phong" "per fragment"
+shoot inspected
+echo "the arrows: $(arrow_pixels before-inspect) cyan or magenta pixels before I, $(arrow_pixels inspected) after"
+[ "$(arrow_pixels inspected)" -gt $(($(arrow_pixels before-inspect) + 40)) ] || fail "no arrows at the inspected point"
+
+# The check catches a wrong sum: one light's contribution changed by 0.01.
+python3 - inspect-phong.txt > inspect-wrong.txt <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+m = re.search(r"^(  adds .*= \()(-?[0-9.]+)", text, re.M)
+print(text[:m.start(2)] + "%.4f" % (float(m.group(2)) + 0.01) + text[m.end(2):], end="")
+PY
+cmp -s inspect-phong.txt inspect-wrong.txt && fail "the wrong breakdown was not made"
+python3 "$here/inspect_sum_check.py" < inspect-wrong.txt > inspect-wrong-check.txt &&
+    fail "the inspect check passed a wrong sum: $(cat inspect-wrong-check.txt)"
+echo "a contribution off by 0.01: $(cat inspect-wrong-check.txt)"
+
+# It follows the scene: M and G inspect the same pixel again.
+press m
+expect "model: fixed-function"
+check_inspection inspect-fixed "fixed-function" "per fragment"
+press g
+expect "shading: vertex"
+check_inspection inspect-fixed-vertex "fixed-function" "per vertex"
+press m
+expect "model: phong"
+check_inspection inspect-phong-vertex "phong" "per vertex"
+quit_viewer
