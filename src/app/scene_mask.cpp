@@ -59,8 +59,9 @@ bool mark_object(SceneMask& mask, const Projector& project, const ObjectSettings
     return true;
 }
 
+// The marker's cube, wide enough for the ring the selected one gets (any of them may be selected).
 bool mark_marker(SceneMask& mask, const Projector& project, glm::dvec3 centre) {
-    const double r = kMarkerRadius;
+    const double r = std::max(kMarkerRadius, kSelectedRingRadius);
     return mark_box(
         mask, project,
         {centre + glm::dvec3(-r, -r, -r), centre + glm::dvec3(r, -r, -r), centre + glm::dvec3(-r, r, -r),

@@ -1,7 +1,7 @@
 # Sourced by viewer_e2e.sh (its helpers and X server): the viewer as a student sees it.
 # 9. The selected light's marker follows the mouse, from the front, from above the pole and upside down.
 # 10. The help leaves every pixel of the scene that its letters do not cover exactly as it was.
-# 11. The selected marker stands out, and a light with a black diffuse colour still has a visible marker.
+# 11. The selected marker stands out by a ring, and a light with a black diffuse colour still has a visible marker.
 # 12. On the sphere every key's console line says what happened; scrolling sideways and at the limit.
 # 13. A multisamples the window: only the outline changes; Shift+A goes back; a count the window's GL
 #     does not offer is refused before the window opens.
@@ -76,20 +76,31 @@ echo "help on against help off: $(cat overlay.txt)"
 python3 "$here/overlay_check.py" help_off.png help_on.png --dim > overlay_dimmed.txt &&
     fail "the overlay check passed an image dimmed under a box: $(cat overlay_dimmed.txt)"
 
-# 11. The selected marker has at least twice the pixels of the other, which has the same colour.
+# 11. The selected marker has a ring around it (its colour halfway to white) and is otherwise drawn
+#     as the other, which has the same colour: the same wire sphere, not a thickened blob.
 marker_pixels() { # pixels of the two blue markers' colour in the right and left halves of $1.png
     echo "$(python3 "$pixels" "$1.png" 51 153 255 400 0 800 800 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')" \
         "$(python3 "$pixels" "$1.png" 51 153 255 0 0 400 800 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')"
 }
+ring_pixels() { # pixels of the ring's colour (0.6, 0.8, 1.0) in the right and left halves of $1.png
+    echo "$(python3 "$pixels" "$1.png" 153 204 255 400 0 800 800 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')" \
+        "$(python3 "$pixels" "$1.png" 153 204 255 0 0 400 800 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')"
+}
+stands_out() { # $1 $2: the selected and the other marker's pixels, $3 $4: their ring pixels
+    echo "the selected marker: $1 pixels and a ring of $3; the other: $2 pixels, ring $4"
+    [ "$3" -gt 60 ] && [ "$4" -lt 10 ] || fail "the selected marker has no ring: $3 ring pixels against $4"
+    [ "$2" -gt 20 ] && [ "$1" -le $((2 * $2)) ] && [ "$2" -le $((2 * $1)) ] ||
+        fail "the selected marker is not drawn as the other: $1 pixels against $2"
+}
 read -r right left < <(marker_pixels help_off) # light 0 (θ 30°) is on the right
-echo "light 0 selected: its marker $right pixels, light 1's $left"
-[ "$right" -ge $((2 * left)) ] && [ "$left" -gt 20 ] || fail "the selected marker does not stand out: $right against $left"
+read -r ring_right ring_left < <(ring_pixels help_off)
+stands_out "$right" "$left" "$ring_right" "$ring_left"
 press Tab
 selected 1
 shoot light1_selected
 read -r right left < <(marker_pixels light1_selected)
-echo "light 1 selected: its marker $left pixels, light 0's $right"
-[ "$left" -ge $((2 * right)) ] && [ "$right" -gt 20 ] || fail "the selected marker does not stand out: $left against $right"
+read -r ring_right ring_left < <(ring_pixels light1_selected)
+stands_out "$left" "$right" "$ring_left" "$ring_right"
 # The black light's marker (top middle, above the egg) is outlined in white on the black background.
 white_top() { python3 "$pixels" "$1.png" 255 255 255 300 0 500 200 | sed -n 's/.*matching=\([0-9]*\).*/\1/p'; }
 press l

@@ -13,6 +13,8 @@ namespace phonglab {
 std::vector<glm::vec3> normal_lines(const Mesh& mesh, float length);
 
 inline constexpr double kMarkerRadius = 0.5;
+// The viewer's ring around the selected light's marker, facing the eye (world units).
+inline constexpr double kSelectedRingRadius = 1.8 * kMarkerRadius;
 inline constexpr int kMarkerSlices = 6;
 inline constexpr int kMarkerStacks = 5;
 

@@ -104,9 +104,11 @@ private:
     void draw_hidden_markers(const LineProgram& lines, const glm::dmat4& view_projection, const Scene& scene,
                              const FrameSetup& frame) const;
     void draw_marker(const LineProgram& lines, const glm::dmat4& model_view_projection, glm::dvec3 colour,
-                     glm::dvec3 background, bool selected, const MarkerStyle& style, glm::ivec2 size) const;
+                     glm::dvec3 background, const MarkerStyle& style, glm::ivec2 size) const;
+    void draw_ring(const LineProgram& lines, const glm::dmat4& view_projection, const FrameSetup& frame,
+                   std::size_t selected, glm::ivec2 size) const;
 
-    GpuMesh normal_lines_, marker_;
+    GpuMesh normal_lines_, marker_, ring_;
     double uploaded_normal_length_ = -1.0;  // -1: none uploaded, or stale
 };
 

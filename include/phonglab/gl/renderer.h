@@ -31,7 +31,7 @@ struct MarkerStyle {
     bool for_viewer = false;  // true: a marker whose colour is close to the background gets an outline in
                               // black or white, whichever is farther from its colour, so that it is seen
                               // (a light with a black diffuse colour on the black background)
-    int selected = -1;        // with for_viewer, this light's marker is drawn three pixels thick, outlined
+    int selected = -1;        // with for_viewer, this light's marker gets a ring around it (draw_pieces.cpp)
 };
 
 class Renderer {
