@@ -11,6 +11,9 @@ if(PHONGLAB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "PHONGLAB_FUZZ needs clang (libFuzzer): use the fuzz preset")
 endif()
 
+if(EMSCRIPTEN)  # the web page (docs/web.md): header-only libraries from the host, GLFW and GL ES from emscripten
+  include(web/dependencies.cmake)
+else()
 find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -38,6 +41,7 @@ endforeach()
 message(STATUS "phonglab headless contexts: EGL ${PHONGLAB_WITH_EGL}, OSMesa ${PHONGLAB_WITH_OSMESA}")
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
+endif()
 
 # Warnings and sanitizers for phonglab's own targets only; no global flags.
 function(phonglab_target_defaults target)
@@ -51,6 +55,12 @@ function(phonglab_target_defaults target)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)  # coverage for libFuzzer
   endif()
 endfunction()
+
+if(EMSCRIPTEN)  # src/ stops after the controller; web/ links the page
+  add_subdirectory(src)
+  add_subdirectory(web)
+  return()
+endif()
 
 # glad, generated at build time by Debian's glad (never committed). One extension beside 3.3 core:
 # ARB_internalformat_query (core in 4.2), which lists the multisample counts a format offers.

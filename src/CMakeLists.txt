@@ -65,8 +65,21 @@ add_library(phonglab_gl STATIC gl/renderer.cpp gl/draw_pieces.cpp gl/multisample
                             gl/text_overlay.cpp ${EMBEDDED_HEADERS})
 target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
 target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(phonglab_gl PUBLIC phonglab_core PRIVATE glad)
+target_link_libraries(phonglab_gl PUBLIC phonglab_core)
+if(NOT EMSCRIPTEN)  # the web build's GL ES comes with emscripten
+  target_link_libraries(phonglab_gl PRIVATE glad)
+endif()
 phonglab_target_defaults(phonglab_gl)
+
+# The viewer's input handling, GL-free so that its tests need no window.
+add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp
+                                       app/drag_frame.cpp app/scene_mask.cpp)
+target_link_libraries(phonglab_controller PUBLIC phonglab_core)
+phonglab_target_defaults(phonglab_controller)
+
+if(EMSCRIPTEN)  # the web build (web/) needs no more: no headless contexts, no command line
+  return()
+endif()
 
 # Always built: with no context compiled in, creating a HeadlessRenderer throws saying so.
 add_library(phonglab_headless STATIC headless/headless_renderer.cpp)
@@ -88,12 +101,6 @@ phonglab_target_defaults(phonglab_headless)
 add_library(phonglab_bench STATIC bench/comparison_renderer.cpp bench/mesh_build_timing.cpp)
 target_link_libraries(phonglab_bench PUBLIC phonglab_headless)
 phonglab_target_defaults(phonglab_bench)
-
-# The viewer's input handling, GL-free so that its tests need no window.
-add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp
-                                       app/drag_frame.cpp app/scene_mask.cpp)
-target_link_libraries(phonglab_controller PUBLIC phonglab_core)
-phonglab_target_defaults(phonglab_controller)
 
 add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/compare_command.cpp app/inspect_command.cpp
                         app/inspect_report.cpp app/verify.cpp app/viewer.cpp app/viewer_frame.cpp app/viewer_inspect.cpp

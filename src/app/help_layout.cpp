@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ranges>
 
 namespace phonglab::app {
 namespace {
@@ -50,9 +49,10 @@ std::vector<TextBlock> placed(const Candidate& candidate, const Placing& p) {
              {glm::vec2(kHelpMargin), glm::vec2(far.x, kHelpMargin), glm::vec2(kHelpMargin, far.y), far}) {
             glm::vec2 low = origin - pad, high = origin + extent + pad;
             if (!p.scene.clear(low, high)) continue;
-            if (std::ranges::any_of(std::views::iota(std::size_t{0}, blocks.size()),
-                                    [&](std::size_t i) { return overlaps(blocks[i], sizes[i], low, high); }))
-                continue;
+            bool overlapping = false;  // a loop: the web build's libc++ has no views::iota
+            for (std::size_t i = 0; i < blocks.size() && !overlapping; ++i)
+                overlapping = overlaps(blocks[i], sizes[i], low, high);
+            if (overlapping) continue;
             blocks.push_back({joined(lines), origin, p.scale});
             sizes.push_back(extent);
             done = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 
 namespace phonglab {
 namespace {
@@ -16,9 +17,15 @@ bool is_scalar_array(const nlohmann::ordered_json& value) {
 // the rounding takes away only the noise of the last bit or two of a computed value.
 std::string rounded_number(double value) {
     char text[32];
+#ifdef __EMSCRIPTEN__  // its libc++ has no floating-point to_chars; %.15g is the same text in the C locale
+    int length = std::snprintf(text, sizeof text, "%.15g", value);
+    if (length <= 0 || length >= static_cast<int>(sizeof text)) return nlohmann::ordered_json(value).dump();
+    return std::string(text, static_cast<std::size_t>(length));
+#else
     auto [end, error] = std::to_chars(text, text + sizeof text, value, std::chars_format::general, 15);
     if (error != std::errc()) return nlohmann::ordered_json(value).dump();
     return std::string(text, end);
+#endif
 }
 
 void write_scalar(std::string& out, const nlohmann::ordered_json& value, NumberText numbers) {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include <glad/gl.h>
+#include "gl_api.h"
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -104,6 +104,13 @@ void set_vertex_layout() {
 }  // namespace
 
 void load_gl(GlLoader loader) {
+#if PHONGLAB_GLES
+    (void)loader;  // emscripten links the OpenGL ES entry points: nothing to load
+    const char* offered = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    if (!offered || std::string(offered).rfind("OpenGL ES 3", 0) != 0)
+        throw GlError(std::string("OpenGL ES 3.0 (WebGL 2) is required; this context offers ") +
+                      (offered ? offered : "an unknown version"));
+#else
     int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
     if (version == 0) throw GlError("cannot load OpenGL: the context offers no usable GL entry points");
     if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
@@ -111,6 +118,7 @@ void load_gl(GlLoader loader) {
         throw GlError(std::string("OpenGL 3.3 core is required; this context offers ") +
                       (offered ? offered : "an unknown version"));
     }
+#endif
 }
 
 // ---- GpuMesh ----
@@ -179,8 +187,13 @@ void GpuMesh::draw_ranges(const std::vector<IndexRange>& ranges) const {
             reinterpret_cast<const void*>(std::uintptr_t{range.first_index} * sizeof(std::uint32_t)));
     }
     glBindVertexArray(vao_);
+#if PHONGLAB_GLES  // OpenGL ES 3.0 has no glMultiDrawElements: the same ranges, one call each
+    for (std::size_t i = 0; i < ranges.size(); ++i)
+        glDrawElements(GL_TRIANGLES, counts[i], GL_UNSIGNED_INT, offsets[i]);
+#else
     glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
                         static_cast<GLsizei>(ranges.size()));
+#endif
 }
 
 void GpuMesh::draw_lines() const {

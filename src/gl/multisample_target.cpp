@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include <glad/gl.h>
+#include "gl_api.h"
 
 #include "phonglab/gl/renderer.h"
 
@@ -92,7 +92,7 @@ void MultisampleTarget::resolve() {
 std::vector<int> offered_sample_counts() {
     const int max_samples = integer(GL_MAX_SAMPLES);
     std::vector<int> counts;
-    if (GLAD_GL_ARB_internalformat_query) {
+    if (PHONGLAB_HAS_INTERNALFORMAT_QUERY) {
         GLint n = 0;
         glGetInternalformativ(GL_RENDERBUFFER, GL_RGBA8, GL_NUM_SAMPLE_COUNTS, 1, &n);
         counts.resize(static_cast<std::size_t>(std::max(n, 0)));
@@ -116,6 +116,7 @@ std::vector<glm::vec2> sample_positions(int samples) {
     const GLint draw_before = integer(GL_DRAW_FRAMEBUFFER_BINDING),
                 read_before = integer(GL_READ_FRAMEBUFFER_BINDING);
     std::vector<glm::vec2> positions;
+#if !PHONGLAB_GLES  // OpenGL ES 3.0 has no glGetMultisamplefv: there the positions are not known
     {
         MultisampleTarget target;
         target.bind(1, 1, samples);
@@ -126,6 +127,9 @@ std::vector<glm::vec2> sample_positions(int samples) {
             positions.emplace_back(position[0], position[1]);
         }
     }
+#else
+    (void)samples;
+#endif
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_before));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_before));
     return positions;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include <glad/gl.h>
+#include "gl_api.h"
 
 #include "phonglab/core/auto_tessellation.h"
 #include "phonglab/core/camera_clearance.h"

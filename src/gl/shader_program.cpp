@@ -34,7 +34,13 @@ GLuint compile(const char* name, GLenum stage, const std::string& source) {
 }  // namespace
 
 std::string shader_source(const std::vector<std::string>& defines, const std::vector<const char*>& parts) {
+#if PHONGLAB_GLES
+    // GLSL ES 3.00 (WebGL 2): the same sources; ES has no default float precision in the fragment
+    // stage, and highp is the desktop's 32-bit float.
+    std::string source = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+#else
     std::string source = "#version 330 core\n";
+#endif
     source += "#define POSITION_LOCATION " + std::to_string(kPositionLocation) + "\n";
     source += "#define NORMAL_LOCATION " + std::to_string(kNormalLocation) + "\n";
     for (const std::string& define : defines) source += "#define " + define + "\n";

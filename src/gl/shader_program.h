@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include <glad/gl.h>
+#include "gl_api.h"
 
 namespace phonglab::gl {
 
@@ -12,7 +12,7 @@ namespace phonglab::gl {
 inline constexpr GLuint kPositionLocation = 0;
 inline constexpr GLuint kNormalLocation = 1;
 
-// "#version 330 core", the attribute locations and `defines`, then each part in order.
+// "#version 330 core" (GLSL ES 3.00 and its precision in the web build), the attribute locations and `defines`, then each part in order.
 std::string shader_source(const std::vector<std::string>& defines, const std::vector<const char*>& parts);
 
 // Throws GlError with the stage, `name` and the info log when compiling or linking fails.

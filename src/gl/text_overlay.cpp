@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glad/gl.h>
+#include "gl_api.h"
 #include <stb_easy_font.h>
 
 #include "shader_program.h"
@@ -110,9 +110,13 @@ void make_vertex_array(unsigned& vao, unsigned& vbo) {
 }  // namespace
 
 TextOverlay::TextOverlay(GlLoader loader) {
+#if PHONGLAB_GLES
+    (void)loader;  // emscripten links the OpenGL ES entry points: nothing to load
+#else
     if (gladLoadGL(reinterpret_cast<GLADloadfunc>(loader)) == 0)
         throw GlError(
             "cannot load OpenGL for the text overlay: the context offers no usable GL entry points");
+#endif
     build();
 }
 

@@ -55,7 +55,8 @@ public:
     // The samples per pixel this context offers, ascending, 1 first (multisample_target.h).
     std::vector<int> offered_sample_counts() const;
 
-    // Where the context puts `samples` samples in a pixel, as many as it allocates for that count.
+    // Where the context puts `samples` samples in a pixel, as many as it allocates for that count;
+    // none in the web build (OpenGL ES 3.0 cannot tell them).
     std::vector<glm::vec2> sample_positions(int samples) const;
 
     // The markers of the frames drawn from now on (plain until set).

@@ -1,0 +1,64 @@
+// The viewer in a web page: the desktop viewer's controller, frame and input (glfw_window.h on
+// emscripten's GLFW), stepped once per animation frame instead of waiting for events. P and S become
+// downloads (page.js); a scene comes from the page (a file, ?scene=) as text; V checks the frame
+// against the CPU reference in the page (reference_check.h).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glfw_window.h"
+#include "phonglab/app/controller.h"
+#include "phonglab/gl/renderer.h"
+#include "phonglab/gl/text_overlay.h"
+#include "reference_check.h"
+#include "viewer_frame.h"
+
+namespace phonglab::web {
+
+class WebViewer {
+public:
+    // Opens the canvas's WebGL 2 context and shows the default scene; throws app::WindowError or
+    // gl::GlError.
+    WebViewer();
+
+    // The input since the last step, and a frame where it changed the picture.
+    void step();
+
+    // Replaces the scene with `text` (a scene file named `name`), as if the desktop viewer had been
+    // started with it. A bad one is refused with the loader's error (its JSON pointer) on the console,
+    // and the scene on screen stays as it was: returns false.
+    bool open_scene(const std::string& text, const std::string& name);
+
+    // The frame on screen (without the help and the viewer's marker outlines, which the reference does
+    // not draw) matched against the CPU reference (reference_check.h); the verdict goes to the console.
+    ReferenceCheck check_reference(Perturbation perturbation);
+
+    // The median time of `frames` viewer frames (the scene and the text, up to glFinish), in ms.
+    double median_frame_ms(int frames);
+
+    std::string gl_renderer() const;  // what WebGL calls itself ("WebKit WebGL": the browser masks it)
+
+private:
+    bool apply(const std::vector<app::Event>& events);
+    void draw(bool screenshot);
+    void save_scene();
+
+    app::GlfwWindow window_;
+    gl::Renderer renderer_;
+    gl::TextOverlay overlay_;
+    app::ViewerState state_;
+    app::ViewerFrame frame_{renderer_, overlay_};
+    std::string original_;  // the scene file's text ("" for the default scene), which S edits
+    std::string file_name_ = "phonglab-scene.json";
+    double last_motion_ = 0.0;  // when the last event came, in ms since the page opened
+    bool settled_ = false;      // the mouse has rested in this drag since the last motion
+    bool dirty_ = true;         // the picture may have changed since it was last drawn
+    int screenshots_ = 0;
+    std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
+    bool inspect_due_ = false;             // to be inspected again in the next frame
+    std::vector<std::string> inspect_screen_;
+};
+
+}  // namespace phonglab::web
