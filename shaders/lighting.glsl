@@ -1,5 +1,6 @@
-// The lighting equations (docs/lab-tasks.md) in GLSL 330 core: the twin of src/core/lighting.cpp, function for
-// function, in eye space (eye at the origin). No #version line: the renderer prepends it and its defines.
+// The lighting equations (docs/lab-tasks.md) in GLSL 330 core, and as GLSL ES 3.00 in the web build
+// (docs/web.md): the twin of src/core/lighting.cpp, function for function, in eye space (eye at the
+// origin). No #version line: the renderer prepends it (and ES's precision) and its defines.
 
 struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };
 struct Attenuation { float constant; float linear; float quadratic; };
@@ -123,10 +124,11 @@ vec3 shade(Material material, PointLight lights[MAX_LIGHTS], int light_count, Li
 #endif
     vec3 view = vec3(0.0);  // the term view's sum
     for (int i = 0; i < min(count, MAX_LIGHTS); ++i) {  // never index past the array
-        LightTerms terms =
-            fixed_function
-                ? fixed_function_light_terms(material, lights[i], position, unit_normal)
-                : phong_light_terms(material, lights[i], position, unit_normal, settings.attenuation_distance);
+        LightTerms terms;  // an if, not ?:, which GLSL ES (WebGL) does not allow on structures
+        if (fixed_function)
+            terms = fixed_function_light_terms(material, lights[i], position, unit_normal);
+        else
+            terms = phong_light_terms(material, lights[i], position, unit_normal, settings.attenuation_distance);
         color += terms.contribution;
         view += term_value(terms, settings.term);
     }
