@@ -48,3 +48,12 @@ install_missing "libclang-rt-${clang_major}-dev"
 if installed libosmesa6-dev || available libosmesa6-dev; then
   install_missing libosmesa6-dev
 fi
+
+# The web page (docs/web.md) and its stage in scripts/test.sh: emscripten (whose optimiser needs
+# acorn), Chromium and its WebDriver, selenium for Debian's python3. Installed where the web stage is
+# to run: PHONGLAB_TEST_STAGES unset (its default names web) or naming web; the Debian 13 stage, which
+# runs the release stage alone, leaves them out.
+web_packages=(emscripten node-acorn chromium chromium-driver python3-selenium)
+case " ${PHONGLAB_TEST_STAGES:-web} " in
+  *" web "*) install_missing "${web_packages[@]}" ;;
+esac

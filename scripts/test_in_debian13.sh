@@ -81,7 +81,7 @@ in_root() {
 }
 
 echo "debian 13: scripts/setup.sh (its output: $root/setup.log)"
-in_root "scripts/setup.sh >/setup.log 2>&1" || { tail -n 30 "$root/setup.log"; echo "debian 13: setup FAILED"; exit 1; }
+in_root "PHONGLAB_TEST_STAGES=release scripts/setup.sh >/setup.log 2>&1" || { tail -n 30 "$root/setup.log"; echo "debian 13: setup FAILED"; exit 1; }
 in_root 'dpkg-query -W -f="debian 13: \${Package} \${Version}\n" libegl-mesa0 llvm clang catch2 libglfw3-dev \
            libglm-dev libcli11-dev nlohmann-json3-dev'
 status=0

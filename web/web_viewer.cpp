@@ -1,6 +1,7 @@
 #include "web_viewer.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -205,8 +206,13 @@ ReferenceCheck WebViewer::check_reference(Perturbation perturbation) {
 double WebViewer::median_frame_ms(int frames) {
     glm::ivec2 size = window_.framebuffer_size();
     std::vector<double> times;
+    // WebGL's glFinish returns before the GPU process has drawn: a one-pixel read waits for it.
     for (int i = 0; i < std::max(frames, 1); ++i) {
-        times.push_back(frame_.draw(state_, size, 1.0f, settled_));
+        double start = emscripten_get_now();
+        frame_.draw(state_, size, 1.0f, settled_);
+        std::uint8_t pixel[4];
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+        times.push_back(emscripten_get_now() - start);
     }
     std::sort(times.begin(), times.end());
     dirty_ = true;

@@ -35,7 +35,8 @@ public:
     // not draw) matched against the CPU reference (reference_check.h); the verdict goes to the console.
     ReferenceCheck check_reference(Perturbation perturbation);
 
-    // The median time of `frames` viewer frames (the scene and the text, up to glFinish), in ms.
+    // The median time of `frames` viewer frames (the scene and the text, up to a one-pixel read that
+    // waits for them), in ms.
     double median_frame_ms(int frames);
 
     std::string gl_renderer() const;  // what WebGL calls itself ("WebKit WebGL": the browser masks it)

@@ -1,0 +1,248 @@
+#!/usr/bin/python3
+"""The web page (docs/web.md) in headless Chromium, driven by selenium with chromium-driver.
+
+Serves the built folder with python3 -m http.server on a free port and checks, each a line PASS or
+FAIL: the default scene loads; Up raises the selected component by 0.1; a drag moves the light; P and
+S offer a PNG and a scene file; a bad scene is refused with its JSON pointer and the scene kept;
+?scene= opens an example; the in-page reference match passes on the default scene and every scene in
+scenes/, and fails on a perturbed GPU image. Prints the browser, the GL renderer and the in-page
+frame times (medians). Exit status 0 only when every check passed.
+
+Usage: /usr/bin/python3 tests/web/web_page_test.py [--page build/web/web] [--screenshot FILE]
+       [--frames N]   (run with Debian's python3, which has python3-selenium)
+"""
+import argparse
+import contextlib
+import json
+import pathlib
+import socket
+import struct
+import subprocess
+import sys
+import time
+
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.keys import Keys
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+CANVAS = 800
+# Chromium in a container has no user namespaces for its sandbox; SwiftShader is the GPU it has.
+CHROMIUM_FLAGS = ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox',
+                  '--window-size=1300,1000', '--disable-dev-shm-usage']
+
+failures = []
+
+
+def check(name, ok, detail=''):
+    print(('PASS ' if ok else 'FAIL ') + name + (': ' + detail if detail else ''), flush=True)
+    if not ok:
+        failures.append(name)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+@contextlib.contextmanager
+def served(folder):
+    port = free_port()
+    server = subprocess.Popen([sys.executable, '-m', 'http.server', str(port), '--bind', '127.0.0.1',
+                               '--directory', str(folder)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        for _ in range(100):  # until it answers
+            with socket.socket() as s:
+                if s.connect_ex(('127.0.0.1', port)) == 0:
+                    break
+            time.sleep(0.05)
+        yield f'http://127.0.0.1:{port}/'
+    finally:
+        server.terminate()
+        server.wait()
+
+
+def browser():
+    options = webdriver.ChromeOptions()
+    options.binary_location = '/usr/bin/chromium'
+    for flag in CHROMIUM_FLAGS:
+        options.add_argument(flag)
+    return webdriver.Chrome(service=Service('/usr/bin/chromedriver'), options=options)
+
+
+def open_page(driver, url):
+    driver.get(url)
+    for _ in range(240):
+        state = driver.execute_script('return window.phonglab ? window.phonglab.state : "no page"')
+        if state != 'loading' and state != 'no page':
+            return state
+        time.sleep(0.25)
+    return 'timed out'
+
+
+def console(driver):
+    return driver.find_element('id', 'console').text
+
+
+def wait_for_console(driver, text, seconds=10.0):
+    end = time.time() + seconds
+    while time.time() < end:
+        if text in console(driver):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def press(driver, keys):
+    ActionChains(driver).send_keys(keys).perform()
+    time.sleep(0.3)  # a few animation frames: the page steps the viewer once per frame
+
+
+def downloads(driver):
+    return driver.execute_script(
+        'return window.phonglab.downloads.map(d => ({name: d.name, type: d.type, bytes: Array.from(d.bytes)}))')
+
+
+def png_size(data):
+    if data[:8] != b'\x89PNG\r\n\x1a\n' or data[12:16] != b'IHDR':
+        return None
+    return struct.unpack('>II', data[16:24])
+
+
+def canvas_png(driver):
+    return driver.find_element('id', 'canvas').screenshot_as_png
+
+
+def scene_check(driver, name, results):
+    start = time.time()
+    result = driver.execute_script('return window.phonglab.check(false)')
+    seconds = time.time() - start
+    report = result['report'].splitlines()
+    check(f'in-page reference match on {name}', result['matches'],
+          f'{seconds:.1f} s; ' + (report[0] if report else ''))
+    if not result['matches']:
+        print('\n'.join('    ' + line for line in report))
+    results.append((name, result['matches'], seconds))
+
+
+def frame_times(driver, frames):
+    return driver.execute_script(f'return window.phonglab.medianFrameMs({frames})')
+
+
+def run(args):
+    page = (ROOT / args.page).resolve()
+    if not (page / 'index.html').is_file():
+        print(f'no page at {page}/index.html: build it with scripts/build_web.sh', file=sys.stderr)
+        return 2
+    times = []
+    with served(page) as url:
+        driver = browser()
+        try:
+            state = open_page(driver, url)
+            print('browser:', driver.capabilities.get('browserName'), driver.capabilities.get('browserVersion'),
+                  '(' + ' '.join(CHROMIUM_FLAGS[:3]) + ')')
+            print('WebGL GL_RENDERER:', driver.execute_script('return window.phonglab.glRenderer()'),
+                  '| unmasked:', driver.execute_script('return window.phonglab.unmaskedRenderer()'))
+            check('the page starts the viewer', state == 'running', state + ('' if state == 'running' else
+                                                                         '\n' + console(driver)))
+            if state != 'running':
+                return 1
+            default_line = 'light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00'
+            check('the default scene loads', default_line in console(driver), console(driver).splitlines()[-1])
+
+            # Up: the selected component (light 0's ambient R) + 0.1, on the console and in S's file.
+            before = canvas_png(driver)
+            press(driver, Keys.ARROW_UP)
+            raised = 'light 0  ambient 0.20 0.10 0.00'
+            check('Up raises ambient R by 0.1', wait_for_console(driver, raised),
+                  console(driver).splitlines()[-1])
+            check('the canvas changes with the colour', canvas_png(driver) != before)
+
+            # A drag from light 0's marker moves the light (light_drag.h): the console says where.
+            canvas = driver.find_element('id', 'canvas')
+            said_before = console(driver).count('light 0 at theta')
+            actions = ActionChains(driver)
+            actions.move_to_element_with_offset(canvas, 638 - CANVAS // 2, 246 - CANVAS // 2).click_and_hold()
+            for _ in range(10):
+                actions.move_by_offset(-20, 15)
+            actions.release().perform()
+            time.sleep(0.3)
+            lines = [line for line in console(driver).splitlines() if line.startswith('light 0 at theta')]
+            check('a drag moves the light', len(lines) > said_before and 'theta 30.0 phi 20.0' not in lines[-1],
+                  lines[-1] if lines else 'no line about light 0')
+
+            press(driver, 's')
+            press(driver, 'p')
+            offered = downloads(driver)
+            scenes = [d for d in offered if d['name'].endswith('.json')]
+            shots = [d for d in offered if d['name'].endswith('.png')]
+            if scenes:
+                saved = json.loads(bytes(scenes[-1]['bytes']))
+                light = saved['lights'][0]
+                check('S downloads the scene with the new colour and light', light['ambient'][0] == 0.2 and
+                      'orbit' in json.dumps(light), scenes[-1]['name'] + ': ' + json.dumps(light)[:120])
+            else:
+                check('S downloads the scene', False, 'nothing offered')
+            size = png_size(bytes(shots[-1]['bytes'])) if shots else None
+            check('P downloads an 800x800 PNG', size == (CANVAS, CANVAS),
+                  (shots[-1]['name'] + f' {size}') if shots else 'nothing offered')
+
+            # A bad scene is refused with its JSON pointer; the scene on screen stays.
+            refused = not driver.execute_script(
+                'return window.phonglab.openSceneText(\'{"material": {"shininess": "shiny"}}\', "bad.json")')
+            check('a bad scene is refused with its JSON pointer', refused and '/material/shininess' in console(driver),
+                  ' '.join([line for line in console(driver).splitlines() if 'bad.json' in line][-1:]))
+            press(driver, Keys.ARROW_UP)
+            check('... and the scene on screen is kept', 'light 0  ambient 0.30 0.10 0.00' in console(driver))
+
+            # The proof in the page: the reference match, on the default scene and on every example.
+            driver.execute_script('return window.phonglab.openSceneText(arguments[0], "default")',
+                                  json.dumps({}))
+            results = []
+            scene_check(driver, 'the default scene', results)
+            times.append(('the default scene', frame_times(driver, args.frames)))
+            wrong = driver.execute_script('return window.phonglab.check(true)')
+            check('the in-page match fails on a wrong image (red + 8/255 on every covered pixel)',
+                  not wrong['matches'], ' '.join([line for line in wrong['report'].splitlines() if 'interior' in line][:1]))
+            verdict = driver.find_element('id', 'verdict').text
+            check('the page shows the verdict', verdict.startswith('NO MATCH'), verdict)
+            for scene in sorted((ROOT / 'scenes').glob('*.json')):
+                opened = driver.execute_script('return window.phonglab.openSceneText(arguments[0], arguments[1])',
+                                               scene.read_text(), scene.name)
+                check(f'opens scenes/{scene.name}', opened, '' if opened else console(driver).splitlines()[-1])
+                if opened:
+                    scene_check(driver, 'scenes/' + scene.name, results)
+                    times.append(('scenes/' + scene.name, frame_times(driver, args.frames)))
+
+            if args.screenshot:
+                driver.execute_script('return window.phonglab.openSceneText(arguments[0], "default")', '{}')
+                press(driver, 'h')
+                driver.execute_script('return window.phonglab.check(false)')
+                time.sleep(0.5)
+                driver.save_screenshot(str(args.screenshot))
+                print('screenshot:', args.screenshot)
+
+            # ?scene= opens an example at the start.
+            state = open_page(driver, url + '?scene=scenes/four-lights.json')
+            opened = state == 'running' and wait_for_console(driver, 'opened four-lights.json')
+            check('?scene=scenes/four-lights.json opens it', opened, console(driver).splitlines()[-1])
+        finally:
+            driver.quit()
+
+    print(f'\nin-page frame times, the viewer frame (scene + text) up to a 1-pixel glReadPixels, median of {args.frames}, '
+          f'{CANVAS}x{CANVAS}:')
+    print(f'  {"scene":32} {"median ms":>10}')
+    for name, ms in times:
+        print(f'  {name:32} {ms:10.2f}')
+    print(f'\n{len(failures)} of the checks failed' if failures else '\nevery check passed')
+    return 1 if failures else 0
+
+
+if __name__ == '__main__':
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--page', default='build/web/web', help='the built folder (scripts/build_web.sh)')
+    parser.add_argument('--screenshot', type=pathlib.Path, help='save the page, help and heat map shown')
+    parser.add_argument('--frames', type=int, default=40, help='frames per frame-time median')
+    sys.exit(run(parser.parse_args()))
