@@ -92,6 +92,18 @@ GLuint link_object_program(const ProgramKey& key) {
                         shader_source(defines, {lighting_glsl_source, object_frag_source}));
 }
 
+#if PHONGLAB_GLES
+// WEBGL_multi_draw, which emscripten enables where the browser has it: the hundreds of ranges of a
+// frame in one call, where a call each costs WebGL's validation every time.
+bool webgl_multi_draw() {
+    static const bool offered = [] {
+        const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+        return extensions && std::string(extensions).find("WEBGL_multi_draw") != std::string::npos;
+    }();
+    return offered;
+}
+#endif
+
 void set_vertex_layout() {
     glEnableVertexAttribArray(kPositionLocation);
     glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
@@ -187,7 +199,12 @@ void GpuMesh::draw_ranges(const std::vector<IndexRange>& ranges) const {
             reinterpret_cast<const void*>(std::uintptr_t{range.first_index} * sizeof(std::uint32_t)));
     }
     glBindVertexArray(vao_);
-#if PHONGLAB_GLES  // OpenGL ES 3.0 has no glMultiDrawElements: the same ranges, one call each
+#if PHONGLAB_GLES  // OpenGL ES 3.0 has no glMultiDrawElements: WebGL's where offered, else a call a range
+    if (webgl_multi_draw()) {
+        glMultiDrawElementsWEBGL(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                                 static_cast<GLsizei>(ranges.size()));
+        return;
+    }
     for (std::size_t i = 0; i < ranges.size(); ++i)
         glDrawElements(GL_TRIANGLES, counts[i], GL_UNSIGNED_INT, offsets[i]);
 #else

@@ -9,6 +9,9 @@
 // WebGL 2 answers glGetInternalformativ's GL_SAMPLES but not GL_NUM_SAMPLE_COUNTS: the counts are
 // found by asking for each, as on a GL 3.3 without the extension.
 #define PHONGLAB_HAS_INTERNALFORMAT_QUERY 0
+// WEBGL_multi_draw's call (emscripten's webgl/webgl1_ext.h declares it beside WebGL 1's API).
+extern "C" void glMultiDrawElementsWEBGL(GLenum mode, const GLsizei* counts, GLenum type,
+                                         const GLvoid* const* offsets, GLsizei drawcount);
 #else
 #include <glad/gl.h>
 #define PHONGLAB_GLES 0
