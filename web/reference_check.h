@@ -18,8 +18,8 @@ inline constexpr int kPerturbedRed = 8;
 
 struct ReferenceCheck {
     bool matches = false;
-    std::string report;     // the level and why, then describe()'s lines, one check a line
-    std::string heat_png;   // the heat map (heatmap.h) as PNG bytes
+    std::string report;    // the level and why, then describe()'s lines, one check a line
+    std::string heat_png;  // the heat map (heatmap.h) as PNG bytes
     std::string heat_legend;
     double gpu_ms = 0.0, reference_ms = 0.0, match_ms = 0.0;
 };

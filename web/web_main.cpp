@@ -10,7 +10,8 @@
 
 namespace {
 
-std::unique_ptr<phonglab::web::WebViewer> g_viewer;  // lives as long as the page: the main loop outlives main()
+std::unique_ptr<phonglab::web::WebViewer>
+    g_viewer;  // lives as long as the page: the main loop outlives main()
 std::string g_heat_png, g_heat_legend, g_report, g_renderer;
 
 void step(void*) {
@@ -43,10 +44,18 @@ EMSCRIPTEN_KEEPALIVE int phonglab_check_reference(int wrong_image) {
     g_report = std::move(check.report);
     return check.matches ? 1 : 0;
 }
-EMSCRIPTEN_KEEPALIVE const char* phonglab_check_report() { return g_report.c_str(); }
-EMSCRIPTEN_KEEPALIVE const char* phonglab_heat_legend() { return g_heat_legend.c_str(); }
-EMSCRIPTEN_KEEPALIVE const char* phonglab_heat_png() { return g_heat_png.data(); }
-EMSCRIPTEN_KEEPALIVE int phonglab_heat_png_size() { return static_cast<int>(g_heat_png.size()); }
+EMSCRIPTEN_KEEPALIVE const char* phonglab_check_report() {
+    return g_report.c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* phonglab_heat_legend() {
+    return g_heat_legend.c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* phonglab_heat_png() {
+    return g_heat_png.data();
+}
+EMSCRIPTEN_KEEPALIVE int phonglab_heat_png_size() {
+    return static_cast<int>(g_heat_png.size());
+}
 
 EMSCRIPTEN_KEEPALIVE double phonglab_median_frame_ms(int frames) {
     return g_viewer ? g_viewer->median_frame_ms(frames) : -1.0;
@@ -64,7 +73,8 @@ int main() {
         g_viewer = std::make_unique<phonglab::web::WebViewer>();
     } catch (const std::exception& error) {
         std::cerr << "phonglab: the page cannot run the viewer: " << error.what()
-                  << " (it needs WebGL 2; phonglab render draws the scene to a PNG without a browser)" << std::endl;
+                  << " (it needs WebGL 2; phonglab render draws the scene to a PNG without a browser)"
+                  << std::endl;
         EM_ASM({ phonglabStarted(0); });
         return 1;
     }

@@ -120,21 +120,29 @@ void WebViewer::step() {
             if (!key->repeat) EM_ASM({ phonglabCheck(false); });
             continue;
         }
-        const Scene update_before_ = state_.scene;
+        const Scene before = state_.scene;
         app::Update update = app::handle_event(std::move(state_), event);
         state_ = std::move(update.state);
         for (const std::string& line : update.lines) print_line(line);
         // The inspected pixel follows the scene: told again after each change, once a drag ends.
-        if (inspected_ && state_.scene != update_before_ && state_.drag == app::Drag::none) inspect_due_ = true;
+        if (inspected_ && state_.scene != before && state_.drag == app::Drag::none)
+            inspect_due_ = true;
         dirty_ = dirty_ || !std::holds_alternative<app::CursorEvent>(event) || state_.drag != app::Drag::none;
         for (app::Effect effect : update.effects) {
             switch (effect) {
-                case app::Effect::save_scene: save_scene(); break;
-                case app::Effect::save_screenshot: screenshot = true; break;
-                case app::Effect::quit: print_line("Esc and Q close the desktop viewer; a page closes with its tab"); break;
+                case app::Effect::save_scene:
+                    save_scene();
+                    break;
+                case app::Effect::save_screenshot:
+                    screenshot = true;
+                    break;
+                case app::Effect::quit:
+                    print_line("Esc and Q close the desktop viewer; a page closes with its tab");
+                    break;
                 case app::Effect::inspect_pixel:  // the cursor in framebuffer pixels, read in the next frame
-                    inspected_ = glm::ivec2(glm::floor(state_.cursor * (glm::dvec2(window_.framebuffer_size()) /
-                                                                        glm::max(glm::dvec2(window_.window_size()), 1.0))));
+                    inspected_ = glm::ivec2(
+                        glm::floor(state_.cursor * (glm::dvec2(window_.framebuffer_size()) /
+                                                    glm::max(glm::dvec2(window_.window_size()), 1.0))));
                     inspect_due_ = true;
                     dirty_ = true;
                     break;
@@ -154,18 +162,22 @@ void WebViewer::draw(bool screenshot) {
     view_lines.insert(view_lines.end(), inspect_screen_.begin(), inspect_screen_.end());
     float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
     bool inspected_now = false;  // its lines go on screen with the next frame
-    double ms = frame_.draw(state_, size, pixels_per_point, settled_, [&] {
-        if (!inspected_ || !inspect_due_) return;
-        inspected_now = true;
-        std::string console;
-        app::inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x, inspected_->y,
-                               console, inspect_screen_);
-        std::cout << console << std::flush;
-        inspect_due_ = false;
-    }, view_lines);
+    double ms = frame_.draw(
+        state_, size, pixels_per_point, settled_,
+        [&] {
+            if (!inspected_ || !inspect_due_) return;
+            inspected_now = true;
+            std::string console;
+            app::inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x,
+                                   inspected_->y, console, inspect_screen_);
+            std::cout << console << std::flush;
+            inspect_due_ = false;
+        },
+        view_lines);
     if (screenshot) {
         std::string name = screenshot_name(++screenshots_);
-        offer_download(name, encode_png(as_the_canvas_shows(renderer_.read_pixels(size.x, size.y))), "image/png");
+        offer_download(name, encode_png(as_the_canvas_shows(renderer_.read_pixels(size.x, size.y))),
+                       "image/png");
         print_line("saved screenshot " + name + " (a download)");
     }
     window_.swap_buffers();
@@ -177,7 +189,8 @@ void WebViewer::draw(bool screenshot) {
 // viewer writes it; the browser saves downloads without overwriting, so no numbered names here.
 void WebViewer::save_scene() {
     try {
-        offer_download(file_name_, edited_scene_json(original_, state_.start_scene, state_.scene), "application/json");
+        offer_download(file_name_, edited_scene_json(original_, state_.start_scene, state_.scene),
+                       "application/json");
         print_line("saved scene " + file_name_ + " (a download)");
     } catch (const std::exception& error) {
         print_line(std::string("cannot save the scene: ") + error.what());
@@ -197,7 +210,8 @@ ReferenceCheck WebViewer::check_reference(Perturbation perturbation) {
     dirty_ = true;  // the canvas is drawn again with the viewer's markers and the help
     print_line(check.report);
     char timing[160];
-    std::snprintf(timing, sizeof timing, "reference check: %s (WebGL %.0f ms, CPU reference %.0f ms, match %.0f ms)",
+    std::snprintf(timing, sizeof timing,
+                  "reference check: %s (WebGL %.0f ms, CPU reference %.0f ms, match %.0f ms)",
                   check.matches ? "MATCH" : "NO MATCH", check.gpu_ms, check.reference_ms, check.match_ms);
     print_line(timing);
     return check;

@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "gl_api.h"
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include "gl_api.h"
 
 #include "phonglab/core/lines.h"
 #include "shader_program.h"

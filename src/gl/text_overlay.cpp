@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gl_api.h"
 #include <stb_easy_font.h>
+#include "gl_api.h"
 
 #include "shader_program.h"
 #include "shaders/text_copy_frag.h"

@@ -230,6 +230,13 @@ def run(args):
             driver.execute_script('return window.phonglab.openSceneText(arguments[0], "default")',
                                   json.dumps({}))
             scene_check(driver, 'the default scene')
+            checks_said = console(driver).count('reference check: MATCH')
+            press(driver, 'v')  # V: the same check, from the keyboard
+            end = time.time() + 20
+            while console(driver).count('reference check: MATCH') == checks_said and time.time() < end:
+                time.sleep(0.2)
+            check('V checks the frame too', console(driver).count('reference check: MATCH') > checks_said,
+                  driver.find_element('id', 'verdict').text)
             times.append(('the default scene', frame_times(driver, args.frames)))
             wrong = driver.execute_script('return window.phonglab.check(true)')
             check('the in-page match fails on a wrong image (red + 8/255 on every covered pixel)',
