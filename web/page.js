@@ -96,3 +96,15 @@ document.getElementById('open').addEventListener('change', (event) => {
   event.target.value = '';  // the same file again is a change too
 });
 document.getElementById('check').addEventListener('click', () => phonglabCheck(false));
+
+// The wheel over the canvas, in GLFW's terms: notches, positive away from the user. Emscripten 3.1.6's
+// GLFW hands the scroll callback the browser's raw deltaY (pixels, positive towards the user), which
+// would move the camera a hundred notches the wrong way; this listener, on the window in the capture
+// phase, comes first and keeps the event from it. A notch: 100 pixels, 3 lines or a page.
+window.addEventListener('wheel', (event) => {
+  if (event.target !== Module.canvas || window.phonglab.state !== 'running') return;
+  event.preventDefault();
+  event.stopPropagation();
+  const perNotch = [100, 3, 1][event.deltaMode] || 100;
+  Module.ccall('phonglab_scroll', null, ['number', 'number'], [-event.deltaY / perNotch, -event.deltaX / perNotch]);
+}, {capture: true, passive: false});

@@ -61,6 +61,11 @@ EMSCRIPTEN_KEEPALIVE double phonglab_median_frame_ms(int frames) {
     return g_viewer ? g_viewer->median_frame_ms(frames) : -1.0;
 }
 
+// A wheel turn: notches, positive away from the user (page.js).
+EMSCRIPTEN_KEEPALIVE void phonglab_scroll(double dy, double dx) {
+    if (g_viewer) g_viewer->scroll(dy, dx);
+}
+
 EMSCRIPTEN_KEEPALIVE const char* phonglab_gl_renderer() {
     g_renderer = g_viewer ? g_viewer->gl_renderer() : "";
     return g_renderer.c_str();

@@ -101,6 +101,8 @@ bool WebViewer::open_scene(const std::string& text, const std::string& name) {
 
 void WebViewer::step() {
     std::vector<app::Event> events = window_.wait_events(0.0);  // emscripten's GLFW never blocks
+    events.insert(events.end(), scrolls_.begin(), scrolls_.end());
+    scrolls_.clear();
     double now = emscripten_get_now();
     if (!events.empty()) {
         last_motion_ = now;
@@ -125,8 +127,7 @@ void WebViewer::step() {
         state_ = std::move(update.state);
         for (const std::string& line : update.lines) print_line(line);
         // The inspected pixel follows the scene: told again after each change, once a drag ends.
-        if (inspected_ && state_.scene != before && state_.drag == app::Drag::none)
-            inspect_due_ = true;
+        if (inspected_ && state_.scene != before && state_.drag == app::Drag::none) inspect_due_ = true;
         dirty_ = dirty_ || !std::holds_alternative<app::CursorEvent>(event) || state_.drag != app::Drag::none;
         for (app::Effect effect : update.effects) {
             switch (effect) {
@@ -231,6 +232,10 @@ double WebViewer::median_frame_ms(int frames) {
     std::sort(times.begin(), times.end());
     dirty_ = true;
     return times[times.size() / 2];
+}
+
+void WebViewer::scroll(double dy, double dx) {
+    scrolls_.push_back(app::ScrollEvent{dy, dx});
 }
 
 std::string WebViewer::gl_renderer() const {

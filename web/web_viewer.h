@@ -39,6 +39,10 @@ public:
     // waits for them), in ms.
     double median_frame_ms(int frames);
 
+    // A wheel turn in GLFW's terms: notches, positive away from the user (page.js converts the
+    // browser's; emscripten's GLFW hands its scroll callback the browser's raw deltaY instead).
+    void scroll(double dy, double dx);
+
     std::string gl_renderer() const;  // what WebGL calls itself ("WebKit WebGL": the browser masks it)
 
 private:
@@ -57,6 +61,7 @@ private:
     bool settled_ = false;      // the mouse has rested in this drag since the last motion
     bool dirty_ = true;         // the picture may have changed since it was last drawn
     int screenshots_ = 0;
+    std::vector<app::Event> scrolls_;      // from page.js since the last step
     std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
     bool inspect_due_ = false;             // to be inspected again in the next frame
     std::vector<std::string> inspect_screen_;

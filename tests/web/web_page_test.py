@@ -25,6 +25,7 @@ import time
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
 from selenium.webdriver.common.keys import Keys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -189,7 +190,8 @@ def run(args):
                   console(driver).splitlines()[-1])
             check('the canvas changes with the colour', canvas_png(driver) != before)
 
-            # A drag from light 0's marker moves the light (light_drag.h): the console says where.
+            # A drag from light 0's marker (where the default scene puts it at 800x800) moves the light
+            # (light_drag.h): the console says where.
             canvas = driver.find_element('id', 'canvas')
             said_before = console(driver).count('light 0 at theta')
             actions = ActionChains(driver)
@@ -201,6 +203,19 @@ def run(args):
             lines = [line for line in console(driver).splitlines() if line.startswith('light 0 at theta')]
             check('a drag moves the light', len(lines) > said_before and 'theta 30.0 phi 20.0' not in lines[-1],
                   lines[-1] if lines else 'no line about light 0')
+
+            # The wheel: a notch away from the user (100 px up) is the distance x 0.9 (controller.h's
+            # kScrollFactor), a notch back undoes it.
+            distances = []
+            for notch in (-100, 100):
+                ActionChains(driver).scroll_from_origin(ScrollOrigin.from_element(canvas), 0, notch).perform()
+                time.sleep(0.3)
+                said = [line for line in console(driver).splitlines() if line.startswith('camera distance')]
+                distances.append(float(said[-1].split()[2]) if said else None)
+            closer, back = distances
+            check('a wheel notch brings the camera 0.9 times as far, and one back undoes it',
+                  closer is not None and back is not None and abs(closer - 0.9 * back) < 0.01,
+                  f'camera distance {closer}, then {back}')
 
             press(driver, 's')
             press(driver, 'p')
