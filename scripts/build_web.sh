@@ -4,6 +4,7 @@
 # Usage: scripts/build_web.sh [-jN]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+command -v emcmake >/dev/null || { echo "build_web: no emcmake: install emscripten (scripts/setup.sh, the web group)" >&2; exit 1; }
 # Debian's emscripten runs its JavaScript optimiser on the machine's node, which finds acorn here.
 export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"
 emcmake cmake --preset web >/dev/null

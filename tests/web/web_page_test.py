@@ -22,11 +22,15 @@ import subprocess
 import sys
 import time
 
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
-from selenium.webdriver.common.action_chains import ActionChains
-from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
-from selenium.webdriver.common.keys import Keys
+try:
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
+    from selenium.webdriver.common.keys import Keys
+except ImportError as error:
+    sys.exit(f'{error}: the browser test needs python3-selenium, chromium and chromium-driver '
+             '(scripts/setup.sh, the web group), run with /usr/bin/python3')
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CANVAS = 800
