@@ -7,8 +7,8 @@
 
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include "gl_api.h"
 
+#include "gl_api.h"
 #include "phonglab/core/lines.h"
 #include "shader_program.h"
 #include "shaders/lighting_glsl.h"

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include <stb_easy_font.h>
-#include "gl_api.h"
 
+#include "gl_api.h"
 #include "shader_program.h"
 #include "shaders/text_copy_frag.h"
 #include "shaders/text_frag.h"
