@@ -1,6 +1,6 @@
 #include "phonglab/gl/annotation_lines.h"
 
-#include <glad/gl.h>
+#include "gl_api.h"
 
 #include "phonglab/core/frame.h"
 #include "phonglab/gl/draw_pieces.h"

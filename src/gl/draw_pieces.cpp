@@ -6,11 +6,11 @@
 #include <cstdlib>
 #include <string>
 
-#include <glad/gl.h>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl_api.h"
 #include "phonglab/core/lines.h"
 #include "shader_program.h"
 #include "shaders/lighting_glsl.h"
@@ -94,6 +94,18 @@ GLuint link_object_program(const ProgramKey& key) {
                         shader_source(defines, {lighting_glsl_source, object_frag_source}));
 }
 
+#if PHONGLAB_GLES
+// WEBGL_multi_draw, which emscripten enables where the browser has it: the hundreds of ranges of a
+// frame in one call, where a call each costs WebGL's validation every time.
+bool webgl_multi_draw() {
+    static const bool offered = [] {
+        const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+        return extensions && std::string(extensions).find("WEBGL_multi_draw") != std::string::npos;
+    }();
+    return offered;
+}
+#endif
+
 void set_vertex_layout() {
     glEnableVertexAttribArray(kPositionLocation);
     glVertexAttribPointer(kPositionLocation, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
@@ -106,6 +118,13 @@ void set_vertex_layout() {
 }  // namespace
 
 void load_gl(GlLoader loader) {
+#if PHONGLAB_GLES
+    (void)loader;  // emscripten links the OpenGL ES entry points: nothing to load
+    const char* offered = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    if (!offered || std::string(offered).rfind("OpenGL ES 3", 0) != 0)
+        throw GlError(std::string("OpenGL ES 3.0 (WebGL 2) is required; this context offers ") +
+                      (offered ? offered : "an unknown version"));
+#else
     int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
     if (version == 0) throw GlError("cannot load OpenGL: the context offers no usable GL entry points");
     if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
@@ -113,6 +132,7 @@ void load_gl(GlLoader loader) {
         throw GlError(std::string("OpenGL 3.3 core is required; this context offers ") +
                       (offered ? offered : "an unknown version"));
     }
+#endif
 }
 
 // ---- GpuMesh ----
@@ -181,8 +201,18 @@ void GpuMesh::draw_ranges(const std::vector<IndexRange>& ranges) const {
             reinterpret_cast<const void*>(std::uintptr_t{range.first_index} * sizeof(std::uint32_t)));
     }
     glBindVertexArray(vao_);
+#if PHONGLAB_GLES  // OpenGL ES 3.0 has no glMultiDrawElements: WebGL's where offered, else a call a range
+    if (webgl_multi_draw()) {
+        glMultiDrawElementsWEBGL(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                                 static_cast<GLsizei>(ranges.size()));
+        return;
+    }
+    for (std::size_t i = 0; i < ranges.size(); ++i)
+        glDrawElements(GL_TRIANGLES, counts[i], GL_UNSIGNED_INT, offsets[i]);
+#else
     glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
                         static_cast<GLsizei>(ranges.size()));
+#endif
 }
 
 void GpuMesh::draw_lines() const {

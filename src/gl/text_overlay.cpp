@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glad/gl.h>
 #include <stb_easy_font.h>
 
+#include "gl_api.h"
 #include "shader_program.h"
 #include "shaders/text_copy_frag.h"
 #include "shaders/text_frag.h"
@@ -110,9 +110,13 @@ void make_vertex_array(unsigned& vao, unsigned& vbo) {
 }  // namespace
 
 TextOverlay::TextOverlay(GlLoader loader) {
+#if PHONGLAB_GLES
+    (void)loader;  // emscripten links the OpenGL ES entry points: nothing to load
+#else
     if (gladLoadGL(reinterpret_cast<GLADloadfunc>(loader)) == 0)
         throw GlError(
             "cannot load OpenGL for the text overlay: the context offers no usable GL entry points");
+#endif
     build();
 }
 
