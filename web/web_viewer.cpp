@@ -123,11 +123,17 @@ void WebViewer::step() {
             continue;
         }
         const Scene before = state_.scene;
+        const int light_before = state_.light;
         app::Update update = app::handle_event(std::move(state_), event);
         state_ = std::move(update.state);
         for (const std::string& line : update.lines) print_line(line);
-        // The inspected pixel follows the scene: told again after each change, once a drag ends.
-        if (inspected_ && state_.scene != before && state_.drag == app::Drag::none) inspect_due_ = true;
+        // The inspected pixel follows the scene, and its arrows the selected light: told again after
+        // each change, once a drag ends.
+        if (inspected_ && (state_.scene != before || state_.light != light_before)) inspect_stale_ = true;
+        if (inspect_stale_ && state_.drag == app::Drag::none) {
+            inspect_due_ = true;
+            inspect_stale_ = false;
+        }
         dirty_ = dirty_ || !std::holds_alternative<app::CursorEvent>(event) || state_.drag != app::Drag::none;
         for (app::Effect effect : update.effects) {
             switch (effect) {
@@ -166,13 +172,20 @@ void WebViewer::draw(bool screenshot) {
     double ms = frame_.draw(
         state_, size, pixels_per_point, settled_,
         [&] {
-            if (!inspected_ || !inspect_due_) return;
-            inspected_now = true;
-            std::string console;
-            app::inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x,
-                                   inspected_->y, console, inspect_screen_);
-            std::cout << console << std::flush;
-            inspect_due_ = false;
+            if (inspected_ && inspect_due_) {
+                inspected_now = true;
+                std::string console;
+                std::vector<Arrow> arrows;
+                app::inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x,
+                                       inspected_->y, state_.light, console, inspect_screen_, arrows);
+                inspect_arrows_.clear();
+                for (const Arrow& arrow : arrows)
+                    inspect_arrows_.push_back(
+                        {arrow_lines(arrow, arrow_length(state_.scene, arrow.from)), arrow.colour});
+                std::cout << console << std::flush;
+                inspect_due_ = false;
+            }
+            arrow_lines_.draw(inspect_arrows_, state_.scene, size.x, size.y);  // after the read-back
         },
         view_lines);
     if (screenshot) {

@@ -10,6 +10,7 @@
 
 #include "glfw_window.h"
 #include "phonglab/app/controller.h"
+#include "phonglab/gl/annotation_lines.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "reference_check.h"
@@ -64,7 +65,10 @@ private:
     std::vector<app::Event> scrolls_;      // from page.js since the last step
     std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
     bool inspect_due_ = false;             // to be inspected again in the next frame
+    bool inspect_stale_ = false;           // the scene changed since, in a drag not yet ended
     std::vector<std::string> inspect_screen_;
+    gl::AnnotationLines arrow_lines_;
+    std::vector<gl::ColouredLines> inspect_arrows_;  // the inspected point's N, V, L, R (or H)
 };
 
 }  // namespace phonglab::web
