@@ -65,7 +65,6 @@ target_include_directories(glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(src)
-add_subdirectory(bench)
 if(PHONGLAB_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -2,42 +2,47 @@
 # Each library lists its files; no globbing.
 
 add_library(phonglab_core STATIC
-  core/egg.cpp
-  core/egg_mesh.cpp
-  core/triangle_clusters.cpp
-  core/sphere.cpp
-  core/lines.cpp
-  core/orbit.cpp
-  core/camera.cpp
-  core/frame.cpp
-  core/lighting.cpp
-  core/pixel_inspection.cpp
-  core/term_view.cpp
-  core/scene.cpp
-  core/scene_json.cpp
-  core/scene_check.cpp
-  core/json_document.cpp
-  core/json_pretty.cpp
-  core/scene_edit.cpp
-  core/atomic_file.cpp
-  core/image.cpp
-  core/image_compare.cpp
-  core/image_compare_ties.cpp
-  core/png_text.cpp
-  core/match_level.cpp
-  core/heatmap.cpp
-  core/rasterizer.cpp
-  core/sample_pattern.cpp
-  core/reference_renderer.cpp
-  core/mesh_edges.cpp
-  core/exact_renderer.cpp
-  core/render_error.cpp
-  core/area_truth.cpp
-  core/outline_band_check.cpp
-  core/auto_tessellation.cpp
-  core/camera_clearance.cpp
-  core/verification_sweep.cpp
-  core/stb_impl.cpp)
+  # model: the egg, the sphere, meshes, lines, orbits, the camera, the lighting equation
+  core/model/egg.cpp
+  core/model/egg_mesh.cpp
+  core/model/sphere.cpp
+  core/model/lines.cpp
+  core/model/triangle_clusters.cpp
+  core/model/mesh_edges.cpp
+  core/model/orbit.cpp
+  core/model/camera.cpp
+  core/model/lighting.cpp
+  # image: RGBA images, PNG files, comparison, ties, render error
+  core/image/atomic_file.cpp
+  core/image/image.cpp
+  core/image/png_text.cpp
+  core/image/image_compare.cpp
+  core/image/image_compare_ties.cpp
+  core/image/match_level.cpp
+  core/image/heatmap.cpp
+  core/image/render_error.cpp
+  core/image/stb_impl.cpp
+  # scene: the scene, its file, its checks, camera clearance, term views
+  core/scene/scene.cpp
+  core/scene/json_document.cpp
+  core/scene/json_pretty.cpp
+  core/scene/scene_check.cpp
+  core/scene/scene_json.cpp
+  core/scene/scene_edit.cpp
+  core/scene/camera_clearance.cpp
+  core/scene/term_view.cpp
+  # render: the rasterizer, the reference and exact renderers, auto tessellation
+  core/render/frame.cpp
+  core/render/rasterizer.cpp
+  core/render/sample_pattern.cpp
+  core/render/reference_renderer.cpp
+  core/render/exact_renderer.cpp
+  core/render/area_truth.cpp
+  core/render/auto_tessellation.cpp
+  core/render/pixel_inspection.cpp
+  # sweep: the seeded sweep of scenes and views
+  core/sweep/verification_sweep.cpp
+  core/sweep/outline_band_check.cpp)
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
@@ -90,14 +95,16 @@ target_link_libraries(phonglab_bench PUBLIC phonglab_headless)
 phonglab_target_defaults(phonglab_bench)
 
 # The viewer's input handling, GL-free so that its tests need no window.
-add_library(phonglab_controller STATIC app/controller.cpp app/help_text.cpp app/help_layout.cpp app/light_drag.cpp app/scene_saving.cpp
-                                       app/drag_frame.cpp app/scene_mask.cpp)
+add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/help_text.cpp app/viewer/help_layout.cpp app/viewer/light_drag.cpp app/viewer/scene_saving.cpp
+                                       app/viewer/drag_frame.cpp app/viewer/scene_mask.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-add_executable(phonglab app/main.cpp app/command_line.cpp app/commands.cpp app/compare_command.cpp app/inspect_command.cpp
-                        app/inspect_report.cpp app/verify.cpp app/viewer.cpp app/viewer_frame.cpp app/viewer_inspect.cpp
-                        app/glfw_window.cpp)
+add_executable(phonglab app/main.cpp
+                        app/cli/command_line.cpp app/cli/commands.cpp app/cli/compare_command.cpp app/cli/inspect_command.cpp
+                        app/cli/verify.cpp
+                        app/viewer/viewer.cpp app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp
+                        program/inspect_report.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench glfw CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # `phonglab bench`, with scripts/plot_bench.gp and plot_frontier.gp embedded like the shaders so that it
@@ -114,6 +121,16 @@ foreach(plot bench frontier)
     VERBATIM)
   list(APPEND PLOT_SCRIPT_HEADERS ${header})
 endforeach()
-target_sources(phonglab PRIVATE app/bench.cpp app/bench_samples.cpp app/bench_sweep.cpp app/bench_viewer.cpp ${PLOT_SCRIPT_HEADERS})
-target_include_directories(phonglab PRIVATE ${EMBEDDED_DIR})
+target_sources(phonglab PRIVATE bench/bench_command.cpp bench/bench_samples.cpp bench/bench_sweep.cpp app/viewer/bench_viewer.cpp ${PLOT_SCRIPT_HEADERS})
+target_include_directories(phonglab PRIVATE ${EMBEDDED_DIR} app/cli app/viewer bench)
 phonglab_target_defaults(phonglab)
+
+# Benchmarks: plain executables, run by hand in release, never registered with ctest. What they share
+# with `phonglab bench` is the phonglab_bench library, below both.
+add_executable(phonglab_mesh_bench bench/mesh_build_bench.cpp)
+target_link_libraries(phonglab_mesh_bench PRIVATE phonglab_bench)
+phonglab_target_defaults(phonglab_mesh_bench)
+
+add_executable(phonglab_outline_band_bench bench/outline_band_bench.cpp)
+target_link_libraries(phonglab_outline_band_bench PRIVATE phonglab_bench)
+phonglab_target_defaults(phonglab_outline_band_bench)

@@ -13,35 +13,36 @@ target_compile_definitions(phonglab_catch INTERFACE PHONGLAB_CATCH2_MAJOR=${Catc
 set(PHONGLAB_NO_TEST_RAN "No tests ran|No test cases matched")
 
 add_executable(phonglab_core_tests
-  core/egg_test.cpp
-  core/egg_mesh_test.cpp
-  core/sphere_test.cpp
-  core/lines_test.cpp
-  core/orbit_test.cpp
-  core/camera_test.cpp
-  core/lighting_test.cpp
-  core/lighting_terms_test.cpp
-  core/scene_json_test.cpp
-  core/atomic_file_test.cpp
-  core/image_test.cpp
-  core/rasterizer_test.cpp
-  core/multisample_raster_test.cpp
-  core/reference_multisample_test.cpp
-  core/image_compare_test.cpp
-  core/image_compare_ties_test.cpp
-  core/conformant_reference_test.cpp
-  core/reference_renderer_test.cpp
+  core/model/egg_test.cpp
+  core/model/egg_mesh_test.cpp
+  core/model/sphere_test.cpp
+  core/model/lines_test.cpp
+  core/model/orbit_test.cpp
+  core/model/camera_test.cpp
+  core/model/lighting_test.cpp
+  core/model/lighting_terms_test.cpp
+  core/scene/scene_json_test.cpp
+  core/image/atomic_file_test.cpp
+  core/image/image_test.cpp
+  core/render/rasterizer_test.cpp
+  core/render/multisample_raster_test.cpp
+  core/render/reference_multisample_test.cpp
+  core/image/image_compare_test.cpp
+  core/image/image_compare_ties_test.cpp
+  core/render/conformant_reference_test.cpp
+  core/render/reference_renderer_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp
-  core/exact_renderer_test.cpp
-  core/exact_area_samples_test.cpp
-  core/render_error_test.cpp
-  core/auto_tessellation_test.cpp
-  core/verification_sweep_test.cpp
-  core/triangle_clusters_test.cpp
-  core/near_plane_test.cpp
-  core/scene_file_doc_test.cpp
-  core/scene_edit_test.cpp)
+  core/render/exact_renderer_test.cpp
+  core/render/exact_area_samples_test.cpp
+  core/image/render_error_test.cpp
+  core/render/auto_tessellation_test.cpp
+  core/sweep/verification_sweep_test.cpp
+  core/model/triangle_clusters_test.cpp
+  core/scene/camera_clearance_test.cpp
+  core/scene/scene_file_doc_test.cpp
+  core/scene/scene_edit_test.cpp)
+target_include_directories(phonglab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)  # test_files.h, glm_catch.h
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json phonglab_catch)
 phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.

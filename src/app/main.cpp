@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bench.h"
+#include "phonglab/bench/bench_command.h"
 #include "command_line.h"
 #include "commands.h"
 #include "inspect_command.h"

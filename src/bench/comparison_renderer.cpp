@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "phonglab/core/frame.h"
+#include "phonglab/core/render/frame.h"
 
 namespace phonglab::bench {
 

@@ -10,7 +10,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "phonglab/core/mesh.h"
+#include "phonglab/core/model/mesh.h"
 
 namespace phonglab::bench {
 namespace {

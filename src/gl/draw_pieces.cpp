@@ -9,7 +9,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "phonglab/core/lines.h"
+#include "phonglab/core/model/lines.h"
 #include "shader_program.h"
 #include "shaders/lighting_glsl.h"
 #include "shaders/line_frag.h"

@@ -5,10 +5,10 @@
 
 #include <glad/gl.h>
 
-#include "phonglab/core/auto_tessellation.h"
-#include "phonglab/core/camera_clearance.h"
-#include "phonglab/core/frame.h"
-#include "phonglab/core/triangle_clusters.h"
+#include "phonglab/core/render/auto_tessellation.h"
+#include "phonglab/core/scene/camera_clearance.h"
+#include "phonglab/core/render/frame.h"
+#include "phonglab/core/model/triangle_clusters.h"
 #include "phonglab/gl/draw_pieces.h"
 #include "phonglab/gl/multisample_target.h"
 

@@ -6,7 +6,7 @@
 #include <glad/gl.h>
 
 #include "headless_context.h"
-#include "phonglab/core/match_level.h"
+#include "phonglab/core/image/match_level.h"
 
 namespace phonglab {
 namespace {

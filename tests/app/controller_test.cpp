@@ -7,11 +7,11 @@
 
 #include "catch_compat.h"
 
-#include "phonglab/app/controller.h"
-#include "phonglab/app/light_drag.h"
-#include "phonglab/core/auto_tessellation.h"
-#include "phonglab/core/camera.h"
-#include "phonglab/core/camera_clearance.h"
+#include "phonglab/app/viewer/controller.h"
+#include "phonglab/app/viewer/light_drag.h"
+#include "phonglab/core/render/auto_tessellation.h"
+#include "phonglab/core/model/camera.h"
+#include "phonglab/core/scene/camera_clearance.h"
 
 namespace phonglab::app {
 namespace {

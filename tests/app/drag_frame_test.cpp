@@ -1,8 +1,8 @@
 // While a drag lasts the frame keeps the N last drawn; at rest and after it, N is estimated again.
 #include "catch_compat.h"
 
-#include "phonglab/app/drag_frame.h"
-#include "phonglab/core/auto_tessellation.h"
+#include "phonglab/app/viewer/drag_frame.h"
+#include "phonglab/core/render/auto_tessellation.h"
 
 namespace phonglab::app {
 

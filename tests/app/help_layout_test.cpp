@@ -1,7 +1,7 @@
 // The help's layout: the status whole at every size down to 320×240, the keys as far as they fit.
 #include "catch_compat.h"
 
-#include "phonglab/app/help_layout.h"
+#include "phonglab/app/viewer/help_layout.h"
 
 namespace phonglab::app {
 namespace {

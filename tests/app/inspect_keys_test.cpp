@@ -1,7 +1,7 @@
 // The viewer's T (term views, round the ring, Shift back) and I (inspect the pixel under the cursor).
 #include "catch_compat.h"
 
-#include "phonglab/app/controller.h"
+#include "phonglab/app/viewer/controller.h"
 
 namespace phonglab::app {
 

@@ -8,8 +8,8 @@
 #include <glm/vec4.hpp>
 #include "catch_compat.h"
 
-#include "phonglab/app/light_drag.h"
-#include "phonglab/core/frame.h"
+#include "phonglab/app/viewer/light_drag.h"
+#include "phonglab/core/render/frame.h"
 
 namespace phonglab::app {
 namespace {

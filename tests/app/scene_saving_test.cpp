@@ -5,8 +5,8 @@
 
 #include "catch_compat.h"
 
-#include "phonglab/app/scene_saving.h"
-#include "phonglab/core/scene_json.h"
+#include "phonglab/app/viewer/scene_saving.h"
+#include "phonglab/core/scene/scene_json.h"
 
 namespace phonglab::app {
 namespace {

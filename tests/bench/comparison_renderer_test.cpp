@@ -4,7 +4,7 @@
 
 #include "gpu_test_support.h"
 #include "phonglab/bench/comparison_renderer.h"
-#include "phonglab/core/scene.h"
+#include "phonglab/core/scene/scene.h"
 
 namespace phonglab {
 

@@ -14,7 +14,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "phonglab/core/scene_json.h"
+#include "phonglab/core/scene/scene_json.h"
 
 namespace phonglab::test {
 

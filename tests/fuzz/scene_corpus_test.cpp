@@ -5,7 +5,7 @@
 
 #include "catch_compat.h"
 
-#include "phonglab/core/scene_json.h"
+#include "phonglab/core/scene/scene_json.h"
 #include "../core/test_files.h"
 #include "scene_round_trip.h"
 

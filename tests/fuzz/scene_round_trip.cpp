@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "phonglab/core/scene.h"
-#include "phonglab/core/scene_json.h"
+#include "phonglab/core/scene/scene.h"
+#include "phonglab/core/scene/scene_json.h"
 
 namespace phonglab::fuzz {
 namespace {

@@ -3,10 +3,10 @@
 #include "catch_compat.h"
 
 #include "gpu_test_support.h"
-#include "phonglab/core/auto_tessellation.h"
-#include "phonglab/core/exact_renderer.h"
-#include "phonglab/core/reference_renderer.h"
-#include "phonglab/core/render_error.h"
+#include "phonglab/core/render/auto_tessellation.h"
+#include "phonglab/core/render/exact_renderer.h"
+#include "phonglab/core/render/reference_renderer.h"
+#include "phonglab/core/image/render_error.h"
 
 namespace phonglab {
 

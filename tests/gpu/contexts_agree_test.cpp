@@ -3,7 +3,7 @@
 #include "catch_compat.h"
 
 #include "gpu_test_support.h"
-#include "phonglab/core/image_compare.h"
+#include "phonglab/core/image/image_compare.h"
 
 namespace phonglab {
 namespace {

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/auto_tessellation.h"
-#include "phonglab/core/frame.h"
-#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/render/auto_tessellation.h"
+#include "phonglab/core/render/frame.h"
+#include "phonglab/core/render/reference_renderer.h"
 
 namespace phonglab {
 namespace {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "phonglab/core/image_compare.h"
-#include "phonglab/core/reference_renderer.h"
-#include "phonglab/core/scene.h"
-#include "phonglab/core/verification_sweep.h"
+#include "phonglab/core/image/image_compare.h"
+#include "phonglab/core/render/reference_renderer.h"
+#include "phonglab/core/scene/scene.h"
+#include "phonglab/core/sweep/verification_sweep.h"
 #include "phonglab/headless/headless_renderer.h"
 
 namespace phonglab::test {

@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/auto_tessellation.h"
-#include "phonglab/core/frame.h"
-#include "phonglab/core/orbit.h"
-#include "phonglab/core/reference_renderer.h"
-#include "phonglab/core/sample_pattern.h"
-#include "phonglab/core/scene_json.h"
+#include "phonglab/core/render/auto_tessellation.h"
+#include "phonglab/core/render/frame.h"
+#include "phonglab/core/model/orbit.h"
+#include "phonglab/core/render/reference_renderer.h"
+#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/scene/scene_json.h"
 
 namespace phonglab {
 namespace {

@@ -7,7 +7,7 @@
 #include "catch_compat.h"
 
 #include "gpu_test_support.h"
-#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/render/reference_renderer.h"
 
 namespace phonglab {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/orbit.h"
-#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/model/orbit.h"
+#include "phonglab/core/render/reference_renderer.h"
 
 namespace phonglab {
 namespace {

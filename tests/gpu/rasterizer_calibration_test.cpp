@@ -15,10 +15,10 @@
 #include <glad/gl.h>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/frame.h"
-#include "phonglab/core/lines.h"
-#include "phonglab/core/rasterizer.h"
-#include "phonglab/core/sample_pattern.h"
+#include "phonglab/core/render/frame.h"
+#include "phonglab/core/model/lines.h"
+#include "phonglab/core/render/rasterizer.h"
+#include "phonglab/core/render/sample_pattern.h"
 #include "phonglab/gl/multisample_target.h"
 
 namespace phonglab {

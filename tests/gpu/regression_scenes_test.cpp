@@ -9,9 +9,9 @@
 #include <string>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/camera_clearance.h"
-#include "phonglab/core/scene_json.h"
-#include "phonglab/core/verification_sweep.h"
+#include "phonglab/core/scene/camera_clearance.h"
+#include "phonglab/core/scene/scene_json.h"
+#include "phonglab/core/sweep/verification_sweep.h"
 
 namespace phonglab {
 

@@ -6,7 +6,7 @@
 
 #include "../../src/gl/shader_program.h"
 #include "gpu_test_support.h"
-#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/render/reference_renderer.h"
 
 namespace phonglab {
 

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/exact_renderer.h"
-#include "phonglab/core/frame.h"
-#include "phonglab/core/image_compare_ties.h"
-#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/render/exact_renderer.h"
+#include "phonglab/core/render/frame.h"
+#include "phonglab/core/image/image_compare_ties.h"
+#include "phonglab/core/render/reference_renderer.h"
 
 namespace phonglab {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/reference_renderer.h"
-#include "phonglab/core/term_view.h"
+#include "phonglab/core/render/reference_renderer.h"
+#include "phonglab/core/scene/term_view.h"
 
 namespace phonglab {
 namespace {

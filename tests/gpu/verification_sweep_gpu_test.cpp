@@ -4,7 +4,7 @@
 #include "catch_compat.h"
 
 #include "gpu_test_support.h"
-#include "phonglab/core/verification_sweep.h"
+#include "phonglab/core/sweep/verification_sweep.h"
 
 namespace phonglab {
 namespace {

@@ -7,10 +7,10 @@
 #include <cstddef>
 #include <vector>
 
-#include "phonglab/core/auto_tessellation.h"
-#include "phonglab/core/image.h"
-#include "phonglab/core/mesh.h"
-#include "phonglab/core/scene.h"
+#include "phonglab/core/render/auto_tessellation.h"
+#include "phonglab/core/image/image.h"
+#include "phonglab/core/model/mesh.h"
+#include "phonglab/core/scene/scene.h"
 #include "phonglab/gl/draw_pieces.h"
 #include "phonglab/headless/headless_renderer.h"
 

@@ -10,11 +10,11 @@
 
 #include <glm/glm.hpp>
 
-#include "phonglab/core/frame.h"
-#include "phonglab/core/image.h"
-#include "phonglab/core/mesh.h"
-#include "phonglab/core/scene.h"
-#include "phonglab/core/triangle_clusters.h"
+#include "phonglab/core/render/frame.h"
+#include "phonglab/core/image/image.h"
+#include "phonglab/core/model/mesh.h"
+#include "phonglab/core/scene/scene.h"
+#include "phonglab/core/model/triangle_clusters.h"
 #include "phonglab/gl/renderer.h"
 
 namespace phonglab::gl {

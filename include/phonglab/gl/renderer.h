@@ -10,8 +10,8 @@
 
 #include <glm/vec2.hpp>
 
-#include "phonglab/core/image.h"
-#include "phonglab/core/scene.h"
+#include "phonglab/core/image/image.h"
+#include "phonglab/core/scene/scene.h"
 
 namespace phonglab::gl {
 

@@ -9,8 +9,8 @@
 
 #include <glm/vec2.hpp>
 
-#include "phonglab/core/image.h"
-#include "phonglab/core/scene.h"
+#include "phonglab/core/image/image.h"
+#include "phonglab/core/scene/scene.h"
 #include "phonglab/gl/renderer.h"
 
 namespace phonglab {

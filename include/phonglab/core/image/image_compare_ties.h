@@ -1,0 +1,65 @@
+// A reference render's ties as a file beside its image: the other outcome at each tie, bound by
+// a fingerprint to the one image it belongs to, so that it cannot vouch for any other image.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "phonglab/core/image/image.h"
+
+namespace phonglab {
+
+// FNV-1a (64 bits) over the width, the height and the RGBA bytes.
+std::uint64_t image_fingerprint(const Image& image);
+
+// The pixels where `other` differs from `image`: the ties, each with its other outcome there.
+std::size_t count_ties(const Image& image, const Image& other);
+// Where either differs (an empty `second` is none).
+std::size_t count_ties(const Image& image, const Image& other, const Image& second);
+
+struct TiesFile {
+    Image other;                    // each tie's other outcome; the image's own pixel everywhere else
+    int width = 0, height = 0;      // of the image it belongs to
+    std::uint64_t fingerprint = 0;  // image_fingerprint of that image
+    std::size_t marked = 0;         // its ties: pixels where `other` differs from that image
+    // The conformant level's ties (reference_renderer.h's Conformance) for that subpixel precision,
+    // recorded in a second tEXt chunk "phonglab-level"; none: the exact level's ties.
+    std::optional<int> conformant_subpixel_bits;
+    // The conformant level's third outcomes (ReferenceRender::second_alternative), stored below
+    // `other` in one PNG of twice the height; empty for the exact level.
+    Image second;
+    int layers = 1;  // 2: the PNG holds `other` above `second`
+};
+
+// The conformant level's ties file: both alternatives, bound to `image` as the exact one is.
+std::string encode_conformant_ties_png(const Image& image, const Image& other, const Image& second,
+                                       int subpixel_bits);
+void save_conformant_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                              const Image& second, int subpixel_bits);  // atomic
+
+// A ties file that cannot be read, or is not one (no record), or belongs to another image.
+struct TiesError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+// A PNG of `other` with a tEXt chunk "phonglab-ties" that records `image`'s size, fingerprint
+// and tie count. Throws std::invalid_argument when the sizes differ.
+std::string encode_ties_png(const Image& image, const Image& other,
+                            std::optional<int> conformant_subpixel_bits = std::nullopt);
+void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                   std::optional<int> conformant_subpixel_bits = std::nullopt);  // atomic
+
+// Throws TiesError naming `name` when the bytes are not a PNG with a well-formed record.
+TiesFile decode_ties_png(std::string_view png, const std::string& name);
+TiesFile load_ties_png(const std::filesystem::path& path);
+
+// Whether `ties` belongs to `image`: same size, same fingerprint, and its pixels differ from the
+// image at exactly the recorded number of ties. `why` says which failed.
+bool ties_belong_to(const TiesFile& ties, const Image& image, std::string* why = nullptr);
+
+}  // namespace phonglab

@@ -1,0 +1,407 @@
+#include "phonglab/app/viewer/controller.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "phonglab/app/viewer/light_drag.h"
+#include "phonglab/core/render/auto_tessellation.h"
+#include "phonglab/core/model/camera.h"
+#include "phonglab/core/scene/camera_clearance.h"
+#include "phonglab/core/scene/term_view.h"
+
+namespace phonglab::app {
+namespace {
+
+using Action = void (*)(Update&, bool shift);
+
+void say(Update& u, std::string line) {
+    u.lines.push_back(std::move(line));
+}
+
+std::string fixed2(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return text;
+}
+
+std::string fixed1(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", v);
+    return text;
+}
+
+WindowView window_view(const ViewerState& s) {
+    return {s.scene.camera, {s.window_width, s.window_height}};
+}
+
+SceneLight* selected_light(ViewerState& s) {
+    return s.light < static_cast<int>(s.scene.lights.size()) ? &s.scene.lights[s.light] : nullptr;
+}
+
+double& component_value(SceneLight& light, int component) {
+    glm::dvec3* colours[] = {&light.ambient, &light.diffuse, &light.specular};
+    return (*colours[component / 3])[component % 3];
+}
+
+void step_colour(Update& u, int steps) {
+    SceneLight* light = selected_light(u.state);
+    if (!light) return say(u, "no lights in the scene: nothing to change");
+    double& value = component_value(*light, u.state.component);
+    double before = value;
+    value = step_tenths(value, steps);
+    if (value != before) return say(u, colour_line(u.state));
+    say(u, colour_line(u.state) +
+               (steps > 0 ? " (clamped: 1.00 is the top)" : " (clamped: 0.00 is the bottom)"));
+}
+
+// "light 1 at theta 30.0 phi 20.0 radius 10.00", as the help shows it.
+std::string orbit_line(const ViewerState& s) {
+    const Orbit& orbit = s.scene.lights.at(s.light).orbit;
+    return "light " + std::to_string(s.light) + " at theta " + fixed1(orbit.theta_deg) + " phi " +
+           fixed1(orbit.phi_deg) + " radius " + fixed2(orbit.radius);
+}
+
+// Shift goes backwards: Shift+Tab the previous light, Shift+C the previous component.
+void next_light(Update& u, bool backwards) {
+    int count = static_cast<int>(u.state.scene.lights.size());
+    if (count == 0) return say(u, "no lights to select: the scene has none");
+    u.state.light = (u.state.light + (backwards ? count - 1 : 1)) % count;
+    say(u, "selected light " + std::to_string(u.state.light) + (count == 1 ? " (the only light)" : ""));
+    say(u, orbit_line(u.state));
+    say(u, colour_line(u.state));
+}
+
+void next_component(Update& u, bool backwards) {
+    u.state.component = (u.state.component + (backwards ? kComponentCount - 1 : 1)) % kComponentCount;
+    if (selected_light(u.state)) return say(u, colour_line(u.state));
+    say(u, "selected " + component_name(u.state.component) + " (the scene has no lights)");
+}
+
+void toggle_normals(Update& u) {
+    bool& shown = u.state.scene.overlays.normals;
+    shown = !shown;
+    say(u, shown ? "normals: shown" : "normals: hidden");
+}
+
+void toggle_fixed(Update& u) {
+    if (u.state.scene.object.shape == Shape::sphere)
+        return say(
+            u, "normals: the sphere's are exact (position / radius), nothing to fix; F changes the egg's");
+    NormalMode& mode = u.state.scene.object.normals;
+    mode = mode == NormalMode::fixed ? NormalMode::raw : NormalMode::fixed;
+    say(u, mode == NormalMode::fixed ? "normals: fixed" : "normals: raw");
+}
+
+void toggle_shading(Update& u) {
+    ShadingRate& rate = u.state.scene.lighting.shading;
+    rate = rate == ShadingRate::fragment ? ShadingRate::vertex : ShadingRate::fragment;
+    say(u, rate == ShadingRate::fragment ? "shading: fragment" : "shading: vertex");
+}
+
+void toggle_model(Update& u) {
+    LightingModel& model = u.state.scene.lighting.model.model;
+    double shininess = u.state.scene.material.shininess;
+    if (model == LightingModel::phong && shininess > kMaxFixedFunctionShininess)
+        return say(u, "model: stays phong: shininess " + fixed1(shininess) +
+                          " is above fixed-function's limit of " + fixed1(kMaxFixedFunctionShininess));
+    model = model == LightingModel::phong ? LightingModel::fixed_function : LightingModel::phong;
+    say(u, model == LightingModel::phong ? "model: phong" : "model: fixed-function");
+}
+
+void toggle_shape(Update& u) {
+    Shape& shape = u.state.scene.object.shape;
+    shape = shape == Shape::egg ? Shape::sphere : Shape::egg;
+    say(u, shape == Shape::egg ? "object: egg" : "object: sphere");
+}
+
+// The egg's N one step down (−1) or up (+1) the ladder of TessellationSteps, never to an empty mesh
+// or past kMaxTessellation; the line gives the N drawn. The sphere keeps the slices and stacks of its
+// scene: they are gluSphere's parameters, which the lab's sample fixes.
+void step_tessellation(Update& u, int direction) {
+    ViewerState& s = u.state;
+    ObjectSettings& object = s.scene.object;
+    if (object.shape == Shape::sphere)
+        return say(u, "tessellation: the sphere keeps its " + std::to_string(object.slices) + " slices and " +
+                          std::to_string(object.stacks) + " stacks; [ and ] change the egg");
+    auto drawn_n = [&s] { return resolved_object(s.scene, s.window_width, s.window_height).tessellation; };
+    if (s.steps.level == 0) s.steps = {0, object.tessellation, drawn_n()};
+    int level = s.steps.level + direction;
+    int n = static_cast<int>(std::lround(std::ldexp(s.steps.anchor_n, level)));
+    if (n < kMinKeyTessellation)
+        return say(u, "tessellation: N = " + std::to_string(drawn_n()) +
+                          " stays: the keys go no lower than " + std::to_string(kMinKeyTessellation) +
+                          " (at N = 2 the egg has no triangles)");
+    if (n > kMaxTessellation)
+        return say(u, "tessellation: N = " + std::to_string(drawn_n()) + " stays: the next step, " +
+                          std::to_string(n) + ", is above the limit " + std::to_string(kMaxTessellation));
+    s.steps.level = level;
+    object.tessellation = level == 0 ? s.steps.anchor_setting : n;
+    if (object.tessellation == kAutoTessellation)
+        return say(u, "tessellation: auto, N = " + std::to_string(drawn_n()) + " at " +
+                          std::to_string(s.window_width) + "x" + std::to_string(s.window_height));
+    say(u, "tessellation: N = " + std::to_string(n));
+}
+
+void toggle_markers(Update& u) {
+    bool& shown = u.state.scene.overlays.light_markers;
+    shown = !shown;
+    say(u, shown ? "markers: shown" : "markers: hidden");
+}
+
+// The next count of samples per pixel the GL context offers (Shift: the previous), round the ring.
+void next_samples(Update& u, bool backwards) {
+    const std::vector<int>& offered = u.state.offered_samples;
+    int& samples = u.state.scene.samples;
+    if (offered.size() < 2)
+        return say(u, "samples: this GL context offers only " + std::to_string(samples) + " per pixel");
+    auto at = std::find(offered.begin(), offered.end(), samples);
+    std::size_t index = at == offered.end() ? 0 : static_cast<std::size_t>(at - offered.begin());
+    index = (index + (backwards ? offered.size() - 1 : 1)) % offered.size();
+    samples = offered[index];
+    say(u, samples == 1 ? "samples: 1 per pixel (no antialiasing)"
+                        : "samples: " + std::to_string(samples) + " per pixel (multisampled)");
+}
+
+// The next term view (Shift: the previous), round the ring colour, ambient, diffuse, specular,
+// attenuation, N·L, each at its default scale; the line says what is drawn and at what scale.
+void next_term(Update& u, bool backwards) {
+    constexpr int kViews = 6;
+    int term = static_cast<int>(u.state.scene.lighting.model.term);
+    term = (term + (backwards ? kViews - 1 : 1)) % kViews;
+    u.state.scene = with_term_view(std::move(u.state.scene), static_cast<LightingTerm>(term));
+    say(u, "term view: " + term_description(u.state.scene));
+}
+
+void toggle_help(Update& u) {
+    u.state.help = !u.state.help;
+    say(u, u.state.help ? "help: shown" : "help: hidden");
+}
+
+void reset(Update& u) {
+    ViewerState& s = u.state;
+    s.scene = s.start_scene;
+    s.camera = camera_orbit(s.scene.camera);
+    s.drag = Drag::none;
+    s.steps = {};
+    s.light = 0;
+    s.component = 0;
+    say(u, "reset: " + s.scene_name + " as it was loaded (lights, colours, camera, object, switches); " +
+               (s.scene.lights.empty() ? "no lights to select" : "selected light 0, ambient.R"));
+}
+
+struct Binding {
+    std::array<Key, 2> keys;  // the second repeats the first where one key suffices
+    const char* label;
+    const char* what;
+    const char* brief;  // for the short key list of a small window
+    bool repeats;       // acts on the window system's auto-repeat too
+    Action act;
+};
+
+// clang-format off
+void raise(Update& u, bool) { step_colour(u, +1); }
+void lower(Update& u, bool) { step_colour(u, -1); }
+void coarser(Update& u, bool) { step_tessellation(u, -1); }
+void finer(Update& u, bool) { step_tessellation(u, +1); }
+void ask_screenshot(Update& u, bool) { u.effects.push_back(Effect::save_screenshot); }
+void ask_save_scene(Update& u, bool) { u.effects.push_back(Effect::save_scene); }
+void ask_quit(Update& u, bool) { u.effects.push_back(Effect::quit); }
+void ask_inspect(Update& u, bool) { u.effects.push_back(Effect::inspect_pixel); }
+template <void (*toggle)(Update&)> void plain(Update& u, bool) { toggle(u); }
+
+const Binding kBindings[] = {
+    {{Key::tab, Key::tab},                     "Tab",    "next light (Shift: previous)",     "Tab light",   false, next_light},
+    {{Key::c, Key::c},                         "C",      "next component (Shift: previous)", "C component", false, next_component},
+    {{Key::up, Key::equal},                    "Up =",   "component + 0.1",                  "Up +0.1",     true,  raise},
+    {{Key::down, Key::minus},                  "Down -", "component - 0.1",                  "Down -0.1",   true,  lower},
+    {{Key::n, Key::n},                         "N",      "normal lines on/off",              "N lines",     false, plain<toggle_normals>},
+    {{Key::f, Key::f},                         "F",      "egg normals fixed/raw",            "F fix",       false, plain<toggle_fixed>},
+    {{Key::g, Key::g},                         "G",      "shading fragment/vertex",          "G shading",   false, plain<toggle_shading>},
+    {{Key::m, Key::m},                         "M",      "model phong/fixed-function",       "M model",     false, plain<toggle_model>},
+    {{Key::o, Key::o},                         "O",      "object egg/sphere",                "O object",    false, plain<toggle_shape>},
+    {{Key::left_bracket, Key::left_bracket},   "[",      "egg N halved",                     "[ N/2",       false, coarser},
+    {{Key::right_bracket, Key::right_bracket}, "]",      "egg N doubled",                    "] N*2",       false, finer},
+    {{Key::l, Key::l},                         "L",      "light markers on/off",             "L markers",   false, plain<toggle_markers>},
+    {{Key::a, Key::a},                         "A",      "samples per pixel (Shift: back)" , "A samples",   false, next_samples},
+    {{Key::t, Key::t},                         "T",      "term view (Shift: back)",          "T term",      false, next_term},
+    {{Key::i, Key::i},                         "I",      "inspect the pixel under the cursor", "I inspect", false, ask_inspect},
+    {{Key::p, Key::p},                         "P",      "save a screenshot",                "P shot",      false, ask_screenshot},
+    {{Key::s, Key::s},                         "S",      "save the scene",                   "S save",      false, ask_save_scene},
+    {{Key::r, Key::r},                         "R",      "reset scene and selection",        "R reset",     false, plain<reset>},
+    {{Key::h, Key::h},                         "H",      "this help on/off",                 "H help",      false, plain<toggle_help>},
+    {{Key::escape, Key::q},                    "Esc Q",  "quit",                             "Q quit",      false, ask_quit},
+};
+// clang-format on
+
+// A key the viewer does not bind says so once (its repeats stay quiet), and where the keys are.
+void unbound_key(Update& u, const KeyEvent& e) {
+    if (e.repeat) return;
+    say(u, (e.name.empty() ? std::string("that key") : "the key " + e.name) +
+               " does nothing here: H shows the keys");
+}
+
+void on_key(Update& u, const KeyEvent& e) {
+    if (e.key == Key::other) return unbound_key(u, e);
+    for (const Binding& b : kBindings) {
+        if (b.keys[0] != e.key && b.keys[1] != e.key) continue;
+        if (e.repeat && !b.repeats) return;
+        std::vector<SceneLight> before = u.state.scene.lights;
+        b.act(u, e.shift);
+        // A key held at the end of the range: its first press said so, the repeats stay quiet.
+        if (e.repeat && u.state.scene.lights == before) u.lines.clear();
+        return;
+    }
+}
+
+void on_button(Update& u, const ButtonEvent& e) {
+    ViewerState& s = u.state;
+    Drag drag = e.button == MouseButton::left ? Drag::light : Drag::camera;
+    if (e.pressed) {
+        if (s.drag != Drag::none) return;  // one drag at a time: the first button keeps it
+        s.drag = drag;
+        s.cursor = e.cursor;
+        if (const SceneLight* light = selected_light(s); light && drag == Drag::light) {
+            s.grab = grab_light(window_view(s), light->orbit, e.cursor);
+            s.said_orbit = light->orbit;
+        }
+        return;
+    }
+    if (s.drag != drag) return;
+    s.drag = Drag::none;
+    if (drag == Drag::camera)
+        return say(u, "camera at theta " + fixed1(s.camera.theta_deg) + " phi " + fixed1(s.camera.phi_deg) +
+                          " distance " + fixed2(s.camera.radius));
+    if (const SceneLight* light = selected_light(s))
+        say(u, "light " + std::to_string(s.light) + " at theta " + fixed1(light->orbit.theta_deg) + " phi " +
+                   fixed1(light->orbit.phi_deg));
+}
+
+// The dragged light's live line, each time θ or φ has gone kLiveStepDeg from the last one said.
+void say_live(Update& u, const Orbit& now) {
+    Orbit& said = u.state.said_orbit;
+    if (std::abs(wrap_degrees(now.theta_deg - said.theta_deg)) < kLiveStepDeg &&
+        std::abs(now.phi_deg - said.phi_deg) < kLiveStepDeg)
+        return;
+    said = now;
+    say(u, "light " + std::to_string(u.state.light) + " moving: theta " + fixed1(now.theta_deg) + " phi " +
+               fixed1(now.phi_deg));
+}
+
+// A dragged orbit with its angles rounded to 1e-9°: sums of dx·pix2angle (360/800 = 0.45 has no
+// exact double) drift by an ulp a step, and a saved scene would read theta_deg −6.999999999999998
+// where the console said −7.0. A billionth of a degree moves a light 2e-10 of its radius.
+Orbit tidied(Orbit moved) {
+    auto tidy = [](double degrees) { return wrap_degrees(std::round(degrees * 1e9) / 1e9); };  // 180 → −180
+    moved.theta_deg = tidy(moved.theta_deg);
+    moved.phi_deg = tidy(moved.phi_deg);
+    return moved;
+}
+
+void on_cursor(Update& u, const CursorEvent& e) {
+    ViewerState& s = u.state;
+    glm::dvec2 delta = e.cursor - s.cursor;
+    s.cursor = e.cursor;
+    double pix2angle = pix2angle_deg(s.window_width);
+    if (s.drag == Drag::light) {
+        if (SceneLight* light = selected_light(s)) {
+            light->orbit = tidied(light_under_cursor(window_view(s), light->orbit, s.grab, e.cursor));
+            say_live(u, light->orbit);
+        }
+    } else if (s.drag == Drag::camera) {
+        double sense = camera_drag_sense(s.camera);
+        s.camera = tidied(orbit_dragged(s.camera, sense * delta.x, delta.y, pix2angle));
+        s.scene.camera = orbit_camera(s.scene.camera, s.camera);
+    }
+}
+
+// Only the wheel's own axis moves the camera: sideways scrolling is bound to nothing and says nothing.
+// At a limit the notch that reached it says so, and the notches after it stay quiet.
+void on_scroll(Update& u, const ScrollEvent& e) {
+    ViewerState& s = u.state;
+    if (e.dy == 0.0) return;
+    double before = s.camera.radius;
+    // Never into the object or so close that the near plane cuts it: the closest point from this side.
+    double aspect = s.window_height > 0 ? static_cast<double>(s.window_width) / s.window_height : 1.0;
+    double closest =
+        std::max(kMinCameraDistance, closest_camera_distance(s.scene, s.scene.camera.target,
+                                                             glm::normalize(orbit_offset(s.camera)), aspect));
+    double wanted = s.camera.radius * std::pow(kScrollFactor, e.dy);
+    double lowest = std::min(closest, s.camera.radius);  // a camera already closer is not pushed out
+    s.camera.radius = std::clamp(wanted, lowest, std::max(closest, kMaxCameraDistance));
+    if (s.camera.radius == before) return;
+    s.scene.camera = orbit_camera(s.scene.camera, s.camera);
+    bool at_limit = s.camera.radius == lowest || s.camera.radius == kMaxCameraDistance;
+    say(u, "camera distance " + fixed2(s.camera.radius) + (at_limit ? " (the limit)" : ""));
+}
+
+}  // namespace
+
+double step_tenths(double value, int steps) {
+    // The slack absorbs the rounding of value·10 (0.3·10 need not be exactly 3).
+    constexpr double kSlack = 1e-6;
+    double tenths =
+        steps > 0 ? std::floor(value * 10.0 + kSlack) + 1.0 : std::ceil(value * 10.0 - kSlack) - 1.0;
+    return std::clamp(tenths, 0.0, 10.0) / 10.0;
+}
+
+ViewerState initial_state(const Scene& scene, int window_width, std::string scene_name) {
+    ViewerState s;
+    s.scene = scene;
+    s.start_scene = scene;
+    s.scene_name = std::move(scene_name);
+    s.camera = camera_orbit(scene.camera);
+    s.window_width = window_width;
+    return s;
+}
+
+Update handle_event(ViewerState state, const Event& event) {
+    Update u{std::move(state), {}, {}};
+    std::visit(
+        [&u](const auto& e) {
+            using E = std::decay_t<decltype(e)>;
+            if constexpr (std::is_same_v<E, KeyEvent>) on_key(u, e);
+            if constexpr (std::is_same_v<E, ButtonEvent>) on_button(u, e);
+            if constexpr (std::is_same_v<E, CursorEvent>) on_cursor(u, e);
+            if constexpr (std::is_same_v<E, ScrollEvent>) on_scroll(u, e);
+            if constexpr (std::is_same_v<E, ResizeEvent>) {
+                u.state.window_width = e.width;
+                u.state.window_height = e.height;
+            }
+        },
+        event);
+    return u;
+}
+
+std::string component_name(int component) {
+    static const char* const kColours[] = {"ambient", "diffuse", "specular"};
+    static const char kChannels[] = {'R', 'G', 'B'};
+    return std::string(kColours[component / 3]) + "." + kChannels[component % 3];
+}
+
+std::string colour_line(const ViewerState& s) {
+    const SceneLight& light = s.scene.lights.at(s.light);
+    auto group = [](const char* name, glm::dvec3 c) {
+        return std::string(name) + " " + fixed2(c.r) + " " + fixed2(c.g) + " " + fixed2(c.b) + "  ";
+    };
+    return "light " + std::to_string(s.light) + "  " + group("ambient", light.ambient) +
+           group("diffuse", light.diffuse) + group("specular", light.specular) + "[" +
+           component_name(s.component) + "]";
+}
+
+std::string window_title(const ViewerState& s, double frame_ms) {
+    std::string selection = s.scene.lights.empty()
+                                ? "no lights"
+                                : "light " + std::to_string(s.light) + " " + component_name(s.component);
+    return "phonglab — " + selection + " — " + fixed1(frame_ms) + " ms";
+}
+
+std::vector<std::string> key_lines(bool brief) {
+    std::vector<std::string> lines;
+    for (const Binding& b : kBindings)
+        lines.push_back(brief ? b.brief : std::string(b.label) + "  " + b.what);
+    return lines;
+}
+
+}  // namespace phonglab::app

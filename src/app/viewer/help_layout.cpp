@@ -1,0 +1,111 @@
+#include "phonglab/app/viewer/help_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ranges>
+
+namespace phonglab::app {
+namespace {
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string text;
+    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+    return text;
+}
+
+std::vector<std::string> then(std::vector<std::string> a, const std::vector<std::string>& b) {
+    if (b.empty()) return a;
+    a.push_back("");
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+// A candidate: one or two blocks of lines, each to go into a corner of its own.
+using Candidate = std::vector<std::vector<std::string>>;
+
+struct Placing {
+    glm::vec2 size;
+    float scale;
+    const MeasureText& measure;
+    const SceneMask& scene;
+};
+
+bool overlaps(const TextBlock& a, glm::vec2 a_size, glm::vec2 low, glm::vec2 high) {
+    return a.origin.x < high.x && low.x < a.origin.x + a_size.x && a.origin.y < high.y &&
+           low.y < a.origin.y + a_size.y;
+}
+
+// The blocks of a candidate, each in the first corner where it fits clear of the scene and of the
+// blocks before it (the outline reaches a pixel or two past the letters: kept clear too); else none.
+std::vector<TextBlock> placed(const Candidate& candidate, const Placing& p) {
+    std::vector<TextBlock> blocks;
+    std::vector<glm::vec2> sizes;
+    const float pad = std::ceil(p.scale / 2.0f) + 1.0f;
+    for (const std::vector<std::string>& lines : candidate) {
+        glm::vec2 extent = p.scale * p.measure(joined(lines));
+        glm::vec2 far = p.size - kHelpMargin - extent;
+        if (far.x < kHelpMargin || far.y < kHelpMargin) return {};  // larger than the window
+        bool done = false;
+        for (glm::vec2 origin :
+             {glm::vec2(kHelpMargin), glm::vec2(far.x, kHelpMargin), glm::vec2(kHelpMargin, far.y), far}) {
+            glm::vec2 low = origin - pad, high = origin + extent + pad;
+            if (!p.scene.clear(low, high)) continue;
+            if (std::ranges::any_of(std::views::iota(std::size_t{0}, blocks.size()),
+                                    [&](std::size_t i) { return overlaps(blocks[i], sizes[i], low, high); }))
+                continue;
+            blocks.push_back({joined(lines), origin, p.scale});
+            sizes.push_back(extent);
+            done = true;
+            break;
+        }
+        if (!done) return {};
+    }
+    return blocks;
+}
+
+// In the order they are tried, in groups: the first group that fits at some size wins, at the
+// largest size where one of its candidates fits. Every key; some brief keys; the status alone; the
+// status's first lines (the most lines first, help_layout).
+std::vector<std::vector<Candidate>> candidate_groups(const HelpText& help) {
+    std::vector<std::vector<Candidate>> groups = {{{then(help.status, help.keys)},
+                                                   {help.status, help.keys},
+                                                   {then(help.status, help.short_keys)},
+                                                   {help.status, help.short_keys}},
+                                                  {}};
+    for (std::size_t keep = help.short_keys.size(); keep-- > 1;) {
+        std::vector<std::string> keys(help.short_keys.begin(),
+                                      help.short_keys.begin() + static_cast<std::ptrdiff_t>(keep));
+        keys.push_back("(more keys in a larger window)");
+        groups[1].push_back({then(help.status, keys)});
+    }
+    groups.push_back({{help.status}});
+    groups.emplace_back();
+    for (std::size_t keep = help.status.size() - 1; keep >= 1 && keep < help.status.size(); --keep)
+        groups.back().push_back({std::vector<std::string>(
+            help.status.begin(), help.status.begin() + static_cast<std::ptrdiff_t>(keep))});
+    return groups;
+}
+
+}  // namespace
+
+std::vector<TextBlock> help_layout(const HelpText& help, glm::ivec2 size, float max_scale,
+                                   const MeasureText& measure, const SceneMask& scene) {
+    if (help.status.empty()) return {};
+    const float largest = std::max(1.0f, std::floor(max_scale));
+    std::vector<std::vector<Candidate>> groups = candidate_groups(help);
+    for (std::size_t g = 0; g + 1 < groups.size(); ++g)
+        for (float scale = largest; scale >= 1.0f; scale -= 1.0f)
+            for (const Candidate& c : groups[g])
+                if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene});
+                    !blocks.empty())
+                    return blocks;
+    // The status's first lines: as many as fit at any size, then as large as they fit.
+    for (const Candidate& c : groups.back())
+        for (float scale = largest; scale >= 1.0f; scale -= 1.0f)
+            if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene});
+                !blocks.empty())
+                return blocks;
+    return {{help.status.front(), glm::vec2(kHelpMargin), 1.0f}};  // over the scene: nowhere is clear
+}
+
+}  // namespace phonglab::app

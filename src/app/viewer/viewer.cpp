@@ -1,0 +1,279 @@
+#include "viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.h"
+#include "glfw_window.h"
+#include "phonglab/app/viewer/controller.h"
+#include "phonglab/app/viewer/drag_frame.h"
+#include "phonglab/app/viewer/help_layout.h"
+#include "phonglab/app/viewer/scene_saving.h"
+#include "phonglab/core/scene/camera_clearance.h"
+#include "phonglab/core/scene/scene_json.h"
+#include "phonglab/core/scene/term_view.h"
+#include "phonglab/gl/renderer.h"
+#include "phonglab/gl/text_overlay.h"
+#include "phonglab/headless/headless_renderer.h"
+#include "viewer_frame.h"
+#include "viewer_inspect.h"
+
+namespace phonglab::app {
+namespace {
+
+constexpr int kWindowSize = 800;
+const char* const kDefaultSceneFile = "phonglab-scene.json";
+const char* const kHeadlessImage = "phonglab.png";
+
+void print_line(const std::string& line) {
+    std::cout << line << std::endl;
+}  // endl: a pipe sees it at once
+
+// phonglab-YYYYMMDD-HHMMSS-NN.png, NN = 01, 02, … within one second: every name has the same
+// length, so that sorting by name (bytes or a locale's collation alike) is sorting by time.
+std::filesystem::path screenshot_path() {
+    std::time_t now = std::time(nullptr);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "phonglab-%Y%m%d-%H%M%S", std::localtime(&now));
+    std::filesystem::path path;
+    for (int n = 1; path.empty() || std::filesystem::exists(path); ++n) {
+        char name[64];
+        std::snprintf(name, sizeof name, "%s-%02d.png", stamp, n);
+        path = name;
+    }
+    return path;
+}
+
+// What the window shows: opaque, the background where nothing was drawn (the framebuffer's alpha is
+// coverage, which render's output keeps for compare; the window ignores it).
+Image as_the_window_shows(Image image) {
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+    return image;
+}
+
+// The message for a scene whose samples per pixel the context does not offer, as render says it, or empty.
+std::string scene_samples_refusal(const Scene& scene, const std::vector<int>& offered,
+                                  const std::string& scene_name) {
+    return samples_refusal(scene.samples, offered,
+                           scene_name + ": /samples: " + std::to_string(scene.samples),
+                           "this GL context offers");
+}
+
+int render_headlessly(const Scene& scene, const std::string& scene_name, const std::string& why) {
+    try {
+        HeadlessRenderer renderer;
+        if (std::string refusal = scene_samples_refusal(scene, renderer.offered_sample_counts(), scene_name);
+            !refusal.empty()) {
+            std::cerr << refusal << "\n";
+            return kExitBadInput;
+        }
+        save_png(kHeadlessImage, as_the_window_shows(renderer.render(scene, kWindowSize, kWindowSize)));
+    } catch (const std::exception& error) {
+        std::cerr << "phonglab: no display (" << why
+                  << "), and rendering without one failed too: " << error.what() << "\n";
+        return kExitFailure;
+    }
+    print_line(std::string("no display (") + why + "): rendered the scene to " + kHeadlessImage +
+               "; run phonglab on a desktop (or under xvfb-run) for the interactive viewer");
+    return kExitOk;
+}
+
+// A display that is there but cannot run the viewer: one rule whether its OpenGL is missing or too
+// old, exit status 1 and nothing written (render_headlessly is for a machine with no display at all).
+int no_gl33(const std::string& what, const std::string& why) {
+    std::string display = GlfwWindow::display_name();
+    std::cerr << "phonglab: the display " << (display.empty() ? "GLFW opened" : display)
+              << " is there, but it " << what << " (" << why
+              << "): the viewer needs OpenGL 3.3 core; nothing was drawn. "
+              << "phonglab render draws the scene to a PNG without a display.\n";
+    return kExitFailure;
+}
+
+class Viewer {
+public:
+    // `original`: the scene file's text (empty for the default scene), which S edits.
+    Viewer(GlfwWindow& window, const Scene& scene, std::string original, const ViewerOptions& options)
+        : window_(window),
+          renderer_(GlfwWindow::loader()),
+          overlay_(GlfwWindow::loader()),
+          state_(
+              initial_state(scene, window.window_size().x, options.scene_file.value_or("the default scene"))),
+          saver_(options.scene_file.value_or(kDefaultSceneFile), std::move(original)) {
+        state_.offered_samples = renderer_.offered_sample_counts();
+        state_.window_height = window.window_size().y;
+    }
+
+    // Why the scene cannot be drawn here (its samples per pixel), or empty.
+    std::string refusal() const {
+        return scene_samples_refusal(state_.scene, state_.offered_samples, state_.scene_name);
+    }
+
+    void run() {
+        print_line("phonglab viewer: H shows the keys, Esc or Q quits");
+        std::string hint = no_lights_hint(state_);
+        std::replace(hint.begin(), hint.end(), '\n', ' ');
+        print_line(state_.scene.lights.empty() ? hint : colour_line(state_));
+        glm::ivec2 size = window_.framebuffer_size();
+        if (std::string why = near_plane_warning(state_.scene, size.x, std::max(1, size.y)); !why.empty())
+            print_line(why + " (scroll out to see it)");
+        while (!window_.should_close()) {
+            // While a drag keeps N (drag_frame.h), a rest of kSettleSeconds draws the frame with N estimated.
+            bool keeping = keeps_n(state_, renderer_.drawn_tessellation()) && !settled_;
+            std::vector<Event> events = window_.wait_events(keeping ? kSettleSeconds : -1.0);
+            if (!events.empty())
+                settled_ = false;
+            else if (keeping)
+                settled_ = true;
+            std::vector<Effect> effects;
+            bool changed = apply(events, effects) || (keeping && settled_);
+            auto screenshots = std::ranges::count(effects, Effect::save_screenshot);
+            bool drawn =
+                (window_.needs_repaint() || changed || screenshots > 0) && draw_frame(screenshots, settled_);
+            for (Effect effect : effects) perform(effect, drawn);
+        }
+    }
+
+private:
+    // Hands the events to the controller; true when the picture may have changed.
+    bool apply(const std::vector<Event>& events, std::vector<Effect>& effects) {
+        bool changed = false;
+        const Scene before = state_.scene;
+        for (const Event& event : events) {
+            Update update = handle_event(std::move(state_), event);
+            state_ = std::move(update.state);
+            for (const std::string& line : update.lines) print_line(line);
+            effects.insert(effects.end(), update.effects.begin(), update.effects.end());
+            changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
+        }
+        // The inspected pixel follows the scene: told again after each change, once a drag ends.
+        if (inspected_ && state_.scene != before && state_.drag == Drag::none) inspect_due_ = true;
+        return changed;
+    }
+
+    // Draws, takes the screenshots asked for (from the back buffer, before the swap) and shows the
+    // frame; false when minimised, with nothing to draw into.
+    bool draw_frame(std::ptrdiff_t screenshots, bool settled) {
+        glm::ivec2 size = window_.framebuffer_size();
+        if (size.x <= 0 || size.y <= 0) return false;
+        float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
+        frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled, [&] {
+            if (inspected_ && inspect_due_) inspect(size);
+        }, view_lines());
+        for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
+        window_.swap_buffers();
+        window_.set_title(window_title(state_, frame_ms_));
+        return true;
+    }
+
+    // What a term view shows, and the inspected pixel's summary.
+    std::vector<std::string> view_lines() const {
+        std::vector<std::string> lines;
+        if (state_.scene.lighting.model.term != LightingTerm::colour)
+            lines.push_back("term view: " + term_description(state_.scene));
+        lines.insert(lines.end(), inspect_screen_.begin(), inspect_screen_.end());
+        return lines;
+    }
+
+    // The inspected pixel of the frame just drawn (before the text goes over it), to the console.
+    void inspect(glm::ivec2 size) {
+        std::string console;
+        inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x, inspected_->y,
+                          console, inspect_screen_);
+        std::cout << console << std::flush;
+        inspect_due_ = false;
+    }
+
+    void save_screenshot(glm::ivec2 size) {
+        std::filesystem::path path = screenshot_path();
+        try {
+            save_png(path, as_the_window_shows(renderer_.read_pixels(size.x, size.y)));
+            print_line("saved screenshot " + path.string());
+            if (!told_opaque_)  // once a session: why compare refuses a screenshot against a render
+                print_line(
+                    "(screenshots are opaque, as the window shows them; phonglab compare reads coverage "
+                    "from alpha, so compare images from phonglab render)");
+            told_opaque_ = true;
+        } catch (const std::exception& error) {
+            print_line(std::string("cannot save the screenshot: ") + error.what());
+        }
+    }
+
+    void perform(Effect effect, bool drawn) {
+        switch (effect) {
+            case Effect::save_scene:
+                try {
+                    print_line(saver_.save(state_.start_scene, state_.scene));
+                } catch (const std::exception& error) {
+                    print_line(std::string("cannot save the scene: ") + error.what());
+                }
+                break;
+            case Effect::save_screenshot:  // taken by draw_frame, unless there was no frame
+                if (!drawn) print_line("cannot save a screenshot of a minimised window");
+                break;
+            case Effect::quit:
+                window_.close();
+                break;
+            case Effect::inspect_pixel: {  // the cursor in framebuffer pixels, drawn again to read it
+                glm::dvec2 scale = glm::dvec2(window_.framebuffer_size()) /
+                                   glm::max(glm::dvec2(window_.window_size()), glm::dvec2(1.0));
+                inspected_ = glm::ivec2(glm::floor(state_.cursor * scale));
+                inspect_due_ = true;
+                draw_frame(0, false);
+                break;
+            }
+        }
+    }
+
+    GlfwWindow& window_;
+    gl::Renderer renderer_;
+    gl::TextOverlay overlay_;
+    ViewerState state_;
+    SceneSaver saver_;
+    ViewerFrame frame_{renderer_, overlay_};
+    double frame_ms_ = 0.0;
+    bool settled_ = false;  // the mouse has rested in this drag since the last motion
+    bool told_opaque_ = false;
+    std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
+    bool inspect_due_ = false;             // to be inspected again in the next frame
+    std::vector<std::string> inspect_screen_;
+};
+
+}  // namespace
+
+int viewer_command(const ViewerOptions& options) {
+    Scene scene = default_scene();
+    std::string original;
+    try {
+        if (options.scene_file) {
+            original = load_scene_text(*options.scene_file);
+            scene = parse_scene(original, *options.scene_file);
+        }
+    } catch (const SceneError& error) {
+        std::cerr << error.what() << "\n";
+        return kExitBadInput;
+    }
+    try {
+        GlfwWindow window("phonglab", kWindowSize, kWindowSize);
+        Viewer viewer(window, scene, std::move(original), options);
+        if (std::string refusal = viewer.refusal(); !refusal.empty()) {
+            std::cerr << refusal << "\n";
+            return kExitBadInput;
+        }
+        viewer.run();
+        return kExitOk;
+    } catch (const WindowError& error) {
+        if (error.kind == WindowError::Kind::no_display)
+            return render_headlessly(scene, options.scene_file.value_or("the default scene"), error.what());
+        return no_gl33(
+            error.kind == WindowError::Kind::gl_missing ? "has no OpenGL" : "offers no OpenGL 3.3 core",
+            error.what());
+    } catch (const gl::GlError& error) {  // a window came, but its GL is older than 3.3 or fails the shaders
+        return no_gl33("cannot run the viewer's OpenGL", error.what());
+    }
+}
+
+}  // namespace phonglab::app

@@ -1,0 +1,63 @@
+#include "viewer_frame.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "phonglab/app/viewer/drag_frame.h"
+#include "phonglab/app/viewer/help_layout.h"
+
+namespace phonglab::app {
+namespace {
+
+// stb_easy_font's glyphs are 7 px high: the help doubles them where the window has room (help_layout.h).
+constexpr float kHelpScale = 2.0f;
+
+std::vector<gl::TextPlacement> placements(const std::vector<TextBlock>& blocks) {
+    std::vector<gl::TextPlacement> placed;
+    for (const TextBlock& block : blocks) placed.push_back({block.text, block.origin, block.scale});
+    return placed;
+}
+
+}  // namespace
+
+double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled,
+                         const std::function<void()>& after_scene, const std::vector<std::string>& view_lines) {
+    auto start = std::chrono::steady_clock::now();
+    Scene drawn = scene_to_draw(state, renderer_.drawn_tessellation(), settled);
+    renderer_.set_marker_style({.for_viewer = true, .selected = state.light});
+    renderer_.draw(drawn, size.x, size.y);
+    if (after_scene) after_scene();
+    draw_text(state, drawn, size, pixels_per_point, view_lines);
+    renderer_.finish();
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return ms;
+}
+
+// Where the scene is on screen, worked out again only when the scene or the size changed.
+const SceneMask& ViewerFrame::mask_of(const Scene& scene, glm::ivec2 size) {
+    if (!(mask_scene_ == scene) || mask_size_ != size) {
+        mask_ = scene_on_screen(scene, size);
+        mask_scene_ = scene;
+        mask_size_ = size;
+    }
+    return mask_;
+}
+
+// The help, or without it the no-lights hint or else the view's lines, over the untouched image.
+void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size,
+                            float pixels_per_point, const std::vector<std::string>& view_lines) {
+    float scale = kHelpScale * pixels_per_point;
+    std::vector<TextBlock> blocks;
+    if (state.help) {
+        HelpText help = help_text(state, {renderer_.drawn_tessellation()});
+        blocks = help_layout(help, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
+    } else if (std::string hint = no_lights_hint(state); !hint.empty()) {
+        blocks = help_layout({{hint}, {}, {}}, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
+    } else if (!view_lines.empty()) {
+        blocks = help_layout({view_lines, {}, {}}, size, scale, gl::TextOverlay::measure, mask_of(drawn, size));
+    }
+    overlay_.draw(placements(blocks), size.x, size.y);
+}
+
+}  // namespace phonglab::app

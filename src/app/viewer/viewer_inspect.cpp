@@ -1,0 +1,58 @@
+#include "viewer_inspect.h"
+
+#include <cstdio>
+
+#include "phonglab/program/inspect_report.h"
+#include "phonglab/core/render/pixel_inspection.h"
+#include "phonglab/core/render/reference_renderer.h"
+
+namespace phonglab::app {
+namespace {
+
+std::string rgb255(glm::dvec3 c) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%.1f %.1f %.1f", c.r * 255.0, c.g * 255.0, c.b * 255.0);
+    return text;
+}
+
+glm::dvec3 frame_colour(const Image& frame, int x, int row) {
+    const std::uint8_t* p = frame.pixel(x, row);
+    return glm::dvec3(p[0], p[1], p[2]) / 255.0;
+}
+
+}  // namespace
+
+bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, std::string& console,
+                       std::vector<std::string>& screen) {
+    screen.clear();
+    if (x < 0 || row < 0 || x >= frame.width || row >= frame.height) {
+        console = "inspect: the cursor is outside the window\n";
+        return false;
+    }
+    std::optional<PixelInspection> in = inspect_pixel(scene, frame.width, frame.height, x, row);
+    if (!in) {
+        console = "inspect: pixel " + std::to_string(x) + "," + std::to_string(row) + " sees no object\n";
+        return false;
+    }
+    Scene object_only = scene;
+    object_only.overlays.light_markers = object_only.overlays.normals = false;
+    object_only.samples = 1;
+    DrawnColours drawn;
+    drawn.reference = glm::dvec3(0.0);
+    {
+        Image reference = render_reference(object_only, frame.width, frame.height).image;
+        const std::uint8_t* p = reference.pixel(x, row);
+        drawn.reference = glm::dvec3(p[0], p[1], p[2]) / 255.0;
+    }
+    drawn.gpu = frame_colour(frame, x, row);
+    drawn.gpu_note = "the window's frame, overlays included";
+    console = inspection_text(scene, *in, drawn);
+    screen.push_back("pixel " + std::to_string(x) + "," + std::to_string(row) + "  colour " +
+                     rgb255(in->terms.colour) + " /255");
+    for (std::size_t l = 0; l < in->terms.lights.size(); ++l)
+        screen.push_back("light " + std::to_string(l) + " adds " + rgb255(in->terms.lights[l].contribution) + " /255");
+    screen.push_back("GPU drew " + rgb255(*drawn.gpu) + ", reference " + rgb255(drawn.reference));
+    return true;
+}
+
+}  // namespace phonglab::app

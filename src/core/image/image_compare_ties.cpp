@@ -1,0 +1,183 @@
+// The ties file: stb's PNG of the other outcomes with one tEXt chunk added before IEND, and that
+// chunk read back by walking the PNG's chunks (stb_image skips text chunks).
+#include "phonglab/core/image/image_compare_ties.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "phonglab/core/image/atomic_file.h"
+#include "phonglab/core/image/png_text.h"
+
+namespace phonglab {
+namespace {
+
+constexpr std::string_view kKeyword = "phonglab-ties";
+constexpr std::string_view kLevelKeyword = "phonglab-level";
+std::string record_text(const Image& image, std::size_t marked) {
+    char text[128];
+    std::snprintf(text, sizeof text, "of=%dx%d fnv1a64=%016" PRIx64 " marked=%zu", image.width, image.height,
+                  image_fingerprint(image), marked);
+    return text;
+}
+
+// The record's text, or what is wrong with the PNG.
+std::string find_record(std::string_view png, const std::string& name) {
+    std::optional<std::string> text;
+    try {
+        text = find_png_text(png, kKeyword, name);
+    } catch (const std::invalid_argument& error) {
+        throw TiesError(error.what());
+    }
+    if (text) return *text;
+    throw TiesError(name +
+                    ": not a ties file (no \"phonglab-ties\" record); `phonglab render --backend reference "
+                    "-o OUT.png` writes the ties of OUT.png as OUT.ties.png");
+}
+
+// A two-layer file's pixels: `other` on top, `second` below it.
+void split_layers(TiesFile& ties, const std::string& name) {
+    const Image both = std::move(ties.other);
+    if (both.height % 2 != 0) throw TiesError(name + ": its two layers are not of one height");
+    ties.other = Image(both.width, both.height / 2);
+    ties.second = Image(both.width, both.height / 2);
+    auto half = static_cast<std::ptrdiff_t>(ties.other.rgba.size());
+    std::copy(both.rgba.begin(), both.rgba.begin() + half, ties.other.rgba.begin());
+    std::copy(both.rgba.begin() + half, both.rgba.end(), ties.second.rgba.begin());
+}
+
+}  // namespace
+
+std::uint64_t image_fingerprint(const Image& image) {
+    std::uint64_t hash = 0xcbf29ce484222325ull;
+    auto mix = [&hash](std::uint8_t byte) {
+        hash ^= byte;
+        hash *= 0x100000001b3ull;
+    };
+    for (int v : {image.width, image.height})
+        for (int shift = 0; shift < 32; shift += 8)
+            mix(static_cast<std::uint8_t>((static_cast<unsigned>(v) >> shift) & 0xffu));
+    for (std::uint8_t byte : image.rgba) mix(byte);
+    return hash;
+}
+
+std::size_t count_ties(const Image& image, const Image& other) {
+    if (image.width != other.width || image.height != other.height || image.rgba.size() != other.rgba.size())
+        throw std::invalid_argument("count_ties: the images differ in size");
+    std::size_t ties = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+        if (!std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, other.rgba.begin() + i)) ++ties;
+    return ties;
+}
+
+std::size_t count_ties(const Image& image, const Image& other, const Image& second) {
+    if (second.width == 0) return count_ties(image, other);
+    if (second.rgba.size() != image.rgba.size()) throw std::invalid_argument("count_ties: the images differ in size");
+    std::size_t ties = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+        ties += !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, other.rgba.begin() + i) ||
+                !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, second.rgba.begin() + i);
+    return ties;
+}
+
+std::string encode_conformant_ties_png(const Image& image, const Image& other, const Image& second,
+                                       int subpixel_bits) {
+    if (other.rgba.size() != image.rgba.size() || second.rgba.size() != image.rgba.size())
+        throw std::invalid_argument("encode_conformant_ties_png: the images differ in size");
+    Image layers(image.width, image.height * 2);
+    std::copy(other.rgba.begin(), other.rgba.end(), layers.rgba.begin());
+    std::copy(second.rgba.begin(), second.rgba.end(), layers.rgba.begin() + static_cast<std::ptrdiff_t>(other.rgba.size()));
+    std::string png = add_png_text(encode_png(layers), kKeyword, record_text(image, count_ties(image, other, second)));
+    return add_png_text(std::move(png), kLevelKeyword, "conformant subpixel-bits=" + std::to_string(subpixel_bits) + " layers=2");
+}
+
+void save_conformant_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                              const Image& second, int subpixel_bits) {
+    write_file_atomically(path, encode_conformant_ties_png(image, other, second, subpixel_bits));
+}
+
+std::string encode_ties_png(const Image& image, const Image& other, std::optional<int> conformant_subpixel_bits) {
+    std::string text = record_text(image, count_ties(image, other));
+    std::string png = add_png_text(encode_png(other), kKeyword, text);
+    if (conformant_subpixel_bits)
+        png = add_png_text(std::move(png), kLevelKeyword,
+                           "conformant subpixel-bits=" + std::to_string(*conformant_subpixel_bits));
+    return png;
+}
+
+void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
+                   std::optional<int> conformant_subpixel_bits) {
+    write_file_atomically(path, encode_ties_png(image, other, conformant_subpixel_bits));
+}
+
+TiesFile decode_ties_png(std::string_view png, const std::string& name) {
+    std::string text = find_record(png, name);
+    TiesFile ties;
+    std::uint64_t fingerprint = 0;
+    std::size_t marked = 0;
+    int consumed = 0;
+    if (std::sscanf(text.c_str(), "of=%dx%d fnv1a64=%16" SCNx64 " marked=%zu%n", &ties.width, &ties.height,
+                    &fingerprint, &marked, &consumed) != 4 ||
+        static_cast<std::size_t>(consumed) != text.size() || ties.width < 1 || ties.height < 1)
+        throw TiesError(name + ": its ties record \"" + text + "\" is not of=WxH fnv1a64=HEX marked=N");
+    ties.fingerprint = fingerprint;
+    ties.marked = marked;
+    if (std::optional<std::string> level = find_png_text(png, kLevelKeyword, name)) {
+        int bits = 0, layers = 1;
+        consumed = 0;
+        int fields = std::sscanf(level->c_str(), "conformant subpixel-bits=%d layers=%d%n", &bits, &layers, &consumed);
+        if (fields == 1) std::sscanf(level->c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed);
+        if (fields < 1 || static_cast<std::size_t>(consumed) != level->size() || bits < 4 || layers < 1 || layers > 2)
+            throw TiesError(name + ": its level record \"" + *level +
+                            "\" is not conformant subpixel-bits=N [layers=1|2]");
+        ties.conformant_subpixel_bits = bits;
+        ties.layers = layers;
+    }
+    return ties;
+}
+
+TiesFile load_ties_png(const std::filesystem::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw TiesError(path.string() + ": cannot open: " + std::strerror(errno));
+    std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    TiesFile ties = decode_ties_png(bytes, path.string());
+    try {
+        ties.other = load_png(path);
+    } catch (const std::exception& error) {
+        throw TiesError(error.what());
+    }
+    if (ties.layers == 2) split_layers(ties, path.string());
+    return ties;
+}
+
+bool ties_belong_to(const TiesFile& ties, const Image& image, std::string* why) {
+    auto fail = [why](std::string reason) {
+        if (why) *why = std::move(reason);
+        return false;
+    };
+    std::string size = std::to_string(image.width) + "x" + std::to_string(image.height);
+    if (ties.width != image.width || ties.height != image.height)
+        return fail("it records a " + std::to_string(ties.width) + "x" + std::to_string(ties.height) +
+                    " image, this one is " + size);
+    if (ties.other.width != image.width || ties.other.height != image.height)
+        return fail("its pixels are " + std::to_string(ties.other.width) + "x" +
+                    std::to_string(ties.other.height) + ", the image " + size);
+    if (ties.fingerprint != image_fingerprint(image))
+        return fail(
+            "it records another image's fingerprint (the image was rendered again, or is another one)");
+    if (ties.second.width > 0 && (ties.second.width != image.width || ties.second.height != image.height))
+        return fail("its second layer is not the image's size");
+    std::size_t differing = count_ties(image, ties.other, ties.second);
+    if (differing != ties.marked)
+        return fail("it records " + std::to_string(ties.marked) + " ties but differs from the image at " +
+                    std::to_string(differing) + " pixels (edited)");
+    return true;
+}
+
+}  // namespace phonglab

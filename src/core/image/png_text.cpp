@@ -1,0 +1,74 @@
+// tEXt chunks written after stb's PNG data and found again by walking the chunks (PNG 1.2, §4.2.3).
+#include "phonglab/core/image/png_text.h"
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace phonglab {
+namespace {
+
+constexpr std::string_view kSignature = "\x89PNG\r\n\x1a\n";
+
+std::uint32_t crc32(std::string_view bytes) {  // PNG's CRC (ISO 3309), bit by bit: records are small
+    std::uint32_t crc = 0xffffffffu;
+    for (unsigned char byte : bytes) {
+        crc ^= byte;
+        for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return crc ^ 0xffffffffu;
+}
+
+void append_u32(std::string& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xffu);
+}
+std::uint32_t read_u32(std::string_view bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+}
+
+}  // namespace
+
+std::string add_png_text(std::string png, std::string_view keyword, std::string_view text) {
+    std::string chunk;
+    append_u32(chunk, static_cast<std::uint32_t>(keyword.size() + 1 + text.size()));
+    chunk += "tEXt";
+    chunk += keyword;
+    chunk += '\0';
+    chunk += text;
+    append_u32(chunk, crc32(std::string_view(chunk).substr(4)));
+    png.insert(png.size() - 12, chunk);  // stb's PNG ends with the 12-byte IEND chunk
+    return png;
+}
+
+std::optional<std::string> find_png_text(std::string_view png, std::string_view keyword, const std::string& name) {
+    if (png.substr(0, kSignature.size()) != kSignature) throw std::invalid_argument(name + ": not a PNG file");
+    const std::string prefix = std::string(keyword) + '\0';
+    std::size_t at = kSignature.size();
+    while (at + 12 <= png.size()) {
+        std::uint32_t length = read_u32(png, at);
+        if (length > png.size() - at - 12)
+            throw std::invalid_argument(name + ": a PNG chunk runs past the end of the file");
+        std::string_view type = png.substr(at + 4, 4), data = png.substr(at + 8, length);
+        if (type == "tEXt" && data.substr(0, prefix.size()) == prefix) {
+            if (crc32(png.substr(at + 4, 4 + length)) != read_u32(png, at + 8 + length))
+                throw std::invalid_argument(name + ": its " + std::string(keyword) + " record is damaged (CRC mismatch)");
+            return std::string(data.substr(prefix.size()));
+        }
+        if (type == "IEND") break;
+        at += 12 + length;
+    }
+    return std::nullopt;
+}
+
+std::string read_file_bytes(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace phonglab
