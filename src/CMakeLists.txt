@@ -4,6 +4,7 @@
 add_library(phonglab_core STATIC
   # model: the egg, the sphere, meshes, lines, orbits, the camera, the lighting equation
   core/model/egg.cpp
+  core/model/ray_hit.cpp
   core/model/egg_mesh.cpp
   core/model/sphere.cpp
   core/model/lines.cpp

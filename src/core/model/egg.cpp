@@ -1,6 +1,8 @@
-// The lab's egg: the profile polynomials, exact cos/sin of πv, the surface and its two normals.
+// The lab's egg: the profile polynomials, exact cos/sin of πv, the surface and its two normals, and
+// its radius as a function of height.
 #include "phonglab/core/model/egg.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -71,6 +73,45 @@ glm::dvec3 egg_normal_fixed(double u, double v) {
     CosSinPi a = cos_sin_pi(v);
     double inverse_length = 1.0 / std::hypot(p.dg, p.df);
     return {-p.dg * inverse_length * a.cos, p.df * inverse_length, -p.dg * inverse_length * a.sin};
+}
+
+// ---- the surface of revolution ----
+
+namespace {
+
+// w = u(1 − u) at height y, and 1 − 4w = (2u − 1)², which cancels to noise near the top pole when
+// computed as written: (1 − 4w)(1 + 4w) = 1 − 16w² = (5 − y) / 10, and 5 − y is exact there.
+struct ProfileAtHeight {
+    double w;
+    double one_minus_4w;
+};
+
+ProfileAtHeight profile_at(double y) {
+    y = std::clamp(y, -kEggHalfHeight, kEggHalfHeight);
+    double w = std::sqrt((y + 5.0) / 160.0);
+    return {w, (5.0 - y) / (10.0 * (1.0 + 4.0 * w))};
+}
+
+}  // namespace
+
+double egg_radius_at(double y) {
+    ProfileAtHeight p = profile_at(y);
+    return 45.0 * p.w * (1.0 - p.w) * std::sqrt(p.one_minus_4w);
+}
+
+double egg_u_at(double y) {
+    // u = (1 − sqrt(1 − 4w)) / 2, rewritten without the cancellation near the bottom pole.
+    ProfileAtHeight p = profile_at(y);
+    return 2.0 * p.w / (1.0 + std::sqrt(p.one_minus_4w));
+}
+
+glm::dvec3 egg_implicit_gradient(glm::dvec3 p) {
+    // r² = 2025·(1 − 4w)·w²·(1 − w)² and dw/dy = 1 / (320w): the w of dr²/dw cancels, so
+    // dr²/dy = (2025 / 160)·(1 − w)·((1 − 4w)(1 − 2w) − 2w(1 − w)) is finite at both poles.
+    ProfileAtHeight h = profile_at(p.y);
+    double dr2_dy =
+        2025.0 / 160.0 * (1.0 - h.w) * (h.one_minus_4w * (1.0 - 2.0 * h.w) - 2.0 * h.w * (1.0 - h.w));
+    return {2.0 * p.x, -dr2_dy, 2.0 * p.z};
 }
 
 }  // namespace phonglab

@@ -19,7 +19,7 @@
 #include <glm/vec4.hpp>
 
 #include "phonglab/core/model/egg.h"
-#include "phonglab/core/render/exact_renderer.h"
+#include "phonglab/core/model/ray_hit.h"
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/lighting.h"
 

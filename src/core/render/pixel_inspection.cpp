@@ -11,6 +11,7 @@
 #include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
+#include "phonglab/core/model/egg.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/render/rasterizer.h"

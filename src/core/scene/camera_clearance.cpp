@@ -12,7 +12,6 @@
 #include <glm/vec2.hpp>
 
 #include "phonglab/core/model/egg.h"
-#include "phonglab/core/render/exact_renderer.h"
 
 namespace phonglab {
 namespace {

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "phonglab/core/scene/scene_json.h"
+#include "phonglab/core/scene/scene_error.h"
 #include "scene_check.h"
 
 namespace phonglab {

@@ -1,4 +1,5 @@
-// The lab's parametric egg (labs 3 and 5): surface point, partial derivatives and both kinds of normal.
+// The lab's parametric egg (labs 3 and 5): surface point, partial derivatives and both kinds of normal,
+// and the same surface as one of revolution about y (its radius at a height).
 // X(u,v) = (f(u)·cos πv, g(u), f(u)·sin πv), u, v ∈ [0, 1]; see docs/lab-tasks.md.
 #pragma once
 
@@ -37,5 +38,17 @@ glm::dvec3 egg_normal_raw(double u, double v);
 // Lab task 5.0: the outward unit normal, finite and continuous for every u, v in [0, 1]:
 // (0, −1, 0) at u ∈ {0, 1}, (0, 1, 0) at u = ½, equal on both sides of the seam.
 glm::dvec3 egg_normal_fixed(double u, double v);
+
+// ---- the egg as a surface of revolution about y ----
+// On [0, ½] g(u) = 160·w² − 5 with w = u(1 − u) rises monotonically, so w(y) = sqrt((y + 5) / 160) and
+// the radius |f(u)| = 45·w·(1 − w)·sqrt(1 − 4w) are closed forms in y. r(y) is strictly concave on
+// [−5, 5], so the egg is convex: what the ray-caster, the camera's clearance and the auto
+// tessellation's bounds rely on.
+inline constexpr double kEggHalfHeight = 5.0;
+inline constexpr double kEggBoundingRadius = 3.64;  // above max r(y) = 3.633229…, at y ≈ −1.153
+
+double egg_radius_at(double y);                  // r(y) for y ∈ [−5, 5], 0 at both poles
+double egg_u_at(double y);                       // the u ∈ [0, ½] with g(u) = y
+glm::dvec3 egg_implicit_gradient(glm::dvec3 p);  // ∇(x² + z² − r(y)²): outward, finite at the poles too
 
 }  // namespace phonglab

@@ -7,43 +7,15 @@
 
 #include <glm/vec3.hpp>
 
-#include "phonglab/core/render/frame.h"
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/image/render_error.h"
+#include "phonglab/core/model/ray_hit.h"
+#include "phonglab/core/render/frame.h"
 #include "phonglab/core/scene/scene.h"
 
 namespace phonglab {
 
-// The egg as a surface of revolution about y. On [0, ½] g(u) = 160·w² − 5 with w = u(1 − u) rises
-// monotonically, so w(y) = sqrt((y + 5) / 160) and the radius |f(u)| = 45·w·(1 − w)·sqrt(1 − 4w) are
-// closed forms in y. r(y) is strictly concave on [−5, 5], so the egg is convex.
-inline constexpr double kEggHalfHeight = 5.0;
-inline constexpr double kEggBoundingRadius = 3.64;  // above max r(y) = 3.633229…, at y ≈ −1.153
-
-double egg_radius_at(double y);                  // r(y) for y ∈ [−5, 5], 0 at both poles
-double egg_u_at(double y);                       // the u ∈ [0, ½] with g(u) = y
-glm::dvec3 egg_implicit_gradient(glm::dvec3 p);  // ∇(x² + z² − r(y)²): outward, finite at the poles too
-
-// Points t ∈ [t_min, t_max] along origin + t·direction.
-struct Ray {
-    glm::dvec3 origin{0.0};
-    glm::dvec3 direction{0.0, 0.0, -1.0};
-    double t_min = 0.0;
-    double t_max = 1e300;
-};
-
-// Where a ray first enters the object (world space; the model matrix is the identity).
-struct SurfaceHit {
-    double t = 0.0;
-    glm::dvec3 position{0.0};
-    glm::dvec3 normal{0.0};   // what the mesh's vertices carry there: fixed, raw (maybe zero) or the sphere's
-    double u = 0.0, v = 0.0;  // the egg's parameters of the point (u ≤ ½ where z ≤ 0, as X(u, v) puts it)
-};
-
-// The first point of the ray inside [t_min, t_max] where it enters the solid; none where it misses,
-// or where it starts inside (the front surface is clipped away, and back faces are culled).
-std::optional<SurfaceHit> intersect_egg(const Ray& ray, NormalMode normals);
-std::optional<SurfaceHit> intersect_sphere(const Ray& ray, double radius);
+// The first hit of the scene's object: intersect_egg or intersect_sphere (ray_hit.h).
 std::optional<SurfaceHit> intersect_object(const Ray& ray, const ObjectSettings& object);
 
 // The world-space ray through the centre of pixel (x, row), row 0 at the top, limited to the view

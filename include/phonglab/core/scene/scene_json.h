@@ -7,15 +7,9 @@
 #include <string_view>
 
 #include "phonglab/core/scene/scene.h"
+#include "phonglab/core/scene/scene_error.h"
 
 namespace phonglab {
-
-// Bad input, with a message a user can act on, e.g.
-// "scene.json: /lights/1/diffuse/2: 1.5 is outside [0, 1]". Callers exit with status 2.
-class SceneError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 inline constexpr std::size_t kMaxSceneFileBytes = 1 << 20;
 
