@@ -34,6 +34,9 @@ add_library(phonglab_core STATIC
   core/scene/term_view.cpp
   # render: the rasterizer, the reference and exact renderers, auto tessellation
   core/render/frame.cpp
+  core/render/raster_clip.cpp
+  core/render/setup_triangle.cpp
+  core/render/setup_line.cpp
   core/render/rasterizer.cpp
   core/render/sample_pattern.cpp
   core/render/reference_renderer.cpp

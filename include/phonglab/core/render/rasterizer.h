@@ -17,16 +17,13 @@ namespace phonglab {
 inline constexpr int kSubpixelBits = 8;
 
 // Which horizontal edge owns the pixel centres that lie exactly on it, in GL window coordinates
-// (y up). Left edges always own theirs. Mesa's state tracker gives llvmpipe bottom_edge_rule = 1 on
-// window-system buffers (drawn y-flipped) and 0 on FBOs (drawn unflipped): both come out as the
-// bottom edge (lowest y) in GL's coordinates, i.e. the edge nearest the origin, like left. Measured
-// on Mesa 22.3.6's llvmpipe through OSMesa, both its own buffer and an FBO: bottom.
+// (y up). Left edges always own theirs; on llvmpipe the bottom one does, on window-system buffers and
+// FBOs alike (docs/image-match.md#the-reference-follows-llvmpipe).
 enum class HorizontalEdgeRule { bottom, top };
 inline constexpr HorizontalEdgeRule kLlvmpipeHorizontalEdgeRule = HorizontalEdgeRule::bottom;
 
 // Primitives are clipped against the whole view volume, |x|, |y|, |z| ≤ w, where llvmpipe's draw
-// module clips them: no guard band. Where it clips matters a little, since the new vertices snap to
-// the grid too: a 64× guard band instead changed 5 pixels in 10⁵ against llvmpipe.
+// module clips them: no guard band, since the new vertices snap to the grid too.
 
 inline constexpr int kMaxVaryings = 8;
 using Varyings = std::array<double, kMaxVaryings>;
@@ -45,16 +42,14 @@ enum class CoverageTie { none, drawn, undrawn };
 
 // How far (window pixels, each axis) a line's ends may lie from the reference's double-precision
 // ends in the GPU's float pipeline (vertex shader, perspective division, viewport, line setup):
-// 8 float ulps of a window coordinate below 1024 px. Measured on 40 random views at 800x800 with
-// normal lines (tests/gpu/normal_lines_views_test.cpp): 28 match with no line ties, all 40 with any
-// distance from 2^-14 px to 2^-10 px.
+// 8 float ulps of a window coordinate below 1024 px. How it was measured:
+// docs/image-match.md#ties-where-gl-allows-either-outcome.
 inline constexpr double kLineTieDistance = 1.0 / 2048.0;
 
 // How far (window pixels, each axis) a triangle's vertices may lie from the reference's double-
-// precision ones in the GPU's float vertex stage: the vertex shader's two float matrix products, the
-// perspective division and the viewport. Measured, those steps in float against double on every
-// vertex of five swept views: up to 2.4e-4 px (mean 4.7e-5 px, near plane 0.016) at 451x451; a
-// vertex within it of a 1/256-pixel rounding boundary may snap either way.
+// precision ones in the GPU's float vertex stage (the vertex shader's two float matrix products, the
+// perspective division and the viewport): a vertex within it of a 1/256-pixel rounding boundary may
+// snap either way. The measurement: docs/image-match.md#ties-where-gl-allows-either-outcome.
 inline constexpr double kTriangleTieDistance = kLineTieDistance;
 
 // Where coverage and depth are decided within a pixel, in 1/256 pixel (kSubpixelBits) from its
@@ -137,7 +132,7 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
 // wide, centred on the segment, from end to end, its corners snapped as lp_setup_line.c snaps them,
 // dropped or cut where llvmpipe's bounding box and tiles drop or cut it; depth and varyings then
 // follow GL's projection onto the segment, read half a pixel up and to the right of the pixel centre
-// as llvmpipe reads them (rasterizer.cpp says why). Single-sampled, as llvmpipe
+// as llvmpipe reads them (setup_line.cpp says why). Single-sampled, as llvmpipe
 // approximates GL's diamond-exit rule: one pixel per column of an x-major line (per row of a y-major
 // one), a parallelogram one pixel across whose ends a diamond test moves; in general the first
 // endpoint's pixel is drawn, the last one's not. Depth and varyings vary along the major axis only
