@@ -1,5 +1,6 @@
-# core <- gl <- headless <- bench <- app; bench/'s executables beside the app, on the bench library.
-# Each library lists its files; no globbing.
+# core <- gl <- headless <- bench <- app, with program (what the programs share) on core below bench
+# and app; the bench's executables beside the app, on the bench library. Each library lists its
+# files; no globbing.
 
 add_library(phonglab_core STATIC
   # model: the egg, the sphere, meshes, lines, orbits, the camera, the lighting equation
@@ -92,27 +93,14 @@ if(PHONGLAB_WITH_OSMESA)
 endif()
 phonglab_target_defaults(phonglab_headless)
 
-# What `phonglab bench` and bench/'s executables share: the comparison renderers, built from the gl
-# library's pieces, and the mesh build timing.
-add_library(phonglab_bench STATIC bench/comparison_renderer.cpp bench/mesh_build_timing.cpp)
-target_link_libraries(phonglab_bench PUBLIC phonglab_headless)
-phonglab_target_defaults(phonglab_bench)
+# What the programs share: exit statuses, the scene file or the default, timing, the pixel report.
+add_library(phonglab_program STATIC program/scene_input.cpp program/inspect_report.cpp)
+target_link_libraries(phonglab_program PUBLIC phonglab_core PRIVATE nlohmann_json::nlohmann_json)
+phonglab_target_defaults(phonglab_program)
 
-# The viewer's input handling, GL-free so that its tests need no window.
-add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/help_text.cpp app/viewer/help_layout.cpp app/viewer/light_drag.cpp app/viewer/scene_saving.cpp
-                                       app/viewer/drag_frame.cpp app/viewer/scene_mask.cpp)
-target_link_libraries(phonglab_controller PUBLIC phonglab_core)
-phonglab_target_defaults(phonglab_controller)
-
-add_executable(phonglab app/main.cpp
-                        app/cli/command_line.cpp app/cli/commands.cpp app/cli/compare_command.cpp app/cli/inspect_command.cpp
-                        app/cli/verify.cpp
-                        app/viewer/viewer.cpp app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp
-                        program/inspect_report.cpp)
-target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench glfw CLI11::CLI11 nlohmann_json::nlohmann_json)
-
-# `phonglab bench`, with scripts/plot_bench.gp and plot_frontier.gp embedded like the shaders so that it
-# plots from any directory.
+# The bench: `phonglab bench` (its tables, sweeps and samples study, with scripts/plot_bench.gp and
+# plot_frontier.gp embedded like the shaders so that it plots from any directory), the comparison
+# renderers built from the gl library's pieces, and the mesh build timing.
 set(PLOT_SCRIPT_HEADERS)
 foreach(plot bench frontier)
   set(header ${EMBEDDED_DIR}/scripts/plot_${plot}_gp.h)
@@ -125,8 +113,27 @@ foreach(plot bench frontier)
     VERBATIM)
   list(APPEND PLOT_SCRIPT_HEADERS ${header})
 endforeach()
-target_sources(phonglab PRIVATE bench/bench_command.cpp bench/bench_samples.cpp bench/bench_sweep.cpp app/viewer/bench_viewer.cpp ${PLOT_SCRIPT_HEADERS})
-target_include_directories(phonglab PRIVATE ${EMBEDDED_DIR} app/cli app/viewer bench)
+add_library(phonglab_bench STATIC bench/bench_command.cpp bench/bench_samples.cpp bench/bench_sweep.cpp
+                                  bench/comparison_renderer.cpp bench/mesh_build_timing.cpp ${PLOT_SCRIPT_HEADERS})
+target_include_directories(phonglab_bench PRIVATE ${EMBEDDED_DIR})
+target_link_libraries(phonglab_bench PUBLIC phonglab_headless phonglab_program)
+phonglab_target_defaults(phonglab_bench)
+
+# The viewer's input handling, GL-free so that its tests need no window (src/app/viewer).
+add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/help_text.cpp app/viewer/help_layout.cpp app/viewer/light_drag.cpp app/viewer/scene_saving.cpp
+                                       app/viewer/drag_frame.cpp app/viewer/scene_mask.cpp)
+target_link_libraries(phonglab_controller PUBLIC phonglab_core)
+phonglab_target_defaults(phonglab_controller)
+
+# phonglab: main.cpp above the command line (src/app/cli) and the viewer (src/app/viewer).
+add_executable(phonglab app/main.cpp
+                        app/cli/command_line.cpp app/cli/commands.cpp app/cli/compare_command.cpp app/cli/inspect_command.cpp
+                        app/cli/verify.cpp
+                        app/viewer/viewer.cpp app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp
+                        app/viewer/bench_viewer.cpp)
+target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench phonglab_program glfw CLI11::CLI11
+                                       nlohmann_json::nlohmann_json)
+
 phonglab_target_defaults(phonglab)
 
 # Benchmarks: plain executables, run by hand in release, never registered with ctest. What they share

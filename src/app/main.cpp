@@ -6,13 +6,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/command_line.h"
+#include "cli/commands.h"
+#include "cli/inspect_command.h"
+#include "cli/verify.h"
 #include "phonglab/bench/bench_command.h"
-#include "command_line.h"
-#include "commands.h"
-#include "inspect_command.h"
 #include "phonglab/headless/headless_renderer.h"
-#include "verify.h"
-#include "viewer.h"
+#include "phonglab/program/exit_status.h"
+#include "viewer/bench_viewer.h"
+#include "viewer/viewer.h"
 
 int main(int argc, char** argv) {
     using namespace phonglab::app;
@@ -157,7 +159,7 @@ int main(int argc, char** argv) {
         render.height = parsed->second;
         return render_command(render);
     }
-    if (*bench_cli) return bench_command(bench);
+    if (*bench_cli) return bench_command(bench, report_viewer_frames);
     if (*verify_cli) {
         if (!verify_level.empty()) verify.level = phonglab::parse_level(verify_level);
         return verify_command(verify);

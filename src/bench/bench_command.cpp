@@ -4,7 +4,6 @@
 #include "phonglab/bench/bench_command.h"
 #include "bench_samples.h"
 #include "bench_sweep.h"
-#include "bench_viewer.h"
 
 #include <unistd.h>
 
@@ -17,7 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
 #include "phonglab/bench/comparison_renderer.h"
 #include "phonglab/bench/mesh_build_timing.h"
 #include "phonglab/core/image/atomic_file.h"
@@ -28,6 +26,8 @@
 #include "phonglab/core/image/render_error.h"
 #include "phonglab/core/scene/scene_json.h"
 #include "phonglab/headless/headless_renderer.h"
+#include "phonglab/program/exit_status.h"
+#include "phonglab/program/scene_input.h"
 #include "printf_text.h"
 #include "scripts/plot_bench_gp.h"
 #include "scripts/plot_frontier_gp.h"
@@ -128,14 +128,10 @@ private:
     bool terminal_;
 };
 
-// The median of at least plan.frames frames, and of enough to fill kMinTimedMs: a millisecond frame
-// measured 15 times on a shared machine is mostly noise.
+constexpr double kMinTimedMs = 250.0;  // each median fills at least this much time (timing.h)
+
 double gpu_frame_ms(HeadlessRenderer& gpu, const Scene& scene, int width, int height, const Plan& plan) {
-    constexpr double kMinTimedMs = 250.0;
-    double first = 0.0;
-    for (int k = 0; k < plan.warmup; ++k) first = time_ms([&] { gpu.draw(scene, width, height); });
-    int frames = std::max(plan.frames, static_cast<int>(kMinTimedMs / std::max(first, 0.01)));
-    return median_ms(std::min(frames, 2000), [&] { gpu.draw(scene, width, height); });
+    return frame_median_ms(plan.warmup, plan.frames, kMinTimedMs, [&] { gpu.draw(scene, width, height); });
 }
 
 // What one timed frame draws: with the default options phonglab's own renderer, else the bench's
@@ -151,12 +147,10 @@ struct Renderers {
     bench::ComparisonRenderer& comparison;
 };
 
-// Each variant's median frame time, measured in turns of kTurn frames (the first of each turn
-// untimed: it may upload the variant's mesh), so that all of them see the same machine load: on a
-// shared machine the load drifts between settings measured one after the other.
+// Each variant's median frame time, measured in turns (medians_in_turns) of enough frames to fill
+// kMinTimedMs for the slowest.
 std::vector<double> frame_ms_in_turns(Renderers gpu, const std::vector<Variant>& variants, const Plan& plan) {
-    constexpr int kTurn = 5;
-    constexpr double kMinTimedMs = 250.0;
+    constexpr int kTurn = kTurnFrames;
     auto draw = [&](const Variant& v) {
         if (v.options == bench::DrawOptions{})
             return time_ms([&] { gpu.phonglab.draw(v.scene, v.size, v.size); });
@@ -170,19 +164,9 @@ std::vector<double> frame_ms_in_turns(Renderers gpu, const std::vector<Variant>&
     }
     int turns = std::max((plan.frames + kTurn - 2) / (kTurn - 1),
                          static_cast<int>(kMinTimedMs / (slowest * (kTurn - 1))));
-    std::vector<std::vector<double>> ms(variants.size());
-    for (int turn = 0; turn < std::min(turns, 400); ++turn)
-        for (std::size_t i = 0; i < variants.size(); ++i) {
-            draw(variants[i]);
-            for (int k = 1; k < kTurn; ++k) ms[i].push_back(draw(variants[i]));
-        }
-    std::vector<double> medians;
-    for (std::vector<double>& times : ms) {
-        auto middle = times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2);
-        std::nth_element(times.begin(), middle, times.end());
-        medians.push_back(*middle);
-    }
-    return medians;
+    std::vector<std::function<double()>> frames;
+    for (const Variant& v : variants) frames.push_back([&draw, &v] { return draw(v); });
+    return medians_in_turns(std::min(turns, 400), frames);
 }
 
 Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, const Image& exact,
@@ -378,7 +362,7 @@ std::string report_contexts(const Scene& base, const Plan& plan, Progress& progr
     return report;
 }
 
-// The build at N = 1024 against a memset of its bytes (bench/mesh_build_timing.h), on fresh pages
+// The build at N = 1024 against a memset of its bytes (mesh_build_timing.h), on fresh pages
 // and on reused memory.
 std::string report_mesh_build(const Plan& plan, Progress& progress) {
     constexpr int kN = 1024;
@@ -423,14 +407,10 @@ bool plot(const char* script, const std::filesystem::path& csv, const std::files
 
 }  // namespace
 
-int bench_command(const BenchOptions& options) {
-    Scene base;
-    try {
-        base = options.scene_file ? load_scene(*options.scene_file) : default_scene();
-    } catch (const SceneError& error) {
-        std::cerr << error.what() << "\n";
-        return kExitBadInput;
-    }
+int bench_command(const BenchOptions& options, const ViewerFramesTable& viewer_frames_table) {
+    std::optional<SceneInput> input = load_scene_or_default(options.scene_file);
+    if (!input) return kExitBadInput;
+    Scene base = input->scene;
     base.samples = 1;  // the tables are at one sample per pixel; the samples axis tries each count itself
     std::filesystem::path out_dir = options.out_dir;
     std::error_code error;
@@ -445,7 +425,7 @@ int bench_command(const BenchOptions& options) {
         try {
             HeadlessRenderer gpu(options.context ? *parse_context(*options.context) : context_from_environment());
             std::printf("GPU frames: %s (%s), %s\n%s", gpu.gl_renderer().c_str(), gpu.gl_version().c_str(),
-                        gpu.platform().c_str(), report_viewer_frames(gpu, base, viewer_frames).c_str());
+                        gpu.platform().c_str(), viewer_frames_table(gpu, base, viewer_frames).c_str());
             return kExitOk;
         } catch (const std::exception& failure) {
             std::cerr << "phonglab bench: " << failure.what() << "\n";
@@ -499,7 +479,7 @@ int bench_command(const BenchOptions& options) {
         const FrameParts parts = measure_frame_parts(renderers, base, plan, progress);
         print_frame_parts(parts);
         progress.show("viewer-like frames");
-        print("%s", report_viewer_frames(gpu, base, viewer_frames).c_str());
+        print("%s", viewer_frames_table(gpu, base, viewer_frames).c_str());
         print(
             "\ntargets (docs/speed-vs-accuracy.md; error target: silhouette within 0.5 px (sil max) and mean error <= "
             "1/255)\n");

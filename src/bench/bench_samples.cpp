@@ -51,29 +51,17 @@ Scene object_scene(const Scene& base, ShadingRate rate, int n, int samples) {
 
 // The median of enough frames to fill min_ms (at least `frames`), after two untimed ones.
 double frame_ms(HeadlessRenderer& gpu, const Scene& scene, int size, int frames, double min_ms) {
-    double first = 0.0;
-    for (int k = 0; k < 2; ++k) first = time_ms([&] { gpu.draw(scene, size, size); });
-    int count = std::max(frames, static_cast<int>(min_ms / std::max(first, 0.01)));
-    return median_ms(std::min(count, 2000), [&] { gpu.draw(scene, size, size); });
+    return frame_median_ms(2, frames, min_ms, [&] { gpu.draw(scene, size, size); });
 }
 
-// Two scenes' median frame times, their frames interleaved in turns of five (the first of each turn
-// untimed), so that both see the same machine load.
+// Two scenes' median frame times, their frames interleaved in turns (medians_in_turns).
 std::pair<double, double> frame_ms_in_turns(HeadlessRenderer& gpu, const Scene& a, const Scene& b, int size,
                                             int turns) {
-    std::vector<double> ms[2];
-    const Scene* scenes[2] = {&a, &b};
-    for (int turn = 0; turn < turns; ++turn)
-        for (int s = 0; s < 2; ++s) {
-            gpu.draw(*scenes[s], size, size);
-            for (int k = 0; k < 4; ++k) ms[s].push_back(time_ms([&] { gpu.draw(*scenes[s], size, size); }));
-        }
-    auto median = [](std::vector<double>& v) {
-        auto middle = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-        std::nth_element(v.begin(), middle, v.end());
-        return *middle;
+    auto frame_of = [&](const Scene& scene) {
+        return [&gpu, &scene, size] { return time_ms([&] { gpu.draw(scene, size, size); }); };
     };
-    return {median(ms[0]), median(ms[1])};
+    std::vector<double> ms = medians_in_turns(turns, {frame_of(a), frame_of(b)});
+    return {ms[0], ms[1]};
 }
 
 void mark_pareto(std::vector<SampledRow>& rows) {

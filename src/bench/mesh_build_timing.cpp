@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "phonglab/core/model/mesh.h"
+#include "phonglab/program/timing.h"
 
 namespace phonglab::bench {
 namespace {
@@ -30,15 +31,9 @@ template <class Run>
 Median measure(int runs, Run&& run) {
     std::vector<double> ms;
     long faults_before = page_faults();
-    for (int k = 0; k < runs; ++k) {
-        auto start = std::chrono::steady_clock::now();
-        run();
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
+    for (int k = 0; k < runs; ++k) ms.push_back(app::time_ms(run));
     long faults = (page_faults() - faults_before) / runs;
-    auto middle = ms.begin() + runs / 2;
-    std::nth_element(ms.begin(), middle, ms.end());
-    return {*middle, faults};
+    return {app::median(std::move(ms)), faults};
 }
 
 }  // namespace

@@ -25,10 +25,6 @@
 namespace phonglab::app {
 namespace {
 
-Scene scene_of(const std::optional<std::string>& file) {
-    return file ? load_scene(*file) : default_scene();
-}
-
 constexpr int kWarmupFrames = 3;
 
 // A sample count the chosen backend cannot draw: bad input, refused before anything is drawn or saved.
@@ -119,14 +115,6 @@ void save_drawn(const std::string& path, const Image& image, const DrawnBy& draw
 
 }  // namespace
 
-std::string samples_refusal(int samples, const std::vector<int>& offered, const std::string& origin,
-                            const std::string& offers) {
-    if (std::find(offered.begin(), offered.end(), samples) != offered.end()) return {};
-    std::string counts;
-    for (int count : offered) counts += (counts.empty() ? "" : ", ") + std::to_string(count);
-    return origin + ": " + offers + " " + counts + " samples per pixel";
-}
-
 std::optional<std::pair<int, int>> parse_size(const std::string& text) {
     auto x = text.find('x');
     if (x == std::string::npos) return std::nullopt;
@@ -146,9 +134,10 @@ std::string default_output(const std::string& backend) {
 
 int render_command(const RenderOptions& options) {
     const std::string output = options.output.value_or(default_output(options.backend));
-    Scene scene;
+    std::optional<SceneInput> input = load_scene_or_default(options.scene_file);
+    if (!input) return kExitBadInput;
+    Scene scene = input->scene;
     try {
-        scene = scene_of(options.scene_file);
         if (options.samples) scene.samples = *options.samples;
         if (options.term) scene = with_term_view(scene, *parse_term(*options.term));
     } catch (const SceneError& error) {
@@ -234,12 +223,9 @@ int render_command(const RenderOptions& options) {
 }
 
 int scene_command(const SceneOptions& options) {
-    try {
-        std::cout << scene_to_json(scene_of(options.scene_file));
-    } catch (const SceneError& error) {
-        std::cerr << error.what() << "\n";
-        return kExitBadInput;
-    }
+    std::optional<SceneInput> input = load_scene_or_default(options.scene_file);
+    if (!input) return kExitBadInput;
+    std::cout << scene_to_json(input->scene);
     return kExitOk;
 }
 

@@ -6,12 +6,10 @@
 #include <vector>
 
 #include "phonglab/core/image/match_level.h"
+#include "phonglab/program/exit_status.h"
+#include "phonglab/program/scene_input.h"
 
 namespace phonglab::app {
-
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;
-inline constexpr int kExitBadInput = 2;
 
 struct RenderOptions {
     std::optional<std::string> scene_file;  // the default scene when empty
@@ -26,11 +24,6 @@ struct RenderOptions {
     std::optional<std::string> term;     // one term alone (term_view.h's names); the colour when empty
 };
 int render_command(const RenderOptions& options);
-
-// Empty where `offered` has `samples`; else why not, as render and the viewer both say it:
-// "ORIGIN: OFFERS 1, 4 samples per pixel" (origin: "--samples 2", "scene.json: /samples: 8").
-std::string samples_refusal(int samples, const std::vector<int>& offered, const std::string& origin,
-                            const std::string& offers);
 
 // What render writes without -o: phonglab-gl.png, phonglab-reference.png, phonglab-exact.png, so that
 // renders of two backends do not overwrite each other.

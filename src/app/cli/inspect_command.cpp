@@ -64,13 +64,9 @@ int inspect_command(const InspectOptions& options) {
     if (x >= w || row >= h)
         return bad_input("--pixel " + options.pixel + ": outside the " + options.size +
                          " image (x in [0, " + std::to_string(w - 1) + "], y in [0, " + std::to_string(h - 1) + "])");
-    Scene scene;
-    try {
-        scene = options.scene_file ? load_scene(*options.scene_file) : default_scene();
-    } catch (const SceneError& error) {
-        std::cerr << error.what() << "\n";
-        return kExitBadInput;
-    }
+    std::optional<SceneInput> input = load_scene_or_default(options.scene_file);
+    if (!input) return kExitBadInput;
+    const Scene& scene = input->scene;
     std::optional<PixelInspection> inspection = inspect_pixel(scene, w, h, x, row);
     if (!inspection)
         return bad_input("--pixel " + options.pixel + ": sees no object there, only the background");

@@ -1,7 +1,6 @@
 #include "verify.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include "phonglab/core/scene/scene_json.h"
 #include "phonglab/core/sweep/verification_sweep.h"
 #include "phonglab/headless/headless_renderer.h"
+#include "phonglab/program/timing.h"
 
 namespace phonglab::app {
 namespace {
@@ -34,16 +34,9 @@ std::string percent(std::size_t part, std::size_t whole) {
 // The median time of one auto estimate at 1024² over the sweep's first cases (egg scenes only).
 double median_estimate_ms(const std::vector<Row>& rows) {
     std::vector<double> times;
-    for (const Row& row : rows) {
-        if (!row.result.egg) continue;
-        auto start = std::chrono::steady_clock::now();
-        estimate_tessellation(row.sweep_case.scene, 1024, 1024);
-        times.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
-    if (times.empty()) return 0.0;
-    std::sort(times.begin(), times.end());
-    return times[times.size() / 2];
+    for (const Row& row : rows)
+        if (row.result.egg) times.push_back(time_ms([&] { estimate_tessellation(row.sweep_case.scene, 1024, 1024); }));
+    return times.empty() ? 0.0 : median(std::move(times));
 }
 
 // The level from the renderer (llvmpipe: exact, else conformant) unless --level forced one, with

@@ -9,6 +9,7 @@
 
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/light_drag.h"
+#include "phonglab/program/timing.h"
 #include "viewer_frame.h"
 
 namespace phonglab::app {
@@ -83,27 +84,19 @@ std::string report_viewer_frames(HeadlessRenderer& gpu, const Scene& scene, int 
     gl::TextOverlay overlay;
     ViewerFrame frame(gpu.renderer(), overlay);
     std::vector<Action> list = actions(scene);
-    std::vector<std::vector<double>> ms(list.size());
-    constexpr int kTurn = 5;  // each turn's first frame untimed: it may rebuild what another action left
-    std::vector<int> steps(list.size(), 1);
-    for (int turn = 0; turn < std::max(1, frames / (kTurn - 1)); ++turn)
-        for (std::size_t a = 0; a < list.size(); ++a)
-            for (int k = 0; k < kTurn; ++k) {
-                Action& action = list[a];
-                action.step(action.state, steps[a]++);
-                if (action.letters_every_frame) overlay.forget_letters();
-                double took = frame.draw(action.state, {kSize, kSize}, 1.0f, action.estimate_every_frame);
-                if (k > 0) ms[a].push_back(took);
-            }
-    std::vector<double> medians;
-    for (std::vector<double>& times : ms) {
-        std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2),
-                         times.end());
-        medians.push_back(times[times.size() / 2]);
-    }
+    // Each turn's first frame is untimed: it may rebuild what another action left (medians_in_turns).
+    const int turns = std::max(1, frames / (kTurnFrames - 1));
+    std::vector<std::function<double()>> action_frames;
+    for (Action& action : list)
+        action_frames.push_back([&action, &frame, &overlay, step = 1]() mutable {
+            action.step(action.state, step++);
+            if (action.letters_every_frame) overlay.forget_letters();
+            return frame.draw(action.state, {kSize, kSize}, 1.0f, action.estimate_every_frame);
+        });
+    std::vector<double> medians = medians_in_turns(turns, action_frames);
     std::string text =
         "\nviewer-like frames at 800x800: the viewer's frame (scene, help, glFinish); medians of " +
-        std::to_string(ms[0].size()) + " frames, ratio to a still frame\n";
+        std::to_string(turns * (kTurnFrames - 1)) + " frames, ratio to a still frame\n";
     for (std::size_t a = 0; a < list.size(); ++a) {
         char line[200];
         std::snprintf(line, sizeof line, "  %-52s %7.2f ms  %5.2f\n", list[a].name, medians[a],

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "commands.h"
 #include "glfw_window.h"
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/drag_frame.h"
@@ -19,6 +18,8 @@
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
+#include "phonglab/program/exit_status.h"
+#include "phonglab/program/scene_input.h"
 #include "viewer_frame.h"
 #include "viewer_inspect.h"
 
@@ -245,17 +246,10 @@ private:
 }  // namespace
 
 int viewer_command(const ViewerOptions& options) {
-    Scene scene = default_scene();
-    std::string original;
-    try {
-        if (options.scene_file) {
-            original = load_scene_text(*options.scene_file);
-            scene = parse_scene(original, *options.scene_file);
-        }
-    } catch (const SceneError& error) {
-        std::cerr << error.what() << "\n";
-        return kExitBadInput;
-    }
+    std::optional<SceneInput> input = load_scene_or_default(options.scene_file);
+    if (!input) return kExitBadInput;
+    const Scene& scene = input->scene;
+    std::string original = std::move(input->text);
     try {
         GlfwWindow window("phonglab", kWindowSize, kWindowSize);
         Viewer viewer(window, scene, std::move(original), options);
