@@ -1,4 +1,4 @@
-// The lighting equations (docs/lab-tasks.md) in GLSL 330 core: the twin of src/core/lighting.cpp, function for
+// The lighting equations (docs/lab-tasks.md) in GLSL 330 core: the twin of src/core/model/lighting.cpp, function for
 // function, in eye space (eye at the origin). No #version line: the renderer prepends it and its defines.
 
 struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };

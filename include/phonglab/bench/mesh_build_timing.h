@@ -1,5 +1,5 @@
 // The mesh build against the floor of writing the same bytes with memset, measured in one run: the
-// method behind both bench/mesh_build_bench.cpp (a table over N) and `phonglab bench` (the
+// method behind both src/bench/mesh_build_bench.cpp (a table over N) and `phonglab bench` (the
 // target at N = 1024). glibc only: mallopt says where the blocks come from.
 #pragma once
 

@@ -144,7 +144,7 @@ TEST_CASE(
     for (const auto& [pixel, n] : counts) CHECK((pixel.second == 7 || pixel.second == 8));
     counts.clear();
     rasterize_line({at_window(9.84, 7.18), at_window(9.64, 7.75)}, four_samples(), count);
-    CHECK(counts.empty());  // its box of pixel corners in [min, max) is empty (rasterizer.cpp)
+    CHECK(counts.empty());  // its box of pixel corners in [min, max) is empty (setup_line.cpp)
 }
 
 TEST_CASE("triangle ties: the samples a vertex's snapping decides, the triangle's own coverage unchanged",
