@@ -1,5 +1,5 @@
 // The lighting equations (docs/lab-tasks.md) in GLSL 330 core, and as GLSL ES 3.00 in the web build
-// (docs/web.md): the twin of src/core/lighting.cpp, function for function, in eye space (eye at the
+// (docs/web.md): the twin of src/core/model/lighting.cpp, function for function, in eye space (eye at the
 // origin). No #version line: the renderer prepends it (and ES's precision) and its defines.
 
 struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };

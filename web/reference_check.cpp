@@ -6,10 +6,10 @@
 
 #include <GLES3/gl3.h>
 
-#include "phonglab/core/heatmap.h"
-#include "phonglab/core/image_compare.h"
-#include "phonglab/core/match_level.h"
-#include "phonglab/core/reference_renderer.h"
+#include "phonglab/core/image/heatmap.h"
+#include "phonglab/core/image/image_compare.h"
+#include "phonglab/core/image/match_level.h"
+#include "phonglab/core/render/reference_renderer.h"
 
 namespace phonglab::web {
 namespace {

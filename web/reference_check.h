@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "phonglab/core/image.h"
-#include "phonglab/core/scene.h"
+#include "phonglab/core/image/image.h"
+#include "phonglab/core/scene/scene.h"
 #include "phonglab/gl/renderer.h"
 
 namespace phonglab::web {

@@ -9,11 +9,11 @@
 #include <GLES3/gl3.h>
 #include <emscripten.h>
 
-#include "phonglab/app/drag_frame.h"
-#include "phonglab/core/camera_clearance.h"
-#include "phonglab/core/scene_edit.h"
-#include "phonglab/core/scene_json.h"
-#include "phonglab/core/term_view.h"
+#include "phonglab/app/viewer/drag_frame.h"
+#include "phonglab/core/scene/camera_clearance.h"
+#include "phonglab/core/scene/scene_edit.h"
+#include "phonglab/core/scene/scene_json.h"
+#include "phonglab/core/scene/term_view.h"
 #include "viewer_inspect.h"
 
 // EM_ASM's JavaScript names its arguments $0, $1, …

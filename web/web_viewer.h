@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "glfw_window.h"
-#include "phonglab/app/controller.h"
+#include "phonglab/app/viewer/controller.h"
 #include "phonglab/gl/annotation_lines.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"

@@ -2,7 +2,7 @@
 
 #include "gl_api.h"
 
-#include "phonglab/core/frame.h"
+#include "phonglab/core/render/frame.h"
 #include "phonglab/gl/draw_pieces.h"
 
 namespace phonglab::gl {

@@ -11,7 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl_api.h"
-#include "phonglab/core/lines.h"
+#include "phonglab/core/model/lines.h"
 #include "shader_program.h"
 #include "shaders/lighting_glsl.h"
 #include "shaders/line_frag.h"

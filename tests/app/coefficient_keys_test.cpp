@@ -4,11 +4,11 @@
 
 #include "catch_compat.h"
 
-#include "phonglab/app/coefficient_keys.h"
-#include "phonglab/app/controller.h"
-#include "phonglab/core/camera_clearance.h"
-#include "phonglab/core/lines.h"
-#include "phonglab/core/scene_json.h"
+#include "phonglab/app/viewer/coefficient_keys.h"
+#include "phonglab/app/viewer/controller.h"
+#include "phonglab/core/scene/camera_clearance.h"
+#include "phonglab/core/model/lines.h"
+#include "phonglab/core/scene/scene_json.h"
 
 namespace phonglab::app {
 namespace {

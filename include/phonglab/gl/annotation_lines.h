@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "phonglab/core/scene.h"
+#include "phonglab/core/scene/scene.h"
 
 namespace phonglab::gl {
 
