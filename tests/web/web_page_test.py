@@ -41,7 +41,10 @@ CHROMIUM_FLAGS = ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-
 failures = []
 
 # Measured in SwiftShader (docs/web.md): four-lights' edge band has 5 of 2480 pixels beyond 5/255 where
-# 0.1 % (2) may be, every other check passing. Accepted there, and only as that: a scene listed here
+# 0.1 % (2) may be, every other check passing. The cause: SwiftShader interpolates the varyings on the
+# triangle snapped to its 1/16-pixel grid, the reference on the unsnapped one (llvmpipe's way), both
+# allowed by GL; at the outline that flips light 3's specular gate, which the conformant level does not
+# yet free. Accepted there, and only as that: a scene listed here
 # still fails on any other check, or with its edge band below KNOWN_EDGE_SHARE; and it fails where it
 # now matches, so that this list is kept true.
 KNOWN_EDGE_BAND_MISSES = {'scenes/four-lights.json'}
