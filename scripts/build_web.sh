@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Builds the viewer as a web page (docs/web.md) into build/web/web/: index.html (the WebAssembly and
-# its JavaScript inside it) and scenes/ beside it. Needs emscripten (scripts/setup.sh, the web group).
+# its JavaScript inside it) and scenes/ beside it. Installs emscripten and the rest first (scripts/setup.sh).
 # Usage: scripts/build_web.sh [-jN]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# What is missing first, the web group included, as the README's other commands do.
+PHONGLAB_TEST_STAGES=web scripts/setup.sh
 command -v emcmake >/dev/null || { echo "build_web: no emcmake: install emscripten (scripts/setup.sh, the web group)" >&2; exit 1; }
 # Debian's emscripten runs its JavaScript optimiser on the machine's node, which finds acorn here.
 export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"
