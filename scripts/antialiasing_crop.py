@@ -18,7 +18,7 @@ import sys
 import tempfile
 import zlib
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "app"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "app", "viewer"))
 import png_pixels  # noqa: E402  (the tests' PNG reader: 8-bit RGBA as phonglab writes it)
 
 SIZE = 512

@@ -124,7 +124,7 @@ phonglab_discover_on_contexts(phonglab_gpu_tests gpu "" "~[contexts]")
 if(PHONGLAB_WITH_EGL)
   add_test(NAME "gpu softpipe: the conformant level's tests" COMMAND phonglab_gpu_tests "[conformant]~[multisample]")
   add_test(NAME "gpu softpipe: verify, six views"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/softpipe_slice.sh $<TARGET_FILE:phonglab>)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/softpipe_slice.sh $<TARGET_FILE:phonglab>)
   set_tests_properties("gpu softpipe: the conformant level's tests" "gpu softpipe: verify, six views"
                        PROPERTIES LABELS gpu SKIP_RETURN_CODE 77
                                   ENVIRONMENT "PHONGLAB_CONTEXT=egl;GALLIUM_DRIVER=softpipe")
@@ -141,12 +141,12 @@ phonglab_target_defaults(phonglab_bench_tests)
 # (every test here is [gpu]; the OSMesa registration spells that selection another way).
 phonglab_discover_on_contexts(phonglab_bench_tests bench "[gpu]" "[gpu],[CONTEXT]")
 
-# The phonglab binary under bad input and faults, run as a user runs it (tests/cli/faults_test.sh).
+# The phonglab binary under bad input and faults, run as a user runs it (tests/app/cli/faults_test.sh).
 # The third argument: the headless contexts this build has (none: the sections that render are skipped).
 string(JOIN " " gpu_context_words ${gpu_contexts})
 foreach(section bad-input command-line gl-faults saving no-lights depth-ties levels)
   add_test(NAME "cli: ${section}"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/faults_test.sh $<TARGET_FILE:phonglab> ${section}
                    "${gpu_context_words}")
   set_tests_properties("cli: ${section}" PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endforeach()
@@ -154,25 +154,25 @@ endforeach()
 # phonglab inspect: bad input, and the terms summing to the colour for both models and shading rates.
 foreach(section bad-input terms)
   add_test(NAME "cli: inspect ${section}"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_test.sh $<TARGET_FILE:phonglab> ${section}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/inspect_test.sh $<TARGET_FILE:phonglab> ${section}
                    "${gpu_context_words}")
   set_tests_properties("cli: inspect ${section}" PROPERTIES LABELS cli)
 endforeach()
 
-add_test(NAME "cli: verify" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_test.sh $<TARGET_FILE:phonglab>)
+add_test(NAME "cli: verify" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/verify_test.sh $<TARGET_FILE:phonglab>)
 set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 
 # [controller]: the viewer's input handling, without a window.
-add_executable(phonglab_app_tests app/controller_test.cpp app/light_drag_test.cpp app/help_layout_test.cpp
-                                      app/scene_saving_test.cpp app/drag_frame_test.cpp app/inspect_keys_test.cpp
-                                      app/coefficient_keys_test.cpp)
+add_executable(phonglab_app_tests app/viewer/controller_test.cpp app/viewer/light_drag_test.cpp app/viewer/help_layout_test.cpp
+                                      app/viewer/scene_saving_test.cpp app/viewer/drag_frame_test.cpp app/viewer/inspect_keys_test.cpp
+                                      app/viewer/coefficient_keys_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
                      PROPERTIES LABELS app FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")
 
 # The real viewer under Xvfb, driven by xdotool (exit 77: a tool is missing, reported as skipped).
-add_test(NAME "e2e: viewer under Xvfb" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer_e2e.sh $<TARGET_FILE:phonglab>)
+add_test(NAME "e2e: viewer under Xvfb" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/viewer_e2e.sh $<TARGET_FILE:phonglab>)
 set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # A long viewer session: 10 000 X events under Xvfb, a stable footprint, colours on the 0.1 grid.

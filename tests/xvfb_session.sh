@@ -1,4 +1,4 @@
-# Sourced by the viewer tests (tests/app/viewer_e2e.sh, tests/soak/viewer_soak.sh): the tools they
+# Sourced by the viewer tests (tests/app/viewer/viewer_e2e.sh, tests/soak/viewer_soak.sh): the tools they
 # need, a work folder kept when a run fails, fail(), and a private Xvfb on a display it picks itself.
 # They set app_pid to the viewer's pid (cleanup kills it) and passed=1 at the end.
 

@@ -21,7 +21,7 @@ arrow_pixels() {  # pixels of the N arrow's cyan and of the R or H arrow's magen
             $(python3 "$pixels" "$1.png" 255 64 255 232 178 632 578 | sed -n 's/.*matching=\([0-9]*\).*/\1/p')))
 }
 
-cp "$here/../../scenes/default-lab5.json" inspect.json
+cp "$here/../../../scenes/default-lab5.json" inspect.json
 start_viewer inspect.json console-before-inspect
 expect "phonglab viewer: H shows the keys, Esc or Q quits"
 next_line

@@ -13,7 +13,7 @@ here=$(dirname "$(realpath "$0")")
 pixels="$here/png_pixels.py"
 # Under the asan preset: Mesa's and X11's own leaks are theirs; phonglab's are still reported.
 export LSAN_OPTIONS="suppressions=$here/lsan_system_gl.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-source "$here/../xvfb_session.sh"
+source "$here/../../xvfb_session.sh"
 require_tools Xvfb xdotool python3
 start_session
 
