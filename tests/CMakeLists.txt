@@ -21,6 +21,7 @@ add_executable(phonglab_core_tests
   core/model/camera_test.cpp
   core/model/lighting_test.cpp
   core/model/lighting_terms_test.cpp
+  core/model/ray_hit_test.cpp
   core/render/inspection_arrows_test.cpp
   core/scene/scene_json_test.cpp
   core/image/atomic_file_test.cpp

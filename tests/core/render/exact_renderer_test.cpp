@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <stdexcept>
-#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -140,34 +138,6 @@ TEST_CASE("an off-axis pixel hits the sphere where the quadratic says", "[exact]
     CHECK(glm::distance(hit->position, expected) < 1e-12);
     CHECK(glm::distance(hit->normal, expected / 3.0) < 1e-12);
     check_pixel_is_shade(scene, render_exact(scene, kSize, kSize), x, row, expected, expected / 3.0);
-}
-
-TEST_CASE("the parametric normal equals the implicit surface's gradient", "[exact]") {
-    // At points of the surface: egg_normal_fixed(u, v) against ∇(x² + z² − r(y)²) at X(u, v), poles too.
-    std::mt19937 random(5);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (int k = 0; k < 2000; ++k) {
-        double u = k < 6 ? std::vector<double>{0.0, 1e-9, 0.25, 0.5, 1.0 - 1e-9, 1.0}[k] : unit(random);
-        double v = unit(random);
-        glm::dvec3 gradient = glm::normalize(egg_implicit_gradient(egg_point(u, v)));
-        CAPTURE(u, v, gradient);
-        CHECK(glm::distance(gradient, egg_normal_fixed(u, v)) < 1e-9);
-    }
-    // At hit points of rays aimed at random points of the egg from random directions: on the
-    // surface, and the hit's normal is the gradient's.
-    for (int k = 0; k < 500; ++k) {
-        glm::dvec3 aim = egg_point(unit(random), unit(random));
-        glm::dvec3 from = aim + 30.0 * glm::normalize(glm::dvec3(unit(random) - 0.5, unit(random) - 0.5,
-                                                                 unit(random) - 0.5));
-        Ray ray{from, aim - from, 0.0, 2.0};
-        std::optional<SurfaceHit> hit = intersect_egg(ray, NormalMode::fixed);
-        CAPTURE(from, aim);
-        REQUIRE(hit);
-        glm::dvec3 p = hit->position;
-        CHECK(std::abs(std::hypot(p.x, p.z) - egg_radius_at(p.y)) < 1e-12);
-        CHECK(glm::distance(glm::normalize(egg_implicit_gradient(p)), hit->normal) < 1e-8);
-        CHECK(glm::dot(hit->normal, ray.direction) <= 0.0);  // entering: the normal faces the ray
-    }
 }
 
 TEST_CASE("rays that miss, start inside or end before the egg see the background", "[exact]") {
