@@ -26,6 +26,7 @@ add_executable(phonglab_core_tests
   core/scene/scene_json_test.cpp
   core/image/atomic_file_test.cpp
   core/image/image_test.cpp
+  core/image/png_text_test.cpp
   core/render/rasterizer_test.cpp
   core/render/multisample_raster_test.cpp
   core/render/reference_multisample_test.cpp
