@@ -24,6 +24,7 @@ add_executable(phonglab_core_tests
   core/model/ray_hit_test.cpp
   core/render/inspection_arrows_test.cpp
   core/scene/scene_json_test.cpp
+  core/scene/json_pretty_test.cpp
   core/image/atomic_file_test.cpp
   core/image/image_test.cpp
   core/image/png_text_test.cpp
@@ -46,6 +47,8 @@ add_executable(phonglab_core_tests
   core/scene/scene_file_doc_test.cpp
   core/scene/scene_edit_test.cpp)
 target_include_directories(phonglab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)  # test_files.h, glm_catch.h
+# The scene wing's private headers (json_pretty.h, json_document.h, scene_check.h), which their own tests include.
+target_include_directories(phonglab_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core/scene)
 target_link_libraries(phonglab_core_tests PRIVATE phonglab_core nlohmann_json::nlohmann_json phonglab_catch)
 phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
