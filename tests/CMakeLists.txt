@@ -28,6 +28,8 @@ add_executable(phonglab_core_tests
   core/image/atomic_file_test.cpp
   core/image/image_test.cpp
   core/image/png_text_test.cpp
+  core/image/heatmap_test.cpp
+  core/image/match_level_test.cpp
   core/render/rasterizer_test.cpp
   core/render/multisample_raster_test.cpp
   core/render/reference_multisample_test.cpp
