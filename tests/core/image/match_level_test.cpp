@@ -4,6 +4,7 @@
 #include "catch_compat.h"
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "phonglab/core/image/image.h"
@@ -102,7 +103,6 @@ TEST_CASE("level_for_images: conformant where either image is from another GL an
         CHECK(level_for_images(odd, reference, "o.png", "r.png", &why) == MatchLevel::exact);
     }
 }
-
 
 TEST_CASE("drawn-by records round-trip through a PNG text chunk", "[core][conformant]") {
     DrawnBy gl{"gl", 4, 8, "llvmpipe (LLVM 15.0.6, 256 bits)"};
