@@ -26,6 +26,7 @@ add_executable(phonglab_core_tests
   core/scene/scene_json_test.cpp
   core/scene/json_pretty_test.cpp
   core/scene/scene_check_test.cpp
+  core/scene/json_document_test.cpp
   core/image/atomic_file_test.cpp
   core/image/image_test.cpp
   core/image/png_text_test.cpp

@@ -2,7 +2,6 @@
 // input, load and atomic save, and the example scenes in scenes/.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -233,37 +232,6 @@ TEST_CASE("values at the ends of their ranges are accepted", "[scene]") {
 
 // ---- Bad input: the exact message for each kind ----
 
-TEST_CASE("a syntax error gives the file with its line and column before the parser's own reason", "[scene]") {
-    // The reason is nlohmann-json's own wording, which changes between its releases: what is checked
-    // is phonglab's part, the exact prefix, and that the parser's own prefix and position are gone.
-    struct Case {
-        const char* json;
-        const char* prefix;
-    };
-    const Case cases[] = {
-        {R"({"camera": })", "scene.json: syntax error at line 1, column 12: "},
-        {"{\n  \"object\": {\"shape\": \"egg\",}\n}", "scene.json: syntax error at line 2, column 29: "},
-        {"", "scene.json: syntax error at line 1, column 1: "},
-        {R"({"background": [0, 0, 0])", "scene.json: syntax error at line 1, column 25: "},
-        {"{} x", "scene.json: syntax error at line 1, column 4: "},
-        // NaN is not JSON at all: a syntax error, not a number out of range.
-        {R"({"material": {"shininess": NaN}})", "scene.json: syntax error at line 1, column 28: "},
-        // Columns count characters, not bytes: each "é" is two bytes.
-        {"{\"\u00e9\": 1,\n \"\u00e9\u00e9\": ]}", "scene.json: syntax error at line 2, column 8: "},
-    };
-    for (const Case& c : cases) {
-        INFO("input: " << c.json);
-        const std::string message = error_of(c.json);
-        CHECK_THAT(message, Catch::Matchers::StartsWith(c.prefix));
-        const std::string reason = message.substr(std::min(message.size(), std::strlen(c.prefix)));
-        CHECK(reason.size() > 10);
-        CHECK(reason.find("json.exception") == std::string::npos);
-        CHECK(reason.find("parse error") == std::string::npos);
-        CHECK(reason.find("line ") == std::string::npos);
-        CHECK(!reason.starts_with("syntax error"));
-    }
-}
-
 TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
     struct Case {
         const char* json;
@@ -411,18 +379,6 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
         INFO("input: " << c.json);
         CHECK(error_of(c.json) == c.message);
     }
-}
-
-TEST_CASE("a long value is shown cut short, and deep nesting is refused without recursion", "[scene]") {
-    const std::string long_name(500, 'x');
-    const std::string message = error_of(R"({"background": ")" + long_name + "\"}");
-    INFO(message);
-    CHECK(message.size() < 200);
-    CHECK(message.ends_with("... is not an array of 3 numbers"));
-
-    // 200 000 levels would overflow the stack of any recursive walk; the depth limit stops at 64.
-    const std::string deep = R"({"lights": )" + std::string(200000, '[') + std::string(200000, ']') + "}";
-    CHECK(error_of(deep).find("nested deeper than 64 levels") != std::string::npos);
 }
 
 // ---- scene_problem: the same checks on a scene built in code ----
