@@ -22,6 +22,7 @@ add_executable(phonglab_core_tests
   core/model/lighting_test.cpp
   core/model/lighting_terms_test.cpp
   core/model/ray_hit_test.cpp
+  core/model/mesh_edges_test.cpp
   core/render/inspection_arrows_test.cpp
   core/scene/scene_json_test.cpp
   core/scene/json_pretty_test.cpp
