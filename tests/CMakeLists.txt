@@ -47,6 +47,7 @@ add_executable(phonglab_core_tests
   core/image/render_error_test.cpp
   core/render/auto_tessellation_test.cpp
   core/sweep/verification_sweep_test.cpp
+  core/sweep/outline_band_check_test.cpp
   core/model/triangle_clusters_test.cpp
   core/scene/camera_clearance_test.cpp
   core/scene/scene_file_doc_test.cpp
