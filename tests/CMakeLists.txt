@@ -24,6 +24,7 @@ add_executable(phonglab_core_tests
   core/model/ray_hit_test.cpp
   core/model/mesh_edges_test.cpp
   core/render/inspection_arrows_test.cpp
+  core/render/pixel_inspection_test.cpp
   core/scene/scene_json_test.cpp
   core/scene/json_pretty_test.cpp
   core/scene/scene_check_test.cpp
