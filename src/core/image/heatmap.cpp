@@ -46,7 +46,8 @@ void draw_text(Image& image, int x, int y, const std::string& text, int k) {
     }
 }
 
-// The legend: a grey box, the ramp, then "N/255"; twice the size from 256 pixels on, and so on.
+// The legend: a grey box, the ramp, then "N/255"; scaled by the shorter side / 256: twice the size
+// from 512 pixels on, three times from 768, and so on.
 void draw_legend(Image& image, int largest) {
     const int k = std::max(1, std::min(image.width, image.height) / 256);
     std::string text = std::to_string(largest) + "/255";
