@@ -19,7 +19,9 @@ source "$here/../xvfb_session.sh"
 log_lines=40
 require_tools Xvfb xdotool python3
 sanitized=0
-ldd "$phonglab" | grep -q libasan && sanitized=1
+# (The whole of ldd's output is read before matching: `ldd | grep -q` would stop reading at the
+# match, and under pipefail ldd's SIGPIPE would make a match count as none, now and then.)
+[[ "$(ldd "$phonglab")" == *libasan* ]] && sanitized=1
 # Mesa's DRI driver is unloaded at exit, so LeakSanitizer cannot name the bytes it leaves (as in
 # viewer_e2e.sh); memory errors are still reported.
 [ "$sanitized" = 1 ] && export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
