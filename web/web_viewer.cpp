@@ -127,13 +127,7 @@ void WebViewer::step() {
         app::Update update = app::handle_event(std::move(state_), event);
         state_ = std::move(update.state);
         for (const std::string& line : update.lines) print_line(line);
-        // The inspected pixel follows the scene, and its arrows the selected light: told again after
-        // each change, once a drag ends.
-        if (inspected_ && (state_.scene != before || state_.light != light_before)) inspect_stale_ = true;
-        if (inspect_stale_ && state_.drag == app::Drag::none) {
-            inspect_due_ = true;
-            inspect_stale_ = false;
-        }
+        inspector_.follow(state_.scene != before || state_.light != light_before, state_.drag != app::Drag::none);
         dirty_ = dirty_ || !std::holds_alternative<app::CursorEvent>(event) || state_.drag != app::Drag::none;
         for (app::Effect effect : update.effects) {
             switch (effect) {
@@ -147,10 +141,9 @@ void WebViewer::step() {
                     print_line("Esc and Q close the desktop viewer; a page closes with its tab");
                     break;
                 case app::Effect::inspect_pixel:  // the cursor in framebuffer pixels, read in the next frame
-                    inspected_ = glm::ivec2(
+                    inspector_.select(glm::ivec2(
                         glm::floor(state_.cursor * (glm::dvec2(window_.framebuffer_size()) /
-                                                    glm::max(glm::dvec2(window_.window_size()), 1.0))));
-                    inspect_due_ = true;
+                                                    glm::max(glm::dvec2(window_.window_size()), 1.0)))));
                     dirty_ = true;
                     break;
             }
@@ -166,27 +159,12 @@ void WebViewer::draw(bool screenshot) {
     std::vector<std::string> view_lines;  // what a term view shows, and the inspected pixel's summary
     if (state_.scene.lighting.model.term != LightingTerm::colour)
         view_lines.push_back("term view: " + term_description(state_.scene));
-    view_lines.insert(view_lines.end(), inspect_screen_.begin(), inspect_screen_.end());
+    view_lines.insert(view_lines.end(), inspector_.screen().begin(), inspector_.screen().end());
     float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
     bool inspected_now = false;  // its lines go on screen with the next frame
     double ms = frame_.draw(
         state_, size, pixels_per_point, settled_,
-        [&] {
-            if (inspected_ && inspect_due_) {
-                inspected_now = true;
-                std::string console;
-                std::vector<Arrow> arrows;
-                app::inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x,
-                                       inspected_->y, state_.light, console, inspect_screen_, arrows);
-                inspect_arrows_.clear();
-                for (const Arrow& arrow : arrows)
-                    inspect_arrows_.push_back(
-                        {arrow_lines(arrow, arrow_length(state_.scene, arrow.from)), arrow.colour});
-                std::cout << console << std::flush;
-                inspect_due_ = false;
-            }
-            arrow_lines_.draw(inspect_arrows_, state_.scene, size.x, size.y);  // after the read-back
-        },
+        [&] { inspected_now = inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout); },
         view_lines);
     if (screenshot) {
         std::string name = screenshot_name(++screenshots_);

@@ -10,11 +10,11 @@
 
 #include "glfw_window.h"
 #include "phonglab/app/viewer/controller.h"
-#include "phonglab/gl/annotation_lines.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "reference_check.h"
 #include "viewer_frame.h"
+#include "viewer_inspect.h"
 
 namespace phonglab::web {
 
@@ -63,12 +63,7 @@ private:
     bool dirty_ = true;         // the picture may have changed since it was last drawn
     int screenshots_ = 0;
     std::vector<app::Event> scrolls_;      // from page.js since the last step
-    std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
-    bool inspect_due_ = false;             // to be inspected again in the next frame
-    bool inspect_stale_ = false;           // the scene changed since, in a drag not yet ended
-    std::vector<std::string> inspect_screen_;
-    gl::AnnotationLines arrow_lines_;
-    std::vector<gl::ColouredLines> inspect_arrows_;  // the inspected point's N, V, L, R (or H)
+    app::ViewerInspector inspector_;
 };
 
 }  // namespace phonglab::web

@@ -15,7 +15,6 @@
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/scene/scene_json.h"
 #include "phonglab/core/scene/term_view.h"
-#include "phonglab/gl/annotation_lines.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
@@ -152,14 +151,7 @@ private:
             effects.insert(effects.end(), update.effects.begin(), update.effects.end());
             changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
         }
-        // The inspected pixel follows the scene: told again after each change, once a drag ends.
-        // The arrows follow the selected light. A drag's release may come in a batch of its own, so a
-        // change during the drag is remembered until it ends.
-        if (inspected_ && (state_.scene != before || state_.light != light_before)) inspect_stale_ = true;
-        if (inspect_stale_ && state_.drag == Drag::none) {
-            inspect_due_ = true;
-            inspect_stale_ = false;
-        }
+        inspector_.follow(state_.scene != before || state_.light != light_before, state_.drag != Drag::none);
         return changed;
     }
 
@@ -170,8 +162,7 @@ private:
         if (size.x <= 0 || size.y <= 0) return false;
         float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
         frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled, [&] {
-            if (inspected_ && inspect_due_) inspect(size);
-            arrow_lines_.draw(inspect_arrows_, state_.scene, size.x, size.y);  // after the read-back
+            inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout);
         }, view_lines());
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
         window_.swap_buffers();
@@ -184,21 +175,8 @@ private:
         std::vector<std::string> lines;
         if (state_.scene.lighting.model.term != LightingTerm::colour)
             lines.push_back("term view: " + term_description(state_.scene));
-        lines.insert(lines.end(), inspect_screen_.begin(), inspect_screen_.end());
+        lines.insert(lines.end(), inspector_.screen().begin(), inspector_.screen().end());
         return lines;
-    }
-
-    // The inspected pixel of the frame just drawn (before the text goes over it), to the console.
-    void inspect(glm::ivec2 size) {
-        std::string console;
-        std::vector<Arrow> arrows;
-        inspect_in_viewer(state_.scene, renderer_.read_pixels(size.x, size.y), inspected_->x, inspected_->y,
-                          state_.light, console, inspect_screen_, arrows);
-        inspect_arrows_.clear();
-        for (const Arrow& arrow : arrows)
-            inspect_arrows_.push_back({arrow_lines(arrow, arrow_length(state_.scene, arrow.from)), arrow.colour});
-        std::cout << console << std::flush;
-        inspect_due_ = false;
     }
 
     void save_screenshot(glm::ivec2 size) {
@@ -234,8 +212,7 @@ private:
             case Effect::inspect_pixel: {  // the cursor in framebuffer pixels, drawn again to read it
                 glm::dvec2 scale = glm::dvec2(window_.framebuffer_size()) /
                                    glm::max(glm::dvec2(window_.window_size()), glm::dvec2(1.0));
-                inspected_ = glm::ivec2(glm::floor(state_.cursor * scale));
-                inspect_due_ = true;
+                inspector_.select(glm::ivec2(glm::floor(state_.cursor * scale)));
                 draw_frame(0, false);
                 break;
             }
@@ -251,12 +228,7 @@ private:
     double frame_ms_ = 0.0;
     bool settled_ = false;  // the mouse has rested in this drag since the last motion
     bool told_opaque_ = false;
-    std::optional<glm::ivec2> inspected_;  // the pixel I inspected, row 0 at the top
-    bool inspect_due_ = false;             // to be inspected again in the next frame
-    bool inspect_stale_ = false;           // the scene changed since, in a drag not yet ended
-    std::vector<std::string> inspect_screen_;
-    gl::AnnotationLines arrow_lines_;
-    std::vector<gl::ColouredLines> inspect_arrows_;  // the inspected point's N, V, L, R (or H)
+    ViewerInspector inspector_;
 };
 
 }  // namespace

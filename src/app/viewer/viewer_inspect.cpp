@@ -60,4 +60,35 @@ bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, i
     return true;
 }
 
+void ViewerInspector::select(glm::ivec2 pixel) {
+    pixel_ = pixel;
+    due_ = true;
+}
+
+void ViewerInspector::follow(bool scene_or_light_changed, bool dragging) {
+    if (pixel_ && scene_or_light_changed) stale_ = true;
+    if (stale_ && !dragging) {
+        due_ = true;
+        stale_ = false;
+    }
+}
+
+bool ViewerInspector::after_scene(gl::Renderer& renderer, const Scene& scene, int light, glm::ivec2 size,
+                                  std::ostream& console) {
+    const bool read = pixel_ && due_;
+    if (read) {
+        std::string text;
+        std::vector<Arrow> arrows;
+        inspect_in_viewer(scene, renderer.read_pixels(size.x, size.y), pixel_->x, pixel_->y, light, text, screen_,
+                          arrows);
+        arrows_.clear();
+        for (const Arrow& arrow : arrows)
+            arrows_.push_back({arrow_lines(arrow, arrow_length(scene, arrow.from)), arrow.colour});
+        console << text << std::flush;
+        due_ = false;
+    }
+    arrow_lines_.draw(arrows_, scene, size.x, size.y);
+    return read;
+}
+
 }  // namespace phonglab::app

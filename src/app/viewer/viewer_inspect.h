@@ -2,12 +2,18 @@
 // for the console, and a few lines of it for the window.
 #pragma once
 
+#include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/render/inspection_arrows.h"
 #include "phonglab/core/scene/scene.h"
+#include "phonglab/gl/annotation_lines.h"
+#include "phonglab/gl/renderer.h"
 
 namespace phonglab::app {
 
@@ -17,5 +23,30 @@ namespace phonglab::app {
 // saying so and no arrows, where the pixel sees no object or lies outside the frame.
 bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, int light, std::string& console,
                        std::vector<std::string>& screen, std::vector<Arrow>& arrows);
+
+// The inspected pixel as a viewer keeps it (the desktop window and the web page alike): which pixel,
+// whether it is to be read again, its lines for the window and its arrows. Needs a current GL context.
+class ViewerInspector {
+public:
+    // I: the pixel (row 0 at the top), read from the next frame drawn.
+    void select(glm::ivec2 pixel);
+    // After the controller's events: the pixel follows the scene and the arrows the selected light,
+    // read again after a change once no drag is going on (a drag's release may come in a batch of its
+    // own, so a change during the drag is remembered until it ends).
+    void follow(bool scene_or_light_changed, bool dragging);
+    // In the frame's after-scene hook: reads the pixel where it is due, with its breakdown to
+    // `console`, then draws the arrows (after the read-back, so that the value read is the scene's).
+    // True where it read the pixel.
+    bool after_scene(gl::Renderer& renderer, const Scene& scene, int light, glm::ivec2 size, std::ostream& console);
+    const std::vector<std::string>& screen() const { return screen_; }
+
+private:
+    std::optional<glm::ivec2> pixel_;
+    bool due_ = false;    // to be read in the next frame
+    bool stale_ = false;  // the scene changed since, in a drag not yet ended
+    std::vector<std::string> screen_;
+    gl::AnnotationLines arrow_lines_;
+    std::vector<gl::ColouredLines> arrows_;  // the inspected point's N, V, L, R (or H)
+};
 
 }  // namespace phonglab::app
