@@ -84,7 +84,8 @@ add_executable(phonglab_gpu_tests
   gpu/sample_pattern_test.cpp
   gpu/multisample_match_test.cpp
   gpu/conformant_level_test.cpp
-  gpu/term_views_test.cpp)
+  gpu/term_views_test.cpp
+  gpu/text_overlay_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
