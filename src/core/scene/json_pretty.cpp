@@ -28,16 +28,27 @@ std::string rounded_number(double value) {
 #endif
 }
 
-void write_scalar(std::string& out, const nlohmann::ordered_json& value, NumberText numbers) {
-    if (numbers == NumberText::rounded && value.is_number_float())
+using Json = nlohmann::ordered_json;
+
+// The element of `kept` (or none) at the place of `value`'s element `key` or `index`.
+const Json* kept_member(const Json* kept, const std::string& key) {
+    return kept && kept->is_object() && kept->contains(key) ? &(*kept)[key] : nullptr;
+}
+const Json* kept_element(const Json* kept, std::size_t index) {
+    return kept && kept->is_array() && index < kept->size() ? &(*kept)[index] : nullptr;
+}
+
+void write_scalar(std::string& out, const Json& value, NumberText numbers, const Json* kept) {
+    bool unchanged = kept && *kept == value;
+    if (numbers == NumberText::rounded && value.is_number_float() && !unchanged)
         out += rounded_number(value.get<double>());
     else
         out += value.dump();
 }
 
 // Like dump(2), but an array of numbers stays on one line: "eye": [0.0, 0.0, 10.0].
-void write_pretty(std::string& out, const nlohmann::ordered_json& value, int indent, NumberText numbers) {
-    if (!value.is_structured() || value.empty()) return write_scalar(out, value, numbers);
+void write_pretty(std::string& out, const Json& value, int indent, NumberText numbers, const Json* kept) {
+    if (!value.is_structured() || value.empty()) return write_scalar(out, value, numbers, kept);
     const bool scalars = is_scalar_array(value);
     const auto new_line = [&out](int spaces) {
         out += '\n';
@@ -45,14 +56,16 @@ void write_pretty(std::string& out, const nlohmann::ordered_json& value, int ind
     };
     out += value.is_object() ? "{" : "[";
     bool first = true;
-    for (auto it = value.begin(); it != value.end(); ++it, first = false) {
+    std::size_t index = 0;
+    for (auto it = value.begin(); it != value.end(); ++it, ++index, first = false) {
         out += first ? "" : ",";
         if (!scalars)
             new_line(indent + 2);
         else if (!first)
             out += ' ';
         if (value.is_object()) out += nlohmann::ordered_json(it.key()).dump() + ": ";
-        write_pretty(out, *it, indent + 2, numbers);
+        const Json* kept_here = value.is_object() ? kept_member(kept, it.key()) : kept_element(kept, index);
+        write_pretty(out, *it, indent + 2, numbers, kept_here);
     }
     if (!scalars) new_line(indent);
     out += value.is_object() ? "}" : "]";
@@ -60,9 +73,9 @@ void write_pretty(std::string& out, const nlohmann::ordered_json& value, int ind
 
 }  // namespace
 
-std::string pretty_json(const nlohmann::ordered_json& value, NumberText numbers) {
+std::string pretty_json(const Json& value, NumberText numbers, const Json* kept) {
     std::string text;
-    write_pretty(text, value, 0, numbers);
+    write_pretty(text, value, 0, numbers, kept);
     return text;
 }
 

@@ -54,11 +54,12 @@ void merge(ordered_json& into, const ordered_json& was, const ordered_json& now)
 }  // namespace
 
 std::string edited_scene_json(std::string_view original, const Scene& start, const Scene& now) {
-    ordered_json document = original.find_first_not_of(" \t\r\n") == std::string_view::npos
-                                ? ordered_json::object()
-                                : ordered_json::parse(original);
+    const ordered_json file = original.find_first_not_of(" \t\r\n") == std::string_view::npos
+                                  ? ordered_json::object()
+                                  : ordered_json::parse(original);
+    ordered_json document = file;
     merge(document, full_json(start), full_json(now));
-    return pretty_json(document, NumberText::rounded) + "\n";
+    return pretty_json(document, NumberText::rounded, &file) + "\n";
 }
 
 }  // namespace phonglab

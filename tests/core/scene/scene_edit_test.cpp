@@ -38,6 +38,22 @@ TEST_CASE("an unchanged scene is written back with the file's own keys only", "[
     CHECK_FALSE(has(text, "camera"));
     CHECK_FALSE(has(text, "attenuation"));
     CHECK(line_count(text) < 30);
+    CHECK(has(text, "\"diffuse\": [0.2, 0.4, 1.0]"));  // the student's 1.0, not 1
+}
+
+TEST_CASE("the file's own numbers keep their spelling beside the changed ones", "[scene_edit]") {
+    const char* const file =
+        R"({"camera": {"fovy_deg": 45.0}, "lights": [{"orbit": {"radius": 20.0, "theta_deg": 60}}]})";
+    Scene start = parse_scene(file, "student.json");
+    Scene now = start;
+    now.lights[0].orbit.phi_deg = 12.0;
+    now.lights[0].orbit.theta_deg = 60.0;  // as it was: the file's integer 60 stays
+    std::string text = edited_scene_json(file, start, now);
+    CHECK(has(text, "\"fovy_deg\": 45.0"));
+    CHECK(has(text, "\"radius\": 20.0"));
+    CHECK(has(text, "\"theta_deg\": 60,"));
+    CHECK(has(text, "\"phi_deg\": 12\n"));  // a changed number: its shortest form
+    CHECK(parse_scene(text, "edited") == now);
 }
 
 TEST_CASE("a moved light and a recoloured one write only what changed into the file's layout",
