@@ -27,15 +27,18 @@ std::string record_text(const Image& image, std::size_t marked) {
     return text;
 }
 
-// The record's text, or what is wrong with the PNG.
-std::string find_record(std::string_view png, const std::string& name) {
-    std::optional<std::string> text;
+// find_png_text, its errors as TiesError.
+std::optional<std::string> find_text(std::string_view png, std::string_view keyword, const std::string& name) {
     try {
-        text = find_png_text(png, kKeyword, name);
+        return find_png_text(png, keyword, name);
     } catch (const std::invalid_argument& error) {
         throw TiesError(error.what());
     }
-    if (text) return *text;
+}
+
+// The record's text, or what is wrong with the PNG.
+std::string find_record(std::string_view png, const std::string& name) {
+    if (std::optional<std::string> text = find_text(png, kKeyword, name)) return *text;
     throw TiesError(name +
                     ": not a ties file (no \"phonglab-ties\" record); `phonglab render --backend reference "
                     "-o OUT.png` writes the ties of OUT.png as OUT.ties.png");
@@ -128,7 +131,7 @@ TiesFile decode_ties_png(std::string_view png, const std::string& name) {
         throw TiesError(name + ": its ties record \"" + text + "\" is not of=WxH fnv1a64=HEX marked=N");
     ties.fingerprint = fingerprint;
     ties.marked = marked;
-    if (std::optional<std::string> level = find_png_text(png, kLevelKeyword, name)) {
+    if (std::optional<std::string> level = find_text(png, kLevelKeyword, name)) {
         int bits = 0, layers = 1;
         consumed = 0;
         int fields = std::sscanf(level->c_str(), "conformant subpixel-bits=%d layers=%d%n", &bits, &layers, &consumed);

@@ -12,6 +12,8 @@ namespace phonglab {
 namespace {
 
 constexpr std::string_view kSignature = "\x89PNG\r\n\x1a\n";
+// The 12-byte IEND chunk every PNG ends with: length 0, the type, and the CRC of "IEND".
+constexpr std::string_view kIend{"\0\0\0\0IEND\xae\x42\x60\x82", 12};
 
 std::uint32_t crc32(std::string_view bytes) {  // PNG's CRC (ISO 3309), bit by bit: records are small
     std::uint32_t crc = 0xffffffffu;
@@ -34,6 +36,9 @@ std::uint32_t read_u32(std::string_view bytes, std::size_t at) {
 }  // namespace
 
 std::string add_png_text(std::string png, std::string_view keyword, std::string_view text) {
+    if (png.size() < kSignature.size() + kIend.size() || png.substr(0, kSignature.size()) != kSignature ||
+        std::string_view(png).substr(png.size() - kIend.size()) != kIend)
+        throw std::invalid_argument("add_png_text: the bytes are not a PNG that ends with its IEND chunk");
     std::string chunk;
     append_u32(chunk, static_cast<std::uint32_t>(keyword.size() + 1 + text.size()));
     chunk += "tEXt";
@@ -41,12 +46,14 @@ std::string add_png_text(std::string png, std::string_view keyword, std::string_
     chunk += '\0';
     chunk += text;
     append_u32(chunk, crc32(std::string_view(chunk).substr(4)));
-    png.insert(png.size() - 12, chunk);  // stb's PNG ends with the 12-byte IEND chunk
+    png.insert(png.size() - kIend.size(), chunk);
     return png;
 }
 
-std::optional<std::string> find_png_text(std::string_view png, std::string_view keyword, const std::string& name) {
-    if (png.substr(0, kSignature.size()) != kSignature) throw std::invalid_argument(name + ": not a PNG file");
+std::optional<std::string> find_png_text(std::string_view png, std::string_view keyword,
+                                         const std::string& name) {
+    if (png.substr(0, kSignature.size()) != kSignature)
+        throw std::invalid_argument(name + ": not a PNG file");
     const std::string prefix = std::string(keyword) + '\0';
     std::size_t at = kSignature.size();
     while (at + 12 <= png.size()) {
@@ -56,13 +63,14 @@ std::optional<std::string> find_png_text(std::string_view png, std::string_view 
         std::string_view type = png.substr(at + 4, 4), data = png.substr(at + 8, length);
         if (type == "tEXt" && data.substr(0, prefix.size()) == prefix) {
             if (crc32(png.substr(at + 4, 4 + length)) != read_u32(png, at + 8 + length))
-                throw std::invalid_argument(name + ": its " + std::string(keyword) + " record is damaged (CRC mismatch)");
+                throw std::invalid_argument(name + ": its " + std::string(keyword) +
+                                            " record is damaged (CRC mismatch)");
             return std::string(data.substr(prefix.size()));
         }
-        if (type == "IEND") break;
+        if (type == "IEND") return std::nullopt;
         at += 12 + length;
     }
-    return std::nullopt;
+    throw std::invalid_argument(name + ": the file ends before its IEND chunk (cut short?)");
 }
 
 std::string read_file_bytes(const std::string& path) {

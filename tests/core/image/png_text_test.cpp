@@ -33,6 +33,12 @@ TEST_CASE("add_png_text writes the chunk laid out by hand just before IEND", "[p
     CHECK(add_png_text(kSignature + kIend, "key", "value") == kSignature + kKeyValueChunk + kIend);
 }
 
+TEST_CASE("add_png_text refuses bytes that do not end with IEND", "[png_text]") {
+    for (const std::string& bad : {""s, "short"s, kSignature, kSignature + kKeyValueChunk, kIend})
+        CHECK_THROWS_MATCHES(add_png_text(bad, "key", "value"), std::invalid_argument,
+                             Message("add_png_text: the bytes are not a PNG that ends with its IEND chunk"));
+}
+
 TEST_CASE("find_png_text reads a hand-made chunk and tells keywords apart", "[png_text]") {
     const std::string png = kSignature + kKeyValueChunk + kIend;
     CHECK(find_png_text(png, "key", "hand.png") == std::optional<std::string>("value"));
@@ -74,6 +80,16 @@ TEST_CASE("find_png_text names the file for bytes that are not a PNG or a damage
         const std::string cut = kSignature + kKeyValueChunk.substr(0, kKeyValueChunk.size() - 1);
         CHECK_THROWS_MATCHES(find_png_text(cut, "key", "cut.png"), std::invalid_argument,
                              Message("cut.png: a PNG chunk runs past the end of the file"));
+    }
+    SECTION("a file cut short between its chunks, before IEND") {
+        for (std::size_t cut : {0, 1, 11}) {  // no IEND at all, or fewer than a chunk's 12 bytes of it
+            const std::string png = kSignature + kKeyValueChunk + kIend.substr(0, cut);
+            CHECK_THROWS_MATCHES(find_png_text(png, "other", "cut.png"), std::invalid_argument,
+                                 Message("cut.png: the file ends before its IEND chunk (cut short?)"));
+        }
+        // The record asked for comes before the cut: it is found.
+        CHECK(find_png_text(kSignature + kKeyValueChunk, "key", "cut.png") ==
+              std::optional<std::string>("value"));
     }
     SECTION("a record whose bytes no longer match its CRC") {
         std::string png = kSignature + kKeyValueChunk + kIend;
