@@ -93,7 +93,7 @@ ReferenceCheck check_against_reference(gl::Renderer& renderer, const Scene& scen
 
     start = std::chrono::steady_clock::now();
     TieResolution resolved =
-        resolve_ties(gpu, reference.image, reference.alternative, reference.second_alternative);
+        resolve_ties(gpu, reference.image, reference.alternatives);
     Comparison comparison = compare_images(gpu, resolved.image);
     check.matches = comparison.matches();
     HeatMap heat = difference_heatmap_scaled(gpu, resolved.image);

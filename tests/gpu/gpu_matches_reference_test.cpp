@@ -107,7 +107,7 @@ TEST_CASE("depth ties: a normal line's first pixel may be the line's or the surf
     scene.overlays.normals = true;
     ReferenceRender reference = test::context_reference(scene, 301, 199);
     Image gpu = test::headless().render(scene, 301, 199);
-    Image resolved = resolve_ties(gpu, reference.image, reference.alternative).image;
+    Image resolved = resolve_ties(gpu, reference.image, reference.alternatives.front()).image;
     std::size_t decided_otherwise = 0;
     for (std::size_t i = 0; i < resolved.rgba.size(); i += 4)
         if (resolved.rgba[i] != reference.image.rgba[i] || resolved.rgba[i + 1] != reference.image.rgba[i + 1])

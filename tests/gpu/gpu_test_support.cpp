@@ -113,7 +113,7 @@ MatchResult check_against(const std::string& name, const Image& gpu, const Image
 }
 
 MatchResult check_against(const std::string& name, const Image& gpu, const ReferenceRender& reference) {
-    return check_against(name, gpu, resolve_ties(gpu, reference.image, reference.alternative, reference.second_alternative).image);
+    return check_against(name, gpu, resolve_ties(gpu, reference.image, reference.alternatives).image);
 }
 
 }  // namespace phonglab::test

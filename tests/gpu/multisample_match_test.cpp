@@ -126,11 +126,11 @@ TEST_CASE("4 samples: triangle ties take the GPU's outcome there, and only there
     int ties = 0;
     for (std::size_t i = 0; i < wrong.rgba.size(); i += 4) {
         if (std::equal(reference.image.rgba.begin() + i, reference.image.rgba.begin() + i + 4,
-                       reference.alternative.rgba.begin() + i))
+                       reference.alternatives.front().rgba.begin() + i))
             continue;
         ++ties;
         for (std::size_t c = i; c < i + 4; ++c) {
-            int own = reference.image.rgba[c], other = reference.alternative.rgba[c];
+            int own = reference.image.rgba[c], other = reference.alternatives.front().rgba[c];
             int away = other > own ? own - 40 : own + 40;
             if (away < 0 || away > 255) away = other > own ? other + 40 : other - 40;  // beyond the other
             wrong.rgba[c] = static_cast<std::uint8_t>(std::clamp(away, 0, 255));

@@ -115,12 +115,12 @@ TEST_CASE("scene space: the checks refuse a wrong image", "[gpu][scene-space]") 
         Scene before = scene;
         before.material.shininess = 24.0;
         ReferenceRender old = test::context_reference(before, kSize, kSize);
-        TiesFile stale = decode_ties_png(encode_ties_png(old.image, old.alternative), "stale.ties.png");
-        stale.other = old.alternative;
+        TiesFile stale = decode_ties_png(encode_ties_png(old.image, old.alternatives.front()), "stale.ties.png");
+        stale.layers = {old.alternatives.front()};
         CHECK_FALSE(ties_belong_to(stale, reference.image));
         TiesFile own =
-            decode_ties_png(encode_ties_png(reference.image, reference.alternative), "own.ties.png");
-        own.other = reference.alternative;
+            decode_ties_png(encode_ties_png(reference.image, reference.alternatives.front()), "own.ties.png");
+        own.layers = {reference.alternatives.front()};
         CHECK(ties_belong_to(own, reference.image));
     }
     SECTION("a foreign ties file: one written for another image, or an image that is no ties file") {
@@ -128,8 +128,8 @@ TEST_CASE("scene space: the checks refuse a wrong image", "[gpu][scene-space]") 
         Image another = reference.image;
         another.pixel(kSize / 2, kSize / 2)[0] ^= 1;  // one bit of one pixel: another image
         TiesFile foreign =
-            decode_ties_png(encode_ties_png(another, reference.alternative), "another.ties.png");
-        foreign.other = reference.alternative;
+            decode_ties_png(encode_ties_png(another, reference.alternatives.front()), "another.ties.png");
+        foreign.layers = {reference.alternatives.front()};
         CHECK_FALSE(ties_belong_to(foreign, reference.image));
     }
     SECTION("one normal line moved a pixel (two at the conformant level)") {

@@ -61,8 +61,7 @@ Image render_and_time(const RenderOptions& options, Render render, Frame frame, 
 struct Rendered {
     Image image;
     Image ties;             // reference: each exact-level tie decided the other way
-    Image conformant;       // reference: each conformant-level tie decided the other way
-    Image conformant_second;  // and the third outcomes where there are three
+    std::vector<Image> conformant;  // reference: the conformant level's other outcomes, a layer each
     std::string gl_context;  // gl: the GL renderer and how its context was made
     DrawnBy drawn_by;
 };
@@ -82,10 +81,8 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
                 return Image{};
             },
             [&] { render_reference(scene, w, h); }, frame_ms);
-        ties = std::move(reference.alternative);
-        ReferenceRender conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits});
-        out.conformant = std::move(conformant.alternative);
-        out.conformant_second = std::move(conformant.second_alternative);
+        ties = std::move(reference.alternatives.front());
+        out.conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits}).alternatives;
         return std::move(reference.image);
     }
     if (options.backend == "exact")
@@ -170,7 +167,7 @@ int render_command(const RenderOptions& options) {
     // this image's own ties, bound to it by its fingerprint.
     const std::string ties_file = ties_path(output), conformant_file = ties_path(output, "conformant");
     const bool has_ties = ties.width > 0 && ties != image;
-    const bool has_conformant = rendered.conformant.width > 0 && rendered.conformant != image;
+    const bool has_conformant = !rendered.conformant.empty() && count_ties(image, rendered.conformant) > 0;
     bool removed_stale = false;
     try {
         save_drawn(output, image, rendered.drawn_by);
@@ -179,8 +176,7 @@ int render_command(const RenderOptions& options) {
         std::filesystem::remove(conformant_file, ignored);
         if (has_ties) save_ties_png(ties_file, image, ties);
         if (has_conformant)
-            save_conformant_ties_png(conformant_file, image, rendered.conformant, rendered.conformant_second,
-                                     options.subpixel_bits);
+            save_conformant_ties_png(conformant_file, image, rendered.conformant, options.subpixel_bits);
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: not saved: " << error.what() << "\n";
         return kExitBadInput;
@@ -213,7 +209,7 @@ int render_command(const RenderOptions& options) {
     if (has_conformant)
         std::cout << "conformant ties (any GL with at least " << options.subpixel_bits
                   << " subpixel bits may draw either): "
-                  << count_ties(image, rendered.conformant, rendered.conformant_second)
+                  << count_ties(image, rendered.conformant)
                   << " pixels, in " << conformant_file << "; phonglab compare GPU.png " << output << " --ties "
                   << conformant_file << " for a GL other than llvmpipe\n";
     if (options.frames > 0)

@@ -74,7 +74,7 @@ bool apply_ties(const CompareOptions& options, MatchLevel level, Image& a, Image
         return false;
     }
     Image& reference = for_b ? b : a;
-    TieResolution resolved = resolve_ties(for_b ? a : b, reference, ties.other, ties.second);
+    TieResolution resolved = resolve_ties(for_b ? a : b, reference, ties.layers);
     reference = std::move(resolved.image);
     std::cout << "ties:       " << resolved.marked << " pixels of " << (for_b ? options.b : options.a)
               << " marked in " << *options.ties << ", " << resolved.used << " decided the other way";

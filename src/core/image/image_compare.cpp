@@ -89,31 +89,28 @@ void heat_colour(int difference, std::uint8_t* out) {
 }  // namespace
 
 TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative) {
-    require_same_size(gpu, reference, "resolve_ties");
     require_same_size(alternative, reference, "resolve_ties");
-    TieResolution resolved{reference};
-    for (std::size_t i = 0; i < reference.rgba.size(); i += 4) {
-        const std::uint8_t *g = &gpu.rgba[i], *a = &alternative.rgba[i], *r = &reference.rgba[i];
-        if (channel_difference(a, r, 4) == 0) continue;  // not a tie: the reference's pixel stands
-        ++resolved.marked;
-        if (channel_difference(g, a, 4) < channel_difference(g, r, 4)) {
-            std::copy_n(a, 4, &resolved.image.rgba[i]);
-            ++resolved.used;
-        }
-    }
-    return resolved;
+    return resolve_ties(gpu, reference, std::vector<Image>{alternative});
 }
 
-TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative,
-                           const Image& second) {
-    if (second.width == 0) return resolve_ties(gpu, reference, alternative);
-    require_same_size(second, reference, "resolve_ties");
-    TieResolution resolved = resolve_ties(gpu, resolve_ties(gpu, reference, second).image, alternative);
-    resolved.marked = resolved.used = 0;
+TieResolution resolve_ties(const Image& gpu, const Image& reference, const std::vector<Image>& alternatives) {
+    require_same_size(gpu, reference, "resolve_ties");
+    for (const Image& alternative : alternatives) require_same_size(alternative, reference, "resolve_ties");
+    TieResolution resolved{reference};
     for (std::size_t i = 0; i < reference.rgba.size(); i += 4) {
-        const std::uint8_t *r = &reference.rgba[i], *a = &alternative.rgba[i], *s = &second.rgba[i];
-        resolved.marked += channel_difference(a, r, 4) != 0 || channel_difference(s, r, 4) != 0;
-        resolved.used += channel_difference(&resolved.image.rgba[i], r, 4) != 0;
+        const std::uint8_t *g = &gpu.rgba[i], *r = &reference.rgba[i], *nearest = r;
+        bool marked = false;
+        for (const Image& alternative : alternatives) {
+            const std::uint8_t* a = &alternative.rgba[i];
+            if (channel_difference(a, r, 4) == 0) continue;  // not a tie in this layer
+            marked = true;
+            if (channel_difference(g, a, 4) < channel_difference(g, nearest, 4)) nearest = a;
+        }
+        resolved.marked += marked;
+        if (nearest != r) {
+            std::copy_n(nearest, 4, &resolved.image.rgba[i]);
+            ++resolved.used;
+        }
     }
     return resolved;
 }

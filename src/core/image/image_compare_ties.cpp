@@ -41,15 +41,15 @@ std::string find_record(std::string_view png, const std::string& name) {
                     "-o OUT.png` writes the ties of OUT.png as OUT.ties.png");
 }
 
-// A two-layer file's pixels: `other` on top, `second` below it.
-void split_layers(TiesFile& ties, const std::string& name) {
-    const Image both = std::move(ties.other);
-    if (both.height % 2 != 0) throw TiesError(name + ": its two layers are not of one height");
-    ties.other = Image(both.width, both.height / 2);
-    ties.second = Image(both.width, both.height / 2);
-    auto half = static_cast<std::ptrdiff_t>(ties.other.rgba.size());
-    std::copy(both.rgba.begin(), both.rgba.begin() + half, ties.other.rgba.begin());
-    std::copy(both.rgba.begin() + half, both.rgba.end(), ties.second.rgba.begin());
+// A file's pixels as its layers, the first on top.
+std::vector<Image> split_layers(const Image& all, int count, const std::string& name) {
+    if (all.height % count != 0)
+        throw TiesError(name + ": its " + std::to_string(count) + " layers are not of one height");
+    std::vector<Image> layers(static_cast<std::size_t>(count), Image(all.width, all.height / count));
+    auto size = static_cast<std::ptrdiff_t>(layers.front().rgba.size());
+    for (int k = 0; k < count; ++k)
+        std::copy_n(all.rgba.begin() + k * size, size, layers[static_cast<std::size_t>(k)].rgba.begin());
+    return layers;
 }
 
 }  // namespace
@@ -76,30 +76,34 @@ std::size_t count_ties(const Image& image, const Image& other) {
     return ties;
 }
 
-std::size_t count_ties(const Image& image, const Image& other, const Image& second) {
-    if (second.width == 0) return count_ties(image, other);
-    if (second.rgba.size() != image.rgba.size()) throw std::invalid_argument("count_ties: the images differ in size");
+std::size_t count_ties(const Image& image, const std::vector<Image>& layers) {
+    for (const Image& layer : layers)
+        if (layer.width != image.width || layer.height != image.height || layer.rgba.size() != image.rgba.size())
+            throw std::invalid_argument("count_ties: the images differ in size");
     std::size_t ties = 0;
     for (std::size_t i = 0; i < image.rgba.size(); i += 4)
-        ties += !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, other.rgba.begin() + i) ||
-                !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, second.rgba.begin() + i);
+        ties += std::any_of(layers.begin(), layers.end(), [&](const Image& layer) {
+            return !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, layer.rgba.begin() + i);
+        });
     return ties;
 }
 
-std::string encode_conformant_ties_png(const Image& image, const Image& other, const Image& second,
-                                       int subpixel_bits) {
-    if (other.rgba.size() != image.rgba.size() || second.rgba.size() != image.rgba.size())
-        throw std::invalid_argument("encode_conformant_ties_png: the images differ in size");
-    Image layers(image.width, image.height * 2);
-    std::copy(other.rgba.begin(), other.rgba.end(), layers.rgba.begin());
-    std::copy(second.rgba.begin(), second.rgba.end(), layers.rgba.begin() + static_cast<std::ptrdiff_t>(other.rgba.size()));
-    std::string png = add_png_text(encode_png(layers), kKeyword, record_text(image, count_ties(image, other, second)));
-    return add_png_text(std::move(png), kLevelKeyword, "conformant subpixel-bits=" + std::to_string(subpixel_bits) + " layers=2");
+std::string encode_conformant_ties_png(const Image& image, const std::vector<Image>& layers, int subpixel_bits) {
+    if (layers.empty() || layers.size() > static_cast<std::size_t>(kMaxTieLayers))
+        throw std::invalid_argument("encode_conformant_ties_png: 1 to " + std::to_string(kMaxTieLayers) + " layers");
+    std::size_t marked = count_ties(image, layers);  // throws where the sizes differ
+    Image all(image.width, image.height * static_cast<int>(layers.size()));
+    auto at = all.rgba.begin();
+    for (const Image& layer : layers) at = std::copy(layer.rgba.begin(), layer.rgba.end(), at);
+    std::string png = add_png_text(encode_png(all), kKeyword, record_text(image, marked));
+    return add_png_text(std::move(png), kLevelKeyword,
+                        "conformant subpixel-bits=" + std::to_string(subpixel_bits) +
+                            " layers=" + std::to_string(layers.size()));
 }
 
-void save_conformant_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
-                              const Image& second, int subpixel_bits) {
-    write_file_atomically(path, encode_conformant_ties_png(image, other, second, subpixel_bits));
+void save_conformant_ties_png(const std::filesystem::path& path, const Image& image,
+                              const std::vector<Image>& layers, int subpixel_bits) {
+    write_file_atomically(path, encode_conformant_ties_png(image, layers, subpixel_bits));
 }
 
 std::string encode_ties_png(const Image& image, const Image& other, std::optional<int> conformant_subpixel_bits) {
@@ -133,11 +137,12 @@ TiesFile decode_ties_png(std::string_view png, const std::string& name) {
         consumed = 0;
         int fields = std::sscanf(level->c_str(), "conformant subpixel-bits=%d layers=%d%n", &bits, &layers, &consumed);
         if (fields == 1) std::sscanf(level->c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed);
-        if (fields < 1 || static_cast<std::size_t>(consumed) != level->size() || bits < 4 || layers < 1 || layers > 2)
+        if (fields < 1 || static_cast<std::size_t>(consumed) != level->size() || bits < 4 || layers < 1 ||
+            layers > kMaxTieLayers)
             throw TiesError(name + ": its level record \"" + *level +
-                            "\" is not conformant subpixel-bits=N [layers=1|2]");
+                            "\" is not conformant subpixel-bits=N [layers=1.." + std::to_string(kMaxTieLayers) + "]");
         ties.conformant_subpixel_bits = bits;
-        ties.layers = layers;
+        ties.layer_count = layers;
     }
     return ties;
 }
@@ -147,12 +152,13 @@ TiesFile load_ties_png(const std::filesystem::path& path) {
     if (!file) throw TiesError(path.string() + ": cannot open: " + std::strerror(errno));
     std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     TiesFile ties = decode_ties_png(bytes, path.string());
+    Image all;
     try {
-        ties.other = load_png(path);
+        all = load_png(path);
     } catch (const std::exception& error) {
         throw TiesError(error.what());
     }
-    if (ties.layers == 2) split_layers(ties, path.string());
+    ties.layers = split_layers(all, ties.layer_count, path.string());
     return ties;
 }
 
@@ -165,15 +171,15 @@ bool ties_belong_to(const TiesFile& ties, const Image& image, std::string* why) 
     if (ties.width != image.width || ties.height != image.height)
         return fail("it records a " + std::to_string(ties.width) + "x" + std::to_string(ties.height) +
                     " image, this one is " + size);
-    if (ties.other.width != image.width || ties.other.height != image.height)
-        return fail("its pixels are " + std::to_string(ties.other.width) + "x" +
-                    std::to_string(ties.other.height) + ", the image " + size);
+    if (ties.layers.empty()) return fail("it holds no pixels");
+    for (const Image& layer : ties.layers)
+        if (layer.width != image.width || layer.height != image.height)
+            return fail("its pixels are " + std::to_string(layer.width) + "x" + std::to_string(layer.height) +
+                        (ties.layers.size() > 1 ? " a layer" : "") + ", the image " + size);
     if (ties.fingerprint != image_fingerprint(image))
         return fail(
             "it records another image's fingerprint (the image was rendered again, or is another one)");
-    if (ties.second.width > 0 && (ties.second.width != image.width || ties.second.height != image.height))
-        return fail("its second layer is not the image's size");
-    std::size_t differing = count_ties(image, ties.other, ties.second);
+    std::size_t differing = count_ties(image, ties.layers);
     if (differing != ties.marked)
         return fail("it records " + std::to_string(ties.marked) + " ties but differs from the image at " +
                     std::to_string(differing) + " pixels (edited)");

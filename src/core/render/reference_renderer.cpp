@@ -15,6 +15,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec4.hpp>
 
+#include "phonglab/core/image/image_compare_ties.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/render/frame.h"
@@ -40,7 +41,9 @@ constexpr double kDepthTie = 1e-6;
 // Colour and depth, addressed in GL window coordinates (y up); the Image keeps its top row first.
 // Each pixel holds `samples.count` samples, as a multisample framebuffer does: sample s of pixel x in
 // column x · count + s (one sample: column x, the image itself). Beside the colour, the alternative:
-// the samples with every depth tie decided the other way. finish() resolves both to pixels.
+// the samples with every depth tie decided the other way; at the conformant level also the second
+// (a third outcome) and the snapped layer: each sample's colour as interpolated from the vertices
+// snapped to the context's subpixel grid. finish() resolves them all to pixels.
 class Framebuffer {
 public:
     Framebuffer(int width, int height, glm::dvec3 clear, const SampleLayout& samples)
@@ -48,11 +51,13 @@ public:
           image_(width * samples.count, height),
           alternative_(width * samples.count, height),
           second_(width * samples.count, height),
+          snapped_(width * samples.count, height),
           depth_(width * samples.count, height) {
         for (int y = 0; y < height; ++y)
             for (int x = 0; x < image_.width; ++x) set(image_, x, y, clear, 0);
         alternative_ = image_;
         second_ = image_;
+        snapped_ = image_;
     }
 
     struct DepthResult {
@@ -67,14 +72,21 @@ public:
         }
     };
 
-    // GL_LESS at each covered sample, the depth written where it passes.
-    SampleResults depth_test(const Fragment& fragment) {
+    // A fragment's two colours: from the reference's attribute planes, and from the snapped vertices'
+    // (the conformant level's snapped layer; a line's are one colour).
+    struct Colours {
+        glm::dvec3 own, snapped;
+    };
+
+    // GL_LESS at each covered sample, the depth written where it passes; a tie also where the
+    // depths differ by no more than `reach` more than kDepthTie (the snapped plane's depth change).
+    SampleResults depth_test(const Fragment& fragment, double reach = 0.0) {
         SampleResults results;
         for_each_sample(fragment, [&](int s, int column) {
             double depth = fragment.sample_depth(samples_, s);
             double stored = depth_.at(column, fragment.y);
             DepthResult& result = results.at[s];
-            result.tie = std::abs(static_cast<float>(depth) - stored) <= depth_tie(column, fragment.y);
+            result.tie = std::abs(static_cast<float>(depth) - stored) <= depth_tie(column, fragment.y) + reach;
             result.passes = depth_.test_and_write(column, fragment.y, depth);
         });
         return results;
@@ -83,17 +95,22 @@ public:
     // A fragment that may be a coverage tie (rasterizer.h's CoverageTie: a line's, or a multisampled
     // triangle's): the tie has the other outcome, not drawn or drawn, in the alternative image, where
     // the depth test lets the fragment be seen.
-    void draw_with_ties(const Fragment& fragment, glm::dvec3 colour) {
+    void draw_with_ties(const Fragment& fragment, Colours colour, double reach = 0.0) {
         if (fragment.coverage_tie == CoverageTie::undrawn) {
+            int row = image_.height - 1 - fragment.y;
             for_each_sample(fragment, [&](int s, int column) {
                 float stored = depth_.at(column, fragment.y);
                 auto incoming = static_cast<float>(fragment.sample_depth(samples_, s));
-                if (incoming < stored || std::abs(double{incoming} - stored) <= depth_tie(column, fragment.y))
-                    set_other_outcome(column, image_.height - 1 - fragment.y, colour);
+                if (!(incoming < stored || std::abs(double{incoming} - stored) <= depth_tie(column, fragment.y) + reach))
+                    return;
+                set_other_outcome(column, row, colour.own);
+                // Drawn by a GPU that snaps, over nothing: its snapped colour (over another primitive the
+                // snapped layer keeps that one's, as the image does).
+                if (conformant_ && snapped_.pixel(column, row)[3] == 0) set(snapped_, column, row, colour.snapped, 255);
             });
             return;
         }
-        SampleResults results = depth_test(fragment);
+        SampleResults results = depth_test(fragment, reach);
         if (fragment.coverage_tie == CoverageTie::drawn) {
             // Not drawn in the other outcome: there the alternative keeps what it holds, the old
             // sample or an earlier tie's other outcome (a neighbouring triangle's undrawn tie).
@@ -103,7 +120,8 @@ public:
                 if (!result.passes || result.tie) return;  // a depth tie as well: draw() decides it
                 std::array<std::uint8_t, 4> old;
                 std::copy_n(image_.pixel(column, row), 4, old.begin());
-                set(image_, column, row, colour, 255);
+                set(image_, column, row, colour.own, 255);
+                set(snapped_, column, row, colour.snapped, 255);
                 // The conformant level keeps the sample undrawn by this primitive among its outcomes,
                 // except across a shared edge, where the neighbour's undrawn tie gives the other one.
                 if (conformant_ && !fragment.across_shared_edge) set_other_outcome(column, row, old);
@@ -116,7 +134,8 @@ public:
 
     // The colour, alpha 255, at each sample where the test passed; at a tie the other outcome goes to
     // the alternative image: the old colour where it passed, the new one where it did not.
-    void draw(const Fragment& fragment, glm::dvec3 colour, const SampleResults& results) {
+    // The snapped layer follows the image's decisions, each sample in its snapped colour.
+    void draw(const Fragment& fragment, Colours colour, const SampleResults& results) {
         int row = image_.height - 1 - fragment.y;
         for_each_sample(fragment, [&](int s, int column) {
             const DepthResult& result = results.at[s];
@@ -124,23 +143,29 @@ public:
                 if (result.passes) {
                     std::array<std::uint8_t, 4> old;
                     std::copy_n(image_.pixel(column, row), 4, old.begin());
-                    set(image_, column, row, colour, 255);
+                    set(image_, column, row, colour.own, 255);
+                    set(snapped_, column, row, colour.snapped, 255);
                     set_other_outcome(column, row, old);
                 } else {
-                    set_other_outcome(column, row, colour);
+                    set_other_outcome(column, row, colour.own);
                 }
             } else if (result.passes) {
-                set(image_, column, row, colour, 255);
-                set(alternative_, column, row, colour, 255);
-                set(second_, column, row, colour, 255);
+                set(image_, column, row, colour.own, 255);
+                set(alternative_, column, row, colour.own, 255);
+                set(second_, column, row, colour.own, 255);
+                set(snapped_, column, row, colour.snapped, 255);
             }
         });
     }
 
     ReferenceRender finish() && {
         const int count = samples_.count;
-        ReferenceRender render{resolve(image_, count), resolve(alternative_, count), {}, {}};
-        if (conformant_) render.second_alternative = resolve(second_, count);
+        ReferenceRender render{resolve(image_, count), {}, {}};
+        render.alternatives.push_back(resolve(alternative_, count));
+        if (conformant_) {
+            render.alternatives.push_back(resolve(second_, count));
+            render.alternatives.push_back(resolve(snapped_, count));
+        }
         int width = render.image.width, height = render.image.height;
         render.depth.resize(static_cast<std::size_t>(width) * height);
         for (int row = 0; row < height; ++row)
@@ -232,7 +257,7 @@ private:
     }
 
     SampleLayout samples_;
-    Image image_, alternative_, second_;  // the samples; second_ at the conformant level only
+    Image image_, alternative_, second_, snapped_;  // the samples; second_ and snapped_ at the conformant level only
     DepthBuffer depth_;
     bool line_depth_latitude_ = false;
     double line_depth_reach_ = 0.0;
@@ -261,7 +286,8 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
 }
 
 void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, Framebuffer& framebuffer,
-                 int width, int height, const SampleLayout& samples, const std::optional<Conformance>& conformance) {
+                 int width, int height, const SampleLayout& samples, const std::optional<Conformance>& conformance,
+                 int interpolation_grid_bits) {
     bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
     std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
     RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3,
@@ -269,12 +295,23 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     // Multisampled, a sample near the outline is covered or not as the GPU's float vertex stage
     // snaps a vertex: those samples are ties (one sample, that is the coverage check's allowance).
     state.triangle_ties = samples.count > 1;
-    if (conformance) state.edge_latitude = conformant_edge_latitude(conformance->subpixel_bits);
-    auto colour_of = [&](const Fragment& f) {
-        const Varyings& v = f.varyings;
+    if (conformance) {
+        state.edge_latitude = conformant_edge_latitude(conformance->subpixel_bits);
+        state.snapped_interpolation_bits = conformance->subpixel_bits;
+    }
+    if (interpolation_grid_bits > 0) {
+        state.snapped_interpolation_bits = interpolation_grid_bits;
+        state.interpolate_snapped = true;
+    }
+    auto colour_at = [&](const Varyings& v) {
         return per_fragment ? shade(scene.material, frame.lights, scene.lighting.model, {v[0], v[1], v[2]},
                                     {v[3], v[4], v[5]})
                             : glm::dvec3(v[0], v[1], v[2]);
+    };
+    auto colours_of = [&](const Fragment& f) {
+        glm::dvec3 own = colour_at(f.varyings);
+        // Shaded again only where the snapped plane gives other varyings.
+        return Framebuffer::Colours{own, f.snapped_varyings == f.varyings ? own : colour_at(f.snapped_varyings)};
     };
     std::vector<std::array<bool, 3>> shared;
     if (conformance) {
@@ -283,10 +320,11 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
         shared = shared_edges(mesh, clip, width, height);
     }
     auto fragment_shader = [&](const Fragment& f) {  // shaded once per pixel, at its centre
-        if (f.coverage_tie != CoverageTie::none) return framebuffer.draw_with_ties(f, colour_of(f));
-        Framebuffer::SampleResults depth = framebuffer.depth_test(f);
+        double reach = std::abs(f.snapped_depth - f.depth);
+        if (f.coverage_tie != CoverageTie::none) return framebuffer.draw_with_ties(f, colours_of(f), reach);
+        Framebuffer::SampleResults depth = framebuffer.depth_test(f, reach);
         if (!depth.drawn()) return;
-        framebuffer.draw(f, colour_of(f), depth);
+        framebuffer.draw(f, colours_of(f), depth);
     };
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         if (conformance) state.shared_edges = shared[i / 3];
@@ -312,7 +350,7 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
     RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true, samples};
     if (conformant) state.line_latitude = kConformantLineLatitude;
     framebuffer.set_line_depth_latitude(conformant);
-    auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_with_ties(f, colour); };
+    auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_with_ties(f, {colour, colour}); };
     for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
         RasterVertex a, b;
         a.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i]), 1.0);
@@ -322,46 +360,17 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
     }
 }
 
-}  // namespace
-
-ReferenceRender render_reference(const Scene& scene, int width, int height) {
-    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
-    return render_reference(scene, build_object_mesh(resolved_object(scene, width, height)), width, height);
-}
-
-ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height) {
-    std::optional<SamplePattern> pattern = reference_sample_pattern(scene.samples);
-    if (!pattern)
-        throw std::invalid_argument("render_reference: no sample positions for " +
-                                    std::to_string(scene.samples) + " samples per pixel (sample_pattern.h)");
-    return render_reference(scene, mesh, width, height, pattern->positions);
-}
-
-ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
-                                 const std::vector<glm::dvec2>& sample_positions) {
-    return render_reference(scene, mesh, width, height, sample_positions, std::nullopt);
-}
-
-ReferenceRender render_reference(const Scene& scene, int width, int height, const Conformance& conformance) {
-    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
-    std::optional<SamplePattern> pattern = reference_sample_pattern(scene.samples);
-    if (!pattern)
-        throw std::invalid_argument("render_reference: no sample positions for " +
-                                    std::to_string(scene.samples) + " samples per pixel (sample_pattern.h)");
-    return render_reference(scene, build_object_mesh(resolved_object(scene, width, height)), width, height,
-                            pattern->positions, conformance);
-}
-
-ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
-                                 const std::vector<glm::dvec2>& sample_positions,
-                                 const std::optional<Conformance>& conformance) {
+// Every render_reference: interpolation_grid_bits > 0 only for the test's stand-in GPU.
+ReferenceRender render(const Scene& scene, const Mesh& mesh, int width, int height,
+                       const std::vector<glm::dvec2>& sample_positions, const std::optional<Conformance>& conformance,
+                       int interpolation_grid_bits) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
     const SampleLayout samples = sample_layout(sample_positions);
     FrameSetup frame = frame_setup(scene, width, height);
     Framebuffer framebuffer(width, height, scene.background, samples);
     framebuffer.set_conformant(conformance.has_value());
     if (!camera_inside_object(scene))  // what the scene shows: camera_clearance.h
-        draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance);
+        draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance, interpolation_grid_bits);
     const bool conformant = conformance.has_value();
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals)
@@ -376,22 +385,50 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
     return std::move(framebuffer).finish();
 }
 
-std::size_t ReferenceRender::depth_ties() const {
-    std::size_t ties = 0;
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
-        if (!std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, alternative.rgba.begin() + i))
-            ++ties;
-    return ties;
+std::vector<glm::dvec2> scene_sample_positions(const Scene& scene) {
+    std::optional<SamplePattern> pattern = reference_sample_pattern(scene.samples);
+    if (!pattern)
+        throw std::invalid_argument("render_reference: no sample positions for " +
+                                    std::to_string(scene.samples) + " samples per pixel (sample_pattern.h)");
+    return pattern->positions;
 }
 
-std::size_t ReferenceRender::free_pixels() const {
-    std::size_t free = 0;
-    const bool second = second_alternative.width > 0;
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
-        free += !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, alternative.rgba.begin() + i) ||
-                (second &&
-                 !std::equal(image.rgba.begin() + i, image.rgba.begin() + i + 4, second_alternative.rgba.begin() + i));
-    return free;
+}  // namespace
+
+ReferenceRender render_reference(const Scene& scene, int width, int height) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    return render_reference(scene, build_object_mesh(resolved_object(scene, width, height)), width, height);
 }
+
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height) {
+    return render_reference(scene, mesh, width, height, scene_sample_positions(scene));
+}
+
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
+                                 const std::vector<glm::dvec2>& sample_positions) {
+    return render_reference(scene, mesh, width, height, sample_positions, std::nullopt);
+}
+
+ReferenceRender render_reference(const Scene& scene, int width, int height, const Conformance& conformance) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    return render_reference(scene, build_object_mesh(resolved_object(scene, width, height)), width, height,
+                            scene_sample_positions(scene), conformance);
+}
+
+ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
+                                 const std::vector<glm::dvec2>& sample_positions,
+                                 const std::optional<Conformance>& conformance) {
+    return render(scene, mesh, width, height, sample_positions, conformance, 0);
+}
+
+ReferenceRender render_with_snapped_interpolation(const Scene& scene, int width, int height, int subpixel_bits) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    return render(scene, build_object_mesh(resolved_object(scene, width, height)), width, height,
+                  scene_sample_positions(scene), std::nullopt, subpixel_bits);
+}
+
+std::size_t ReferenceRender::depth_ties() const { return count_ties(image, alternatives.front()); }
+
+std::size_t ReferenceRender::free_pixels() const { return count_ties(image, alternatives); }
 
 }  // namespace phonglab

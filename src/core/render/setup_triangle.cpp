@@ -165,6 +165,15 @@ void scan_with_ties(const std::vector<std::array<WindowVertex, 3>>& placements, 
         }
 }
 
+// The vertices with their window positions rounded to the nearest point of the 2^-bits grid, for the
+// attribute planes only: the coverage keeps the 1/256 grid (x, y) as it was.
+std::array<WindowVertex, 3> snapped_to_grid(std::array<WindowVertex, 3> v, int bits) {
+    const double steps = std::ldexp(1.0, bits);
+    for (WindowVertex& w : v)
+        w.position = {std::nearbyint(w.position.x * steps) / steps, std::nearbyint(w.position.y * steps) / steps};
+    return v;
+}
+
 // Signed distance (window pixels) of (px, py) from the unsnapped edge a → b, positive to its left:
 // inside a CCW triangle.
 double edge_distance(glm::dvec2 a, glm::dvec2 b, double px, double py) {
@@ -220,6 +229,9 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         area = -area;
     }
     BarycentricPlane plane(v, area);
+    const bool snapped = state.snapped_interpolation_bits > 0;
+    std::array<WindowVertex, 3> on_grid = snapped ? snapped_to_grid(v, state.snapped_interpolation_bits) : v;
+    BarycentricPlane snapped_plane(on_grid, area);
     glm::dvec2 depth_slope{0.0};
     if (state.samples.count > 1) {
         std::array<glm::dvec2, 3> d = plane.slopes(TriangleEdges(v, state.horizontal_edges).edges);
@@ -231,6 +243,17 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
                               shaded = plane.shading_at(x + 0.5, y + 0.5, e);
         Fragment f = interpolate(v, b, state.varying_count);
         if (shaded != b) f.varyings = interpolate(v, shaded, state.varying_count).varyings;
+        f.snapped_depth = f.depth;
+        f.snapped_varyings = f.varyings;
+        if (snapped) {
+            f.snapped_depth = interpolate(on_grid, snapped_plane.at(x + 0.5, y + 0.5, e), 0).depth;
+            f.snapped_varyings =
+                interpolate(on_grid, snapped_plane.shading_at(x + 0.5, y + 0.5, e), state.varying_count).varyings;
+        }
+        if (state.interpolate_snapped) {
+            f.depth = f.snapped_depth;
+            f.varyings = f.snapped_varyings;
+        }
         f.x = x;
         f.y = y;
         f.front_facing = front;

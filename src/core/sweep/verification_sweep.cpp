@@ -161,7 +161,7 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu, const SweepCont
         ReferenceRender reference = context.level == MatchLevel::conformant
                                         ? render_reference(drawn, c.width, c.height, Conformance{context.subpixel_bits})
                                         : render_reference(drawn, c.width, c.height);
-        return compare_images(image, resolve_ties(image, reference.image, reference.alternative, reference.second_alternative).image);
+        return compare_images(image, resolve_ties(image, reference.image, reference.alternatives).image);
     };
     // The error target is against the point-sampled exact image: the 1-sample image is measured.
     Scene point_sampled = scene;

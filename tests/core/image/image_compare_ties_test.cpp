@@ -44,7 +44,7 @@ Image with_ties(const Image& image) {
 TEST_CASE("a ties file round-trips and belongs to its image alone", "[compare][ties]") {
     Image image = disc(40, 12), other = with_ties(image);
     TiesFile ties = decode_ties_png(encode_ties_png(image, other), "R.ties.png");
-    ties.other = other;  // decode reads the record; load_ties_png adds the pixels
+    ties.layers = {other};  // decode reads the record; load_ties_png adds the pixels
     CHECK(ties.width == 40);
     CHECK(ties.height == 40);
     CHECK(ties.marked == 3);
@@ -67,7 +67,7 @@ TEST_CASE("a ties file round-trips and belongs to its image alone", "[compare][t
         CHECK(why.find("41x41") != std::string::npos);
     }
     SECTION("its pixels edited: more ties than recorded") {
-        ties.other.pixel(3, 3)[1] = 200;
+        ties.layers[0].pixel(3, 3)[1] = 200;
         CHECK_FALSE(ties_belong_to(ties, image, &why));
         CHECK(why.find("edited") != std::string::npos);
     }

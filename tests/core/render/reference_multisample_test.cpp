@@ -59,10 +59,10 @@ TEST_CASE("reference at 4 samples: alpha is the covered fraction, the interior a
     std::size_t ties = 0, ties_partly = 0;
     for (std::size_t i = 0; i < four.image.rgba.size(); i += 4) {
         if (std::equal(four.image.rgba.begin() + i, four.image.rgba.begin() + i + 4,
-                       four.alternative.rgba.begin() + i))
+                       four.alternatives.front().rgba.begin() + i))
             continue;
         ++ties;
-        int alpha = four.image.rgba[i + 3], other = four.alternative.rgba[i + 3];
+        int alpha = four.image.rgba[i + 3], other = four.alternatives.front().rgba[i + 3];
         ties_partly += alpha < 255 || other < 255;
         CHECK(std::abs(alpha - other) <= 64);
     }

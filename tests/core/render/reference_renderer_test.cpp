@@ -221,7 +221,7 @@ TEST_CASE("reference: depth ties are where a normal line leaves the surface, and
     std::size_t line_pixels = 0, ties = 0;
     for (int row = 0; row < 256; ++row)
         for (int x = 0; x < 256; ++x) {
-            const std::uint8_t *p = render.image.pixel(x, row), *q = render.alternative.pixel(x, row);
+            const std::uint8_t *p = render.image.pixel(x, row), *q = render.alternatives.front().pixel(x, row);
             auto is_line = [&](const std::uint8_t* pixel) {
                 for (int c = 0; c < 3; ++c)
                     if (pixel[c] != static_cast<int>(std::lround(line[c] * 255.0))) return false;

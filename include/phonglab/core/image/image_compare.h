@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "phonglab/core/image/image.h"
 
@@ -46,14 +47,14 @@ struct Comparison {
 // outcome, so the match accepts either. Throws std::invalid_argument when the sizes differ.
 struct TieResolution {
     Image image;
-    std::size_t marked = 0;  // pixels where the alternative differs from the reference
-    std::size_t used = 0;    // of those, where the alternative was taken
+    std::size_t marked = 0;  // pixels where an alternative differs from the reference
+    std::size_t used = 0;    // of those, where an alternative was taken
 };
 TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative);
-// The same with a second alternative (the conformant level's third outcomes); an empty `second`
-// is none.
-TieResolution resolve_ties(const Image& gpu, const Image& reference, const Image& alternative,
-                           const Image& second);
+// The same with any number of alternatives (ReferenceRender::alternatives; the conformant level's
+// third outcomes and snapped colours): at each pixel whichever outcome is nearest the GPU's, the
+// reference's where two are as near.
+TieResolution resolve_ties(const Image& gpu, const Image& reference, const std::vector<Image>& alternatives);
 
 // Throws std::invalid_argument when the sizes differ.
 Comparison compare_images(const Image& a, const Image& b, const CompareTolerances& tolerances = {});

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "phonglab/core/image/image.h"
 
@@ -19,28 +20,29 @@ std::uint64_t image_fingerprint(const Image& image);
 
 // The pixels where `other` differs from `image`: the ties, each with its other outcome there.
 std::size_t count_ties(const Image& image, const Image& other);
-// Where either differs (an empty `second` is none).
-std::size_t count_ties(const Image& image, const Image& other, const Image& second);
+// Where any layer differs.
+std::size_t count_ties(const Image& image, const std::vector<Image>& layers);
 
 struct TiesFile {
-    Image other;                    // each tie's other outcome; the image's own pixel everywhere else
+    // Each tie's other outcomes, a layer each (the exact level: one); the image's own pixel everywhere
+    // else.
+    std::vector<Image> layers;
     int width = 0, height = 0;      // of the image it belongs to
     std::uint64_t fingerprint = 0;  // image_fingerprint of that image
     std::size_t marked = 0;         // its ties: pixels where `other` differs from that image
     // The conformant level's ties (reference_renderer.h's Conformance) for that subpixel precision,
     // recorded in a second tEXt chunk "phonglab-level"; none: the exact level's ties.
     std::optional<int> conformant_subpixel_bits;
-    // The conformant level's third outcomes (ReferenceRender::second_alternative), stored below
-    // `other` in one PNG of twice the height; empty for the exact level.
-    Image second;
-    int layers = 1;  // 2: the PNG holds `other` above `second`
+    int layer_count = 1;  // recorded as "layers=N": the PNG holds the N layers one above the other
 };
 
-// The conformant level's ties file: both alternatives, bound to `image` as the exact one is.
-std::string encode_conformant_ties_png(const Image& image, const Image& other, const Image& second,
-                                       int subpixel_bits);
-void save_conformant_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
-                              const Image& second, int subpixel_bits);  // atomic
+// The conformant level's ties file: every layer (ReferenceRender::alternatives) in one PNG of N times
+// the height, bound to `image` as the exact one is. Files of 1 and 2 layers, as written before the
+// snapped layer, read as such.
+inline constexpr int kMaxTieLayers = 8;
+std::string encode_conformant_ties_png(const Image& image, const std::vector<Image>& layers, int subpixel_bits);
+void save_conformant_ties_png(const std::filesystem::path& path, const Image& image,
+                              const std::vector<Image>& layers, int subpixel_bits);  // atomic
 
 // A ties file that cannot be read, or is not one (no record), or belongs to another image.
 struct TiesError : std::invalid_argument {

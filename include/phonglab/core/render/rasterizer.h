@@ -80,6 +80,11 @@ struct Fragment {
     // shared_edges), where GL lets no sample go uncovered: the neighbour covers it, never nothing.
     bool across_shared_edge = false;
     CoverageTie coverage_tie = CoverageTie::none;  // of every sample in `coverage`
+    // With RasterState::snapped_interpolation_bits: the depth and varyings at the centre from the
+    // triangle's vertices snapped to that grid (the attribute planes of a GPU that sets them up from
+    // its snapped window coordinates); otherwise equal to depth and varyings.
+    double snapped_depth = 0.0;
+    Varyings snapped_varyings{};
 
     // The depth at sample s of `layout`.
     double sample_depth(const SampleLayout& layout, int s) const;
@@ -108,6 +113,13 @@ struct RasterState {
     // a sample near it is covered by one of the two in any conformant rasterizer (GL 4.6 §14.6.1:
     // adjacent polygons produce a fragment on their shared edge exactly once). Clipped: none.
     std::array<bool, 3> shared_edges{};
+    // The conformant level: with snapped_interpolation_bits > 0 each triangle fragment also carries
+    // the depth and varyings interpolated from the vertices rounded to the nearest point of the
+    // 2^-snapped_interpolation_bits grid (Fragment::snapped_depth, snapped_varyings); coverage is not
+    // affected. GL leaves the precision of the attribute setup to the implementation.
+    int snapped_interpolation_bits = 0;
+    // A test's stand-in for such a GPU: the fragment's own depth and varyings are the snapped ones.
+    bool interpolate_snapped = false;
 };
 
 // The distance (window pixels) a triangle's edge may lie from where the reference puts it in a

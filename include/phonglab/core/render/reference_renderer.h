@@ -14,16 +14,17 @@
 namespace phonglab {
 
 struct ReferenceRender {
-    Image image;               // RGBA, top row first; alpha 255 where covered, 0 where background
-    Image alternative;         // the same, with each depth tie decided the other way (resolve_ties in
-                               // image_compare.h)
-    // At the conformant level, where a sample has a third outcome, the one `alternative` does not
-    // hold; empty at the exact level.
-    Image second_alternative;
+    Image image;  // RGBA, top row first; alpha 255 where covered, 0 where background
+    // The other outcomes GL allows, each the image's own pixel where there is no other (resolve_ties in
+    // image_compare.h takes, per pixel, the one nearest the GPU's). The exact level: one, each tie
+    // decided the other way. The conformant level: that, a third outcome where a sample has one
+    // (a line's tie over an edge's), and the snapped layer: the colours and depth interpolated from
+    // each triangle's vertices rounded to the 2^-subpixel_bits grid, coverage unchanged.
+    std::vector<Image> alternatives;
     std::vector<float> depth;  // window-space depth in [0, 1] per pixel, top row first; 1 where background
 
-    std::size_t depth_ties() const;  // pixels where the two images differ
-    std::size_t free_pixels() const;  // pixels where either alternative differs from the image
+    std::size_t depth_ties() const;   // pixels where the first alternative differs from the image
+    std::size_t free_pixels() const;  // pixels where any alternative differs from the image
 };
 
 // GL's rules: pixel centres at (x + ½, y + ½), llvmpipe's fill rule (rasterizer.h), vertices snapped to
@@ -43,7 +44,8 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
 // The conformant level of the match (docs/image-match.md): what any conformant GL may draw otherwise
 // than the reference is marked as a tie, its other outcome in `alternative`, beside the exact level's
 // ties. Triangles: every sample within conformant_edge_latitude(subpixel_bits) of an edge (GL 4.6
-// §14.6.1 leaves the subpixel precision to the implementation, at least 4 bits: §14.6). Lines: every
+// §14.6.1 leaves the subpixel precision to the implementation, at least 4 bits: §14.6), and every
+// colour as the attribute planes of the vertices snapped to that precision give it. Lines: every
 // pixel their ends moved by kConformantLineLatitude draw or leave (§14.5.1's latitude), their depth
 // test a tie where the depths drawn within a pixel of them span it. Every other pixel is the exact
 // level's.
@@ -57,5 +59,10 @@ ReferenceRender render_reference(const Scene& scene, int width, int height, cons
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
                                  const std::vector<glm::dvec2>& sample_positions,
                                  const std::optional<Conformance>& conformance);
+
+// A test's stand-in for a GPU that sets up its attribute planes from window coordinates snapped to
+// 2^-subpixel_bits px (SwiftShader at 4): the exact level's image with every triangle's varyings and
+// depth interpolated from its vertices rounded to that grid, coverage unchanged.
+ReferenceRender render_with_snapped_interpolation(const Scene& scene, int width, int height, int subpixel_bits);
 
 }  // namespace phonglab
