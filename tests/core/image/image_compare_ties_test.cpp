@@ -8,6 +8,7 @@
 
 #include "phonglab/core/image/image_compare.h"
 #include "phonglab/core/image/image_compare_ties.h"
+#include "test_files.h"
 
 using namespace phonglab;
 
@@ -71,6 +72,42 @@ TEST_CASE("a ties file round-trips and belongs to its image alone", "[compare][t
         CHECK_FALSE(ties_belong_to(ties, image, &why));
         CHECK(why.find("edited") != std::string::npos);
     }
+}
+
+TEST_CASE("a conformant ties file keeps any number of layers, and reads those of one and two", "[compare][ties]") {
+    Image image = disc(40, 12), first = with_ties(image), second = image, third = image;
+    second.pixel(20, 20)[0] = 90;  // a third outcome at a tie of the first layer
+    third.pixel(25, 25)[2] = 11;   // a snapped colour where the first two have none
+    test::TempDir dir;
+    for (const std::vector<Image>& layers :
+         {std::vector<Image>{first}, std::vector<Image>{first, second}, std::vector<Image>{first, second, third}}) {
+        const std::filesystem::path path = dir.path() / (std::to_string(layers.size()) + "-layers.conformant.png");
+        save_conformant_ties_png(path, image, layers, 4);
+        TiesFile ties = load_ties_png(path);
+        CAPTURE(layers.size());
+        CHECK(ties.conformant_subpixel_bits == 4);
+        CHECK(ties.layer_count == static_cast<int>(layers.size()));
+        CHECK(ties.layers == layers);
+        CHECK(ties.marked == count_ties(image, layers));
+        CHECK(ties_belong_to(ties, image));
+    }
+    CHECK(count_ties(image, {first, second, third}) == 4);
+    CHECK_THROWS_AS(encode_conformant_ties_png(image, {}, 4), std::invalid_argument);
+    CHECK_THROWS_AS(encode_conformant_ties_png(image, {first, disc(41, 12)}, 4), std::invalid_argument);
+}
+
+TEST_CASE("resolve_ties takes, of every layer's outcome, the one nearest the GPU's", "[compare][ties]") {
+    Image reference = disc(40, 12), first = with_ties(reference), second = reference, gpu = reference;
+    second.pixel(21, 20)[0] = 60;  // the GPU drew neither the reference's nor the first layer's outcome
+    gpu.pixel(21, 20)[0] = 61;
+    second.pixel(30, 30)[1] = 7;   // a free pixel of the second layer only, the GPU drew the reference's
+    TieResolution resolved = resolve_ties(gpu, reference, std::vector<Image>{first, second});
+    CHECK(resolved.marked == 4);
+    CHECK(resolved.used == 1);
+    CHECK(int{resolved.image.pixel(21, 20)[0]} == 60);
+    CHECK(resolved.image.pixel(30, 30)[1] == reference.pixel(30, 30)[1]);
+    CHECK(resolved.image.pixel(22, 20)[1] == reference.pixel(22, 20)[1]);  // the GPU drew the reference's
+    CHECK_THROWS_AS(resolve_ties(gpu, reference, std::vector<Image>{first, Image(3, 1)}), std::invalid_argument);
 }
 
 TEST_CASE("an image that is not a ties file is refused as one", "[compare][ties]") {
