@@ -40,16 +40,6 @@ CHROMIUM_FLAGS = ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-
 
 failures = []
 
-# Measured in SwiftShader (docs/web.md): four-lights' edge band has 5 of 2480 pixels beyond 5/255 where
-# 0.1 % (2) may be, every other check passing. The cause: SwiftShader interpolates the varyings on the
-# triangle snapped to its 1/16-pixel grid, the reference on the unsnapped one (llvmpipe's way), both
-# allowed by GL; at the outline that flips light 3's specular gate, which the conformant level does not
-# yet free. Accepted there, and only as that: a scene listed here
-# still fails on any other check, or with its edge band below KNOWN_EDGE_SHARE; and it fails where it
-# now matches, so that this list is kept true.
-KNOWN_EDGE_BAND_MISSES = {'scenes/four-lights.json'}
-KNOWN_EDGE_SHARE = 99.5
-
 
 def check(name, ok, detail=''):
     print(('PASS ' if ok else 'FAIL ') + name + (': ' + detail if detail else ''), flush=True)
@@ -131,27 +121,13 @@ def canvas_png(driver):
     return driver.find_element('id', 'canvas').screenshot_as_png
 
 
-def only_the_edge_band_misses(report):
-    """True where the edge band is the one check that failed, and by less than KNOWN_EDGE_SHARE."""
-    failed = [line for line in report if line.endswith('FAIL')]
-    if len(failed) != 1 or not failed[0].startswith('edge band:'):
-        return False
-    share = float(failed[0].split('(')[1].split(' %')[0])
-    return share >= KNOWN_EDGE_SHARE
-
-
 def scene_check(driver, name):
     start = time.time()
     result = driver.execute_script('return window.phonglab.check(false)')
     seconds = time.time() - start
     report = result['report'].splitlines()
     detail = f'{seconds:.1f} s; ' + (report[0] if report else '')
-    if name in KNOWN_EDGE_BAND_MISSES:
-        known = not result['matches'] and only_the_edge_band_misses(report)
-        check(f'in-page reference match on {name}: the known SwiftShader edge-band miss, and nothing else',
-              known, detail + ('' if known or not result['matches'] else ' (it matches now: update the list)'))
-    else:
-        check(f'in-page reference match on {name}', result['matches'], detail)
+    check(f'in-page reference match on {name}', result['matches'], detail)
     print('\n'.join('    ' + line for line in report[1:]))
 
 
