@@ -51,13 +51,11 @@ public:
           image_(width * samples.count, height),
           alternative_(width * samples.count, height),
           second_(width * samples.count, height),
-          snapped_(width * samples.count, height),
           depth_(width * samples.count, height) {
         for (int y = 0; y < height; ++y)
             for (int x = 0; x < image_.width; ++x) set(image_, x, y, clear, 0);
         alternative_ = image_;
         second_ = image_;
-        snapped_ = image_;
     }
 
     struct DepthResult {
@@ -106,7 +104,7 @@ public:
                 set_other_outcome(column, row, colour.own);
                 // Drawn by a GPU that snaps, over nothing: its snapped colour (over another primitive the
                 // snapped layer keeps that one's, as the image does).
-                if (conformant_ && snapped_.pixel(column, row)[3] == 0) set(snapped_, column, row, colour.snapped, 255);
+                if (conformant_ && snapped_.pixel(column, row)[3] == 0) set_snapped(column, row, colour.snapped);
             });
             return;
         }
@@ -121,7 +119,7 @@ public:
                 std::array<std::uint8_t, 4> old;
                 std::copy_n(image_.pixel(column, row), 4, old.begin());
                 set(image_, column, row, colour.own, 255);
-                set(snapped_, column, row, colour.snapped, 255);
+                set_snapped(column, row, colour.snapped);
                 // The conformant level keeps the sample undrawn by this primitive among its outcomes,
                 // except across a shared edge, where the neighbour's undrawn tie gives the other one.
                 if (conformant_ && !fragment.across_shared_edge) set_other_outcome(column, row, old);
@@ -144,7 +142,7 @@ public:
                     std::array<std::uint8_t, 4> old;
                     std::copy_n(image_.pixel(column, row), 4, old.begin());
                     set(image_, column, row, colour.own, 255);
-                    set(snapped_, column, row, colour.snapped, 255);
+                    set_snapped(column, row, colour.snapped);
                     set_other_outcome(column, row, old);
                 } else {
                     set_other_outcome(column, row, colour.own);
@@ -153,7 +151,7 @@ public:
                 set(image_, column, row, colour.own, 255);
                 set(alternative_, column, row, colour.own, 255);
                 set(second_, column, row, colour.own, 255);
-                set(snapped_, column, row, colour.snapped, 255);
+                set_snapped(column, row, colour.snapped);
             }
         });
     }
@@ -185,7 +183,10 @@ public:
     // And the line's own depth change over one pixel along it: a fragment a pixel off takes its
     // depth a pixel along the line.
     void set_line_depth_reach(double reach) { line_depth_reach_ = reach; }
-    void set_conformant(bool on) { conformant_ = on; }
+    void set_conformant(bool on) {
+        conformant_ = on;
+        if (on) snapped_ = image_;  // before anything is drawn: the clear colour
+    }
 
 private:
     // Across a shared edge no conformant rasterizer leaves the sample uncovered: an uncovered
@@ -246,6 +247,10 @@ private:
     }
     void set_other_outcome(int column, int row, glm::dvec3 colour) {
         set_other_outcome(column, row, {unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255});
+    }
+
+    void set_snapped(int column, int row, glm::dvec3 colour) {
+        if (conformant_) set(snapped_, column, row, colour, 255);
     }
 
     static void set(Image& image, int column, int row, glm::dvec3 colour, std::uint8_t alpha) {
@@ -311,7 +316,8 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     auto colours_of = [&](const Fragment& f) {
         glm::dvec3 own = colour_at(f.varyings);
         // Shaded again only where the snapped plane gives other varyings.
-        return Framebuffer::Colours{own, f.snapped_varyings == f.varyings ? own : colour_at(f.snapped_varyings)};
+        bool same = state.snapped_interpolation_bits == 0 || f.snapped_varyings == f.varyings;
+        return Framebuffer::Colours{own, same ? own : colour_at(f.snapped_varyings)};
     };
     std::vector<std::array<bool, 3>> shared;
     if (conformance) {

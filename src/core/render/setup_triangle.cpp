@@ -230,8 +230,8 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
     }
     BarycentricPlane plane(v, area);
     const bool snapped = state.snapped_interpolation_bits > 0;
-    std::array<WindowVertex, 3> on_grid = snapped ? snapped_to_grid(v, state.snapped_interpolation_bits) : v;
-    BarycentricPlane snapped_plane(on_grid, area);
+    const std::array<WindowVertex, 3> on_grid = snapped ? snapped_to_grid(v, state.snapped_interpolation_bits) : v;
+    const BarycentricPlane snapped_plane(on_grid, area);
     glm::dvec2 depth_slope{0.0};
     if (state.samples.count > 1) {
         std::array<glm::dvec2, 3> d = plane.slopes(TriangleEdges(v, state.horizontal_edges).edges);
