@@ -91,6 +91,10 @@ TEST_CASE("a conformant ties file keeps any number of layers, and reads those of
         CHECK(ties.marked == count_ties(image, layers));
         CHECK(ties_belong_to(ties, image));
     }
+    // The first conformant files recorded no layer count: one layer.
+    TiesFile oldest = decode_ties_png(encode_ties_png(image, first, 4), "R.conformant.png");
+    CHECK(oldest.conformant_subpixel_bits == 4);
+    CHECK(oldest.layer_count == 1);
     CHECK(count_ties(image, {first, second, third}) == 4);
     CHECK_THROWS_AS(encode_conformant_ties_png(image, {}, 4), std::invalid_argument);
     CHECK_THROWS_AS(encode_conformant_ties_png(image, {first, disc(41, 12)}, 4), std::invalid_argument);
