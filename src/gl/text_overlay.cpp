@@ -271,7 +271,8 @@ void TextOverlay::draw_letters(const std::vector<TextPlacement>& blocks, int wid
     glBindVertexArray(glyph_vao_);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glEnable(GL_SCISSOR_TEST);
-    for (const auto& [from, to] : changed) {
+    for (const Rect& rect : changed) {
+        const glm::ivec2 from = rect.first, to = rect.second;  // not a structured binding: lambdas take these
         if (from.x >= to.x || from.y >= to.y) continue;
         glScissor(from.x, height - to.y, to.x - from.x, to.y - from.y);  // GL counts rows from the bottom
         glClear(GL_COLOR_BUFFER_BIT);
