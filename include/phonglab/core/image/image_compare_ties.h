@@ -29,7 +29,7 @@ struct TiesFile {
     std::vector<Image> layers;
     int width = 0, height = 0;      // of the image it belongs to
     std::uint64_t fingerprint = 0;  // image_fingerprint of that image
-    std::size_t marked = 0;         // its ties: pixels where `other` differs from that image
+    std::size_t marked = 0;         // its ties: pixels where a layer differs from that image
     // The conformant level's ties (reference_renderer.h's Conformance) for that subpixel precision,
     // recorded in a second tEXt chunk "phonglab-level"; none: the exact level's ties.
     std::optional<int> conformant_subpixel_bits;

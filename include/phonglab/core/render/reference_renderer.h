@@ -42,7 +42,7 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
                                  const std::vector<glm::dvec2>& sample_positions);
 
 // The conformant level of the match (docs/image-match.md): what any conformant GL may draw otherwise
-// than the reference is marked as a tie, its other outcome in `alternative`, beside the exact level's
+// than the reference is marked as a tie, its other outcomes in `alternatives`, beside the exact level's
 // ties. Triangles: every sample within conformant_edge_latitude(subpixel_bits) of an edge (GL 4.6
 // §14.6.1 leaves the subpixel precision to the implementation, at least 4 bits: §14.6), and every
 // colour as the attribute planes of the vertices snapped to that precision give it. Lines: every
