@@ -55,7 +55,7 @@ target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohm
 phonglab_target_defaults(phonglab_core)
 
 # shaders/ embedded into the binary: one generated header per file, e.g. object_frag_source in shaders/object_frag.h.
-set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag text.vert text.frag text_copy.frag)
+set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag text.vert text_copy.frag)
 set(EMBEDDED_DIR ${CMAKE_CURRENT_BINARY_DIR}/embedded)
 set(EMBEDDED_HEADERS)
 foreach(shader ${SHADER_FILES})

@@ -123,10 +123,6 @@ void Renderer::finish() const {
     glFinish();
 }
 
-int Renderer::tessellation_for(const Scene& scene, int width, int height) {
-    return state_->resolver.resolve(scene, width, height).tessellation;
-}
-
 int Renderer::drawn_tessellation() const {
     return state_->has_mesh ? state_->uploaded_object.tessellation : 0;
 }

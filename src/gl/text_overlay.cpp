@@ -1,7 +1,9 @@
 #include "phonglab/gl/text_overlay.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <tuple>
 #include <utility>
 
@@ -10,7 +12,6 @@
 #include "gl_api.h"
 #include "shader_program.h"
 #include "shaders/text_copy_frag.h"
-#include "shaders/text_frag.h"
 #include "shaders/text_vert.h"
 
 namespace phonglab::gl {
@@ -24,10 +25,14 @@ struct FontVertex {  // stb_easy_font's vertex layout
 // stb_easy_font averages ~270 bytes per character; this bound leaves room for the densest glyphs.
 constexpr std::size_t kFontBytesPerChar = 1024;
 
-void append_rect(std::vector<glm::vec2>& triangles, glm::vec2 a, glm::vec2 b) {
-    for (glm::vec2 corner : {a, glm::vec2(b.x, a.y), b, a, b, glm::vec2(a.x, b.y)})
-        triangles.push_back(corner);
-}
+// Runs of letters closer than this (font units) share one quad of the copy: llvmpipe spends as much
+// on setting up a quad as on a few hundred of its pixels. At 800×800 the help's 701 quads over 44 000
+// pixels cost 1.25 × a still frame, its 208 quads over 59 000 pixels 1.18 × (bench_viewer.cpp).
+constexpr float kRunGap = 4.0f;
+
+struct Box {
+    glm::vec2 low, high;  // framebuffer pixels, y down
+};
 
 // stb_easy_font indexes its glyph table by (c − 32) unchecked: anything but printable ASCII and
 // newlines would read outside it.
@@ -63,8 +68,8 @@ std::vector<LineKey> lines_of(const std::vector<TextPlacement>& blocks) {
     return lines;
 }
 
-// The line's quads as triangles, scaled and placed (framebuffer pixels, y down).
-std::vector<glm::vec2> text_triangles(const LineKey& line) {
+// The line's glyph rectangles (stb_easy_font's quads), scaled and placed.
+std::vector<Box> glyph_boxes(const LineKey& line) {
     std::string text = line.text;  // mutable, as stb_easy_font wants it
     std::vector<FontVertex> quads(text.size() * kFontBytesPerChar / sizeof(FontVertex));
     int quad_count = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, quads.data(),
@@ -72,59 +77,48 @@ std::vector<glm::vec2> text_triangles(const LineKey& line) {
     auto place = [&line](const FontVertex& v) {
         return line.origin + line.scale * glm::vec2(v.x, v.y + 12.0f * static_cast<float>(line.row));
     };
-    std::vector<glm::vec2> triangles;
-    triangles.reserve(static_cast<std::size_t>(quad_count) * 6);
+    std::vector<Box> boxes;
     for (int q = 0; q < quad_count; ++q) {
         const FontVertex* v = &quads[static_cast<std::size_t>(q) * 4];
-        append_rect(triangles, place(v[0]), place(v[2]));
+        glm::vec2 a = place(v[0]), b = place(v[2]);
+        boxes.push_back({glm::min(a, b), glm::max(a, b)});
     }
-    return triangles;
+    return boxes;
 }
 
 // The outline: every glyph rectangle grown by a pixel or two, drawn first in black, so that white
 // letters read over the white highlight and over the black background alike.
-float outline_of(float scale) {
-    return std::max(1.0f, std::round(scale / 2.0f));
-}
-
-std::vector<glm::vec2> outlines_of(const std::vector<glm::vec2>& glyphs, float scale) {
-    float outline = outline_of(scale);
-    std::vector<glm::vec2> outlines;
-    outlines.reserve(glyphs.size());
-    for (std::size_t i = 0; i + 5 < glyphs.size(); i += 6)
-        append_rect(outlines, glyphs[i] - outline, glyphs[i + 2] + outline);
+std::vector<Box> outlines_of(const std::vector<Box>& glyphs, float scale) {
+    float outline = std::max(1.0f, std::round(scale / 2.0f));
+    std::vector<Box> outlines;
+    for (const Box& glyph : glyphs) outlines.push_back({glyph.low - outline, glyph.high + outline});
     return outlines;
 }
 
-// The rectangles the copy draws: the outlines' rectangles (6 corners each, the first and the third
-// opposite), merged along each line of text into runs that touch or overlap, so that the copy
-// touches the pixels of the words and little else.
-void append_cover(std::vector<glm::vec2>& quads, const std::vector<glm::vec2>& outlines) {
-    struct Box {
-        glm::vec2 low, high;
-    };
-    std::vector<Box> boxes;
-    for (std::size_t i = 0; i + 5 < outlines.size(); i += 6)
-        boxes.push_back({glm::min(outlines[i], outlines[i + 2]), glm::max(outlines[i], outlines[i + 2])});
-    // stb_easy_font emits a line's glyphs left to right, and the lines top to bottom.
-    for (std::size_t i = 0; i < boxes.size();) {
-        Box run = boxes[i];
+void append_rect(std::vector<glm::vec2>& triangles, glm::vec2 a, glm::vec2 b) {
+    for (glm::vec2 corner : {a, glm::vec2(b.x, a.y), b, a, b, glm::vec2(a.x, b.y)})
+        triangles.push_back(corner);
+}
+
+// The rectangles the copy draws, as triangles: the outlines merged along the line into runs that
+// overlap in height and lie within kRunGap of each other, so that the copy touches the pixels of
+// the words and little else, in few quads.
+std::vector<glm::vec2> cover_of(const std::vector<Box>& outlines, float scale) {
+    std::vector<glm::vec2> quads;
+    // stb_easy_font emits a line's glyphs left to right.
+    for (std::size_t i = 0; i < outlines.size();) {
+        Box run = outlines[i];
         std::size_t j = i + 1;
-        for (; j < boxes.size() && boxes[j].low.x <= run.high.x && boxes[j].low.y < run.high.y &&
-               boxes[j].high.y > run.low.y;
+        for (; j < outlines.size() && outlines[j].low.x <= run.high.x + kRunGap * scale &&
+               outlines[j].low.y < run.high.y && outlines[j].high.y > run.low.y;
              ++j) {
-            run.low = glm::min(run.low, boxes[j].low);
-            run.high = glm::max(run.high, boxes[j].high);
+            run.low = glm::min(run.low, outlines[j].low);
+            run.high = glm::max(run.high, outlines[j].high);
         }
         append_rect(quads, run.low, run.high);
         i = j;
     }
-}
-
-void upload(unsigned vbo, const std::vector<glm::vec2>& points) {
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(glm::vec2)), points.data(),
-                 GL_STATIC_DRAW);
+    return quads;
 }
 
 void make_vertex_array(unsigned& vao, unsigned& vbo) {
@@ -137,40 +131,53 @@ void make_vertex_array(unsigned& vao, unsigned& vbo) {
     glBindVertexArray(0);
 }
 
-}  // namespace
+struct PixelRect {
+    glm::ivec2 from, to;  // whole pixels, y down, `from` inclusive, `to` exclusive
 
-// A line as the texture holds it: its triangles, its cover and the box they lie in.
-struct TextOverlay::Line {
-    LineKey key;
-    std::vector<glm::vec2> glyphs, outlines, cover;
-    glm::vec2 low{0.0f}, high{0.0f};  // framebuffer pixels, y down
-
-    explicit Line(LineKey line) : key(std::move(line)), glyphs(text_triangles(key)) {
-        outlines = outlines_of(glyphs, key.scale);
-        append_cover(cover, outlines);
-        low = glm::vec2(1e30f);
-        high = glm::vec2(-1e30f);
-        for (glm::vec2 corner : outlines) {
-            low = glm::min(low, corner);
-            high = glm::max(high, corner);
-        }
-    }
-    // Whether the line may touch a pixel of the rectangle (whole pixels, y down).
-    bool meets(glm::ivec2 from, glm::ivec2 to) const {
-        return low.x < float(to.x) && high.x > float(from.x) && low.y < float(to.y) && high.y > float(from.y);
-    }
+    bool empty() const { return from.x >= to.x || from.y >= to.y; }
+    auto key() const { return std::tie(from.y, from.x, to.y, to.x); }
+    bool operator<(const PixelRect& other) const { return key() < other.key(); }
+    bool operator==(const PixelRect& other) const { return key() == other.key(); }
 };
 
-namespace {
+// The pixels whose centres lie in the box (its low edges in, its high edges out), within `size`.
+PixelRect pixels_of(const Box& box, glm::ivec2 size) {
+    auto first_centre = [](glm::vec2 edge) { return glm::ivec2(glm::ceil(edge - 0.5f)); };
+    return {glm::clamp(first_centre(box.low), glm::ivec2(0), size),
+            glm::clamp(first_centre(box.high), glm::ivec2(0), size)};
+}
 
-using Rect = std::pair<glm::ivec2, glm::ivec2>;  // whole pixels, y down, from inclusive, to exclusive
+PixelRect intersection(const PixelRect& a, const PixelRect& b) {
+    return {glm::max(a.from, b.from), glm::min(a.to, b.to)};
+}
 
-Rect pixels_of(glm::vec2 low, glm::vec2 high, glm::ivec2 size) {
-    return {glm::clamp(glm::ivec2(glm::floor(low)), glm::ivec2(0), size),
-            glm::clamp(glm::ivec2(glm::ceil(high)), glm::ivec2(0), size)};
+// Sets the rectangle's pixels of an RGBA image of `size` (bottom row first) to `rgba`.
+void fill(std::vector<std::uint8_t>& image, glm::ivec2 size, const PixelRect& rect,
+          std::array<std::uint8_t, 4> rgba) {
+    for (int y = rect.from.y; y < rect.to.y; ++y) {
+        std::uint8_t* row = image.data() + static_cast<std::size_t>(size.y - 1 - y) * size.x * 4;
+        for (int x = rect.from.x; x < rect.to.x; ++x) std::copy(rgba.begin(), rgba.end(), row + 4 * x);
+    }
 }
 
 }  // namespace
+
+// A line as the texture holds it: its rectangles, its cover and the pixels they lie in.
+struct TextOverlay::Line {
+    LineKey key;
+    std::vector<Box> glyphs, outlines;
+    std::vector<glm::vec2> cover;  // triangles
+    PixelRect pixels{};
+
+    Line(LineKey line, glm::ivec2 size) : key(std::move(line)), glyphs(glyph_boxes(key)) {
+        outlines = outlines_of(glyphs, key.scale);
+        cover = cover_of(outlines, key.scale);
+        Box all{glm::vec2(1e30f), glm::vec2(-1e30f)};
+        for (const Box& outline : outlines)
+            all = {glm::min(all.low, outline.low), glm::max(all.high, outline.high)};
+        pixels = outlines.empty() ? PixelRect{} : pixels_of(all, size);
+    }
+};
 
 TextOverlay::TextOverlay(GlLoader loader) {
 #if PHONGLAB_GLES
@@ -188,28 +195,19 @@ TextOverlay::TextOverlay() {
 }
 
 void TextOverlay::build() {
-    std::string vertex = shader_source({}, {text_vert_source});
-    letters_program_ = link_program("text", vertex, shader_source({}, {text_frag_source}));
-    copy_program_ = link_program("text copy", vertex, shader_source({}, {text_copy_frag_source}));
-    letters_size_ = uniform_location(letters_program_, "framebuffer_size");
-    letters_colour_ = uniform_location(letters_program_, "colour");
+    copy_program_ = link_program("text copy", shader_source({}, {text_vert_source}),
+                                 shader_source({}, {text_copy_frag_source}));
     copy_size_ = uniform_location(copy_program_, "framebuffer_size");
     copy_letters_ = uniform_location(copy_program_, "letters");
-    make_vertex_array(glyph_vao_, glyph_vbo_);
     make_vertex_array(quad_vao_, quad_vbo_);
     glGenTextures(1, &texture_);
-    glGenFramebuffers(1, &framebuffer_);
 }
 
 TextOverlay::~TextOverlay() {
-    glDeleteFramebuffers(1, &framebuffer_);
     glDeleteTextures(1, &texture_);
     glDeleteBuffers(1, &quad_vbo_);
     glDeleteVertexArrays(1, &quad_vao_);
-    glDeleteBuffers(1, &glyph_vbo_);
-    glDeleteVertexArrays(1, &glyph_vao_);
     glDeleteProgram(copy_program_);
-    glDeleteProgram(letters_program_);
 }
 
 void TextOverlay::forget_letters() {
@@ -223,99 +221,88 @@ glm::vec2 TextOverlay::measure(const std::string& text) {
             static_cast<float>(stb_easy_font_height(safe.data()))};
 }
 
-// The letters into the texture (the framebuffer's size, transparent where no letter is), and the
-// quads that copy them; the framebuffer that was bound is bound again. Only the lines that changed
-// are drawn again: each one's box, old and new, is cleared, and every line that meets it is drawn
-// there again, all outlines first, then all letters. A pixel is then white where a letter covers
-// it, black where only an outline does, whichever lines were drawn when: the texture holds what
-// drawing everything anew would give. A help whose values change as a light is dragged draws a
-// line or two again, not the whole key list.
+// The letters, drawn on the CPU into `letters_` (the framebuffer's size, bottom row first as GL
+// keeps a texture, transparent where no letter is) and sent to the texture, and the quads that copy
+// them. Only the lines that changed are drawn again: each one's pixels, old and new, are cleared, and
+// every line that meets them is drawn there again, all outlines first, then all letters. A pixel is
+// then white where a letter covers it, black where only an outline does, whichever lines were drawn
+// when: the texture holds what drawing everything anew would give. A help whose values change as a
+// light is dragged sends a line or two, not the whole key list. (Drawn by the GL into the texture,
+// a line's few hundred small quads cost more than the frame's copy of all the letters.)
 void TextOverlay::draw_letters(const std::vector<TextPlacement>& blocks, int width, int height) {
-    GLint bound = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    const glm::ivec2 size(width, height);
+    const bool anew = drawn_size_ != size;
+    std::vector<Line> next;
+    std::vector<bool> kept(lines_.size(), false);
+    std::vector<PixelRect> changed;
+    for (LineKey& key : lines_of(blocks)) {
+        auto same = std::find_if(lines_.begin(), lines_.end(), [&](const Line& l) { return l.key == key; });
+        std::size_t at = static_cast<std::size_t>(same - lines_.begin());
+        if (!anew && same != lines_.end() && !kept[at]) {
+            kept[at] = true;
+            next.push_back(std::move(*same));
+        } else {
+            next.emplace_back(std::move(key), size);
+            changed.push_back(next.back().pixels);
+        }
+    }
+    for (std::size_t i = 0; i < lines_.size(); ++i)
+        if (!kept[i]) changed.push_back(lines_[i].pixels);
+    if (anew) {
+        letters_.assign(static_cast<std::size_t>(width) * height * 4, 0);
+        changed = {{glm::ivec2(0), size}};
+    }
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());  // a line changed in place
+
     glBindTexture(GL_TEXTURE_2D, texture_);
-    glm::ivec2 size(width, height);
-    bool anew = drawn_size_ != size;
     if (anew) {
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     }
-    // The new lines, each one's triangles taken from the texture's line where it is the same.
-    std::vector<Line> next;
-    std::vector<bool> kept(lines_.size(), false);
-    std::vector<Rect> changed;
-    for (LineKey& key : lines_of(blocks)) {
-        auto same = std::find_if(lines_.begin(), lines_.end(), [&](const Line& l) { return l.key == key; });
-        if (same != lines_.end() && !anew && !kept[std::size_t(same - lines_.begin())]) {
-            kept[std::size_t(same - lines_.begin())] = true;
-            next.push_back(std::move(*same));
-        } else {
-            next.emplace_back(std::move(key));
-            changed.push_back(pixels_of(next.back().low, next.back().high, size));
-        }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, width);
+    for (const PixelRect& rect : changed) {
+        if (rect.empty()) continue;
+        fill(letters_, size, rect, {0, 0, 0, 0});
+        for (const auto& [boxes, shade] :
+             {std::pair{&Line::outlines, std::uint8_t{0}}, {&Line::glyphs, std::uint8_t{255}}})
+            for (const Line& line : next) {
+                if (intersection(line.pixels, rect).empty()) continue;
+                for (const Box& box : line.*boxes)
+                    fill(letters_, size, intersection(pixels_of(box, size), rect),
+                         {shade, shade, shade, 255});
+            }
+        lines_drawn_ += static_cast<std::size_t>(std::count_if(
+            next.begin(), next.end(), [&](const Line& l) { return !intersection(l.pixels, rect).empty(); }));
+        int bottom_row = height - rect.to.y;  // GL counts a texture's rows from the bottom
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, rect.from.x);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, bottom_row);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, rect.from.x, bottom_row, rect.to.x - rect.from.x,
+                        rect.to.y - rect.from.y, GL_RGBA, GL_UNSIGNED_BYTE, letters_.data());
     }
-    for (std::size_t i = 0; i < lines_.size(); ++i)
-        if (!kept[i]) changed.push_back(pixels_of(lines_[i].low, lines_[i].high, size));
-    if (anew) changed = {{glm::ivec2(0), size}};
-    std::sort(changed.begin(), changed.end(), [](const Rect& a, const Rect& b) {
-        return std::tie(a.first.y, a.first.x, a.second.y, a.second.x) <
-               std::tie(b.first.y, b.first.x, b.second.y, b.second.x);
-    });
-    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());  // a line changed in place
+    for (GLenum parameter : {GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS})
+        glPixelStorei(parameter, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
-    glUseProgram(letters_program_);
-    glUniform2f(letters_size_, static_cast<float>(width), static_cast<float>(height));
-    glBindVertexArray(glyph_vao_);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glEnable(GL_SCISSOR_TEST);
-    for (const Rect& rect : changed) {
-        const glm::ivec2 from = rect.first, to = rect.second;  // not a structured binding: lambdas take these
-        if (from.x >= to.x || from.y >= to.y) continue;
-        glScissor(from.x, height - to.y, to.x - from.x, to.y - from.y);  // GL counts rows from the bottom
-        glClear(GL_COLOR_BUFFER_BIT);
-        for (const auto& [pass, shade] : {std::pair{&Line::outlines, 0.0f}, {&Line::glyphs, 1.0f}}) {
-            std::vector<glm::vec2> triangles;
-            for (const Line& line : next)
-                if (line.meets(from, to))
-                    triangles.insert(triangles.end(), (line.*pass).begin(), (line.*pass).end());
-            upload(glyph_vbo_, triangles);
-            glUniform4f(letters_colour_, shade, shade, shade, 1.0f);
-            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
-        }
-        lines_drawn_ += static_cast<std::size_t>(
-            std::count_if(next.begin(), next.end(), [&](const Line& l) { return l.meets(from, to); }));
-    }
-    glDisable(GL_SCISSOR_TEST);
     std::vector<glm::vec2> quads;
     for (const Line& line : next) quads.insert(quads.end(), line.cover.begin(), line.cover.end());
-    upload(quad_vbo_, quads);
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(quads.size() * sizeof(glm::vec2)), quads.data(),
+                 GL_STATIC_DRAW);
     quad_vertices_ = static_cast<int>(quads.size());
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound));
     lines_ = std::move(next);
     drawn_ = blocks;
     drawn_size_ = size;
     ++letter_draws_;
 }
 
-void TextOverlay::prepare(const std::vector<TextPlacement>& blocks, int width, int height) {
-    if (blocks.empty() || width <= 0 || height <= 0) return;
-    if (blocks == drawn_ && drawn_size_ == glm::ivec2(width, height)) return;
-    glViewport(0, 0, width, height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    draw_letters(blocks, width, height);
-    glEnable(GL_DEPTH_TEST);
-}
-
 void TextOverlay::draw(const std::vector<TextPlacement>& blocks, int width, int height) {
     if (blocks.empty() || width <= 0 || height <= 0) return;
-    prepare(blocks, width, height);
+    if (blocks != drawn_ || drawn_size_ != glm::ivec2(width, height)) draw_letters(blocks, width, height);
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
     glUseProgram(copy_program_);
     glUniform2f(copy_size_, static_cast<float>(width), static_cast<float>(height));
     glActiveTexture(GL_TEXTURE0);

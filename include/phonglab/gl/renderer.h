@@ -64,9 +64,6 @@ public:
 
     // The egg's N in the last frame drawn (what "auto" resolved to); 0 before the first frame.
     int drawn_tessellation() const;
-    // The N that drawing `scene` at width×height will draw, worked out now (a draw of the same scene
-    // at that size then reuses it).
-    int tessellation_for(const Scene& scene, int width, int height);
 
     // Waits until every command so far has finished (for timing frames).
     void finish() const;

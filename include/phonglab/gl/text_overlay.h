@@ -1,11 +1,13 @@
-// Text drawn over the scene (the viewer's help and values) with stb_easy_font's quads, in GL 3.3 core.
-// The letters are drawn into a texture only where the text, where it goes or the framebuffer's size
-// changes (a changed line draws that line and its neighbours again, not the whole text); every frame
-// copies that texture's letters over the scene with a quad per run of letters, so that an unchanged
-// help costs about as much as the pixels it covers, not thousands of small quads.
+// Text drawn over the scene (the viewer's help and values) with stb_easy_font's glyph rectangles, in
+// GL 3.3 core. The letters are drawn on the CPU into a texture, and again only where the text, where
+// it goes or the framebuffer's size changes (a changed line is drawn and sent again with the lines it
+// meets, not the whole text); every frame copies that texture's letters over the scene with a quad
+// per run of words, so that the help costs about as much as the pixels it covers, not thousands of
+// small quads.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,7 +29,7 @@ struct TextPlacement {
 
 class TextOverlay {
 public:
-    // Loads GL through `loader` and compiles the text programs; needs a current 3.3 core context.
+    // Loads GL through `loader` and compiles the text's program; needs a current 3.3 core context.
     explicit TextOverlay(GlLoader loader);
     // The same in a context whose GL is already loaded (a gl::Renderer was made in it).
     TextOverlay();
@@ -40,16 +42,11 @@ public:
     // gave it. Covered pixels get alpha 1. Nothing to draw costs nothing.
     void draw(const std::vector<TextPlacement>& blocks, int width, int height);
 
-    // Only the part of draw() that draws the letters into their texture, where they changed, for a
-    // frame to call before it draws the scene (viewer_frame.cpp says why). Keeps the bound
-    // framebuffer; leaves the viewport at width×height.
-    void prepare(const std::vector<TextPlacement>& blocks, int width, int height);
-
     // The text's width and height at scale 1, in font units (a letter is 7 high, a line 12).
     static glm::vec2 measure(const std::string& text);
 
     // How many times letters were drawn into the texture (a frame that changes no text draws none),
-    // and how many lines those draws drew in all (a changed line, and the lines its box meets).
+    // and how many lines those draws drew in all (a changed line, and the lines its pixels meet).
     std::size_t letter_draws() const { return letter_draws_; }
     std::size_t lines_drawn() const { return lines_drawn_; }
 
@@ -61,13 +58,12 @@ private:
     void build();
     void draw_letters(const std::vector<TextPlacement>& blocks, int width, int height);
 
-    unsigned letters_program_ = 0, copy_program_ = 0;
-    unsigned glyph_vao_ = 0, glyph_vbo_ = 0, quad_vao_ = 0, quad_vbo_ = 0;
-    unsigned texture_ = 0, framebuffer_ = 0;
-    int letters_size_ = -1, letters_colour_ = -1, copy_size_ = -1, copy_letters_ = -1;
-    struct Line;                        // text_overlay.cpp
-    std::vector<TextPlacement> drawn_;  // what the texture holds, block by block
-    std::vector<Line> lines_;           // and line by line
+    unsigned copy_program_ = 0, quad_vao_ = 0, quad_vbo_ = 0, texture_ = 0;
+    int copy_size_ = -1, copy_letters_ = -1;
+    struct Line;                         // text_overlay.cpp
+    std::vector<TextPlacement> drawn_;   // what the texture holds, block by block
+    std::vector<Line> lines_;            // and line by line
+    std::vector<std::uint8_t> letters_;  // and pixel by pixel, bottom row first
     glm::ivec2 drawn_size_{0};
     int quad_vertices_ = 0;
     std::size_t letter_draws_ = 0, lines_drawn_ = 0;

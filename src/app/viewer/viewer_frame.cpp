@@ -22,20 +22,13 @@ std::vector<gl::TextPlacement> placements(const std::vector<TextBlock>& blocks) 
 }  // namespace
 
 double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled,
-                         const std::function<void()>& after_scene,
-                         const std::vector<std::string>& view_lines) {
+                         const std::function<void()>& after_scene, const std::vector<std::string>& view_lines) {
     auto start = std::chrono::steady_clock::now();
     Scene drawn = scene_to_draw(state, renderer_.drawn_tessellation(), settled);
-    // A changed line's letters before the scene: drawn between the scene and the copy that reads
-    // them, they would make the GL finish the one before the other can start (in the bench, with
-    // the help on, a colour step costs 0.03–0.05 × a still frame less this way).
-    const std::vector<gl::TextPlacement>& text =
-        text_to_draw(state, drawn, size, pixels_per_point, view_lines);
-    overlay_.prepare(text, size.x, size.y);
     renderer_.set_marker_style({.for_viewer = true, .selected = state.light});
     renderer_.draw(drawn, size.x, size.y);
     if (after_scene) after_scene();
-    overlay_.draw(text, size.x, size.y);
+    draw_text(state, drawn, size, pixels_per_point, view_lines);
     renderer_.finish();
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return ms;
@@ -63,22 +56,19 @@ const std::vector<gl::TextPlacement>& ViewerFrame::laid_out(const HelpText& text
     return laid_out_->placed;
 }
 
-// The help, or without it the no-lights hint or else the view's lines, to go over the untouched
-// image; none: nothing to draw.
-const std::vector<gl::TextPlacement>& ViewerFrame::text_to_draw(const ViewerState& state, const Scene& drawn,
-                                                                glm::ivec2 size, float pixels_per_point,
-                                                                const std::vector<std::string>& view_lines) {
-    static const std::vector<gl::TextPlacement> none;
+// The help, or without it the no-lights hint or else the view's lines, over the untouched image.
+void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size,
+                            float pixels_per_point, const std::vector<std::string>& view_lines) {
     float scale = kHelpScale * pixels_per_point;
     HelpText text;
     if (state.help)
-        text = help_text(state, {renderer_.tessellation_for(drawn, size.x, size.y)});
+        text = help_text(state, {renderer_.drawn_tessellation()});
     else if (std::string hint = no_lights_hint(state); !hint.empty())
         text = {{hint}, {}, {}};
     else if (!view_lines.empty())
         text = {view_lines, {}, {}};
-    if (text.status.empty()) return none;
-    return laid_out(text, drawn, size, scale);
+    if (text.status.empty()) return;
+    overlay_.draw(laid_out(text, drawn, size, scale), size.x, size.y);
 }
 
 }  // namespace phonglab::app

@@ -28,17 +28,15 @@ public:
     // the frame there); `view_lines`: shown, where the help is off, in its place (a term view, an
     // inspected pixel). Returns how long that took, in milliseconds.
     double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false,
-                const std::function<void()>& after_scene = {},
-                const std::vector<std::string>& view_lines = {});
+                const std::function<void()>& after_scene = {}, const std::vector<std::string>& view_lines = {});
 
     // The next frame lays its text out again, as if it had changed (for the bench: what a frame that
     // lays the help out every time costs).
     void forget_layout() { laid_out_.reset(); }
 
 private:
-    const std::vector<gl::TextPlacement>& text_to_draw(const ViewerState& state, const Scene& drawn,
-                                                       glm::ivec2 size, float pixels_per_point,
-                                                       const std::vector<std::string>& view_lines);
+    void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point,
+                   const std::vector<std::string>& view_lines);
     const SceneMask& mask_of(const Scene& scene, glm::ivec2 size);
     const std::vector<gl::TextPlacement>& laid_out(const HelpText& text, const Scene& drawn, glm::ivec2 size,
                                                    float scale);
