@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include "phonglab/core/model/camera.h"
 #include "phonglab/core/model/egg.h"
-#include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/lines.h"
+#include "phonglab/core/render/frame.h"
 
 namespace phonglab::app {
 namespace {
@@ -52,10 +53,22 @@ bool mark_box(SceneMask& mask, const Projector& project, std::initializer_list<g
 }
 
 bool mark_object(SceneMask& mask, const Projector& project, const ObjectSettings& object) {
-    auto p = [&](int i, int j) { return surface_point(object, double(i) / kPatches, double(j) / kPatches); };
+    // The grid's corners projected once each, not once for each of the four patches they bound.
+    constexpr int kSide = kPatches + 1;
+    std::vector<glm::dvec2> corner(static_cast<std::size_t>(kSide) * kSide);
+    for (int i = 0; i < kSide; ++i)
+        for (int j = 0; j < kSide; ++j) {
+            std::optional<glm::dvec2> at =
+                project(surface_point(object, double(i) / kPatches, double(j) / kPatches));
+            if (!at) return false;
+            corner[static_cast<std::size_t>(i) * kSide + j] = *at;
+        }
     for (int i = 0; i < kPatches; ++i)
-        for (int j = 0; j < kPatches; ++j)
-            if (!mark_box(mask, project, {p(i, j), p(i + 1, j), p(i, j + 1), p(i + 1, j + 1)})) return false;
+        for (int j = 0; j < kPatches; ++j) {
+            const glm::dvec2* row = &corner[static_cast<std::size_t>(i) * kSide + j];
+            glm::dvec2 a = row[0], b = row[1], c = row[kSide], d = row[kSide + 1];
+            mask.mark(glm::min(glm::min(a, b), glm::min(c, d)), glm::max(glm::max(a, b), glm::max(c, d)));
+        }
     return true;
 }
 

@@ -34,13 +34,15 @@ double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels
     return ms;
 }
 
-// Where the scene is on screen, worked out again only when the scene or the size changed.
+// Where the scene is on screen, worked out again only when the scene or the size changed; counted as
+// new only where its cells changed.
 const SceneMask& ViewerFrame::mask_of(const Scene& scene, glm::ivec2 size) {
     if (!(mask_scene_ == scene) || mask_size_ != size) {
-        mask_ = scene_on_screen(scene, size);
+        SceneMask mask = scene_on_screen(scene, size);
+        if (!(mask == mask_)) ++mask_count_;  // a colour step, or a turn that moves no cell: no new layout
+        mask_ = std::move(mask);
         mask_scene_ = scene;
         mask_size_ = size;
-        ++mask_count_;
     }
     return mask_;
 }

@@ -52,7 +52,7 @@ private:
         std::vector<gl::TextPlacement> placed;
     };
     std::optional<Layout> laid_out_;
-    std::size_t mask_count_ = 0;  // how many masks were worked out
+    std::size_t mask_count_ = 0;  // how many different masks were worked out
 
     gl::Renderer& renderer_;
     gl::TextOverlay& overlay_;

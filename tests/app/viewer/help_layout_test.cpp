@@ -103,4 +103,15 @@ TEST_CASE("the scene mask marks the egg in the middle and a marker where it is d
     CHECK_FALSE(scene_on_screen(scene, {800, 800}).clear({0.0f, 0.0f}, {10.0f, 10.0f}));
 }
 
+TEST_CASE("the scene mask is the same for a new colour and differs for a moved light", "[help]") {
+    // The viewer lays the help out again only for a different mask (viewer_frame.cpp).
+    Scene scene = default_scene();
+    SceneMask before = scene_on_screen(scene, {800, 800});
+    scene.lights[0].diffuse = {0.1, 0.2, 0.3};
+    CHECK(scene_on_screen(scene, {800, 800}) == before);
+    scene.lights[0].orbit.theta_deg += 40.0;
+    CHECK_FALSE(scene_on_screen(scene, {800, 800}) == before);
+    CHECK_FALSE(scene_on_screen(default_scene(), {800, 600}) == before);
+}
+
 }  // namespace phonglab::app

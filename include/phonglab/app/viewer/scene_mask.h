@@ -24,6 +24,9 @@ public:
     // True where no marked cell touches the rectangle.
     bool clear(glm::vec2 low, glm::vec2 high) const;
 
+    // The same size with the same cells marked.
+    bool operator==(const SceneMask& other) const { return size_ == other.size_ && marked_ == other.marked_; }
+
 private:
     int at(int x, int y) const { return sums_[static_cast<std::size_t>(y) * (cells_.x + 1) + x]; }
     void summed() const;
