@@ -1,6 +1,6 @@
 // inspect_pixel on the default scene: the background pixel it reports as none, the centre pixel's
 // mesh point beside the analytic hit worked out by hand, the per-vertex weights that make up the
-// point and the colour, and the error for a pixel outside the image. (tests/cli/inspect_test.sh
+// point and the colour, and the error for a pixel outside the image. (tests/app/cli/inspect_test.sh
 // checks the `inspect` command end to end.)
 #include "catch_compat.h"
 
