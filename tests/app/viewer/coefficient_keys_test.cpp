@@ -4,6 +4,8 @@
 
 #include "catch_compat.h"
 
+#include "key_presses.h"
+
 #include "phonglab/app/viewer/coefficient_keys.h"
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/core/scene/camera_clearance.h"
@@ -13,19 +15,7 @@
 namespace phonglab::app {
 namespace {
 
-Update press(const ViewerState& s, Key key, bool shift = false, bool repeat = false) {
-    return handle_event(s, KeyEvent{key, repeat, shift});
-}
-
-ViewerState pressed(ViewerState s, Key key, int times = 1) {
-    for (int i = 0; i < times; ++i) s = press(s, key).state;
-    return s;
-}
-
-std::string only_line(const Update& u) {
-    REQUIRE(u.lines.size() == 1);
-    return u.lines[0];
-}
+using namespace key_presses;
 
 // The default scene with coefficient `coefficient` selected.
 ViewerState on(int coefficient) {
@@ -61,7 +51,7 @@ TEST_CASE("K selects k_a.R first, then steps round the fourteen and wraps, Shift
         CHECK(selection_name(s) == expected[i % kCoefficientCount]);
         CHECK(only_line(u).ends_with(std::string(expected[i % kCoefficientCount]) + "]"));
     }
-    CHECK(selection_name(press(s, Key::k, true).state) == "k_a.R");
+    CHECK(selection_name(shifted(s, Key::k).state) == "k_a.R");
     SECTION("C goes back to the colour component it had, and ± change it again") {
         ViewerState c = press(pressed(initial_state(default_scene(), 800), Key::c, 4), Key::k).state;
         Update back = press(c, Key::c);
@@ -209,8 +199,8 @@ TEST_CASE("after K the help shows a, b, c and the material in the colours' place
 
 TEST_CASE("a held key at a coefficient's end says so once, then stays quiet", "[controller]") {
     ViewerState top = pressed(on(0), Key::up, 1);  // k_a.R is 1.00 already
-    CHECK(press(top, Key::up, false, true).lines.empty());
-    CHECK(press(top, Key::down, false, true).lines.size() == 1);
+    CHECK(held(top, Key::up).lines.empty());
+    CHECK(held(top, Key::down).lines.size() == 1);
 }
 
 TEST_CASE("no sequence of coefficient keys leaves a scene the scene file refuses", "[controller]") {
@@ -220,7 +210,7 @@ TEST_CASE("no sequence of coefficient keys leaves a scene the scene file refuses
     for (int i = 0; i < 20000; ++i) {
         Key key = keys[random() % std::size(keys)];
         bool shift = random() % 3 == 0;
-        s = press(s, key, shift, random() % 2 == 0).state;
+        s = handle_event(s, KeyEvent{key, /*repeat=*/random() % 2 == 0, shift}).state;
         std::string problem = scene_problem(s.scene);
         INFO("press " << i << ": " << problem);
         REQUIRE(problem.empty());

@@ -7,6 +7,8 @@
 
 #include "catch_compat.h"
 
+#include "key_presses.h"
+
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/light_drag.h"
 #include "phonglab/core/render/auto_tessellation.h"
@@ -40,19 +42,7 @@ Scene lights(int count) {
     return scene;
 }
 
-Update press(const ViewerState& s, Key key, bool repeat = false) {
-    return handle_event(s, KeyEvent{key, repeat});
-}
-
-ViewerState pressed(ViewerState s, Key key, int times = 1) {
-    for (int i = 0; i < times; ++i) s = press(s, key).state;
-    return s;
-}
-
-std::string only_line(const Update& u) {
-    REQUIRE(u.lines.size() == 1);
-    return u.lines[0];
-}
+using namespace key_presses;
 
 double& selected_value(ViewerState& s) {
     SceneLight& light = s.scene.lights.at(s.light);
@@ -169,8 +159,8 @@ TEST_CASE("colour values are clamped to [0, 1] and the line still prints", "[con
     CHECK(only_line(u).find("specular 1.00 1.00 1.00") != std::string::npos);
     s = pressed(initial_state(two_lights(), 800), Key::c, 2);  // ambient B: 0.0
     CHECK(press(s, Key::down).state.scene.lights[0].ambient.b == 0.0);
-    CHECK(press(s, Key::down, true).lines.empty());  // held at the limit: no line per repeat
-    CHECK(press(s, Key::up, true).lines.size() == 1);
+    CHECK(held(s, Key::down).lines.empty());  // held at the limit: no line per repeat
+    CHECK(held(s, Key::up).lines.size() == 1);
 }
 
 TEST_CASE("a value off the grid steps to the next grid value in the pressed direction", "[controller]") {
@@ -185,11 +175,11 @@ TEST_CASE("a value off the grid steps to the next grid value in the pressed dire
 
 TEST_CASE("a held key repeats the ± steps only", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
-    CHECK(press(s, Key::up, true).state.scene.lights[0].ambient.r == 0.2);
-    CHECK(press(s, Key::minus, true).state.scene.lights[0].ambient.r == 0.0);
+    CHECK(held(s, Key::up).state.scene.lights[0].ambient.r == 0.2);
+    CHECK(held(s, Key::minus).state.scene.lights[0].ambient.r == 0.0);
     for (Key key : {Key::tab, Key::c, Key::k, Key::n, Key::f, Key::g, Key::m, Key::o, Key::left_bracket,
                     Key::right_bracket, Key::l, Key::p, Key::s, Key::r, Key::h, Key::escape, Key::q}) {
-        Update u = press(s, key, true);
+        Update u = held(s, key);
         INFO("key " << static_cast<int>(key));
         CHECK(u.lines.empty());
         CHECK(u.effects.empty());
@@ -202,10 +192,10 @@ TEST_CASE("a held key repeats the ± steps only", "[controller]") {
 
 TEST_CASE("Shift+Tab and Shift+C go backwards", "[controller]") {
     ViewerState s = initial_state(lights(3), 800);
-    Update u = handle_event(s, KeyEvent{Key::tab, false, true});
+    Update u = shifted(s, Key::tab);
     CHECK(u.state.light == 2);
     CHECK(u.lines.at(0) == "selected light 2");
-    u = handle_event(s, KeyEvent{Key::c, false, true});
+    u = shifted(s, Key::c);
     CHECK(component_name(u.state.component) == "specular.B");
 }
 
@@ -228,7 +218,7 @@ TEST_CASE("a step at the end of the range says it is clamped", "[controller]") {
     CHECK(only_line(press(s, Key::down)) ==
           "light 0  ambient 0.00 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.R] "
           "(clamped: 0.00 is the bottom)");
-    CHECK(press(s, Key::down, true).lines.empty());  // a held key says it once
+    CHECK(held(s, Key::down).lines.empty());  // a held key says it once
     CHECK(only_line(press(s, Key::up)).find("clamped") == std::string::npos);
 }
 
@@ -401,15 +391,15 @@ TEST_CASE("A cycles the samples per pixel the context offers, Shift+A backwards,
                        : "samples: " + std::to_string(s.scene.samples) + " per pixel (multisampled)"));
         }
         CHECK(seen == std::vector{2, 4, 8, 1, 2});
-        s = handle_event(s, KeyEvent{Key::a, false, true}).state;
+        s = shifted(s, Key::a).state;
         CHECK(s.scene.samples == 1);
-        s = handle_event(s, KeyEvent{Key::a, false, true}).state;
+        s = shifted(s, Key::a).state;
         CHECK(s.scene.samples == 8);
         CHECK(help_text(s, {42}).status[6] == "shading fragment  model phong  samples 8");
     }
     SECTION("a held A does not race round the ring") {
         s.offered_samples = {1, 4};
-        CHECK(press(s, Key::a, true).state.scene.samples == 1);
+        CHECK(held(s, Key::a).state.scene.samples == 1);
     }
 }
 
