@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # What is missing first, the web group included, as the README's other commands do.
-PHONGLAB_TEST_STAGES=web scripts/setup.sh
+scripts/setup.sh web
 command -v emcmake >/dev/null || { echo "build_web: no emcmake: install emscripten (scripts/setup.sh, the web group)" >&2; exit 1; }
 # Debian's emscripten runs its JavaScript optimiser on the machine's node, which finds acorn here.
 export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"

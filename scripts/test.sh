@@ -5,14 +5,16 @@
 # (scripts/fuzz.sh); (4) the web page built with emscripten and driven in headless Chromium
 # (scripts/build_web.sh, tests/web/web_page_test.py; docs/web.md). Every stage runs; the command fails
 # if any of them failed. Arguments go to both ctest runs (for instance -L core). PHONGLAB_TEST_STAGES
-# picks stages by name (default "release asan fuzz web"; scripts/test_in_debian13.sh runs "release").
+# picks stages by name (default "release asan fuzz web").
 set -uo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh || exit 1
+stages=" ${PHONGLAB_TEST_STAGES:-release asan fuzz web} "
+# What the stages named need, nothing more (an unknown name: setup says so).
+# shellcheck disable=SC2086
+scripts/setup.sh $stages || exit $?
 
 failed=0
 passed=0
-stages=" ${PHONGLAB_TEST_STAGES:-release asan fuzz web} "
 stage() {
   local key="$1" name="$2" start=$SECONDS
   shift 2

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The README's two commands in a fresh Debian 13 (trixie) root, on a fresh clone of this repository's
-# HEAD (commit first): scripts/test.sh's release stage (the release build and its whole ctest suite),
-# then scripts/run.sh, which without a display must render phonglab.png. CI runs it after the usual
-# stages (.ci/run). Needs root (or sudo) for debootstrap, mount and chroot; on a system that is
-# Debian 13 already, says so and does nothing.
+# HEAD (commit first): scripts/test.sh with every stage (release, ASan + UBSan, fuzzing, the web
+# page), then scripts/run.sh, which without a display must render phonglab.png. CI runs it after the
+# usual stages (.ci/run). Needs root (or sudo) for debootstrap, mount and chroot; on a system that is
+# Debian 13 already, says so and does nothing. PHONGLAB_TEST_STAGES, where set, picks the stages here
+# too (for instance "release" for a quick look).
 #
 # The base root, made by `debootstrap --variant=minbase trixie` once, and apt's downloaded packages
 # are kept in $PHONGLAB_DEBIAN13_CACHE (default /var/cache/phonglab/debian13), outside the clone, so
@@ -80,21 +81,34 @@ in_root() {
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin bash -c "cd /phonglab && $1"
 }
 
-echo "debian 13: scripts/setup.sh (its output: $root/setup.log)"
-in_root "PHONGLAB_TEST_STAGES=release scripts/setup.sh >/setup.log 2>&1" || { tail -n 30 "$root/setup.log"; echo "debian 13: setup FAILED"; exit 1; }
-in_root 'dpkg-query -W -f="debian 13: \${Package} \${Version}\n" libegl-mesa0 llvm clang catch2 libglfw3-dev \
-           libglm-dev libcli11-dev nlohmann-json3-dev'
+# 1. The run command first, on the bare root: it installs what the viewer needs and nothing of the
+# tests' or the web page's, builds the release preset (the release stage below reuses that build) and,
+# without a display, renders phonglab.png.
 status=0
-in_root --isolated "PHONGLAB_TEST_STAGES=release scripts/test.sh" || status=$?
-if [ "$status" -eq 0 ]; then
-  if in_root "rm -f phonglab.png && env -u DISPLAY scripts/run.sh && test -s phonglab.png"; then
-    $sudo cp "$root/phonglab/phonglab.png" "$cache/phonglab.png"
-    echo "debian 13: scripts/run.sh rendered phonglab.png (a copy to look at: $cache/phonglab.png)"
-  else
+echo "debian 13: scripts/run.sh on the bare root (its output: $root/run.log)"
+if in_root "env -u DISPLAY scripts/run.sh >/run.log 2>&1 && test -s phonglab.png"; then
+  $sudo cp "$root/phonglab/phonglab.png" "$cache/phonglab.png"
+  echo "debian 13: scripts/run.sh rendered phonglab.png (a copy to look at: $cache/phonglab.png)"
+  extra=$(in_root 'for p in emscripten chromium chromium-driver python3-selenium clang xvfb xdotool; do
+                     dpkg-query -W -f="\${Status} \${Package}\n" "$p" 2>/dev/null; done | sed -n "s/^install ok installed //p"')
+  if [ -n "$extra" ]; then
     status=1
-    echo "debian 13: scripts/run.sh FAILED: no phonglab.png"
+    echo "debian 13: scripts/run.sh FAILED: it installed what it does not run: ${extra//$'\n'/ }"
   fi
+else
+  status=1
+  tail -n 30 "$root/run.log"
+  echo "debian 13: scripts/run.sh FAILED: no phonglab.png"
 fi
+
+# 2. The test command with its stages (the tests' tools, clang, emscripten and Chromium come now).
+stages="${PHONGLAB_TEST_STAGES:-release asan fuzz web}"
+echo "debian 13: scripts/setup.sh $stages (its output: $root/setup.log)"
+# shellcheck disable=SC2086
+in_root "scripts/setup.sh $stages >/setup.log 2>&1" || { tail -n 30 "$root/setup.log"; echo "debian 13: setup FAILED"; exit 1; }
+in_root 'dpkg-query -W -f="debian 13: \${Package} \${Version}\n" libegl-mesa0 llvm clang catch2 libglfw3-dev \
+           libglm-dev libcli11-dev nlohmann-json3-dev emscripten chromium 2>/dev/null' || true
+in_root --isolated "PHONGLAB_TEST_STAGES='$stages' scripts/test.sh" || status=1
 if [ "$status" -eq 0 ]; then
   remove_root
   echo "debian 13: passed"

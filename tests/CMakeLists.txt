@@ -192,3 +192,16 @@ set_tests_properties("e2e: viewer under Xvfb" PROPERTIES LABELS e2e SKIP_RETURN_
 add_test(NAME "soak: 10000 viewer events under Xvfb"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak/viewer_soak.sh $<TARGET_FILE:phonglab> 10000)
 set_tests_properties("soak: 10000 viewer events under Xvfb" PROPERTIES LABELS soak SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Under the sanitizers: with the system libraries' leaks suppressed (tests/sanitizers/lsan-system.supp),
+# a frame drawn through Mesa leaves no report, and a leak in phonglab's code is still reported alone.
+if(PHONGLAB_SANITIZE)
+  add_executable(phonglab_deliberate_leak sanitizers/deliberate_leak.cpp)
+  target_link_libraries(phonglab_deliberate_leak PRIVATE phonglab_headless)
+  phonglab_target_defaults(phonglab_deliberate_leak)
+  add_test(NAME "gpu: a leak in phonglab's code is reported while Mesa's own are suppressed"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/leak_still_reported.sh
+                   $<TARGET_FILE:phonglab_deliberate_leak>)
+  set_tests_properties("gpu: a leak in phonglab's code is reported while Mesa's own are suppressed"
+                       PROPERTIES LABELS gpu SKIP_RETURN_CODE 77)
+endif()

@@ -1,7 +1,9 @@
 #include "glfw_window.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
+#include <string>
 #include <utility>
 
 #define GLFW_INCLUDE_NONE  // glad, inside the renderer, brings GL; GLFW must not
@@ -23,6 +25,40 @@ std::string g_last_description;
 void on_error(int code, const char* description) {
     g_last_error = code;
     g_last_description = description ? description : "unknown error";
+}
+
+// Whether a Wayland compositor can be reached as libwayland-client looks for one: the socket handed
+// over in WAYLAND_SOCKET, else WAYLAND_DISPLAY (default wayland-0), absolute or in XDG_RUNTIME_DIR.
+bool wayland_display_reachable() {
+    if (const char* socket = std::getenv("WAYLAND_SOCKET"); socket && *socket) return true;
+    const char* display = std::getenv("WAYLAND_DISPLAY");
+    std::string name = display && *display ? display : "wayland-0";
+    if (name.front() == '/') return std::filesystem::exists(name);
+    const char* runtime = std::getenv("XDG_RUNTIME_DIR");
+    return runtime && *runtime && std::filesystem::exists(std::filesystem::path(runtime) / name);
+}
+
+// Whether any display is named or reachable. Where none is, GLFW is not started at all: GLFW 3.4
+// would load libX11, fail to connect and unload it again, and what libX11 had allocated would
+// then be reported as leaked by a module LeakSanitizer can no longer name.
+bool some_display_reachable() {
+#if defined(__APPLE__) || defined(_WIN32)
+    return true;  // these have their own window systems, always there
+#else
+    const char* x11 = std::getenv("DISPLAY");
+    return (x11 && *x11) || wayland_display_reachable();
+#endif
+}
+
+// GLFW 3.4 tries Wayland before X11, and where no compositor runs, libwayland-client writes
+// "error: XDG_RUNTIME_DIR is invalid or not set in the environment." to stderr by itself: a line
+// that reads as a failure on a good run. Where no Wayland display can be reached, X11 alone is
+// asked for; its own failure (a DISPLAY with no server) still reaches on_error.
+void choose_platform() {
+#ifdef GLFW_PLATFORM  // the init hint exists from GLFW 3.4 on; 3.3 knows X11 alone here
+    if (!wayland_display_reachable() && glfwPlatformSupported(GLFW_PLATFORM_X11))
+        glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+#endif
 }
 
 GlfwWindow::Input& input_of(GLFWwindow* window) {
@@ -109,7 +145,10 @@ void on_refresh(GLFWwindow* window) {
 }  // namespace
 
 GlfwWindow::GlfwWindow(const char* title, int width, int height) : input_(std::make_unique<Input>()) {
+    if (!some_display_reachable())
+        throw WindowError(WindowError::Kind::no_display, "neither DISPLAY nor WAYLAND_DISPLAY names a display");
     glfwSetErrorCallback(on_error);
+    choose_platform();
     if (!glfwInit()) throw WindowError(WindowError::Kind::no_display, g_last_description);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);

@@ -12,7 +12,7 @@ set -uo pipefail
 
 phonglab="$(realpath "$1")"
 # An ASan build reports Mesa's own leaks at exit; the asan preset suppresses them, and so does a run by hand.
-export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(dirname "$(realpath "$0")")/../../sanitizers/lsan-mesa.supp}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(dirname "$(realpath "$0")")/../../sanitizers/lsan-system.supp}"
 section="$2"
 contexts=" ${3-egl osmesa} "
 if [ "$contexts" = "  " ] && [ "$section" != bad-input ] && [ "$section" != command-line ]; then

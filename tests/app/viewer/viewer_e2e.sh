@@ -11,8 +11,9 @@ set -euo pipefail
 phonglab=$(realpath "$1")
 here=$(dirname "$(realpath "$0")")
 pixels="$here/png_pixels.py"
-# Under the asan preset: Mesa's and X11's own leaks are theirs; phonglab's are still reported.
-export LSAN_OPTIONS="suppressions=$here/lsan_system_gl.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+# Under the asan preset: the system libraries' own leaks are theirs; phonglab's are still reported.
+# (The preset sets the same suppressions; a run by hand gets them here.)
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/../../sanitizers/lsan-system.supp}"
 source "$here/../../xvfb_session.sh"
 require_tools Xvfb xdotool python3
 start_session
@@ -33,6 +34,9 @@ EOF
 env -u DISPLAY -u WAYLAND_DISPLAY "$phonglab" --scene scene.json > headless.txt 2>&1 || fail "headless fallback exited $?"
 grep -q "^no display .*rendered the scene to phonglab.png; run phonglab on a desktop (or under xvfb-run)" headless.txt ||
     fail "headless fallback said: $(cat headless.txt)"
+# ... and says nothing that reads as a failure (GLFW 3.4 would try Wayland, whose library writes an
+# "error:" line where no compositor runs).
+! grep -qi "error" headless.txt || fail "the headless fallback's good run printed an error: $(cat headless.txt)"
 [ -s phonglab.png ] || fail "headless fallback wrote no phonglab.png"
 # ... and the image looks like the window: opaque everywhere, on the scene's black background
 # (render's output keeps alpha as coverage: there the background pixels have alpha 0).
