@@ -20,6 +20,8 @@ add_library(phonglab_core STATIC
   core/image/png_text.cpp
   core/image/image_compare.cpp
   core/image/image_compare_ties.cpp
+  core/image/line_check.cpp
+  core/image/line_record.cpp
   core/image/match_level.cpp
   core/image/heatmap.cpp
   core/image/render_error.cpp
@@ -38,6 +40,7 @@ add_library(phonglab_core STATIC
   core/render/raster_clip.cpp
   core/render/setup_triangle.cpp
   core/render/setup_line.cpp
+  core/render/line_recorder.cpp
   core/render/rasterizer.cpp
   core/render/sample_pattern.cpp
   core/render/reference_renderer.cpp

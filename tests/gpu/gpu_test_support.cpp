@@ -97,8 +97,11 @@ std::string needs_samples(int samples) {
 
 std::string failures_dir() { return PHONGLAB_TEST_FAILURES_DIR; }
 
-MatchResult check_against(const std::string& name, const Image& gpu, const Image& reference) {
-    MatchResult result{compare_images(gpu, reference), ""};
+namespace {
+
+// The report of a comparison made, and on failure both images and the heat map written.
+MatchResult reported(const std::string& name, const Image& gpu, const Image& reference, Comparison comparison) {
+    MatchResult result{std::move(comparison), ""};
     result.report = describe(result.comparison);
     if (!result.comparison.matches()) {
         std::filesystem::create_directories(failures_dir());
@@ -112,8 +115,18 @@ MatchResult check_against(const std::string& name, const Image& gpu, const Image
     return result;
 }
 
+}  // namespace
+
+MatchResult check_against(const std::string& name, const Image& gpu, const Image& reference) {
+    return reported(name, gpu, reference, compare_images(gpu, reference));
+}
+
+// The conformant level's lines (reference.lines) judged as lines too.
 MatchResult check_against(const std::string& name, const Image& gpu, const ReferenceRender& reference) {
-    return check_against(name, gpu, resolve_ties(gpu, reference.image, reference.alternatives).image);
+    Image resolved = resolve_ties(gpu, reference.image, reference.alternatives).image;
+    Comparison comparison = compare_images(gpu, resolved);
+    add_line_check(comparison, gpu, reference.lines);
+    return reported(name, gpu, resolved, std::move(comparison));
 }
 
 }  // namespace phonglab::test

@@ -62,6 +62,7 @@ struct Rendered {
     Image image;
     Image ties;             // reference: each exact-level tie decided the other way
     std::vector<Image> conformant;  // reference: the conformant level's other outcomes, a layer each
+    std::vector<LineRecord> lines;  // reference: the conformant level's lines, as its ties file records them
     std::string gl_context;  // gl: the GL renderer and how its context was made
     DrawnBy drawn_by;
 };
@@ -82,7 +83,9 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
             },
             [&] { render_reference(scene, w, h); }, frame_ms);
         ties = std::move(reference.alternatives.front());
-        out.conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits}).alternatives;
+        ReferenceRender conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits});
+        out.conformant = std::move(conformant.alternatives);
+        out.lines = std::move(conformant.lines);
         return std::move(reference.image);
     }
     if (options.backend == "exact")
@@ -175,8 +178,11 @@ int render_command(const RenderOptions& options) {
         removed_stale = std::filesystem::remove(ties_file, ignored) && !has_ties;
         std::filesystem::remove(conformant_file, ignored);
         if (has_ties) save_ties_png(ties_file, image, ties);
-        if (has_conformant)
-            save_conformant_ties_png(conformant_file, image, rendered.conformant, options.subpixel_bits);
+        if (has_conformant)  // its lines in a chunk of their own (line_record.h)
+            write_file_atomically(conformant_file,
+                                  with_line_records(encode_conformant_ties_png(image, rendered.conformant,
+                                                                               options.subpixel_bits),
+                                                    image, rendered.lines));
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: not saved: " << error.what() << "\n";
         return kExitBadInput;

@@ -2,12 +2,14 @@
 // resolved, the checks of image_compare.h, and what does not apply to images that are not two renders
 // of one scene by phonglab.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
 #include "phonglab/core/image/heatmap.h"
 #include "phonglab/core/image/image_compare.h"
 #include "phonglab/core/image/image_compare_ties.h"
+#include "phonglab/core/image/line_record.h"
 #include "phonglab/core/image/png_text.h"
 
 namespace phonglab::app {
@@ -52,18 +54,44 @@ std::string not_comparable(const Loaded& a, const Loaded& b, const std::string& 
     return {};
 }
 
+// What to give instead of a ties file of the other level, naming only files that exist: the other
+// level's file beside it (R.ties.png for R.conformant.png and back), or the match without --ties.
+std::string other_level_hint(const std::string& given, bool conformant_given) {
+    const std::filesystem::path path(given);
+    const std::string stem = path.stem().string(), from = conformant_given ? ".conformant" : ".ties";
+    const std::string keep_level = conformant_given ? "conformant" : "exact";
+    if (stem.size() <= from.size() || !stem.ends_with(from))
+        return std::string("give the image's ") + (conformant_given ? ".ties.png" : ".conformant.png") +
+               " from render --backend reference, or --level " + keep_level;
+    const std::string image = stem.substr(0, stem.size() - from.size()), extension = path.extension().string();
+    const std::filesystem::path other = path.parent_path() / (image + (conformant_given ? ".ties" : ".conformant") + extension);
+    const std::string image_path = (path.parent_path() / (image + extension)).string();
+    if (std::filesystem::exists(other)) return "give " + other.string() + ", or --level " + keep_level;
+    return "there is no " + other.string() + " (render writes it only where " + image_path + " has ties at the " +
+           (conformant_given ? "exact" : "conformant") + " level, and it had none): leave out --ties, or add --level " +
+           keep_level;
+}
+
+// The conformant ties file's record of the reference's lines (line_record.h), bound to the same image.
+std::vector<LineRecord> line_records(const std::string& path, const TiesFile& ties) {
+    std::optional<LineRecords> records = find_line_records(read_file_bytes(path), path);
+    if (!records) return {};
+    if (records->width != ties.width || records->height != ties.height || records->fingerprint != ties.fingerprint)
+        throw TiesError(path + ": its line record belongs to another image than its ties record");
+    return std::move(records->lines);
+}
+
 // Resolves the ties file into whichever image it belongs to; false (after saying why) where it is
-// refused: not a ties file, another image's, or the other level's.
-bool apply_ties(const CompareOptions& options, MatchLevel level, Image& a, Image& b) {
+// refused: not a ties file, another image's, or the other level's. At the conformant level `lines`
+// gets the reference's lines and `gpu` the other image, whose lines are judged against them.
+bool apply_ties(const CompareOptions& options, MatchLevel level, Image& a, Image& b, std::vector<LineRecord>& lines,
+                const Image*& gpu) {
     TiesFile ties = load_ties_png(*options.ties);
     bool conformant_file = ties.conformant_subpixel_bits.has_value();
     if (conformant_file != (level == MatchLevel::conformant)) {
         std::cerr << "phonglab compare: " << *options.ties << " holds the "
                   << (conformant_file ? "conformant" : "exact") << " level's ties, and the match is at the "
-                  << level_name(level) << " level: give "
-                  << (conformant_file ? "R.ties.png" : "R.conformant.png")
-                  << " (render --backend reference -o R.png writes both), or --level "
-                  << (conformant_file ? "conformant" : "exact") << "\n";
+                  << level_name(level) << " level: " << other_level_hint(*options.ties, conformant_file) << "\n";
         return false;
     }
     std::string why_not_b, why_not_a;
@@ -73,6 +101,8 @@ bool apply_ties(const CompareOptions& options, MatchLevel level, Image& a, Image
                   << why_not_b << "; to " << options.a << ": " << why_not_a << "\n";
         return false;
     }
+    if (conformant_file) lines = line_records(*options.ties, ties);
+    gpu = for_b ? &a : &b;
     Image& reference = for_b ? b : a;
     TieResolution resolved = resolve_ties(for_b ? a : b, reference, ties.layers);
     reference = std::move(resolved.image);
@@ -115,13 +145,16 @@ int compare_command(const CompareOptions& options) {
         std::cout << reason << "\nnot comparable\n";
         return kExitFailure;
     }
+    std::vector<LineRecord> lines;
+    const Image* gpu = nullptr;
     try {
-        if (options.ties && !apply_ties(options, level, a.image, b.image)) return kExitBadInput;
+        if (options.ties && !apply_ties(options, level, a.image, b.image, lines, gpu)) return kExitBadInput;
     } catch (const std::exception& error) {
         std::cerr << "phonglab compare: " << error.what() << "\n";
         return kExitBadInput;
     }
     Comparison comparison = compare_images(a.image, b.image);
+    if (gpu) add_line_check(comparison, *gpu, lines);
     std::cout << describe(comparison);
     if (options.heatmap) {
         try {

@@ -182,7 +182,14 @@ std::string describe(const Comparison& c, const CompareTolerances& tolerances) {
                   verdict(c.edge_ok));
     std::snprintf(line[3], sizeof line[3], "background: %zu pixels differ, allowed 0: %s",
                   c.background_mismatch, verdict(c.background_ok));
-    return std::string(drawn) + "\n" + line[0] + "\n" + line[1] + "\n" + line[2] + "\n" + line[3] + "\n";
+    std::string text = std::string(drawn) + "\n" + line[0] + "\n" + line[1] + "\n" + line[2] + "\n" + line[3] + "\n";
+    if (c.lines_judged == 0) return text;
+    text += "lines:      " + std::to_string(c.lines_judged) + " judged as lines (GL's count +-1, one run, each " +
+            "fragment within a pixel), " + std::to_string(c.lines_failed) + " failed: " + verdict(c.lines_ok) + "\n";
+    for (const std::string& failure : c.line_failures) text += "            " + failure + "\n";
+    if (c.line_failures.size() < c.lines_failed)
+        text += "            and " + std::to_string(c.lines_failed - c.line_failures.size()) + " more\n";
+    return text;
 }
 
 Image difference_heatmap(const Image& a, const Image& b) {

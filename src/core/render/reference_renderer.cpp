@@ -23,6 +23,7 @@
 #include "phonglab/core/model/mesh_edges.h"
 #include "phonglab/core/render/rasterizer.h"
 #include "phonglab/core/render/sample_pattern.h"
+#include "line_recorder.h"
 
 namespace phonglab {
 namespace {
@@ -158,7 +159,7 @@ public:
 
     ReferenceRender finish() && {
         const int count = samples_.count;
-        ReferenceRender render{resolve(image_, count), {}, {}};
+        ReferenceRender render{resolve(image_, count), {}, {}, {}};
         render.alternatives.push_back(resolve(alternative_, count));
         if (conformant_) {
             render.alternatives.push_back(resolve(second_, count));
@@ -183,6 +184,19 @@ public:
     // And the line's own depth change over one pixel along it: a fragment a pixel off takes its
     // depth a pixel along the line.
     void set_line_depth_reach(double reach) { line_depth_reach_ = reach; }
+    // The line records' test (one sample): a fragment here of this depth is in front of every depth
+    // drawn within a pixel of it by more than the depth tie there and the line's reach.
+    bool surely_in_front(int x, int y, double depth) const {
+        const float incoming = static_cast<float>(depth);
+        const double margin = depth_tie(x, y) + line_depth_reach_;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                int c = x + dx, r = y + dy;
+                if (c >= 0 && r >= 0 && c < image_.width && r < image_.height && !(incoming + margin < depth_.at(c, r)))
+                    return false;
+            }
+        return true;
+    }
     void set_conformant(bool on) {
         conformant_ = on;
         if (on) snapped_ = image_;  // before anything is drawn: the clear colour
@@ -349,12 +363,18 @@ double depth_per_pixel(const glm::dvec4& a, const glm::dvec4& b, int width, int 
     return dz / std::max(length, 1.0) + (length < 1.0 ? dz : 0.0);
 }
 
-// GL_LINES, width 1, unlit, depth-tested against what is already drawn.
+// GL_LINES, width 1, unlit, depth-tested against what is already drawn; each line recorded first
+// where `recorder` is given (the conformant level at one sample).
 void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection,
                 glm::dvec3 colour, Framebuffer& framebuffer, int width, int height,
-                const SampleLayout& samples, bool conformant) {
+                const SampleLayout& samples, bool conformant, LineRecorder* recorder) {
     RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true, samples};
     if (conformant) state.line_latitude = kConformantLineLatitude;
+    RasterState unmoved = state;  // the reference's own fragments, without the ties' placements
+    unmoved.line_ties = false;
+    unmoved.line_latitude = 0.0;
+    const std::array<std::uint8_t, 4> rgba{unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255};
+    auto in_front = [&](int x, int y, double depth) { return framebuffer.surely_in_front(x, y, depth); };
     framebuffer.set_line_depth_latitude(conformant);
     auto fragment_shader = [&](const Fragment& f) { framebuffer.draw_with_ties(f, {colour, colour}); };
     for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
@@ -362,6 +382,11 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
         a.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i]), 1.0);
         b.clip = model_view_projection * glm::dvec4(glm::dvec3(points[i + 1]), 1.0);
         if (conformant) framebuffer.set_line_depth_reach(depth_per_pixel(a.clip, b.clip, width, height));
+        if (recorder) {
+            std::vector<IdealFragment> ideal;
+            rasterize_line({a, b}, unmoved, [&](const Fragment& f) { ideal.push_back({f.x, f.y, f.depth}); });
+            recorder->add(ideal, rgba, in_front);
+        }
         rasterize_line({a, b}, state, fragment_shader);
     }
 }
@@ -378,17 +403,22 @@ ReferenceRender render(const Scene& scene, const Mesh& mesh, int width, int heig
     if (!camera_inside_object(scene))  // what the scene shows: camera_clearance.h
         draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance, interpolation_grid_bits);
     const bool conformant = conformance.has_value();
+    std::optional<LineRecorder> recorder;  // lines judged as lines: the conformant level at one sample
+    if (conformant && samples.count == 1) recorder.emplace(width, height);
+    LineRecorder* lines = recorder ? &*recorder : nullptr;
     glm::dmat4 view_projection = frame.projection * frame.view;
     if (scene.overlays.normals)
         draw_lines(normal_lines(mesh, static_cast<float>(scene.overlays.normal_length)), view_projection,
-                   kNormalLineColour, framebuffer, width, height, samples, conformant);
+                   kNormalLineColour, framebuffer, width, height, samples, conformant, lines);
     if (scene.overlays.light_markers) {
         std::vector<glm::vec3> marker = wire_sphere_lines(kMarkerRadius, kMarkerSlices, kMarkerStacks);
         for (std::size_t i = 0; i < frame.marker_centres.size(); ++i)
             draw_lines(marker, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
-                       frame.marker_colours[i], framebuffer, width, height, samples, conformant);
+                       frame.marker_colours[i], framebuffer, width, height, samples, conformant, lines);
     }
-    return std::move(framebuffer).finish();
+    ReferenceRender result = std::move(framebuffer).finish();
+    if (recorder) result.lines = std::move(*recorder).finish(result.image, result.alternatives);
+    return result;
 }
 
 std::vector<glm::dvec2> scene_sample_positions(const Scene& scene) {

@@ -161,7 +161,9 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu, const SweepCont
         ReferenceRender reference = context.level == MatchLevel::conformant
                                         ? render_reference(drawn, c.width, c.height, Conformance{context.subpixel_bits})
                                         : render_reference(drawn, c.width, c.height);
-        return compare_images(image, resolve_ties(image, reference.image, reference.alternatives).image);
+        Comparison comparison = compare_images(image, resolve_ties(image, reference.image, reference.alternatives).image);
+        add_line_check(comparison, image, reference.lines);  // the conformant level's lines, judged as lines
+        return comparison;
     };
     // The error target is against the point-sampled exact image: the 1-sample image is measured.
     Scene point_sampled = scene;

@@ -34,9 +34,16 @@ struct Comparison {
     // background: covered in neither, must be identical
     std::size_t background_mismatch = 0;
 
-    bool coverage_ok = false, interior_ok = false, edge_ok = false, background_ok = false;
+    // 5. lines (the conformant level, where the reference records its lines: line_record.h): each
+    //    line's fragments held to GL's rules for lines; none judged elsewhere
+    std::size_t lines_judged = 0, lines_failed = 0;
+    std::vector<std::string> line_failures;  // the first few
+
+    bool coverage_ok = false, interior_ok = false, edge_ok = false, background_ok = false, lines_ok = true;
     bool both_empty() const { return covered_a == 0 && covered_b == 0; }
-    bool matches() const { return !both_empty() && coverage_ok && interior_ok && edge_ok && background_ok; }
+    bool matches() const {
+        return !both_empty() && coverage_ok && interior_ok && edge_ok && background_ok && lines_ok;
+    }
 };
 
 // The reference as the GPU decided its ties: at each pixel where `alternative` differs from

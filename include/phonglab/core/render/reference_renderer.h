@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 
 #include "phonglab/core/image/image.h"
+#include "phonglab/core/image/line_record.h"
 #include "phonglab/core/scene/scene.h"
 
 namespace phonglab {
@@ -22,6 +23,9 @@ struct ReferenceRender {
     // each triangle's vertices rounded to the 2^-subpixel_bits grid, coverage unchanged.
     std::vector<Image> alternatives;
     std::vector<float> depth;  // window-space depth in [0, 1] per pixel, top row first; 1 where background
+    // The conformant level at one sample: each line drawn, for judging the GPU's lines as lines
+    // (line_record.h; add_line_check). Empty elsewhere.
+    std::vector<LineRecord> lines;
 
     std::size_t depth_ties() const;   // pixels where the first alternative differs from the image
     std::size_t free_pixels() const;  // pixels where any alternative differs from the image

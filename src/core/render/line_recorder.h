@@ -1,0 +1,44 @@
+// The conformant level's record of each line the reference draws (line_record.h): its ideal
+// fragments, and where it can be told apart from everything else drawn. Private to the reference.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "phonglab/core/image/image.h"
+#include "phonglab/core/image/line_record.h"
+
+namespace phonglab {
+
+struct IdealFragment {
+    int x = 0, y = 0;  // GL window coordinates (y up)
+    double depth = 0.0;
+};
+
+// Whether a line fragment at (x, y) (GL window coordinates) of this depth is in front of what is
+// drawn there for every conformant rasterizer (the conformant level's depth ties taken into account).
+using SurelyInFront = std::function<bool(int x, int y, double depth)>;
+
+class LineRecorder {
+public:
+    LineRecorder(int width, int height);
+
+    // Before a line is drawn: the fragments the reference gives it (the unmoved placement's), and its
+    // colour. A line whose fragments are not one per column or per row in a run (none: clipped away,
+    // or shorter than the diamond rule draws) is counted but not recorded.
+    void add(const std::vector<IdealFragment>& fragments, const std::array<std::uint8_t, 4>& colour,
+             const SurelyInFront& surely_in_front);
+
+    // After everything is drawn: a position is clear only where no other line reaches and every
+    // outcome of its pixels (the image and its alternatives) is the line's colour or far from it.
+    std::vector<LineRecord> finish(const Image& image, const std::vector<Image>& alternatives) &&;
+
+private:
+    int width_, height_, next_index_ = 0;
+    std::vector<LineRecord> lines_;
+    std::vector<std::uint8_t> reach_;  // per pixel (top row first): how many lines reach it, at most 2
+};
+
+}  // namespace phonglab
