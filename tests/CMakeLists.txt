@@ -39,6 +39,7 @@ add_executable(phonglab_core_tests
   core/render/reference_multisample_test.cpp
   core/image/image_compare_test.cpp
   core/image/image_compare_ties_test.cpp
+  core/image/line_record_test.cpp
   core/render/conformant_reference_test.cpp
   core/render/reference_renderer_test.cpp
   fuzz/scene_round_trip.cpp

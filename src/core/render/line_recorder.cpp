@@ -36,10 +36,10 @@ int colour_distance(const std::uint8_t* p, const std::array<std::uint8_t, 4>& co
 LineRecorder::LineRecorder(int width, int height)
     : width_(width), height_(height), reach_(static_cast<std::size_t>(width) * height, 0) {}
 
-void LineRecorder::add(const std::vector<IdealFragment>& fragments, const std::array<std::uint8_t, 4>& colour,
-                       const SurelyInFront& surely_in_front) {
+void LineRecorder::add(const Ends& ends, const std::vector<IdealFragment>& fragments,
+                       const std::array<std::uint8_t, 4>& colour, const SurelyInFront& surely_in_front) {
     const int index = next_index_++;
-    if (fragments.empty()) return;
+    if (fragments.empty() || !seen_.insert(ends).second) return;
     std::vector<std::array<int, 2>> pixels;
     auto [low_x, high_x] = std::minmax_element(fragments.begin(), fragments.end(), [](auto& a, auto& b) { return a.x < b.x; });
     auto [low_y, high_y] = std::minmax_element(fragments.begin(), fragments.end(), [](auto& a, auto& b) { return a.y < b.y; });

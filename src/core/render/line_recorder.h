@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <vector>
 
 #include "phonglab/core/image/image.h"
@@ -25,10 +26,13 @@ class LineRecorder {
 public:
     LineRecorder(int width, int height);
 
-    // Before a line is drawn: the fragments the reference gives it (the unmoved placement's), and its
-    // colour. A line whose fragments are not one per column or per row in a run (none: clipped away,
-    // or shorter than the diamond rule draws) is counted but not recorded.
-    void add(const std::vector<IdealFragment>& fragments, const std::array<std::uint8_t, 4>& colour,
+    // Before a line is drawn: its ends as the GPU is given them (model space, in floats), the fragments
+    // the reference gives it (the unmoved placement's), and its colour. A line whose fragments are not
+    // one per column or per row in a run (none: clipped away, or shorter than the diamond rule draws)
+    // is counted but not recorded, and so is a line given as an earlier one was: GL draws the same
+    // fragments for it (its invariance rules), so the earlier record judges both.
+    using Ends = std::array<float, 6>;
+    void add(const Ends& ends, const std::vector<IdealFragment>& fragments, const std::array<std::uint8_t, 4>& colour,
              const SurelyInFront& surely_in_front);
 
     // After everything is drawn: a position is clear only where no other line reaches and every
@@ -38,7 +42,8 @@ public:
 private:
     int width_, height_, next_index_ = 0;
     std::vector<LineRecord> lines_;
-    std::vector<std::uint8_t> reach_;  // per pixel (top row first): how many lines reach it, at most 2
+    std::vector<std::uint8_t> reach_;
+    std::set<Ends> seen_;  // per pixel (top row first): how many lines reach it, at most 2
 };
 
 }  // namespace phonglab

@@ -385,7 +385,8 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
         if (recorder) {
             std::vector<IdealFragment> ideal;
             rasterize_line({a, b}, unmoved, [&](const Fragment& f) { ideal.push_back({f.x, f.y, f.depth}); });
-            recorder->add(ideal, rgba, in_front);
+            const glm::vec3 &p = points[i], &q = points[i + 1];
+            recorder->add({p.x, p.y, p.z, q.x, q.y, q.z}, ideal, rgba, in_front);
         }
         rasterize_line({a, b}, state, fragment_shader);
     }
