@@ -85,6 +85,7 @@ add_executable(phonglab_gpu_tests
   gpu/sample_pattern_test.cpp
   gpu/multisample_match_test.cpp
   gpu/conformant_level_test.cpp
+  gpu/conformant_lines_test.cpp
   gpu/term_views_test.cpp
   gpu/text_overlay_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
