@@ -44,6 +44,8 @@ add_executable(phonglab_core_tests
   core/render/reference_renderer_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp
+  fuzz/compare_inputs.cpp
+  fuzz/compare_corpus_test.cpp
   core/render/exact_renderer_test.cpp
   core/render/exact_area_samples_test.cpp
   core/image/render_error_test.cpp
@@ -62,6 +64,7 @@ phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
 target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                                                        PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
+                                                       PHONGLAB_COMPARE_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/compare-corpus"
                                                        PHONGLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
                                                        PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "

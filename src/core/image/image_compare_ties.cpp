@@ -27,6 +27,25 @@ std::string record_text(const Image& image, std::size_t marked) {
     return text;
 }
 
+// A record's text as a refusal quotes it: its control characters (C0, DEL, C1 in UTF-8) as \xNN, so
+// that a file cannot send a terminal an escape sequence through the message.
+std::string shown(std::string_view text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        auto byte = static_cast<unsigned char>(text[i]);
+        bool c1 = byte == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+                  static_cast<unsigned char>(text[i + 1]) <= 0x9f;
+        if (byte >= 0x20 && byte != 0x7f && !c1) {
+            out += text[i];
+            continue;
+        }
+        char escaped[5];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+        out += escaped;
+    }
+    return out;
+}
+
 // find_png_text, its errors as TiesError.
 std::optional<std::string> find_text(std::string_view png, std::string_view keyword, const std::string& name) {
     try {
@@ -132,7 +151,7 @@ TiesFile decode_ties_png(std::string_view png, const std::string& name) {
     if (std::sscanf(text.c_str(), "of=%dx%d fnv1a64=%16" SCNx64 " marked=%zu%n", &ties.width, &ties.height,
                     &fingerprint, &marked, &consumed) != 4 ||
         static_cast<std::size_t>(consumed) != text.size() || ties.width < 1 || ties.height < 1)
-        throw TiesError(name + ": its ties record \"" + text + "\" is not of=WxH fnv1a64=HEX marked=N");
+        throw TiesError(name + ": its ties record \"" + shown(text) + "\" is not of=WxH fnv1a64=HEX marked=N");
     ties.fingerprint = fingerprint;
     ties.marked = marked;
     if (std::optional<std::string> level = find_text(png, kLevelKeyword, name)) {
@@ -142,7 +161,7 @@ TiesFile decode_ties_png(std::string_view png, const std::string& name) {
         if (fields == 1) std::sscanf(level->c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed);
         if (fields < 1 || static_cast<std::size_t>(consumed) != level->size() || bits < 4 || layers < 1 ||
             layers > kMaxTieLayers)
-            throw TiesError(name + ": its level record \"" + *level +
+            throw TiesError(name + ": its level record \"" + shown(*level) +
                             "\" is not conformant subpixel-bits=N [layers=1.." + std::to_string(kMaxTieLayers) + "]");
         ties.conformant_subpixel_bits = bits;
         ties.layer_count = layers;
