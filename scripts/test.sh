@@ -34,7 +34,7 @@ web_page() { scripts/build_web.sh && /usr/bin/python3 tests/web/web_page_test.py
 
 stage release "release build and tests" release "$@"
 stage asan "ASan + UBSan build and tests (GPU tests included)" sanitized "$@"
-stage fuzz "60 s of fuzzing the scene loader" scripts/fuzz.sh 60
+stage fuzz "60 s of fuzzing the scene loader and compare's readers" scripts/fuzz.sh 60
 stage web "the web page: its WebAssembly build and the browser test (headless Chromium, SwiftShader)" web_page
 [ $((passed + failed)) -gt 0 ] || { echo "test stages: none is named in PHONGLAB_TEST_STAGES=\"$stages\""; exit 2; }
 echo "test stages: $passed of $((passed + failed)) passed"
