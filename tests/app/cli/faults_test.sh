@@ -519,8 +519,18 @@ levels() {
   run "$phonglab" compare gl.png reference.png --level conformant --ties reference.conformant.png
   [ "$status" -eq 0 ] || fail "at the conformant level the two backends differ: $out"
   grep -q "^level:      conformant (forced by --level)" <<<"$out" || fail "compare did not say the level was forced: $out"
-  refused 2 "phonglab compare: reference.conformant.png holds the conformant level's ties, and the match is at the exact level: give R.ties.png (render --backend reference -o R.png writes both), or --level conformant" \
+  # The refusal names only files that exist: this view has no exact-level ties, so no reference.ties.png.
+  [ ! -e reference.ties.png ] || fail "render wrote reference.ties.png for a view without exact-level ties"
+  refused 2 "phonglab compare: reference.conformant.png holds the conformant level's ties, and the match is at the exact level: there is no reference.ties.png (render writes it only where reference.png has ties at the exact level, and it had none): leave out --ties, or add --level conformant" \
     "$phonglab" compare gl.png reference.png --level exact --ties reference.conformant.png
+  # With normal lines the view has ties at both levels: each refusal names the other file.
+  printf '{"overlays": {"normals": true}}' >normals.json
+  run "$phonglab" render --scene normals.json --size 301x199 --backend reference -o lines.png
+  [ -s lines.ties.png ] && [ -s lines.conformant.png ] || fail "no ties files for the normal lines: $out"
+  refused 2 "phonglab compare: lines.conformant.png holds the conformant level's ties, and the match is at the exact level: give lines.ties.png, or --level conformant" \
+    "$phonglab" compare lines.png lines.png --level exact --ties lines.conformant.png
+  refused 2 "phonglab compare: lines.ties.png holds the exact level's ties, and the match is at the conformant level: give lines.conformant.png, or --level exact" \
+    "$phonglab" compare lines.png lines.png --level conformant --ties lines.ties.png
   run "$phonglab" compare gl.png reference.png --heatmap heat.png
   grep -q "^heat map:   heat.png, black 0 to yellow [0-9]*/255" <<<"$out" || fail "compare did not give the heat map's scale: $out"
   new_case "levels: images that are not two renders of one scene"
