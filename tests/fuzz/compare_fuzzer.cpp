@@ -9,7 +9,7 @@
 #include "compare_inputs.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    std::string problem = phonglab::fuzz::compare_inputs_problem({reinterpret_cast<const char*>(data), size});
+    std::string problem = phonglab::fuzz::compare_inputs_problem({reinterpret_cast<const char*>(data), size}, false);
     if (!problem.empty()) {
         std::fprintf(stderr, "compare fuzzer: %s\n", problem.c_str());
         std::abort();

@@ -56,16 +56,33 @@ std::string round_trip_problem(const LineRecords& records) {
     return {};
 }
 
-std::string read_all(const std::string& name, std::string_view bytes) {
+// The pixel count the PNG header (IHDR, the first chunk) claims; 0 where there is none.
+unsigned long long claimed_pixels(std::string_view bytes) {
+    if (bytes.size() < 24 || bytes.substr(12, 4) != "IHDR") return 0;
+    auto u32 = [&](std::size_t at) {
+        unsigned long long v = 0;
+        for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+        return v;
+    };
+    return u32(16) * u32(20);
+}
+
+std::string read_all(const std::string& name, std::string_view bytes, bool decode) {
     std::optional<Image> image;
     std::optional<TiesFile> ties;
     std::optional<LineRecords> lines;
-    std::string problem = refused_well("load_png", name, [&] { image = load_png(name); });
+    std::string problem = refused_well("load_png", name, [&] {
+        if (decode) image = load_png(name);
+    });
     if (problem.empty())
         problem = refused_well("the drawn-by record", name, [&] {
             if (auto text = find_png_text(bytes, kDrawnByKeyword, name)) decode_drawn_by(*text);
         });
-    if (problem.empty()) problem = refused_well("load_ties_png", name, [&] { ties = load_ties_png(name); });
+    if (problem.empty())
+        problem = refused_well("the ties file", name, [&] {
+            if (decode) ties = load_ties_png(name);
+            else decode_ties_png(bytes, name);
+        });
     if (problem.empty()) problem = refused_well("the line record", name, [&] { lines = find_line_records(bytes, name); });
     if (!problem.empty()) return problem;
     if (image && ties) {
@@ -79,7 +96,7 @@ std::string read_all(const std::string& name, std::string_view bytes) {
 
 }  // namespace
 
-std::string compare_inputs_problem(std::string_view bytes) {
+std::string compare_inputs_problem(std::string_view bytes, bool decode_huge) {
     const std::string name = (std::filesystem::temp_directory_path() /
                               ("phonglab-compare-fuzz-" + std::to_string(::getpid()) + ".png")).string();
     {
@@ -87,7 +104,7 @@ std::string compare_inputs_problem(std::string_view bytes) {
         file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         if (!file) return "cannot write " + name;
     }
-    std::string problem = read_all(name, bytes);
+    std::string problem = read_all(name, bytes, decode_huge || claimed_pixels(bytes) <= kLargestFuzzedPixels);
     std::error_code ignored;
     std::filesystem::remove(name, ignored);
     return problem;

@@ -10,6 +10,10 @@
 namespace phonglab::fuzz {
 
 // What is wrong with how compare's readers handled `bytes` as a file, or an empty string when nothing is.
-std::string compare_inputs_problem(std::string_view bytes);
+// Where the PNG header claims more than kLargestFuzzedPixels, its pixels are decoded only with
+// `decode_huge` (the corpus replay; the fuzzer leaves it out, since stb sets a buffer of the image's
+// size aside first and one such input takes seconds where the others take a millisecond).
+inline constexpr unsigned long long kLargestFuzzedPixels = 1ull << 22;
+std::string compare_inputs_problem(std::string_view bytes, bool decode_huge = true);
 
 }  // namespace phonglab::fuzz

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <climits>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 
@@ -24,6 +25,19 @@ bool encodable(const Image& image) {
     auto filtered_bytes =
         (4 * static_cast<std::uint64_t>(image.width) + 1) * static_cast<std::uint64_t>(image.height);
     return image.rgba.size() == pixels * 4 && filtered_bytes <= static_cast<std::uint64_t>(INT_MAX);
+}
+
+// stb's reason for a refusal, as a message may show it: for an unknown chunk stb writes the chunk's
+// four type bytes from the file into the reason, so anything but printable ASCII is shown as \xNN.
+std::string failure_reason() {
+    std::string shown;
+    for (const char* c = stbi_failure_reason(); c && *c; ++c) {
+        auto byte = static_cast<unsigned char>(*c);
+        char escaped[5];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+        shown += byte >= 0x20 && byte < 0x7f ? std::string(1, *c) : std::string(escaped);
+    }
+    return shown;
 }
 
 }  // namespace
@@ -50,7 +64,7 @@ Image load_png(const std::filesystem::path& path) {
     int width = 0, height = 0, channels = 0;
     std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 4),
                                                    stbi_image_free);
-    if (!data) throw std::runtime_error(path.string() + ": cannot read as PNG: " + stbi_failure_reason());
+    if (!data) throw std::runtime_error(path.string() + ": cannot read as PNG: " + failure_reason());
     Image image(width, height);
     std::copy_n(data.get(), image.rgba.size(), image.rgba.begin());
     return image;
