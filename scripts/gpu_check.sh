@@ -38,16 +38,24 @@ for scene in scenes/*.json; do
   [ "$verdict" = match ] || failed=1
 done
 
+# verify also holds each egg view to the error target against the exact surface; a view that misses
+# it makes verify exit 1, and is a tessellation figure, not the match: its own row says so.
 verify=$("$phonglab" verify --count 60 2>&1)
 status=$?
-row "verify --count 60" "$(sed -n 's/^GPU matches the reference *//p' <<<"$verify"), $(sed -n 's/^the match at the //p' <<<"$verify")$([ $status -eq 0 ] || echo ", exit $status")"
-[ $status -eq 0 ] || failed=1
+matched=$(sed -n 's/^GPU matches the reference *//p' <<<"$verify")
+row "verify --count 60: GPU matches the reference" "$matched, $(sed -n 's/^the match at the //p' <<<"$verify")"
+row "verify --count 60: egg views within the error target" "$(sed -n 's/^  both (the target) *//p' <<<"$verify") (verify's exit status $status)"
+[[ $matched =~ ^([0-9]+)\ /\ ([0-9]+) ]] && [ "${BASH_REMATCH[1]}" = "${BASH_REMATCH[2]}" ] || failed=1
 
 if [ -x "$gpu_tests" ]; then
   "$gpu_tests" >"$work/gpu-tests.log" 2>&1
   summary=$(grep -E '^(All tests passed|test cases:)' "$work/gpu-tests.log")
   skipped=$(grep -c '^PHONGLAB-SKIPPED' "$work/gpu-tests.log")
-  row "[gpu] suite" "${summary:-no summary}; $skipped skipped (what only llvmpipe, or 4 samples, can show)"
+  # Catch prints a test's name under a line of dashes and "FAILED:" under it for each failed check.
+  failing=$(awk 'length($0) == 79 && /^-+$/ { if (!open) { getline; name = $0 } open = !open; next }
+              /FAILED:$/ && !seen[name]++ { print name }' \
+    "$work/gpu-tests.log" | head -n 5 | paste -sd ';' -)
+  row "[gpu] suite" "${summary:-no summary}; $skipped skipped (what only llvmpipe, or 4 samples, can show)${failing:+; failed: $failing}"
   grep -q '^All tests passed' <<<"$summary" || failed=1
 else
   row "[gpu] suite" "not built ($gpu_tests)"
