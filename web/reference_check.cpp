@@ -95,6 +95,7 @@ ReferenceCheck check_against_reference(gl::Renderer& renderer, const Scene& scen
     TieResolution resolved =
         resolve_ties(gpu, reference.image, reference.alternatives);
     Comparison comparison = compare_images(gpu, resolved.image);
+    add_line_check(comparison, gpu, reference.lines);  // the conformant level's lines, judged as lines
     check.matches = comparison.matches();
     HeatMap heat = difference_heatmap_scaled(gpu, resolved.image);
     check.match_ms = ms_since(start);
