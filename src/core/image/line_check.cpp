@@ -35,12 +35,13 @@ std::vector<int> occupancy(const Image& gpu, const LineRecord& line) {
 }
 
 // Whether some run GL allows (starting within one of the first ideal fragment, ending within one of
-// the last, numbering the ideal count ± 1) occupies exactly the occupied clear positions.
+// the last, numbering the ideal count ± 1, each widened by the ends' slack) occupies exactly the
+// occupied clear positions.
 bool fits_a_run(const LineRecord& line, const std::vector<int>& count) {
-    const int ideal = static_cast<int>(line.minor.size());
-    for (int start = line.first - 1; start <= line.first + 1; ++start)
-        for (int end = line.last() - 1; end <= line.last() + 1; ++end) {
-            if (std::abs((end - start + 1) - ideal) > 1 || end < start - 1) continue;
+    const int ideal = static_cast<int>(line.minor.size()), s0 = line.slack[0], s1 = line.slack[1];
+    for (int start = line.first - 1 - s0; start <= line.first + 1 + s0; ++start)
+        for (int end = line.last() - 1 - s1; end <= line.last() + 1 + s1; ++end) {
+            if (std::abs((end - start + 1) - ideal) > 1 + s0 + s1 || end < start - 1) continue;
             bool fits = true;
             for (std::size_t k = 0; k < count.size() && fits; ++k) {
                 int u = line.first - 2 + static_cast<int>(k);

@@ -1,6 +1,7 @@
 // The reference's record of its lines as text: a header that binds it to one image, then one line of
-// text per line drawn: "INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR", its minor coordinate's steps
-// along the line as - = + (a line of one fragment: "."), and its clear positions as 0 and 1.
+// text per line drawn: "INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR SLACK0 SLACK1", its minor
+// coordinate's steps along the line as - = + (a line of one fragment: "."), its clear positions as 0
+// and 1, and the slack of its two ends.
 #include "phonglab/core/image/line_record.h"
 
 #include <algorithm>
@@ -40,12 +41,16 @@ std::optional<Number> number(std::string_view token, int base = 10) {
 // One record's line of text; throws std::invalid_argument with what is wrong.
 LineRecord decode_record(std::string_view text, int width, int height) {
     std::vector<std::string_view> field = split(text, ' ');
-    if (field.size() != 7) throw std::invalid_argument("not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR");
+    constexpr const char* kForm = "not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR SLACK0 SLACK1";
+    if (field.size() != 9) throw std::invalid_argument(kForm);
     LineRecord line;
     std::optional<int> index = number<int>(field[0]), first = number<int>(field[2]), minor0 = number<int>(field[3]);
     std::optional<std::uint32_t> colour = field[4].size() == 8 ? number<std::uint32_t>(field[4], 16) : std::nullopt;
-    if (!index || *index < 0 || (field[1] != "x" && field[1] != "y") || !first || !minor0 || !colour)
-        throw std::invalid_argument("not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR");
+    std::optional<int> slack0 = number<int>(field[7]), slack1 = number<int>(field[8]);
+    if (!index || *index < 0 || (field[1] != "x" && field[1] != "y") || !first || !minor0 || !colour || !slack0 ||
+        !slack1 || *slack0 < 0 || *slack1 < 0 || *slack0 > kLargestSide || *slack1 > kLargestSide)
+        throw std::invalid_argument(kForm);
+    line.slack = {*slack0, *slack1};
     line.index = *index;
     line.x_major = field[1] == "x";
     line.first = *first;
@@ -116,7 +121,7 @@ std::string encode_line_records(const LineRecords& records) {
         if (line.minor.size() == 1) text += '.';
         text += ' ';
         for (bool clear : line.clear) text += clear ? '1' : '0';
-        text += '\n';
+        text += ' ' + std::to_string(line.slack[0]) + ' ' + std::to_string(line.slack[1]) + '\n';
     }
     return text;
 }

@@ -10,6 +10,7 @@
 
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/image/line_record.h"
+#include "phonglab/core/render/rasterizer.h"
 
 namespace phonglab {
 
@@ -32,14 +33,17 @@ public:
     // is counted but not recorded, and so is a line given as an earlier one was: GL draws the same
     // fragments for it (its invariance rules), so the earlier record judges both.
     using Ends = std::array<float, 6>;
-    void add(const Ends& ends, const std::vector<IdealFragment>& fragments, const std::array<std::uint8_t, 4>& colour,
-             const SurelyInFront& surely_in_front);
+    // `line` is the segment in clip space, for the diamond-exit rule's ends (LineRecord::slack).
+    void add(const Ends& ends, const std::array<RasterVertex, 2>& line, const std::vector<IdealFragment>& fragments,
+             const std::array<std::uint8_t, 4>& colour, const SurelyInFront& surely_in_front);
 
     // After everything is drawn: a position is clear only where no other line reaches and every
     // outcome of its pixels (the image and its alternatives) is the line's colour or far from it.
     std::vector<LineRecord> finish(const Image& image, const std::vector<Image>& alternatives) &&;
 
 private:
+    std::array<int, 2> slack(const LineRecord& line, const std::array<RasterVertex, 2>& clip) const;
+
     int width_, height_, next_index_ = 0;
     std::vector<LineRecord> lines_;
     std::vector<std::uint8_t> reach_;

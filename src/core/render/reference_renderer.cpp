@@ -386,7 +386,7 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
             std::vector<IdealFragment> ideal;
             rasterize_line({a, b}, unmoved, [&](const Fragment& f) { ideal.push_back({f.x, f.y, f.depth}); });
             const glm::vec3 &p = points[i], &q = points[i + 1];
-            recorder->add({p.x, p.y, p.z, q.x, q.y, q.z}, ideal, rgba, in_front);
+            recorder->add({p.x, p.y, p.z, q.x, q.y, q.z}, {a, b}, ideal, rgba, in_front);
         }
         rasterize_line({a, b}, state, fragment_shader);
     }

@@ -46,10 +46,11 @@ bool clear_at(const LineRecord& line, int u) {
     return line.clear[static_cast<std::size_t>(u - line.first + 2)];
 }
 
-// A recorded line at least 12 fragments long whose last positions and beyond are all clear.
+// A recorded line at least 12 fragments long whose last positions and beyond are all clear, its ends
+// where the diamond-exit rule puts them (no slack).
 const LineRecord& line_with_clear_end() {
     for (const LineRecord& line : reference().lines)
-        if (line.minor.size() >= 12 && clear_at(line, line.last() - 2) && clear_at(line, line.last() - 1) &&
+        if (line.minor.size() >= 12 && line.slack == std::array{0, 0} && clear_at(line, line.last() - 2) && clear_at(line, line.last() - 1) &&
             clear_at(line, line.last()) && clear_at(line, line.last() + 1) && clear_at(line, line.last() + 2))
             return line;
     throw std::logic_error("no line with a clear end");
@@ -151,6 +152,7 @@ TEST_CASE("lines: the record's text round trip, in its own chunk, and each refus
         CHECK(back->lines[i].minor == r.lines[i].minor);
         CHECK(back->lines[i].clear == r.lines[i].clear);
         CHECK(back->lines[i].colour == r.lines[i].colour);
+        CHECK(back->lines[i].slack == r.lines[i].slack);
     }
     CHECK_FALSE(find_line_records(encode_png(r.image), "plain.png"));
     CHECK(with_line_records(encode_png(r.image), r.image, {}) == encode_png(r.image));
@@ -163,19 +165,21 @@ TEST_CASE("lines: the record's text round trip, in its own chunk, and each refus
         }
         return std::string("accepted");
     };
-    CHECK(refusal(header + "0 x 1 2 33ff66ff =+- 11111111\n") == "accepted");
+    CHECK(refusal(header + "0 x 1 2 33ff66ff =+- 11111111 0 0\n") == "accepted");
     CHECK(refusal("of=8x8 lines=1\n").starts_with("T.png: its line record's header is not"));
     CHECK(refusal("of=0x8 fnv1a64=0 lines=0\n").starts_with("T.png: its line record's header is not"));
     CHECK(refusal(header) == "T.png: its line record promises 1 lines and holds 0");
-    CHECK(refusal(header + "0 x 1 2 33ff66ff =+- 111111\n") ==
+    CHECK(refusal(header + "0 x 1 2 33ff66ff =+- 111111 0 0\n") ==
           "T.png: line record 1: its clear positions are not one 0 or 1 each for FIRST - 2 ... LAST + 2");
-    CHECK(refusal(header + "0 x 6 2 33ff66ff =+- 1111111\n") == "T.png: line record 1: its fragments run outside the image");
-    CHECK(refusal(header + "0 y 1 0 33ff66ff -=- 1111111\n") == "T.png: line record 1: its fragments run outside the image");
-    CHECK(refusal(header + "0 x 1 2 33ff66ff =*- 1111111\n") == "T.png: line record 1: a step is not - = +");
-    CHECK(refusal(header + "0 z 1 2 33ff66ff =+- 1111111\n") ==
-          "T.png: line record 1: not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR");
-    CHECK(refusal(header + "-1 x 1 2 33ff66 =+- 1111111\n") ==
-          "T.png: line record 1: not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR");
+    CHECK(refusal(header + "0 x 6 2 33ff66ff =+- 1111111 0 0\n") == "T.png: line record 1: its fragments run outside the image");
+    CHECK(refusal(header + "0 y 1 0 33ff66ff -=- 1111111 0 0\n") == "T.png: line record 1: its fragments run outside the image");
+    CHECK(refusal(header + "0 x 1 2 33ff66ff =*- 1111111 0 0\n") == "T.png: line record 1: a step is not - = +");
+    CHECK(refusal(header + "0 z 1 2 33ff66ff =+- 1111111 0 0\n") ==
+          "T.png: line record 1: not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR SLACK0 SLACK1");
+    CHECK(refusal(header + "0 x 1 2 33ff66ff =+- 11111111 0 -1\n") ==
+          "T.png: line record 1: not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR SLACK0 SLACK1");
+    CHECK(refusal(header + "-1 x 1 2 33ff66 =+- 1111111 0 0\n") ==
+          "T.png: line record 1: not INDEX x|y FIRST MINOR0 RRGGBBAA STEPS CLEAR SLACK0 SLACK1");
 }
 
 // The figures of docs/image-match.md: of the pixels the conformant reference leaves free, those the
@@ -198,7 +202,9 @@ TEST_CASE("lines: the free pixels the line check holds, printed", "[core][lines]
             free += is_free;
             free_held += is_free && held[p];
         }
-        std::cout << name << " at 512x512: " << free << " pixels free (" << 100.0 * free / (512.0 * 512.0)
+        std::size_t slack = std::count_if(r.lines.begin(), r.lines.end(),
+                                          [](const LineRecord& line) { return line.slack != std::array{0, 0}; });
+        std::cout << name << " at 512x512: " << slack << " of the lines have an end off the diamond-exit rule's; " << free << " pixels free (" << 100.0 * free / (512.0 * 512.0)
                   << " %), " << free_held << " of them held by the line check, " << free - free_held
                   << " free on their own (" << 100.0 * (free - free_held) / (512.0 * 512.0) << " %); "
                   << r.lines.size() << " lines recorded\n";

@@ -30,6 +30,10 @@ struct LineRecord {
     // pixel of its reach there is in the image, in no other line's reach, surely in front of what is
     // drawn, and over outcomes far from its colour), so that its fragments there can be counted.
     std::vector<bool> clear;
+    // How far GL's diamond-exit rule, for the line's ends as the reference has them and as a GPU's
+    // float vertex stage may put them (kLineTieDistance apart), puts its first and its last fragment
+    // from the ideal ones, in positions: each end's run may start or end that much farther off.
+    std::array<int, 2> slack{};
 
     int last() const { return first + static_cast<int>(minor.size()) - 1; }
     // The ideal fragment at major position u (first ≤ u ≤ last()), as (x, y).
