@@ -4,6 +4,7 @@
 #   with normal lines of length 4), the same with the gl backend on softpipe -o G.png, and
 #   phonglab render --backend reference --samples 4 --size 48x48 --scene scenes/four-lights.json -o E-four-lights.png
 # then: make_compare_corpus.py OUT. Each file is one of those, or one broken as its name says.
+import struct, zlib, shutil, sys
 out = sys.argv[1]
 def chunks(b):
     i = 8; r = []
