@@ -33,8 +33,8 @@ for scene in scenes/*.json; do
   out=$("$phonglab" compare "$work/$name.gpu.png" "$work/$name.png" "${ties[@]}" 2>&1)
   verdict=$(tail -n 1 <<<"$out")
   lines=$(sed -n 's/^lines: *\([0-9]*\) judged as lines.*, \([0-9]*\) failed.*/, lines judged \1, failed \2/p' <<<"$out")
-  free=$(sed -n 's/^ties: *\([0-9]*\) pixels.*, \([0-9]*\) decided.*/, free \1, taken \2/p' <<<"$out")
-  row "$name (512x512)" "$verdict at the $(sed -n 's/^level: *\([a-z]*\).*/\1/p' <<<"$out") level$free$lines"
+  marked=$(sed -n 's/^ties: *\([0-9]*\) pixels.*, \([0-9]*\) decided.*/, ties marked \1, taken \2/p' <<<"$out")
+  row "$name (512x512)" "$verdict at the $(sed -n 's/^level: *\([a-z]*\).*/\1/p' <<<"$out") level$marked$lines"
   [ "$verdict" = match ] || failed=1
 done
 
