@@ -35,14 +35,18 @@ add_executable(phonglab_core_tests
   core/image/heatmap_test.cpp
   core/image/match_level_test.cpp
   core/render/rasterizer_test.cpp
+  core/render/diamond_exit_test.cpp
   core/render/multisample_raster_test.cpp
   core/render/reference_multisample_test.cpp
   core/image/image_compare_test.cpp
   core/image/image_compare_ties_test.cpp
+  core/image/line_record_test.cpp
   core/render/conformant_reference_test.cpp
   core/render/reference_renderer_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp
+  fuzz/compare_inputs.cpp
+  fuzz/compare_corpus_test.cpp
   core/render/exact_renderer_test.cpp
   core/render/exact_area_samples_test.cpp
   core/image/render_error_test.cpp
@@ -61,6 +65,7 @@ phonglab_target_defaults(phonglab_core_tests)
 # The example scenes the scene tests load, and the fuzzer's corpus they replay.
 target_compile_definitions(phonglab_core_tests PRIVATE PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                                                        PHONGLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
+                                                       PHONGLAB_COMPARE_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/compare-corpus"
                                                        PHONGLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
                                                        PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
 catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
@@ -84,6 +89,7 @@ add_executable(phonglab_gpu_tests
   gpu/sample_pattern_test.cpp
   gpu/multisample_match_test.cpp
   gpu/conformant_level_test.cpp
+  gpu/conformant_lines_test.cpp
   gpu/term_views_test.cpp
   gpu/text_overlay_test.cpp)
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
