@@ -86,9 +86,10 @@ in_root() {
 # without a display, renders phonglab.png.
 status=0
 echo "debian 13: scripts/run.sh on the bare root (its output: $root/run.log)"
+start=$SECONDS
 if in_root "env -u DISPLAY scripts/run.sh >/run.log 2>&1 && test -s phonglab.png"; then
   $sudo cp "$root/phonglab/phonglab.png" "$cache/phonglab.png"
-  echo "debian 13: scripts/run.sh rendered phonglab.png (a copy to look at: $cache/phonglab.png)"
+  echo "debian 13: scripts/run.sh rendered phonglab.png in $((SECONDS - start)) s (a copy to look at: $cache/phonglab.png)"
   extra=$(in_root 'for p in emscripten chromium chromium-driver python3-selenium clang xvfb xdotool; do
                      dpkg-query -W -f="\${Status} \${Package}\n" "$p" 2>/dev/null; done | sed -n "s/^install ok installed //p"')
   if [ -n "$extra" ]; then
