@@ -20,6 +20,7 @@ add_library(phonglab_core STATIC
   core/image/png_text.cpp
   core/image/image_compare.cpp
   core/image/image_compare_ties.cpp
+  core/image/sparse_layer.cpp
   core/image/match_level.cpp
   core/image/heatmap.cpp
   core/image/render_error.cpp
@@ -41,6 +42,7 @@ add_library(phonglab_core STATIC
   core/render/rasterizer.cpp
   core/render/sample_pattern.cpp
   core/render/reference_renderer.cpp
+  core/render/tie_layer.cpp
   core/render/exact_renderer.cpp
   core/render/area_truth.cpp
   core/render/auto_tessellation.cpp
@@ -137,7 +139,7 @@ phonglab_target_defaults(phonglab_bench)
 # phonglab: main.cpp above the command line (src/app/cli) and the viewer (src/app/viewer).
 add_executable(phonglab app/main.cpp
                         app/cli/command_line.cpp app/cli/commands.cpp app/cli/compare_command.cpp app/cli/inspect_command.cpp
-                        app/cli/verify.cpp
+                        app/cli/verify.cpp app/cli/render_memory.cpp
                         app/viewer/viewer.cpp app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp
                         app/viewer/bench_viewer.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench phonglab_program glfw CLI11::CLI11

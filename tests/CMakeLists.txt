@@ -39,8 +39,11 @@ add_executable(phonglab_core_tests
   core/render/reference_multisample_test.cpp
   core/image/image_compare_test.cpp
   core/image/image_compare_ties_test.cpp
+  core/image/sparse_layer_test.cpp
+  core/image/atomic_file_set_test.cpp
   core/render/conformant_reference_test.cpp
   core/render/reference_renderer_test.cpp
+  core/render/sparse_reference_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp
   core/render/exact_renderer_test.cpp

@@ -450,13 +450,16 @@ void finish() {
 
 Image read_pixels(int width, int height) {
     Image image(width, height);
-    std::vector<std::uint8_t> bottom_up(image.rgba.size());
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-    std::size_t row = static_cast<std::size_t>(width) * 4;
-    for (int y = 0; y < height; ++y)  // GL's rows run bottom to top; images run top to bottom
-        std::copy_n(bottom_up.data() + (height - 1 - y) * row, row, image.rgba.data() + y * row);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    // GL's rows run bottom to top, images' top to bottom: turned over in place, not through a copy
+    // of the whole image (a gigabyte at the largest size render takes).
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height / 2; ++y)
+        std::swap_ranges(image.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
+                         image.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                         image.rgba.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row));
     return image;
 }
 

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <new>
 #include <iostream>
 #include <stdexcept>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "phonglab/core/scene/term_view.h"
 #include "phonglab/headless/headless_renderer.h"
 #include "phonglab/program/timing.h"
+#include "render_memory.h"
 
 namespace phonglab::app {
 namespace {
@@ -32,6 +34,19 @@ class SamplesRefused : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// A render that would need more memory than the budget (render_memory.h): exit 1, refused before
+// anything is drawn or saved.
+class MemoryRefused : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+void check_memory(const RenderOptions& options, const Scene& scene) {
+    if (std::string refusal = render_memory_refusal(options.backend, options.width, options.height, scene.samples);
+        !refusal.empty())
+        throw MemoryRefused(refusal);
+}
 
 // Throws SamplesRefused unless `offered` has scene.samples, naming where the count came from: the
 // --samples option, else the scene file's /samples.
@@ -57,34 +72,39 @@ Image render_and_time(const RenderOptions& options, Render render, Frame frame, 
 }
 
 // `ties`: the reference's image with its depth ties decided the other way (reference backend only);
-// `gl_context`: the gl backend's GL renderer and how its context was made.
+// `gl_context`: the gl backend's GL renderer and how its context was made. The layers are kept as
+// their differences from the image (sparse_layer.h).
 struct Rendered {
     Image image;
-    Image ties;             // reference: each exact-level tie decided the other way
-    std::vector<Image> conformant;  // reference: the conformant level's other outcomes, a layer each
+    SparseLayer ties;                     // reference: each exact-level tie decided the other way
+    std::vector<SparseLayer> conformant;  // reference: the conformant level's other outcomes, a layer each
     std::string gl_context;  // gl: the GL renderer and how its context was made
     DrawnBy drawn_by;
 };
 
 Image render_with_backend(const RenderOptions& options, const Scene& scene, double& frame_ms, Rendered& out) {
-    Image& ties = out.ties;
     std::string& gl_context = out.gl_context;
     out.drawn_by = {options.backend, scene.samples, 0, ""};
     const int w = options.width, h = options.height;
     if (options.backend == "reference") {
         check_samples(options, scene, reference_sample_counts(), "the reference has sample positions for");
-        ReferenceRender reference;
+        check_memory(options, scene);
+        SparseReferenceRender reference;
         render_and_time(
             options,
             [&] {
-                reference = render_reference(scene, w, h);
+                reference = render_reference_sparse(scene, w, h, std::nullopt);
                 return Image{};
             },
-            [&] { render_reference(scene, w, h); }, frame_ms);
-        ties = std::move(reference.alternatives.front());
-        out.conformant = render_reference(scene, w, h, Conformance{options.subpixel_bits}).alternatives;
+            [&] { render_reference_sparse(scene, w, h, std::nullopt); }, frame_ms);
+        out.ties = std::move(reference.alternatives.front());
+        // The conformant render's image is the exact one's; its layers are bound to that one all the same.
+        SparseReferenceRender conformant = render_reference_sparse(scene, w, h, Conformance{options.subpixel_bits});
+        for (const SparseLayer& layer : conformant.alternatives)
+            out.conformant.push_back(rebased(layer, conformant.image, reference.image));
         return std::move(reference.image);
     }
+    check_memory(options, scene);
     if (options.backend == "exact")
         return render_and_time(
             options, [&] { return render_exact(scene, w, h); }, [&] { render_exact(scene, w, h); }, frame_ms);
@@ -105,9 +125,30 @@ std::string ties_path(const std::string& output, const std::string& kind = "ties
     return (path.parent_path() / (path.stem().string() + "." + kind + path.extension().string())).string();
 }
 
-// The image with its record of what drew it (match_level.h), atomically.
-void save_drawn(const std::string& path, const Image& image, const DrawnBy& drawn_by) {
-    write_file_atomically(path, add_png_text(encode_png(image), kDrawnByKeyword, encode_drawn_by(drawn_by)));
+// The image with its record of what drew it (match_level.h), its ties and its conformant ties, all
+// replacing the old ones together or none (atomic_file.h's AtomicFileSet): a ties file without its
+// image, or beside another image, would vouch for nothing. The stale ties of the old image go with
+// it. True where a stale ties file was removed.
+bool save_render(const std::string& output, const Image& image, const Rendered& rendered, int subpixel_bits) {
+    const std::string ties_file = ties_path(output), conformant_file = ties_path(output, "conformant");
+    AtomicFileSet files;
+    files.stage(output, add_png_text(encode_png(image), kDrawnByKeyword, encode_drawn_by(rendered.drawn_by)));
+    if (!rendered.ties.entries.empty()) files.stage(ties_file, encode_ties_png(image, rendered.ties));
+    else files.remove_on_commit(ties_file);
+    if (count_marked(rendered.conformant) > 0)
+        files.stage(conformant_file, encode_conformant_ties_png(image, rendered.conformant, subpixel_bits));
+    else files.remove_on_commit(conformant_file);
+    std::vector<std::filesystem::path> removed = files.commit();
+    return std::find(removed.begin(), removed.end(), std::filesystem::path(ties_file)) != removed.end();
+}
+
+// Why the set was not saved, and that no file of it changed; a path that cannot be written is the
+// user's (exit 2), a resource that ran out or an image that cannot be encoded is not (exit 1).
+int report_not_saved(const std::string& output, const std::string& what, bool bad_path) {
+    std::cerr << "phonglab render: not saved: " << what << "\n"
+              << "phonglab render: nothing written: " << output << ", " << ties_path(output) << " and "
+              << ties_path(output, "conformant") << " are as they were\n";
+    return bad_path ? kExitBadInput : kExitFailure;
 }
 
 }  // namespace
@@ -151,35 +192,36 @@ int render_command(const RenderOptions& options) {
     double frame_ms = 0.0;
     Rendered rendered;
     Image image;
-    const Image& ties = rendered.ties;
+    const SparseLayer& ties = rendered.ties;
     const std::string& gl_context = rendered.gl_context;
     try {
         image = render_with_backend(options, scene, frame_ms, rendered);
     } catch (const SamplesRefused& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitBadInput;
+    } catch (const MemoryRefused& error) {
+        std::cerr << "phonglab render: " << error.what() << "\n";
+        return kExitFailure;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "phonglab render: out of memory drawing " << options.width << "x" << options.height
+                  << " (docs/memory.md says what each backend needs)\n";
+        return kExitFailure;
     } catch (const std::exception& error) {
         std::cerr << "phonglab render: " << error.what() << "\n";
         return kExitFailure;
     }
-    // An output that cannot be written is bad input (the path is the user's), and the old file is intact.
-    // The ties file beside it belonged to the old image: it goes first, and comes back only with
-    // this image's own ties, bound to it by its fingerprint.
     const std::string ties_file = ties_path(output), conformant_file = ties_path(output, "conformant");
-    const bool has_ties = ties.width > 0 && ties != image;
-    const bool has_conformant = !rendered.conformant.empty() && count_ties(image, rendered.conformant) > 0;
+    const std::size_t tie_count = ties.entries.size(), conformant_count = count_marked(rendered.conformant);
+    const bool has_ties = tie_count > 0, has_conformant = conformant_count > 0;
     bool removed_stale = false;
     try {
-        save_drawn(output, image, rendered.drawn_by);
-        std::error_code ignored;
-        removed_stale = std::filesystem::remove(ties_file, ignored) && !has_ties;
-        std::filesystem::remove(conformant_file, ignored);
-        if (has_ties) save_ties_png(ties_file, image, ties);
-        if (has_conformant)
-            save_conformant_ties_png(conformant_file, image, rendered.conformant, options.subpixel_bits);
+        removed_stale = save_render(output, image, rendered, options.subpixel_bits);
+    } catch (const FileError& error) {
+        return report_not_saved(output, error.what(), !resource_ran_out(error.error));
+    } catch (const std::bad_alloc&) {
+        return report_not_saved(output, "out of memory encoding the PNGs (docs/memory.md)", false);
     } catch (const std::exception& error) {
-        std::cerr << "phonglab render: not saved: " << error.what() << "\n";
-        return kExitBadInput;
+        return report_not_saved(output, error.what(), false);
     }
     std::cout << "rendered " << options.scene_file.value_or("the default scene") << " with the "
               << options.backend << " backend at " << options.width << "x" << options.height << " to "
@@ -201,7 +243,7 @@ int render_command(const RenderOptions& options) {
     if (options.backend == "exact" && (scene.overlays.light_markers || scene.overlays.normals))
         std::cout << "the exact image is the object alone: light markers and normal lines are not drawn\n";
     if (has_ties)
-        std::cout << "depth ties and line ties (GL may draw either): " << count_ties(image, ties)
+        std::cout << "depth ties and line ties (GL may draw either): " << tie_count
                   << " pixels, their other outcome in " << ties_file << "; phonglab compare GPU.png "
                   << output << " --ties " << ties_file << "\n";
     else if (removed_stale)
@@ -209,7 +251,7 @@ int render_command(const RenderOptions& options) {
     if (has_conformant)
         std::cout << "conformant ties (any GL with at least " << options.subpixel_bits
                   << " subpixel bits may draw either): "
-                  << count_ties(image, rendered.conformant)
+                  << conformant_count
                   << " pixels, in " << conformant_file << "; phonglab compare GPU.png " << output << " --ties "
                   << conformant_file << " for a GL other than llvmpipe\n";
     if (options.frames > 0)

@@ -15,7 +15,7 @@ namespace phonglab {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const char* what, int error) {
-    throw std::runtime_error(path.string() + ": cannot " + what + ": " + std::strerror(error));
+    throw FileError(path.string() + ": cannot " + what + ": " + std::strerror(error), error);
 }
 
 // A replaced file keeps its permissions (a private 0600 file stays private); a new one gets 0644.
@@ -37,7 +37,22 @@ void sync_directory_of(const std::filesystem::path& path) {
 
 }  // namespace
 
+bool resource_ran_out(int error) {
+    return error == ENOSPC || error == EDQUOT || error == EFBIG || error == ENOMEM || error == EMFILE ||
+           error == ENFILE;
+}
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+    std::string temp = write_temporary_file(path, bytes);
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+        int error = errno;
+        ::unlink(temp.c_str());
+        fail(path, "replace", error);
+    }
+    sync_directory_of(path);
+}
+
+std::string write_temporary_file(const std::filesystem::path& path, std::string_view bytes) {
     // The temporary file sits beside the target so that rename() stays on one file system.
     std::string temp = path.string() + ".XXXXXX";
     int fd = ::mkstemp(temp.data());
@@ -64,12 +79,81 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
         ::unlink(temp.c_str());
         fail(path, "close", error);
     }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        int error = errno;
-        ::unlink(temp.c_str());
-        fail(path, "replace", error);
+    return temp;
+}
+
+void AtomicFileSet::stage(const std::filesystem::path& path, std::string_view bytes) {
+    staged_.push_back({path, write_temporary_file(path, bytes), {}});
+}
+
+void AtomicFileSet::remove_on_commit(const std::filesystem::path& path) {
+    removals_.push_back(path);
+}
+
+std::vector<std::filesystem::path> AtomicFileSet::commit() {
+    for (std::size_t i = 0; i < staged_.size(); ++i) {
+        Staged& file = staged_[i];
+        try {
+            file.backup = keep_aside(file.path);
+        } catch (const FileError&) {
+            roll_back(i);
+            throw;
+        }
+        if (std::rename(file.temp.c_str(), file.path.c_str()) != 0) {
+            int error = errno;
+            const std::filesystem::path failed = file.path;  // roll_back() empties the set
+            roll_back(i);
+            fail(failed, "replace", error);
+        }
+        file.temp.clear();
     }
-    sync_directory_of(path);
+    std::vector<std::filesystem::path> removed;
+    for (const std::filesystem::path& path : removals_) {
+        struct stat stale {};  // a file, never a directory of that name; one that cannot go stays
+        if (::lstat(path.c_str(), &stale) == 0 && !S_ISDIR(stale.st_mode) && ::unlink(path.c_str()) == 0)
+            removed.push_back(path);
+    }
+    for (Staged& file : staged_) {
+        if (!file.backup.empty()) ::unlink(file.backup.c_str());
+        sync_directory_of(file.path);
+    }
+    staged_.clear();
+    return removed;
+}
+
+AtomicFileSet::~AtomicFileSet() {
+    for (const Staged& file : staged_)
+        if (!file.temp.empty()) ::unlink(file.temp.c_str());
+}
+
+// A hard link to the file at `path` under a new name beside it (a copy where the file system has no
+// links), so that a failed commit can put it back; empty where there is no regular file there.
+std::string AtomicFileSet::keep_aside(const std::filesystem::path& path) {
+    struct stat old {};
+    if (::lstat(path.c_str(), &old) != 0 || !S_ISREG(old.st_mode)) return {};
+    std::string backup = path.string() + ".XXXXXX";
+    int fd = ::mkstemp(backup.data());
+    if (fd < 0) fail(path, "keep the old file aside", errno);
+    ::close(fd);
+    ::unlink(backup.c_str());
+    if (::link(path.c_str(), backup.c_str()) == 0) return backup;
+    std::error_code error;
+    if (std::filesystem::copy_file(path, backup, error)) return backup;
+    ::unlink(backup.c_str());
+    fail(path, "keep the old file aside", error.value());
+}
+
+// Each file before the `failed` one back as it was: the old one renamed back, or the new one
+// removed where there was none; the temporary files left removed.
+void AtomicFileSet::roll_back(std::size_t failed) {
+    for (std::size_t j = failed; j-- > 0;) {
+        const Staged& file = staged_[j];
+        if (!file.backup.empty()) std::rename(file.backup.c_str(), file.path.c_str());
+        else ::unlink(file.path.c_str());
+    }
+    if (!staged_[failed].backup.empty()) ::unlink(staged_[failed].backup.c_str());
+    for (std::size_t k = failed; k < staged_.size(); ++k) ::unlink(staged_[k].temp.c_str());
+    staged_.clear();
 }
 
 }  // namespace phonglab

@@ -46,6 +46,19 @@ void save_png(const std::filesystem::path& path, const Image& image) {
     write_file_atomically(path, encode_png(image));
 }
 
+Image decode_png(std::string_view png, const std::string& name) {
+    int width = 0, height = 0, channels = 0;
+    if (png.size() > static_cast<std::size_t>(INT_MAX)) throw std::runtime_error(name + ": cannot read as PNG: over 2 GiB");
+    std::unique_ptr<stbi_uc, void (*)(void*)> data(
+        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(png.data()), static_cast<int>(png.size()), &width,
+                              &height, &channels, 4),
+        stbi_image_free);
+    if (!data) throw std::runtime_error(name + ": cannot read as PNG: " + stbi_failure_reason());
+    Image image(width, height);
+    std::copy_n(data.get(), image.rgba.size(), image.rgba.begin());
+    return image;
+}
+
 Image load_png(const std::filesystem::path& path) {
     int width = 0, height = 0, channels = 0;
     std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 4),

@@ -20,6 +20,9 @@ namespace {
 
 constexpr std::string_view kKeyword = "phonglab-ties";
 constexpr std::string_view kLevelKeyword = "phonglab-level";
+// The chunk of each layer after the first (ancillary, private, unsafe to copy: it belongs to the pixels).
+constexpr std::string_view kLayerChunk = "phLA";
+constexpr std::string_view kChunksLayout = " layout=chunks";
 std::string record_text(const Image& image, std::size_t marked) {
     char text[128];
     std::snprintf(text, sizeof text, "of=%dx%d fnv1a64=%016" PRIx64 " marked=%zu", image.width, image.height,
@@ -91,17 +94,23 @@ std::size_t count_ties(const Image& image, const std::vector<Image>& layers) {
     return ties;
 }
 
-std::string encode_conformant_ties_png(const Image& image, const std::vector<Image>& layers, int subpixel_bits) {
+std::string encode_conformant_ties_png(const Image& image, const std::vector<SparseLayer>& layers, int subpixel_bits) {
     if (layers.empty() || layers.size() > static_cast<std::size_t>(kMaxTieLayers))
         throw std::invalid_argument("encode_conformant_ties_png: 1 to " + std::to_string(kMaxTieLayers) + " layers");
-    std::size_t marked = count_ties(image, layers);  // throws where the sizes differ
-    Image all(image.width, image.height * static_cast<int>(layers.size()));
-    auto at = all.rgba.begin();
-    for (const Image& layer : layers) at = std::copy(layer.rgba.begin(), layer.rgba.end(), at);
-    std::string png = add_png_text(encode_png(all), kKeyword, record_text(image, marked));
+    // Each layer whole only while it is encoded: one at a time beside the image.
+    std::string png = encode_png(dense_layer(layers.front(), image));  // throws where the sizes differ
+    for (std::size_t k = 1; k < layers.size(); ++k)
+        png = add_png_chunk(std::move(png), kLayerChunk, encode_png(dense_layer(layers[k], image)));
+    png = add_png_text(std::move(png), kKeyword, record_text(image, count_marked(layers)));
     return add_png_text(std::move(png), kLevelKeyword,
                         "conformant subpixel-bits=" + std::to_string(subpixel_bits) +
-                            " layers=" + std::to_string(layers.size()));
+                            " layers=" + std::to_string(layers.size()) + std::string(kChunksLayout));
+}
+
+std::string encode_conformant_ties_png(const Image& image, const std::vector<Image>& layers, int subpixel_bits) {
+    std::vector<SparseLayer> sparse;
+    for (const Image& layer : layers) sparse.push_back(sparse_layer(image, layer));  // throws where the sizes differ
+    return encode_conformant_ties_png(image, sparse, subpixel_bits);
 }
 
 void save_conformant_ties_png(const std::filesystem::path& path, const Image& image,
@@ -116,6 +125,10 @@ std::string encode_ties_png(const Image& image, const Image& other, std::optiona
         png = add_png_text(std::move(png), kLevelKeyword,
                            "conformant subpixel-bits=" + std::to_string(*conformant_subpixel_bits));
     return png;
+}
+
+std::string encode_ties_png(const Image& image, const SparseLayer& other) {
+    return encode_ties_png(image, dense_layer(other, image));
 }
 
 void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
@@ -138,12 +151,15 @@ TiesFile decode_ties_png(std::string_view png, const std::string& name) {
     if (std::optional<std::string> level = find_text(png, kLevelKeyword, name)) {
         int bits = 0, layers = 1;
         consumed = 0;
-        int fields = std::sscanf(level->c_str(), "conformant subpixel-bits=%d layers=%d%n", &bits, &layers, &consumed);
-        if (fields == 1) std::sscanf(level->c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed);
-        if (fields < 1 || static_cast<std::size_t>(consumed) != level->size() || bits < 4 || layers < 1 ||
-            layers > kMaxTieLayers)
-            throw TiesError(name + ": its level record \"" + *level +
-                            "\" is not conformant subpixel-bits=N [layers=1.." + std::to_string(kMaxTieLayers) + "]");
+        std::string_view record = *level;
+        ties.layers_in_chunks = record.size() >= kChunksLayout.size() && record.substr(record.size() - kChunksLayout.size()) == kChunksLayout;
+        std::string fields_text(record.substr(0, record.size() - (ties.layers_in_chunks ? kChunksLayout.size() : 0)));
+        int fields = std::sscanf(fields_text.c_str(), "conformant subpixel-bits=%d layers=%d%n", &bits, &layers, &consumed);
+        if (fields == 1) std::sscanf(fields_text.c_str(), "conformant subpixel-bits=%d%n", &bits, &consumed);
+        if (fields < 1 || static_cast<std::size_t>(consumed) != fields_text.size() || bits < 4 || layers < 1 ||
+            layers > kMaxTieLayers || (ties.layers_in_chunks && fields != 2))
+            throw TiesError(name + ": its level record \"" + *level + "\" is not conformant subpixel-bits=N [layers=1.." +
+                            std::to_string(kMaxTieLayers) + " [layout=chunks]]");
         ties.conformant_subpixel_bits = bits;
         ties.layer_count = layers;
     }
@@ -155,13 +171,22 @@ TiesFile load_ties_png(const std::filesystem::path& path) {
     if (!file) throw TiesError(path.string() + ": cannot open: " + std::strerror(errno));
     std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     TiesFile ties = decode_ties_png(bytes, path.string());
-    Image all;
     try {
-        all = load_png(path);
+        if (!ties.layers_in_chunks) {
+            ties.layers = split_layers(decode_png(bytes, path.string()), ties.layer_count, path.string());
+            return ties;
+        }
+        ties.layers.push_back(decode_png(bytes, path.string()));
+        std::vector<std::string_view> chunks = find_png_chunks(bytes, kLayerChunk, path.string());
+        if (chunks.size() + 1 != static_cast<std::size_t>(ties.layer_count))
+            throw TiesError(path.string() + ": it records " + std::to_string(ties.layer_count) + " layers but holds " +
+                            std::to_string(chunks.size() + 1));
+        for (std::string_view chunk : chunks) ties.layers.push_back(decode_png(chunk, path.string() + ": a layer"));
+    } catch (const TiesError&) {
+        throw;
     } catch (const std::exception& error) {
         throw TiesError(error.what());
     }
-    ties.layers = split_layers(all, ties.layer_count, path.string());
     return ties;
 }
 

@@ -23,6 +23,7 @@
 #include "phonglab/core/model/mesh_edges.h"
 #include "phonglab/core/render/rasterizer.h"
 #include "phonglab/core/render/sample_pattern.h"
+#include "tie_layer.h"
 
 namespace phonglab {
 namespace {
@@ -43,20 +44,22 @@ constexpr double kDepthTie = 1e-6;
 // column x · count + s (one sample: column x, the image itself). Beside the colour, the alternative:
 // the samples with every depth tie decided the other way; at the conformant level also the second
 // (a third outcome) and the snapped layer: each sample's colour as interpolated from the vertices
-// snapped to the context's subpixel grid. finish() resolves them all to pixels.
+// snapped to the context's subpixel grid. The layers keep only where they differ from the image
+// (tie_layer.h); finish() resolves them all to pixels.
 class Framebuffer {
 public:
     Framebuffer(int width, int height, glm::dvec3 clear, const SampleLayout& samples)
         : samples_(samples),
           image_(width * samples.count, height),
-          alternative_(width * samples.count, height),
-          second_(width * samples.count, height),
+          alternative_(image_),
+          second_(image_),
+          snapped_(image_),
           depth_(width * samples.count, height) {
-        for (int y = 0; y < height; ++y)
-            for (int x = 0; x < image_.width; ++x) set(image_, x, y, clear, 0);
-        alternative_ = image_;
-        second_ = image_;
+        Rgba colour = rgba(clear, 0);
+        for (std::size_t i = 0; i < image_.rgba.size(); i += 4) std::copy(colour.begin(), colour.end(), &image_.rgba[i]);
     }
+    Framebuffer(const Framebuffer&) = delete;  // the layers point at image_
+    Framebuffer& operator=(const Framebuffer&) = delete;
 
     struct DepthResult {
         bool passes = false;
@@ -104,7 +107,7 @@ public:
                 set_other_outcome(column, row, colour.own);
                 // Drawn by a GPU that snaps, over nothing: its snapped colour (over another primitive the
                 // snapped layer keeps that one's, as the image does).
-                if (conformant_ && snapped_.pixel(column, row)[3] == 0) set_snapped(column, row, colour.snapped);
+                if (conformant_ && snapped_.at(sample(column, row))[3] == 0) set_snapped(column, row, colour.snapped);
             });
             return;
         }
@@ -116,9 +119,8 @@ public:
             for_each_sample(fragment, [&](int s, int column) {
                 DepthResult& result = results.at[s];
                 if (!result.passes || result.tie) return;  // a depth tie as well: draw() decides it
-                std::array<std::uint8_t, 4> old;
-                std::copy_n(image_.pixel(column, row), 4, old.begin());
-                set(image_, column, row, colour.own, 255);
+                Rgba old = image_at(column, row);
+                write_image(column, row, colour.own);
                 set_snapped(column, row, colour.snapped);
                 // The conformant level keeps the sample undrawn by this primitive among its outcomes,
                 // except across a shared edge, where the neighbour's undrawn tie gives the other one.
@@ -139,41 +141,61 @@ public:
             const DepthResult& result = results.at[s];
             if (result.tie) {
                 if (result.passes) {
-                    std::array<std::uint8_t, 4> old;
-                    std::copy_n(image_.pixel(column, row), 4, old.begin());
-                    set(image_, column, row, colour.own, 255);
+                    Rgba old = image_at(column, row);
+                    write_image(column, row, colour.own);
                     set_snapped(column, row, colour.snapped);
                     set_other_outcome(column, row, old);
                 } else {
                     set_other_outcome(column, row, colour.own);
                 }
-            } else if (result.passes) {
-                set(image_, column, row, colour.own, 255);
-                set(alternative_, column, row, colour.own, 255);
-                set(second_, column, row, colour.own, 255);
+            } else if (result.passes) {  // every layer takes the image's colour, the snapped layer its own
+                std::uint32_t at = sample(column, row);
+                Rgba own = rgba(colour.own, 255);
+                std::copy(own.begin(), own.end(), image_.pixel(column, row));
+                alternative_.forget(at);
+                if (conformant_) second_.forget(at);
                 set_snapped(column, row, colour.snapped);
             }
         });
     }
 
-    ReferenceRender finish() && {
+    // The image and its layers, a pixel each.
+    SparseReferenceRender resolved() && {
         const int count = samples_.count;
-        ReferenceRender render{resolve(image_, count), {}, {}};
-        render.alternatives.push_back(resolve(alternative_, count));
+        SparseReferenceRender render;
+        if (count > 1) render.image = resolve(image_, count);
+        const Image& pixels = count > 1 ? render.image : image_;
+        render.alternatives.push_back(alternative_.resolved(count, pixels));
         if (conformant_) {
-            render.alternatives.push_back(resolve(second_, count));
-            render.alternatives.push_back(resolve(snapped_, count));
+            render.alternatives.push_back(second_.resolved(count, pixels));
+            render.alternatives.push_back(snapped_.resolved(count, pixels));
         }
-        int width = render.image.width, height = render.image.height;
-        render.depth.resize(static_cast<std::size_t>(width) * height);
+        if (count == 1) render.image = std::move(image_);
+        return render;
+    }
+
+    // The same, every layer in full, with the depth.
+    ReferenceRender finish() && {
+        std::vector<float> depth = resolved_depth();
+        SparseReferenceRender sparse = std::move(*this).resolved();
+        ReferenceRender render{std::move(sparse.image), {}, std::move(depth)};
+        for (const SparseLayer& layer : sparse.alternatives) render.alternatives.push_back(dense_layer(layer, render.image));
+        return render;
+    }
+
+    // The window depth of each pixel, its samples' nearest, top row first.
+    std::vector<float> resolved_depth() const {
+        const int count = samples_.count;
+        const int width = image_.width / count, height = image_.height;
+        std::vector<float> depth(static_cast<std::size_t>(width) * height);
         for (int row = 0; row < height; ++row)
             for (int x = 0; x < width; ++x) {
                 float nearest = depth_.at(x * count, height - 1 - row);
                 for (int s = 1; s < count; ++s)
                     nearest = std::min(nearest, depth_.at(x * count + s, height - 1 - row));
-                render.depth[static_cast<std::size_t>(row) * width + x] = nearest;
+                depth[static_cast<std::size_t>(row) * width + x] = nearest;
             }
-        return render;
+        return depth;
     }
 
     // The conformant level's lines: a line fragment may lie one pixel from where the reference
@@ -183,17 +205,33 @@ public:
     // And the line's own depth change over one pixel along it: a fragment a pixel off takes its
     // depth a pixel along the line.
     void set_line_depth_reach(double reach) { line_depth_reach_ = reach; }
-    void set_conformant(bool on) {
-        conformant_ = on;
-        if (on) snapped_ = image_;  // before anything is drawn: the clear colour
-    }
+    void set_conformant(bool on) { conformant_ = on; }  // before anything is drawn
 
 private:
     // Across a shared edge no conformant rasterizer leaves the sample uncovered: an uncovered
     // outcome kept there (the clear colour the sample held) goes.
     void forget_uncovered(int column, int row) {
-        for (Image* layer : {&alternative_, &second_})
-            if (layer->pixel(column, row)[3] == 0) std::copy_n(image_.pixel(column, row), 4, layer->pixel(column, row));
+        for (TieLayer* layer : {&alternative_, &second_})
+            if (layer->at(sample(column, row))[3] == 0) layer->forget(sample(column, row));
+    }
+
+    std::uint32_t sample(int column, int row) const {
+        return static_cast<std::uint32_t>(row) * static_cast<std::uint32_t>(image_.width) + static_cast<std::uint32_t>(column);
+    }
+    Rgba image_at(int column, int row) const {
+        Rgba colour;
+        std::copy_n(image_.pixel(column, row), 4, colour.begin());
+        return colour;
+    }
+    // A new colour in the image where the layers keep what they showed: the old colour, or their own.
+    void write_image(int column, int row, glm::dvec3 colour) {
+        std::uint32_t at = sample(column, row);
+        alternative_.hold(at);
+        if (conformant_) second_.hold(at), snapped_.hold(at);
+        Rgba written = rgba(colour, 255);
+        std::copy(written.begin(), written.end(), image_.pixel(column, row));
+        alternative_.settle(at);
+        if (conformant_) second_.settle(at), snapped_.settle(at);
     }
 
     // How close two depths at this sample must be for the GPU to order them either way.
@@ -237,32 +275,28 @@ private:
     // outcome there stays (the seam's coincident normal lines tie twice at one pixel).
     // At the conformant level a sample may have three outcomes (a line's tie over a surface's edge
     // tie, say): a second other outcome goes to the second layer, where the first holds another.
-    void set_other_outcome(int column, int row, const std::array<std::uint8_t, 4>& other) {
-        const std::uint8_t* own = image_.pixel(column, row);
-        if (std::equal(other.begin(), other.end(), own)) return;
-        std::uint8_t* first = alternative_.pixel(column, row);
-        if (conformant_ && !std::equal(first, first + 4, own) && !std::equal(other.begin(), other.end(), first))
-            std::copy_n(first, 4, second_.pixel(column, row));
-        std::copy(other.begin(), other.end(), first);
+    void set_other_outcome(int column, int row, const Rgba& other) {
+        const std::uint32_t at = sample(column, row);
+        const Rgba own = image_at(column, row), first = alternative_.at(at);
+        if (other == own) return;
+        if (conformant_ && first != own && other != first) second_.set(at, first);
+        alternative_.set(at, other);
     }
     void set_other_outcome(int column, int row, glm::dvec3 colour) {
-        set_other_outcome(column, row, {unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255});
+        set_other_outcome(column, row, rgba(colour, 255));
     }
 
     void set_snapped(int column, int row, glm::dvec3 colour) {
-        if (conformant_) set(snapped_, column, row, colour, 255);
+        if (conformant_) snapped_.set(sample(column, row), rgba(colour, 255));
     }
 
-    static void set(Image& image, int column, int row, glm::dvec3 colour, std::uint8_t alpha) {
-        std::uint8_t* p = image.pixel(column, row);
-        p[0] = unorm8(colour.r);
-        p[1] = unorm8(colour.g);
-        p[2] = unorm8(colour.b);
-        p[3] = alpha;
+    static Rgba rgba(glm::dvec3 colour, std::uint8_t alpha) {
+        return {unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), alpha};
     }
 
     SampleLayout samples_;
-    Image image_, alternative_, second_, snapped_;  // the samples; second_ and snapped_ at the conformant level only
+    Image image_;  // the samples
+    TieLayer alternative_, second_, snapped_;  // second_ and snapped_ at the conformant level only
     DepthBuffer depth_;
     bool line_depth_latitude_ = false;
     double line_depth_reach_ = 0.0;
@@ -366,14 +400,11 @@ void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_vi
     }
 }
 
-// Every render_reference: interpolation_grid_bits > 0 only for the test's stand-in GPU.
-ReferenceRender render(const Scene& scene, const Mesh& mesh, int width, int height,
-                       const std::vector<glm::dvec2>& sample_positions, const std::optional<Conformance>& conformance,
-                       int interpolation_grid_bits) {
-    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
-    const SampleLayout samples = sample_layout(sample_positions);
+// Every render_reference: the scene drawn into `framebuffer`; interpolation_grid_bits > 0 only for
+// the test's stand-in GPU.
+void draw_scene(const Scene& scene, const Mesh& mesh, int width, int height, const SampleLayout& samples,
+                const std::optional<Conformance>& conformance, int interpolation_grid_bits, Framebuffer& framebuffer) {
     FrameSetup frame = frame_setup(scene, width, height);
-    Framebuffer framebuffer(width, height, scene.background, samples);
     framebuffer.set_conformant(conformance.has_value());
     if (!camera_inside_object(scene))  // what the scene shows: camera_clearance.h
         draw_object(mesh, scene, frame, framebuffer, width, height, samples, conformance, interpolation_grid_bits);
@@ -388,6 +419,15 @@ ReferenceRender render(const Scene& scene, const Mesh& mesh, int width, int heig
             draw_lines(marker, view_projection * glm::translate(glm::dmat4(1.0), frame.marker_centres[i]),
                        frame.marker_colours[i], framebuffer, width, height, samples, conformant);
     }
+}
+
+ReferenceRender render(const Scene& scene, const Mesh& mesh, int width, int height,
+                       const std::vector<glm::dvec2>& sample_positions, const std::optional<Conformance>& conformance,
+                       int interpolation_grid_bits) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    const SampleLayout samples = sample_layout(sample_positions);
+    Framebuffer framebuffer(width, height, scene.background, samples);
+    draw_scene(scene, mesh, width, height, samples, conformance, interpolation_grid_bits, framebuffer);
     return std::move(framebuffer).finish();
 }
 
@@ -425,6 +465,16 @@ ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width
                                  const std::vector<glm::dvec2>& sample_positions,
                                  const std::optional<Conformance>& conformance) {
     return render(scene, mesh, width, height, sample_positions, conformance, 0);
+}
+
+SparseReferenceRender render_reference_sparse(const Scene& scene, int width, int height,
+                                              const std::optional<Conformance>& conformance) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("render_reference: the size must be positive");
+    const SampleLayout samples = sample_layout(scene_sample_positions(scene));
+    Framebuffer framebuffer(width, height, scene.background, samples);
+    draw_scene(scene, build_object_mesh(resolved_object(scene, width, height)), width, height, samples, conformance, 0,
+               framebuffer);
+    return std::move(framebuffer).resolved();
 }
 
 ReferenceRender render_with_snapped_interpolation(const Scene& scene, int width, int height, int subpixel_bits) {

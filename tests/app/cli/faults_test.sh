@@ -402,6 +402,50 @@ gl_faults() {
   fi
 }
 
+# The reference's three files are written all or none: a failure at the second or the third leaves
+# every one of them as it was (out.png its known bytes, an old ties file its own, none appearing).
+reference_set_saving() {
+  local scene="$work/set-ties.json"
+  "$phonglab" scene --default | sed -e 's/"normals": false/"normals": true/' >"$scene"
+  new_case "reference: the conformant file's path is a directory: none of the three written"
+  mkdir out.conformant.png new.conformant.png
+  printf 'old ties' >out.ties.png
+  refused 2 "phonglab render: not saved: out.conformant.png: cannot replace: Is a directory" \
+    "$phonglab" render --backend reference --scene "$scene" --size 64x64 -o out.png
+  # $err is the last run's, with -o new.png.
+  grep -qxF "phonglab render: nothing written: new.png, new.ties.png and new.conformant.png are as they were" <<<"$err" ||
+    fail "render did not say that nothing was written: $err"
+  new_case "reference: the ties file's path is a directory: none of the three written"
+  mkdir out.ties.png new.ties.png
+  refused 2 "phonglab render: not saved: out.ties.png: cannot replace: Is a directory" \
+    "$phonglab" render --backend reference --scene "$scene" --size 64x64 -o out.png
+  new_case "reference: the three files replace the old ones together, no temporary file left"
+  printf 'old ties' >out.ties.png
+  printf 'old conformant ties' >out.conformant.png
+  run "$phonglab" render --backend reference --scene "$scene" --size 64x64 -o out.png
+  [ "$status" -eq 0 ] || fail "exit status $status: $err"
+  [ "$(ls -A | tr '\n' ' ')" = "out.conformant.png out.png out.ties.png " ] || fail "files beside it: $(ls -A)"
+  run "$phonglab" compare out.png out.png --ties out.ties.png
+  [ "$status" -eq 0 ] || fail "the new ties file does not belong to the new image: $out $err"
+  run "$phonglab" compare out.png out.png --level conformant --ties out.conformant.png
+  [ "$status" -eq 0 ] || fail "the new conformant file does not belong to the new image: $out $err"
+}
+
+# A render past the memory budget (docs/memory.md) is refused at once, exit 1, nothing written.
+memory_budget() {
+  local backend start
+  for backend in reference gl; do
+    new_case "--size 16384x16384 --samples 4 past the memory budget: $backend"
+    want_prefix_only=1
+    start=$(date +%s%N)
+    refused 1 "phonglab render: --size 16384x16384 --samples 4: the $backend backend would need " \
+      "$phonglab" render --backend "$backend" --size 16384x16384 --samples 4 -o out.png
+    want_prefix_only=0
+    [ $(($(date +%s%N) - start)) -lt 2000000000 ] || fail "the refusal took over a second a run"
+    grep -q "; at most 4.3 GB" <<<"$err" || fail "the refusal does not give the budget: $err"
+  done
+}
+
 saving() {
   new_case "-o into a directory that does not exist"
   refused 2 "phonglab render: not saved: nodir/out.png: cannot create a temporary file beside it: No such file or directory" \
@@ -416,13 +460,17 @@ saving() {
   refused 2 "phonglab render: not saved: afile/out.png: cannot create a temporary file beside it: Not a directory" \
     "$phonglab" render --size 64x64 -o afile/out.png
   # A file size limit makes write() fail (EFBIG) even for root; SIGXFSZ ignored, as the shell passes on.
+  # A limit that runs out is not bad input: exit 1.
   new_case "the write fails midway"
-  refused 2 "phonglab render: not saved: out.png: cannot write: File too large" \
+  refused 1 "phonglab render: not saved: out.png: cannot write: File too large" \
     bash -c 'trap "" XFSZ; ulimit -f 1; exec "$0" render --size 256x256 -o out.png' "$phonglab"
   new_case "compare: a heat map into a directory that does not exist"
   "$phonglab" render --backend reference --size 32x32 -o a.png >/dev/null
   refused 2 "phonglab compare: nodir/heat.png: cannot create a temporary file beside it: No such file or directory" \
     "$phonglab" compare a.png a.png --heatmap nodir/heat.png
+
+  reference_set_saving
+  memory_budget
 
   new_case "a save replaces the old file, with no temporary file left"
   run "$phonglab" render --size 64x64 -o out.png

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phonglab {
@@ -28,6 +29,9 @@ std::string encode_png(const Image& image);
 
 // Atomic (write_file_atomically); throws std::runtime_error naming the path on failure.
 void save_png(const std::filesystem::path& path, const Image& image);
+
+// The same from the file's bytes, errors naming `name`.
+Image decode_png(std::string_view png, const std::string& name);
 
 // Any PNG stb_image reads, converted to RGBA; throws std::runtime_error naming the path.
 Image load_png(const std::filesystem::path& path);

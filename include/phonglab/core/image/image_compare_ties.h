@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "phonglab/core/image/image.h"
+#include "phonglab/core/image/sparse_layer.h"
 
 namespace phonglab {
 
@@ -33,14 +34,19 @@ struct TiesFile {
     // The conformant level's ties (reference_renderer.h's Conformance) for that subpixel precision,
     // recorded in a second tEXt chunk "phonglab-level"; none: the exact level's ties.
     std::optional<int> conformant_subpixel_bits;
-    int layer_count = 1;  // recorded as "layers=N": the PNG holds the N layers one above the other
+    int layer_count = 1;  // recorded as "layers=N"
+    bool layers_in_chunks = false;  // "layout=chunks": see encode_conformant_ties_png; else one above the other
 };
 
-// The conformant level's ties file: every layer (ReferenceRender::alternatives) in one PNG of N times
-// the height, bound to `image` as the exact one is. Files of 1 and 2 layers, as written before the
-// snapped layer, read as such.
+// The conformant level's ties file, bound to `image` as the exact one is: the first layer
+// (ReferenceRender::alternatives) is the PNG's own pixels, each further one a PNG of its own in a
+// private chunk "phLA" after them, so that every layer of an image as large as `render` takes stays
+// within what a PNG encoder and decoder take; "layers=N layout=chunks" in its level record. Files
+// written before, the N layers one above the other in one PNG of N times the height (and of 1 and 2
+// layers, without the snapped layer), read as such.
 inline constexpr int kMaxTieLayers = 8;
 std::string encode_conformant_ties_png(const Image& image, const std::vector<Image>& layers, int subpixel_bits);
+std::string encode_conformant_ties_png(const Image& image, const std::vector<SparseLayer>& layers, int subpixel_bits);
 void save_conformant_ties_png(const std::filesystem::path& path, const Image& image,
                               const std::vector<Image>& layers, int subpixel_bits);  // atomic
 
@@ -53,6 +59,7 @@ struct TiesError : std::invalid_argument {
 // and tie count. Throws std::invalid_argument when the sizes differ.
 std::string encode_ties_png(const Image& image, const Image& other,
                             std::optional<int> conformant_subpixel_bits = std::nullopt);
+std::string encode_ties_png(const Image& image, const SparseLayer& other);  // the exact level's
 void save_ties_png(const std::filesystem::path& path, const Image& image, const Image& other,
                    std::optional<int> conformant_subpixel_bits = std::nullopt);  // atomic
 

@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 
 #include "phonglab/core/image/image.h"
+#include "phonglab/core/image/sparse_layer.h"
 #include "phonglab/core/scene/scene.h"
 
 namespace phonglab {
@@ -59,6 +60,15 @@ ReferenceRender render_reference(const Scene& scene, int width, int height, cons
 ReferenceRender render_reference(const Scene& scene, const Mesh& mesh, int width, int height,
                                  const std::vector<glm::dvec2>& sample_positions,
                                  const std::optional<Conformance>& conformance);
+
+// The same render with its other outcomes as their differences from the image (sparse_layer.h) and
+// no depth: what `phonglab render` writes, in a few bytes a pixel fewer per layer (docs/memory.md).
+struct SparseReferenceRender {
+    Image image;
+    std::vector<SparseLayer> alternatives;  // as ReferenceRender's
+};
+SparseReferenceRender render_reference_sparse(const Scene& scene, int width, int height,
+                                              const std::optional<Conformance>& conformance);
 
 // A test's stand-in for a GPU that sets up its attribute planes from window coordinates snapped to
 // 2^-subpixel_bits px (SwiftShader at 4): the exact level's image with every triangle's varyings and

@@ -1,0 +1,46 @@
+// The memory model of docs/memory.md: bytes per pixel by backend and sample count, above what the
+// process holds at any size (the program, Mesa's libraries, the scene's mesh).
+#include "render_memory.h"
+
+#include <cstdio>
+
+namespace phonglab::app {
+namespace {
+
+constexpr std::uint64_t kFixedBytes = std::uint64_t{160} << 20;
+
+// Per pixel at `samples` per pixel, the largest of a render's phases.
+double bytes_per_pixel(const std::string& backend, int samples) {
+    const double s = samples, resolved = samples > 1 ? 4.0 : 0.0;
+    if (backend == "reference")  // the exact render's image kept; the conformant one's samples and depth; its ties
+        return 4.0 + 8.0 * s + resolved + 1.5 * s;
+    if (backend == "gl")  // llvmpipe's colour and depth samples, the resolved target, the image read back
+        return 8.0 * s + 2.0 * resolved + 4.0;
+    return 9.0;  // exact: the image, then the image and the PNG encoder's filtered copy of it
+}
+
+std::string gigabytes(std::uint64_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f GB", static_cast<double>(bytes) / 1e9);
+    return text;
+}
+
+}  // namespace
+
+std::uint64_t render_peak_bytes(const std::string& backend, int width, int height, int samples) {
+    const double pixels = static_cast<double>(width) * height;
+    // The PNGs' encoding: the image, a layer made whole, stb's filtered copy, the compressed bytes.
+    const double saving = 13.0;
+    double per_pixel = bytes_per_pixel(backend, samples);
+    return kFixedBytes + static_cast<std::uint64_t>(pixels * (per_pixel > saving ? per_pixel : saving));
+}
+
+std::string render_memory_refusal(const std::string& backend, int width, int height, int samples) {
+    std::uint64_t need = render_peak_bytes(backend, width, height, samples);
+    if (need <= kRenderMemoryBudget) return {};
+    return "--size " + std::to_string(width) + "x" + std::to_string(height) + " --samples " + std::to_string(samples) +
+           ": the " + backend + " backend would need " + gigabytes(need) + "; at most " +
+           gigabytes(kRenderMemoryBudget) + " (4 GiB, docs/memory.md): a smaller --size or fewer samples fits";
+}
+
+}  // namespace phonglab::app
