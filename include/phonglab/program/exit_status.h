@@ -4,7 +4,11 @@
 namespace phonglab::app {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;   // anything that is not the input's fault: no GL, a failed render
-inline constexpr int kExitBadInput = 2;  // a SceneError, an option out of range, an output path that cannot be written
+// Anything that is not the input's fault: no GL, a failed render, a resource that ran out (memory,
+// the memory budget of docs/memory.md, disk space, a file size limit).
+inline constexpr int kExitFailure = 1;
+// A SceneError, an option out of range, an output path that cannot be written (no such directory,
+// a directory in the way, no permission).
+inline constexpr int kExitBadInput = 2;
 
 }  // namespace phonglab::app

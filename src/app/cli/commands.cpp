@@ -136,7 +136,7 @@ bool save_render(const std::string& output, const Image& image, const Rendered& 
     if (!rendered.ties.entries.empty()) files.stage(ties_file, encode_ties_png(image, rendered.ties));
     else files.remove_on_commit(ties_file);
     if (count_marked(rendered.conformant) > 0)
-        files.stage(conformant_file, encode_conformant_ties_png(image, rendered.conformant, subpixel_bits));
+        files.stage(conformant_file, encode_sparse_conformant_ties_png(image, rendered.conformant, subpixel_bits));
     else files.remove_on_commit(conformant_file);
     std::vector<std::filesystem::path> removed = files.commit();
     return std::find(removed.begin(), removed.end(), std::filesystem::path(ties_file)) != removed.end();

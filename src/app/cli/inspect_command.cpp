@@ -23,7 +23,8 @@ glm::dvec3 pixel_colour(const Image& image, int x, int row) {
 // The GPU's colour at the pixel, or why there is none (no headless context in this build or here).
 DrawnColours drawn_colours(const InspectOptions& options, const Scene& object_only, int w, int h, int x, int row) {
     DrawnColours drawn;
-    drawn.reference = pixel_colour(render_reference(object_only, w, h).image, x, row);
+    // The sparse render: its image alone is needed, without the depth and the layers made whole.
+    drawn.reference = pixel_colour(render_reference_sparse(object_only, w, h, std::nullopt).image, x, row);
     try {
         HeadlessRenderer renderer(options.context ? *parse_context(*options.context) : context_from_environment());
         drawn.gpu = pixel_colour(renderer.render(object_only, w, h), x, row);

@@ -94,7 +94,7 @@ std::size_t count_ties(const Image& image, const std::vector<Image>& layers) {
     return ties;
 }
 
-std::string encode_conformant_ties_png(const Image& image, const std::vector<SparseLayer>& layers, int subpixel_bits) {
+std::string encode_sparse_conformant_ties_png(const Image& image, const std::vector<SparseLayer>& layers, int subpixel_bits) {
     if (layers.empty() || layers.size() > static_cast<std::size_t>(kMaxTieLayers))
         throw std::invalid_argument("encode_conformant_ties_png: 1 to " + std::to_string(kMaxTieLayers) + " layers");
     // Each layer whole only while it is encoded: one at a time beside the image.
@@ -110,7 +110,7 @@ std::string encode_conformant_ties_png(const Image& image, const std::vector<Spa
 std::string encode_conformant_ties_png(const Image& image, const std::vector<Image>& layers, int subpixel_bits) {
     std::vector<SparseLayer> sparse;
     for (const Image& layer : layers) sparse.push_back(sparse_layer(image, layer));  // throws where the sizes differ
-    return encode_conformant_ties_png(image, sparse, subpixel_bits);
+    return encode_sparse_conformant_ties_png(image, sparse, subpixel_bits);
 }
 
 void save_conformant_ties_png(const std::filesystem::path& path, const Image& image,

@@ -59,7 +59,7 @@ TEST_CASE("the conformant ties file keeps each layer after the first in a chunk 
                                  with_changes(image, 100, 1, 40, 77)};
     std::vector<SparseLayer> sparse;
     for (const Image& layer : layers) sparse.push_back(sparse_layer(image, layer));
-    std::string png = encode_conformant_ties_png(image, sparse, 4);
+    std::string png = encode_sparse_conformant_ties_png(image, sparse, 4);
     CHECK(png == encode_conformant_ties_png(image, layers, 4));
     CHECK(find_png_chunks(png, "phLA", "T.png").size() == 2);
     CHECK(decode_png(png, "T.png") == layers.front());  // what an image viewer shows: the first layer

@@ -46,7 +46,7 @@ struct TiesFile {
 // layers, without the snapped layer), read as such.
 inline constexpr int kMaxTieLayers = 8;
 std::string encode_conformant_ties_png(const Image& image, const std::vector<Image>& layers, int subpixel_bits);
-std::string encode_conformant_ties_png(const Image& image, const std::vector<SparseLayer>& layers, int subpixel_bits);
+std::string encode_sparse_conformant_ties_png(const Image& image, const std::vector<SparseLayer>& layers, int subpixel_bits);
 void save_conformant_ties_png(const std::filesystem::path& path, const Image& image,
                               const std::vector<Image>& layers, int subpixel_bits);  // atomic
 
