@@ -431,18 +431,19 @@ reference_set_saving() {
   [ "$status" -eq 0 ] || fail "the new conformant file does not belong to the new image: $out $err"
 }
 
-# A render past the memory budget (docs/memory.md) is refused at once, exit 1, nothing written.
+# A render past the memory budget (docs/memory.md) is refused at once, exit 1, nothing written:
+# under a second of CPU (user and system; the wall clock of a busy machine says little).
 memory_budget() {
-  local backend start
+  local backend cpu TIMEFORMAT='%3U %3S'
   for backend in reference gl; do
     new_case "--size 16384x16384 --samples 4 past the memory budget: $backend"
     want_prefix_only=1
-    start=$(date +%s%N)
     refused 1 "phonglab render: --size 16384x16384 --samples 4: the $backend backend would need " \
       "$phonglab" render --backend "$backend" --size 16384x16384 --samples 4 -o out.png
     want_prefix_only=0
-    [ $(($(date +%s%N) - start)) -lt 2000000000 ] || fail "the refusal took over a second a run"
     grep -q "; at most 4.3 GB" <<<"$err" || fail "the refusal does not give the budget: $err"
+    cpu=$({ time "$phonglab" render --backend "$backend" --size 16384x16384 --samples 4 -o out.png >/dev/null 2>&1; } 2>&1)
+    awk -v t="$cpu" 'BEGIN { split(t, f, " "); exit !(f[1] + f[2] < 1.0) }' || fail "the refusal took $cpu s of CPU"
   done
 }
 
