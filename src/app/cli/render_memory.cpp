@@ -9,13 +9,14 @@ namespace {
 
 constexpr std::uint64_t kFixedBytes = std::uint64_t{160} << 20;
 
-// Per pixel at `samples` per pixel, the largest of a render's phases.
+// Per pixel at `samples` per pixel, the largest of a render's phases: the figures of docs/memory.md,
+// each rounded up from the slope measured between 4096² and 8192².
 double bytes_per_pixel(const std::string& backend, int samples) {
-    const double s = samples, resolved = samples > 1 ? 4.0 : 0.0;
-    if (backend == "reference")  // the exact render's image kept; the conformant one's samples and depth; its ties
-        return 4.0 + 8.0 * s + resolved + 1.5 * s;
+    const double s = samples;
+    if (backend == "reference")  // the exact render's image kept; the conformant one's samples, depth, ties
+        return samples == 1 ? 13.5 : 4.0 + 8.0 * s + 4.0 + 1.5 * s;
     if (backend == "gl")  // llvmpipe's colour and depth samples, the resolved target, the image read back
-        return 8.0 * s + 2.0 * resolved + 4.0;
+        return samples == 1 ? 12.5 : 11.5 * s + 2.0;
     return 9.0;  // exact: the image, then the image and the PNG encoder's filtered copy of it
 }
 
@@ -29,10 +30,7 @@ std::string gigabytes(std::uint64_t bytes) {
 
 std::uint64_t render_peak_bytes(const std::string& backend, int width, int height, int samples) {
     const double pixels = static_cast<double>(width) * height;
-    // The PNGs' encoding: the image, a layer made whole, stb's filtered copy, the compressed bytes.
-    const double saving = 13.0;
-    double per_pixel = bytes_per_pixel(backend, samples);
-    return kFixedBytes + static_cast<std::uint64_t>(pixels * (per_pixel > saving ? per_pixel : saving));
+    return kFixedBytes + static_cast<std::uint64_t>(pixels * bytes_per_pixel(backend, samples));
 }
 
 std::string render_memory_refusal(const std::string& backend, int width, int height, int samples) {
