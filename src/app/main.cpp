@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
         "verify", "the seeded sweep: GPU vs reference and auto N vs exact over random scenes and views");
     verify_cli->add_option("--count", verify.count, "views to try")->check(CLI::Range(1, 1000000));
     verify_cli->add_option("--seed", verify.seed, "the sweep's seed");
-    verify_cli->add_option("--max-side", verify.max_side, "largest width or height, 64 to 4096")
+    verify_cli->add_option("--max-side", verify.max_side, "largest width or height")
         ->check(CLI::Range(64, 4096));
     verify_cli->add_option("--out", verify.out_dir, "folder for the failing cases' scene files")
         ->default_str("none: the table only");

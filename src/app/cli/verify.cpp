@@ -84,12 +84,6 @@ int verify_command(const VerifyOptions& options) {
         std::cerr << "phonglab verify: --count must be at least 1 and --max-side at least 64\n";
         return kExitBadInput;
     }
-    if (options.max_side > kMaxVerifySide) {
-        std::cerr << "phonglab verify: --max-side " << options.max_side << ": at most " << kMaxVerifySide
-                  << " (a view's area-sampled truth takes 4 rays a pixel each way, so that memory "
-                     "stays within docs/memory.md's budget)\n";
-        return kExitBadInput;
-    }
     HeadlessRenderer renderer;
     GpuRender gpu = [&](const Scene& scene, int w, int h) { return renderer.render(scene, w, h); };
     SweepContext context = sweep_context(renderer, options.level);

@@ -11,13 +11,10 @@
 
 namespace phonglab::app {
 
-// The largest --max-side: a 4096² view's truth is 16384² rays, 1 GiB of image (docs/memory.md).
-inline constexpr int kMaxVerifySide = 4096;
-
 struct VerifyOptions {
     int count = 60;
     std::uint64_t seed = 1;
-    int max_side = 1024;                 // sizes run from 64² up to this, at most kMaxVerifySide
+    int max_side = 1024;                 // sizes run from 64² up to this
     std::optional<std::string> out_dir;  // failing cases go here as case-K-WxH.json
     std::optional<MatchLevel> level;     // --level; empty: exact on llvmpipe, else conformant
 };
