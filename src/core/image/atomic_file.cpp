@@ -91,33 +91,43 @@ void AtomicFileSet::remove_on_commit(const std::filesystem::path& path) {
 }
 
 std::vector<std::filesystem::path> AtomicFileSet::commit() {
-    for (std::size_t i = 0; i < staged_.size(); ++i) {
-        Staged& file = staged_[i];
-        try {
-            file.backup = keep_aside(file.path);
-        } catch (const FileError&) {
-            roll_back(i);
-            throw;
-        }
-        if (std::rename(file.temp.c_str(), file.path.c_str()) != 0) {
-            int error = errno;
-            const std::filesystem::path failed = file.path;  // roll_back() empties the set
-            roll_back(i);
-            fail(failed, "replace", error);
-        }
-        file.temp.clear();
-    }
-    std::vector<std::filesystem::path> removed;
-    for (const std::filesystem::path& path : removals_) {
-        struct stat stale {};  // a file, never a directory of that name; one that cannot go stays
-        if (::lstat(path.c_str(), &stale) == 0 && !S_ISDIR(stale.st_mode) && ::unlink(path.c_str()) == 0)
-            removed.push_back(path);
-    }
+    for (std::size_t i = 0; i < staged_.size(); ++i) put_in_place(i);
+    std::vector<std::filesystem::path> removed = remove_stale();
     for (Staged& file : staged_) {
         if (!file.backup.empty()) ::unlink(file.backup.c_str());
         sync_directory_of(file.path);
     }
     staged_.clear();
+    return removed;
+}
+
+// The i-th file renamed over its old one, that one kept aside first; where either fails, every
+// file back as it was.
+void AtomicFileSet::put_in_place(std::size_t i) {
+    Staged& file = staged_[i];
+    try {
+        file.backup = keep_aside(file.path);
+    } catch (const FileError&) {
+        roll_back(i);
+        throw;
+    }
+    if (std::rename(file.temp.c_str(), file.path.c_str()) != 0) {
+        int error = errno;
+        const std::filesystem::path failed = file.path;  // roll_back() empties the set
+        roll_back(i);
+        fail(failed, "replace", error);
+    }
+    file.temp.clear();
+}
+
+// A file, never a directory of that name; one that cannot go stays, as a lone save leaves it.
+std::vector<std::filesystem::path> AtomicFileSet::remove_stale() const {
+    std::vector<std::filesystem::path> removed;
+    for (const std::filesystem::path& path : removals_) {
+        struct stat stale {};
+        if (::lstat(path.c_str(), &stale) == 0 && !S_ISDIR(stale.st_mode) && ::unlink(path.c_str()) == 0)
+            removed.push_back(path);
+    }
     return removed;
 }
 

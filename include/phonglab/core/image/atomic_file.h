@@ -50,6 +50,8 @@ private:
         std::string temp, backup;  // temp: empty once renamed; backup: empty where there was no old file
     };
     static std::string keep_aside(const std::filesystem::path& path);
+    void put_in_place(std::size_t i);
+    std::vector<std::filesystem::path> remove_stale() const;
     void roll_back(std::size_t failed);
 
     std::vector<Staged> staged_;
