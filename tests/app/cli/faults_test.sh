@@ -408,7 +408,9 @@ reference_set_saving() {
   local scene="$work/set-ties.json"
   "$phonglab" scene --default | sed -e 's/"normals": false/"normals": true/' >"$scene"
   new_case "reference: the conformant file's path is a directory: none of the three written"
-  mkdir out.conformant.png new.conformant.png
+  mkdir out.conformant.png new.conformant.png  # with a file in each, as a directory in the way has
+  printf 'kept' >out.conformant.png/inside
+  printf 'kept' >new.conformant.png/inside
   printf 'old ties' >out.ties.png
   refused 2 "phonglab render: not saved: out.conformant.png: cannot replace: Is a directory" \
     "$phonglab" render --backend reference --scene "$scene" --size 64x64 -o out.png
@@ -417,6 +419,8 @@ reference_set_saving() {
     fail "render did not say that nothing was written: $err"
   new_case "reference: the ties file's path is a directory: none of the three written"
   mkdir out.ties.png new.ties.png
+  printf 'kept' >out.ties.png/inside
+  printf 'kept' >new.ties.png/inside
   refused 2 "phonglab render: not saved: out.ties.png: cannot replace: Is a directory" \
     "$phonglab" render --backend reference --scene "$scene" --size 64x64 -o out.png
   new_case "reference: the three files replace the old ones together, no temporary file left"
