@@ -144,13 +144,13 @@ void LineRecorder::add(const Ends& ends, const std::array<RasterVertex, 2>& clip
     lines_.push_back(std::move(*line));
 }
 
-std::vector<LineRecord> LineRecorder::finish(const Image& image, const std::vector<Image>& alternatives) && {
+std::vector<LineRecord> LineRecorder::finish(const Image& image, const std::vector<SparseLayer>& alternatives) && {
     auto told_apart = [&](const LineRecord& line, int x, int y) {
         if (reach_[static_cast<std::size_t>(y) * width_ + x] > 1) return false;
         int d = colour_distance(image.pixel(x, y), line.colour);
         if (d != 0 && d < kLineColourSeparation) return false;
-        for (const Image& layer : alternatives) {
-            d = colour_distance(layer.pixel(x, y), line.colour);
+        for (const SparseLayer& layer : alternatives) {
+            d = colour_distance(layer_pixel(layer, image, x, y).data(), line.colour);
             if (d != 0 && d < kLineColourSeparation) return false;
         }
         return true;

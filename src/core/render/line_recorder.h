@@ -10,6 +10,7 @@
 
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/image/line_record.h"
+#include "phonglab/core/image/sparse_layer.h"
 #include "phonglab/core/render/rasterizer.h"
 
 namespace phonglab {
@@ -39,7 +40,7 @@ public:
 
     // After everything is drawn: a position is clear only where no other line reaches and every
     // outcome of its pixels (the image and its alternatives) is the line's colour or far from it.
-    std::vector<LineRecord> finish(const Image& image, const std::vector<Image>& alternatives) &&;
+    std::vector<LineRecord> finish(const Image& image, const std::vector<SparseLayer>& alternatives) &&;
 
 private:
     std::array<int, 2> slack(const LineRecord& line, const std::array<RasterVertex, 2>& clip) const;
