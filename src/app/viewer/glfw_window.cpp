@@ -42,8 +42,8 @@ bool wayland_display_reachable() {
 // would load libX11, fail to connect and unload it again, and what libX11 had allocated would
 // then be reported as leaked by a module LeakSanitizer can no longer name.
 bool some_display_reachable() {
-#if defined(__APPLE__) || defined(_WIN32)
-    return true;  // these have their own window systems, always there
+#if defined(__APPLE__) || defined(_WIN32) || defined(__EMSCRIPTEN__)
+    return true;  // their own window systems (the page: its canvas), always there
 #else
     const char* x11 = std::getenv("DISPLAY");
     return (x11 && *x11) || wayland_display_reachable();

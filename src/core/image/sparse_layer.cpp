@@ -36,7 +36,7 @@ Image dense_layer(const SparseLayer& layer, const Image& image) {
     require_size(layer.width, layer.height, image, "dense_layer");
     Image dense = image;
     for (const SparseLayer::Entry& entry : layer.entries)
-        std::copy(entry.colour.begin(), entry.colour.end(), dense.rgba.begin() + std::ptrdiff_t{entry.index} * 4);
+        std::copy(entry.colour.begin(), entry.colour.end(), dense.rgba.begin() + static_cast<std::ptrdiff_t>(entry.index) * 4);
     return dense;
 }
 

@@ -7,7 +7,7 @@ namespace phonglab {
 
 Rgba TieLayer::image_at(std::uint32_t sample) const {
     Rgba colour;
-    std::copy_n(samples_->rgba.begin() + std::ptrdiff_t{sample} * 4, 4, colour.begin());
+    std::copy_n(samples_->rgba.begin() + static_cast<std::ptrdiff_t>(sample) * 4, 4, colour.begin());
     return colour;
 }
 
@@ -28,7 +28,7 @@ SparseLayer TieLayer::resolved(int count, const Image& pixels) const {
             for (std::uint32_t s = 0; s < unsigned_count; ++s) sum += at(row * columns + x * unsigned_count + s)[c];
             mean[c] = static_cast<std::uint8_t>(std::nearbyint(static_cast<double>(sum) / count));
         }
-        if (!std::equal(mean.begin(), mean.end(), pixels.rgba.begin() + std::ptrdiff_t{pixel} * 4))
+        if (!std::equal(mean.begin(), mean.end(), pixels.rgba.begin() + static_cast<std::ptrdiff_t>(pixel) * 4))
             layer.entries.push_back({pixel, mean});
     }
     return layer;
