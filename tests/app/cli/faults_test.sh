@@ -468,7 +468,7 @@ saving() {
   # A limit that runs out is not bad input: exit 1.
   new_case "the write fails midway"
   refused 1 "phonglab render: not saved: out.png: cannot write: File too large" \
-    bash -c 'trap "" XFSZ; ulimit -f 1; exec "$0" render --size 256x256 -o out.png' "$phonglab"
+    bash -c 'trap "" XFSZ; ulimit -f 1; MESA_SHADER_CACHE_DISABLE=true exec "$0" render --size 256x256 -o out.png' "$phonglab"
   new_case "compare: a heat map into a directory that does not exist"
   "$phonglab" render --backend reference --size 32x32 -o a.png >/dev/null
   refused 2 "phonglab compare: nodir/heat.png: cannot create a temporary file beside it: No such file or directory" \
@@ -485,8 +485,10 @@ saving() {
 
   # A kill in the middle of the write: past the file size limit SIGXFSZ, left at its default, ends
   # the process inside write(). The torn bytes are in the temporary file, the old file is whole.
+  # Mesa's shader cache is off for it: Mesa 25 appends to its cache's index file (over 1 MB once
+  # warm), which would meet the limit first.
   new_case "killed in the middle of the write"
-  run bash -c 'ulimit -f 1; "$0" render --size 256x256 -o out.png; exit $?' "$phonglab"
+  run bash -c 'ulimit -f 1; MESA_SHADER_CACHE_DISABLE=true "$0" render --size 256x256 -o out.png; exit $?' "$phonglab"
   [ "$status" -eq $((128 + 25)) ] || fail "exit status $status, want 153 (SIGXFSZ); stderr: $err"
   cmp -s out.png "$work/known" || fail "out.png lost its bytes"
   local left=(out.png.??????)

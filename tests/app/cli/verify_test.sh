@@ -17,5 +17,6 @@ grep -q "auto estimate at 1024x1024: median" <<<"$out" || fail "no estimate time
 # Past 4096 a view's area-sampled truth would outgrow the memory budget (docs/memory.md).
 err=$("$phonglab" verify --max-side 4097 2>&1 >/dev/null); status=$?
 [ "$status" -eq 2 ] || fail "verify --max-side 4097 exited $status, want 2"
-case "$err" in *"4097 not in range 64 to 4096"*) ;; *) fail "verify --max-side 4097 said: $err" ;; esac
+# CLI11's words: "4097 not in range 64 to 4096" (2.1), "Value 4097 not in range [64 - 4096]" (2.4).
+case "$err" in *"--max-side"*"4097 not in range"*"64"*"4096"*) ;; *) fail "verify --max-side 4097 said: $err" ;; esac
 echo "verify: ok"
