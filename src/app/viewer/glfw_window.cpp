@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <utility>
 
 #define GLFW_INCLUDE_NONE  // glad, inside the renderer, brings GL; GLFW must not
@@ -33,9 +34,10 @@ bool wayland_display_reachable() {
     if (const char* socket = std::getenv("WAYLAND_SOCKET"); socket && *socket) return true;
     const char* display = std::getenv("WAYLAND_DISPLAY");
     std::string name = display && *display ? display : "wayland-0";
-    if (name.front() == '/') return std::filesystem::exists(name);
+    std::error_code unreadable;  // a folder that cannot be looked into holds no reachable socket
+    if (name.front() == '/') return std::filesystem::exists(name, unreadable);
     const char* runtime = std::getenv("XDG_RUNTIME_DIR");
-    return runtime && *runtime && std::filesystem::exists(std::filesystem::path(runtime) / name);
+    return runtime && *runtime && std::filesystem::exists(std::filesystem::path(runtime) / name, unreadable);
 }
 
 // Whether any display is named or reachable. Where none is, GLFW is not started at all: GLFW 3.4
