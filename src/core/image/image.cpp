@@ -67,7 +67,7 @@ Image decode_png(std::string_view png, const std::string& name) {
         stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(png.data()), static_cast<int>(png.size()), &width,
                               &height, &channels, 4),
         stbi_image_free);
-    if (!data) throw std::runtime_error(name + ": cannot read as PNG: " + stbi_failure_reason());
+    if (!data) throw std::runtime_error(name + ": cannot read as PNG: " + failure_reason());
     Image image(width, height);
     std::copy_n(data.get(), image.rgba.size(), image.rgba.begin());
     return image;
