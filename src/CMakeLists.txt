@@ -58,6 +58,12 @@ target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(phonglab_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
 phonglab_target_defaults(phonglab_core)
+# stb_image hands memcpy a null buffer for 0 bytes when a PNG's first IDAT chunk is empty (a legal
+# PNG; tests/fuzz/compare-corpus/finding-empty-first-idat.png): harmless, but UBSan's nonnull check
+# halts on it. That one check is off for stb's code alone; every other check stays on there.
+if(PHONGLAB_SANITIZE OR PHONGLAB_FUZZ)
+  set_source_files_properties(core/image/stb_impl.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+endif()
 
 # shaders/ embedded into the binary: one generated header per file, e.g. object_frag_source in shaders/object_frag.h.
 set(SHADER_FILES lighting.glsl object.vert object.frag line.vert line.frag text.vert text_copy.frag)
