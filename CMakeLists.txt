@@ -46,6 +46,8 @@ endif()
 # Warnings and sanitizers for phonglab's own targets only; no global flags.
 function(phonglab_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # Private headers (beside their sources) are included by their path from src/: "core/raster/raster_clip.h".
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   if(PHONGLAB_SANITIZE OR PHONGLAB_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)
