@@ -1,6 +1,6 @@
-# core <- gl <- headless <- bench <- app, with program (what the programs share) on core below bench
-# and app; the bench's executables beside the app, on the bench library. Each library lists its
-# files; no globbing.
+# core <- gl <- headless <- viewer <- bench <- phonglab (main and the command rooms), with the
+# controller (the viewer's GL-free input handling) on core; the bench's executables beside the
+# program, on the bench library. Each library lists its files; no globbing (docs/house.md).
 
 add_library(phonglab_core STATIC
   # model: the egg, the sphere, meshes, lines, orbits, the camera, the lighting equation
@@ -36,6 +36,7 @@ add_library(phonglab_core STATIC
   core/scene/scene_edit.cpp
   core/scene/camera_clearance.cpp
   core/scene/term_view.cpp
+  core/scene/scene_input.cpp
   # render: the rasterizer, the reference and exact renderers, auto tessellation
   core/render/frame.cpp
   core/render/raster_clip.cpp
@@ -50,6 +51,7 @@ add_library(phonglab_core STATIC
   core/render/area_truth.cpp
   core/render/auto_tessellation.cpp
   core/render/pixel_inspection.cpp
+  core/render/inspection_report.cpp
   core/render/inspection_arrows.cpp
   # sweep: the seeded sweep of scenes and views
   core/sweep/verification_sweep.cpp
@@ -100,10 +102,16 @@ add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/coef
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-# What the programs share: exit statuses, the scene file or the default, timing, the pixel report.
-add_library(phonglab_program STATIC program/scene_input.cpp program/inspect_report.cpp)
-target_link_libraries(phonglab_program PUBLIC phonglab_core PRIVATE nlohmann_json::nlohmann_json)
-phonglab_target_defaults(phonglab_program)
+# The viewer's frame, its inspector and its GLFW window: what the desktop viewer, the page and the
+# bench's viewer frames share (src/app/viewer).
+add_library(phonglab_viewer STATIC app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp)
+target_link_libraries(phonglab_viewer PUBLIC phonglab_controller phonglab_gl)
+if(EMSCRIPTEN)  # emscripten's GLFW (-sUSE_GLFW=3, web/): its header is 3.2's, which names no GLFW_NO_ERROR (3.3: 0)
+  target_compile_definitions(phonglab_viewer PRIVATE GLFW_NO_ERROR=0)
+else()
+  target_link_libraries(phonglab_viewer PRIVATE glfw)
+endif()
+phonglab_target_defaults(phonglab_viewer)
 
 if(EMSCRIPTEN)  # the web build (web/) needs no more: no headless contexts, no command line
   return()
@@ -139,29 +147,39 @@ foreach(plot bench frontier)
     VERBATIM)
   list(APPEND PLOT_SCRIPT_HEADERS ${header})
 endforeach()
-add_library(phonglab_bench STATIC bench/bench_command.cpp bench/bench_samples.cpp bench/bench_sweep.cpp
-                                  bench/comparison_renderer.cpp bench/mesh_build_timing.cpp ${PLOT_SCRIPT_HEADERS})
+# What every command's room shares (src/app/cli/command_line.cpp): the bench's room is one of them.
+add_library(phonglab_command_line STATIC app/cli/command_line.cpp)
+target_link_libraries(phonglab_command_line PUBLIC CLI11::CLI11 PRIVATE phonglab_headless)
+phonglab_target_defaults(phonglab_command_line)
+
+add_library(phonglab_bench STATIC app/cli/bench/bench_command.cpp app/cli/bench/bench_measure.cpp
+                                  app/cli/bench/bench_timing.cpp app/cli/bench/bench_report.cpp
+                                  app/cli/bench/bench_samples.cpp app/cli/bench/bench_sweep.cpp
+                                  app/cli/bench/comparison_renderer.cpp app/cli/bench/mesh_build_timing.cpp
+                                  app/cli/bench/viewer_frames_bench.cpp ${PLOT_SCRIPT_HEADERS})
 target_include_directories(phonglab_bench PRIVATE ${EMBEDDED_DIR})
-target_link_libraries(phonglab_bench PUBLIC phonglab_headless phonglab_program)
+target_link_libraries(phonglab_bench PUBLIC phonglab_headless phonglab_viewer phonglab_command_line)
 phonglab_target_defaults(phonglab_bench)
 
-# phonglab: main.cpp above the command line (src/app/cli) and the viewer (src/app/viewer).
+# phonglab: main.cpp above the command rooms (src/app/cli/COMMAND/) and the desktop viewer.
 add_executable(phonglab app/main.cpp
-                        app/cli/command_line.cpp app/cli/commands.cpp app/cli/compare_command.cpp app/cli/inspect_command.cpp
-                        app/cli/verify.cpp app/cli/render_memory.cpp
-                        app/viewer/viewer.cpp app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp
-                        app/viewer/bench_viewer.cpp)
-target_link_libraries(phonglab PRIVATE phonglab_controller phonglab_bench phonglab_program glfw CLI11::CLI11
-                                       nlohmann_json::nlohmann_json)
+                        app/cli/render/render_options.cpp app/cli/render/render_command.cpp
+                        app/cli/render/render_output.cpp app/cli/render/render_memory.cpp
+                        app/cli/compare/compare_options.cpp app/cli/compare/compare_command.cpp
+                        app/cli/inspect/inspect_options.cpp app/cli/inspect/inspect_command.cpp
+                        app/cli/verify/verify_options.cpp app/cli/verify/verify_command.cpp app/cli/verify/verify_report.cpp
+                        app/cli/scene/scene_command.cpp
+                        app/viewer/viewer.cpp)
+target_link_libraries(phonglab PRIVATE phonglab_bench glfw nlohmann_json::nlohmann_json)
 
 phonglab_target_defaults(phonglab)
 
 # Benchmarks: plain executables, run by hand in release, never registered with ctest. What they share
 # with `phonglab bench` is the phonglab_bench library, below both.
-add_executable(phonglab_mesh_bench bench/mesh_build_bench.cpp)
+add_executable(phonglab_mesh_bench app/cli/bench/mesh_build_bench.cpp)
 target_link_libraries(phonglab_mesh_bench PRIVATE phonglab_bench)
 phonglab_target_defaults(phonglab_mesh_bench)
 
-add_executable(phonglab_outline_band_bench bench/outline_band_bench.cpp)
+add_executable(phonglab_outline_band_bench app/cli/bench/outline_band_bench.cpp)
 target_link_libraries(phonglab_outline_band_bench PRIVATE phonglab_bench)
 phonglab_target_defaults(phonglab_outline_band_bench)

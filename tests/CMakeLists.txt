@@ -153,7 +153,7 @@ if(PHONGLAB_WITH_EGL)
 endif()
 
 # [gpu] too, beside the bench's comparison renderers they test: each draws what phonglab's renderer does.
-add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp bench/comparison_renderer_test.cpp)
+add_executable(phonglab_bench_tests gpu/gpu_test_support.cpp app/cli/bench/comparison_renderer_test.cpp)
 target_include_directories(phonglab_bench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)
 target_link_libraries(phonglab_bench_tests PRIVATE phonglab_bench phonglab_catch)
 target_compile_definitions(phonglab_bench_tests PRIVATE

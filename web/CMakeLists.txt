@@ -1,13 +1,7 @@
 # The viewer as a web page (docs/web.md): index.html with the WebAssembly and its JavaScript inside
 # (-sSINGLE_FILE=1, so that it also opens from a file), and scenes/ beside it for ?scene=.
-add_executable(phonglab_web web_main.cpp web_viewer.cpp reference_check.cpp
-                            ${PROJECT_SOURCE_DIR}/src/app/viewer/viewer_frame.cpp
-                            ${PROJECT_SOURCE_DIR}/src/app/viewer/glfw_window.cpp
-                            ${PROJECT_SOURCE_DIR}/src/app/viewer/viewer_inspect.cpp)
-target_include_directories(phonglab_web PRIVATE ${PROJECT_SOURCE_DIR}/src/app/viewer)
-# emscripten's GLFW header is 3.2's, which names no GLFW_NO_ERROR; 3.3 defines it as 0.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/app/viewer/glfw_window.cpp PROPERTIES COMPILE_DEFINITIONS GLFW_NO_ERROR=0)
-target_link_libraries(phonglab_web PRIVATE phonglab_controller phonglab_program phonglab_gl nlohmann_json::nlohmann_json)
+add_executable(phonglab_web web_main.cpp web_viewer.cpp reference_check.cpp)
+target_link_libraries(phonglab_web PRIVATE phonglab_viewer nlohmann_json::nlohmann_json)
 set_target_properties(phonglab_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
                                               LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/page.js;${CMAKE_CURRENT_SOURCE_DIR}/glfw_key_name.js")
 target_link_options(phonglab_web PRIVATE

@@ -14,7 +14,7 @@
 #include "phonglab/core/scene/scene_edit.h"
 #include "phonglab/core/scene/scene_json.h"
 #include "phonglab/core/scene/term_view.h"
-#include "viewer_inspect.h"
+#include "phonglab/app/viewer/viewer_inspect.h"
 
 // EM_ASM's JavaScript names its arguments $0, $1, …
 #pragma clang diagnostic ignored "-Wdollar-in-identifier-extension"

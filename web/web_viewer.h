@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "glfw_window.h"
+#include "phonglab/app/viewer/glfw_window.h"
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "reference_check.h"
-#include "viewer_frame.h"
-#include "viewer_inspect.h"
+#include "phonglab/app/viewer/viewer_frame.h"
+#include "phonglab/app/viewer/viewer_inspect.h"
 
 namespace phonglab::web {
 

@@ -27,7 +27,7 @@ constexpr std::size_t kFontBytesPerChar = 1024;
 
 // Runs of letters closer than this (font units) share one quad of the copy: llvmpipe spends as much
 // on setting up a quad as on a few hundred of its pixels. At 800×800 the help's 701 quads over 44 000
-// pixels cost 1.25 × a still frame, its 208 quads over 59 000 pixels 1.18 × (bench_viewer.cpp).
+// pixels cost 1.25 × a still frame, its 208 quads over 59 000 pixels 1.18 × (viewer_frames_bench.cpp).
 constexpr float kRunGap = 4.0f;
 
 struct Box {
@@ -208,11 +208,6 @@ TextOverlay::~TextOverlay() {
     glDeleteBuffers(1, &quad_vbo_);
     glDeleteVertexArrays(1, &quad_vao_);
     glDeleteProgram(copy_program_);
-}
-
-void TextOverlay::forget_letters() {
-    drawn_.clear();
-    lines_.clear();
 }
 
 glm::vec2 TextOverlay::measure(const std::string& text) {

@@ -84,7 +84,7 @@ TEST_CASE("text overlay: a line gone, a block moved, a longer line: each as draw
     }
 }
 
-TEST_CASE("text overlay: an unchanged text draws no letters, and forget_letters draws them all",
+TEST_CASE("text overlay: an unchanged text draws no letters, and a moved one draws them all",
           "[gpu][text]") {
     test::headless().make_current(kWidth, kHeight);
     gl::TextOverlay overlay;
@@ -92,8 +92,9 @@ TEST_CASE("text overlay: an unchanged text draws no letters, and forget_letters 
     std::size_t draws = overlay.letter_draws(), lines = overlay.lines_drawn();
     CHECK(differing_pixels(frame_with(overlay, kBefore), first) == 0);
     CHECK(overlay.letter_draws() == draws);
-    overlay.forget_letters();
-    CHECK(differing_pixels(frame_with(overlay, kBefore), first) == 0);
+    Blocks moved = kBefore;
+    for (gl::TextPlacement& block : moved) block.origin.x += 1.0f;
+    CHECK(differing_pixels(frame_with(overlay, moved), drawn_anew(moved)) == 0);
     CHECK(overlay.lines_drawn() - lines == 5);
 }
 

@@ -50,10 +50,6 @@ public:
     std::size_t letter_draws() const { return letter_draws_; }
     std::size_t lines_drawn() const { return lines_drawn_; }
 
-    // The next draw draws every line again, as if the whole text had changed (for the bench: what a
-    // frame that draws the letters every time costs).
-    void forget_letters();
-
 private:
     void build();
     void draw_letters(const std::vector<TextPlacement>& blocks, int width, int height);

@@ -1,6 +1,10 @@
-#include "command_line.h"
+#include "phonglab/app/cli/command_line.h"
 
-namespace phonglab::app {
+#include <charconv>
+
+#include "phonglab/headless/headless_renderer.h"
+
+namespace phonglab::cli {
 namespace {
 
 bool is_option(const std::string& argument) {
@@ -71,6 +75,24 @@ std::string misplaced_after(const std::string& argument, const CLI::App& cli,
 
 }  // namespace
 
+std::optional<std::pair<int, int>> parse_size(const std::string& text) {
+    auto x = text.find('x');
+    if (x == std::string::npos) return std::nullopt;
+    int width = 0, height = 0;
+    const char* end = text.data() + text.size();
+    auto [w_end, w_error] = std::from_chars(text.data(), text.data() + x, width);
+    auto [h_end, h_error] = std::from_chars(text.data() + x + 1, end, height);
+    if (w_error != std::errc() || h_error != std::errc() || w_end != text.data() + x || h_end != end)
+        return std::nullopt;
+    if (width < 1 || height < 1 || width > 16384 || height > 16384) return std::nullopt;
+    return std::pair{width, height};
+}
+
+std::string default_context_text() {
+    const std::optional<HeadlessContext> built = default_context();
+    return "PHONGLAB_CONTEXT, else " + (built ? context_name(*built) : std::string("none built"));
+}
+
 std::optional<std::string> misplaced_argument(const CLI::App& cli,
                                               const std::vector<const CLI::App*>& commands) {
     const CLI::App* used = nullptr;
@@ -103,4 +125,4 @@ std::optional<std::string> misplaced_argument(const CLI::App& cli,
     return std::nullopt;
 }
 
-}  // namespace phonglab::app
+}  // namespace phonglab::cli

@@ -1,4 +1,4 @@
-#include "glfw_window.h"
+#include "phonglab/app/viewer/glfw_window.h"
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "viewer.h"
+#include "app/viewer/viewer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "glfw_window.h"
+#include "phonglab/app/viewer/glfw_window.h"
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/drag_frame.h"
 #include "phonglab/app/viewer/help_layout.h"
@@ -18,10 +18,10 @@
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
-#include "phonglab/program/exit_status.h"
-#include "phonglab/program/scene_input.h"
-#include "viewer_frame.h"
-#include "viewer_inspect.h"
+#include "phonglab/core/exit_status.h"
+#include "phonglab/core/scene/scene_input.h"
+#include "phonglab/app/viewer/viewer_frame.h"
+#include "phonglab/app/viewer/viewer_inspect.h"
 
 namespace phonglab::app {
 namespace {

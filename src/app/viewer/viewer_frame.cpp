@@ -1,4 +1,4 @@
-#include "viewer_frame.h"
+#include "phonglab/app/viewer/viewer_frame.h"
 
 #include <algorithm>
 #include <chrono>

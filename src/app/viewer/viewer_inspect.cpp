@@ -1,8 +1,8 @@
-#include "viewer_inspect.h"
+#include "phonglab/app/viewer/viewer_inspect.h"
 
 #include <cstdio>
 
-#include "phonglab/program/inspect_report.h"
+#include "phonglab/core/render/inspection_report.h"
 #include "phonglab/core/render/pixel_inspection.h"
 #include "phonglab/core/render/reference_renderer.h"
 

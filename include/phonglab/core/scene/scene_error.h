@@ -1,5 +1,5 @@
 // The one error type of bad input, at the bottom of the scene wing: the JSON reader, the checks and
-// the scene file all throw it, and every program exits 2 on it (phonglab/program/exit_status.h).
+// the scene file all throw it, and every program exits 2 on it (phonglab/core/exit_status.h).
 #pragma once
 
 #include <stdexcept>
