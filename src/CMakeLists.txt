@@ -83,7 +83,7 @@ foreach(shader ${SHADER_FILES})
   list(APPEND EMBEDDED_HEADERS ${header})
 endforeach()
 
-add_library(phonglab_gl STATIC gl/renderer.cpp gl/draw_pieces.cpp gl/annotation_lines.cpp gl/multisample_target.cpp gl/shader_program.cpp
+add_library(phonglab_gl STATIC gl/renderer.cpp gl/object_programs.cpp gl/annotation_lines.cpp gl/multisample_target.cpp gl/shader_program.cpp
                             gl/text_overlay.cpp ${EMBEDDED_HEADERS})
 target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
 target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})

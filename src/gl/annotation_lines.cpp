@@ -3,7 +3,7 @@
 #include "gl_api.h"
 
 #include "phonglab/core/render/frame.h"
-#include "phonglab/gl/draw_pieces.h"
+#include "phonglab/gl/object_programs.h"
 
 namespace phonglab::gl {
 

@@ -9,7 +9,7 @@
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/triangle_clusters.h"
-#include "phonglab/gl/draw_pieces.h"
+#include "phonglab/gl/object_programs.h"
 #include "phonglab/gl/multisample_target.h"
 
 namespace phonglab::gl {

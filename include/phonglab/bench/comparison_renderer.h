@@ -11,7 +11,7 @@
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/model/mesh.h"
 #include "phonglab/core/scene/scene.h"
-#include "phonglab/gl/draw_pieces.h"
+#include "phonglab/gl/object_programs.h"
 #include "phonglab/headless/headless_renderer.h"
 
 namespace phonglab::bench {

@@ -1,4 +1,4 @@
-#include "phonglab/gl/draw_pieces.h"
+#include "phonglab/gl/object_programs.h"
 
 #include <algorithm>
 #include <cmath>
