@@ -83,8 +83,9 @@ foreach(shader ${SHADER_FILES})
   list(APPEND EMBEDDED_HEADERS ${header})
 endforeach()
 
-add_library(phonglab_gl STATIC gl/renderer.cpp gl/object_programs.cpp gl/annotation_lines.cpp gl/multisample_target.cpp gl/shader_program.cpp
-                            gl/text_overlay.cpp ${EMBEDDED_HEADERS})
+add_library(phonglab_gl STATIC gl/renderer.cpp gl/gl_loading.cpp gl/gpu_mesh.cpp gl/object_programs.cpp gl/line_program.cpp
+                            gl/overlays.cpp gl/culling.cpp gl/frame_target.cpp gl/annotation_lines.cpp
+                            gl/multisample_target.cpp gl/shader_program.cpp gl/text_overlay.cpp ${EMBEDDED_HEADERS})
 target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
 target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core)

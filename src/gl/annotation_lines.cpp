@@ -1,9 +1,9 @@
 #include "phonglab/gl/annotation_lines.h"
 
-#include "gl_api.h"
-
+#include "gl/gl_api.h"
 #include "phonglab/core/render/frame.h"
-#include "phonglab/gl/object_programs.h"
+#include "phonglab/gl/gpu_mesh.h"
+#include "phonglab/gl/line_program.h"
 
 namespace phonglab::gl {
 

@@ -3,14 +3,19 @@
 #include <algorithm>
 #include <string>
 
-#include "gl_api.h"
-
+#include "gl/gl_api.h"
+#include "gl/gl_loading.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/triangle_clusters.h"
-#include "phonglab/gl/object_programs.h"
+#include "phonglab/gl/culling.h"
+#include "phonglab/gl/frame_target.h"
+#include "phonglab/gl/gpu_mesh.h"
+#include "phonglab/gl/line_program.h"
 #include "phonglab/gl/multisample_target.h"
+#include "phonglab/gl/object_programs.h"
+#include "phonglab/gl/overlays.h"
 
 namespace phonglab::gl {
 

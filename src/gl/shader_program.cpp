@@ -1,4 +1,6 @@
-#include "shader_program.h"
+#include "gl/shader_program.h"
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include "phonglab/gl/renderer.h"
 
@@ -74,5 +76,9 @@ GLuint link_program(const char* name, const std::string& vertex_source, const st
 }
 
 GLint uniform_location(GLuint program, const std::string& name) { return glGetUniformLocation(program, name.c_str()); }
+
+void set_vec3(GLint location, glm::dvec3 v) {
+    glUniform3fv(location, 1, glm::value_ptr(glm::vec3(v)));
+}
 
 }  // namespace phonglab::gl

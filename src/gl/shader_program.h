@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "gl_api.h"
+#include <glm/vec3.hpp>
+
+#include "gl/gl_api.h"
 
 namespace phonglab::gl {
 
@@ -19,5 +21,7 @@ std::string shader_source(const std::vector<std::string>& defines, const std::ve
 GLuint link_program(const char* name, const std::string& vertex_source, const std::string& fragment_source);
 
 GLint uniform_location(GLuint program, const std::string& name);  // -1 when GL optimised it away
+
+void set_vec3(GLint location, glm::dvec3 v);  // as GL's float vec3
 
 }  // namespace phonglab::gl

@@ -1,7 +1,8 @@
 // The bench's comparison renderers: phonglab's frame with one thing it does not do put back (no
 // culling, one program for every scene, unindexed, the mesh uploaded every frame) or in a flat
-// colour, to measure what each part of the frame costs. Built from the gl library's pieces
-// (draw_pieces.h), the same code gl::Renderer draws with; they draw in a HeadlessRenderer's context.
+// colour, to measure what each part of the frame costs. Built from the gl library's pieces (gpu_mesh.h,
+// object_programs.h, line_program.h, overlays.h, culling.h, frame_target.h), the same code
+// gl::Renderer draws with; they draw in a HeadlessRenderer's context.
 #pragma once
 
 #include <cstddef>
@@ -11,7 +12,12 @@
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/model/mesh.h"
 #include "phonglab/core/scene/scene.h"
+#include "phonglab/gl/culling.h"
+#include "phonglab/gl/frame_target.h"
+#include "phonglab/gl/gpu_mesh.h"
+#include "phonglab/gl/line_program.h"
 #include "phonglab/gl/object_programs.h"
+#include "phonglab/gl/overlays.h"
 #include "phonglab/headless/headless_renderer.h"
 
 namespace phonglab::bench {

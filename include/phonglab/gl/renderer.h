@@ -1,6 +1,7 @@
 // Draws phonglab's frame with OpenGL 3.3 core through glad, and nothing else (the bench's comparison
-// renderers are built from the same pieces, draw_pieces.h). Needs a context that is already current;
-// never sees the window system (GLFW, OSMesa): whoever made the context hands over its loader.
+// renderers are built from the same pieces: gpu_mesh.h, object_programs.h, line_program.h,
+// overlays.h, culling.h, frame_target.h). Needs a context that is already current; never sees the
+// window system (GLFW, OSMesa): whoever made the context hands over its loader.
 #pragma once
 
 #include <cstddef>
@@ -25,13 +26,13 @@ public:
 };
 
 // How the viewer draws the light markers (Renderer::set_marker_style; drawn by Overlays::draw in
-// draw_pieces.h). The default, plain markers, is what every rendered image uses and the CPU reference
+// overlays.h). The default, plain markers, is what every rendered image uses and the CPU reference
 // draws the same way.
 struct MarkerStyle {
     bool for_viewer = false;  // true: a marker whose colour is close to the background gets an outline in
                               // black or white, whichever is farther from its colour, so that it is seen
                               // (a light with a black diffuse colour on the black background)
-    int selected = -1;        // with for_viewer, this light's marker gets a ring around it (draw_pieces.cpp)
+    int selected = -1;        // with for_viewer, this light's marker gets a ring around it (overlays.cpp)
 };
 
 class Renderer {
