@@ -76,11 +76,12 @@ catch_discover_tests(phonglab_core_tests TEST_PREFIX "core: "
 
 # [gpu]: rendered through a headless context and checked against the CPU reference, once per context
 # this build has (PHONGLAB_CONTEXT picks it): "gpu egl: ..." and "gpu osmesa: ...". A build with
-# neither still builds them; each then exits 77 saying why, and ctest reports it as skipped.
+# neither still builds them; each then exits 77 saying why, and ctest reports it as skipped. The gl
+# library's own tests (tests/gl) and the headless contexts' (tests/headless) run in the same
+# executable, on the same contexts.
 add_executable(phonglab_gpu_tests
   gpu/gpu_test_support.cpp
   gpu/gpu_matches_reference_test.cpp
-  gpu/renderer_test.cpp
   gpu/no_lights_test.cpp
   gpu/auto_tessellation_gpu_test.cpp
   gpu/verification_sweep_gpu_test.cpp
@@ -88,13 +89,15 @@ add_executable(phonglab_gpu_tests
   gpu/rasterizer_calibration_test.cpp
   gpu/normal_lines_views_test.cpp
   gpu/scene_space_test.cpp
-  gpu/multisample_test.cpp
   gpu/sample_pattern_test.cpp
   gpu/multisample_match_test.cpp
   gpu/conformant_level_test.cpp
   gpu/conformant_lines_test.cpp
   gpu/term_views_test.cpp
-  gpu/text_overlay_test.cpp)
+  gl/renderer_test.cpp
+  gl/multisample_test.cpp
+  gl/text_overlay_test.cpp)
+target_include_directories(phonglab_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)  # gpu_test_support.h
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
@@ -110,7 +113,7 @@ if(PHONGLAB_WITH_OSMESA)
 endif()
 if(PHONGLAB_WITH_EGL AND PHONGLAB_WITH_OSMESA)
   # Both contexts draw each test scene: run once, in the EGL registration.
-  target_sources(phonglab_gpu_tests PRIVATE gpu/contexts_agree_test.cpp)
+  target_sources(phonglab_gpu_tests PRIVATE headless/contexts_agree_test.cpp)
 endif()
 # Registers a GPU test executable once per headless context this build has (PREFIX "gpu" gives
 # "gpu egl: …", "gpu osmesa: …"), with EGL_SPEC and OTHER_SPEC as Catch's test specs: Catch names

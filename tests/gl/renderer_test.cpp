@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "../../src/gl/shader_program.h"
+#include "gl/shader_program.h"
 #include "gpu_test_support.h"
 #include "phonglab/core/render/reference_renderer.h"
 
