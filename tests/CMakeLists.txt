@@ -217,3 +217,11 @@ if(PHONGLAB_SANITIZE)
   set_tests_properties("gpu: a leak in phonglab's code is reported while Mesa's own are suppressed"
                        PROPERTIES LABELS gpu SKIP_RETURN_CODE 77)
 endif()
+
+# The house's rules on the source tree (docs/house.md): sizes, comment blocks, headers, arrows, rooms.
+# "house: each rule finds a breach" runs them on a small tree made with one breach of each.
+foreach(rule sizes comments headers arrows rooms self-test)
+  add_test(NAME "house: ${rule}" COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/house/house_check.py
+                                         ${PROJECT_SOURCE_DIR} ${rule})
+  set_tests_properties("house: ${rule}" PROPERTIES LABELS house)
+endforeach()

@@ -10,6 +10,7 @@ headers:  a header under include/phonglab/ is included from outside its own libr
           private headers).
 arrows:   every #include between libraries points down the order of docs/house.md.
 rooms:    src/program is gone, and every file whose name says bench is in the bench's room.
+self-test: each rule above, on a small tree made with one breach of it, finds that breach.
 Prints each breach with its file and line; exits 1 if there is any, 0 if none.
 """
 import os
@@ -178,12 +179,56 @@ def check_rooms(root):
                 yield f"{path}: the bench's, outside its room (src/app/cli/bench/)"
 
 
+def make_tree(root):
+    """A tree with one breach of each rule: a long file, a long comment, a public header no one
+    else includes, a private one another library includes, gl including the bench, a bench file
+    in gl, and src/program."""
+    files = {
+        "src/CMakeLists.txt": "add_library(phonglab_core STATIC core/a.cpp)\n"
+                              "add_library(phonglab_gl STATIC gl/g.cpp gl/bench_x.cpp)\n"
+                              "add_library(phonglab_bench STATIC app/cli/bench/b.cpp)\n",
+        "web/CMakeLists.txt": "",
+        "src/core/a.cpp": "#include \"core/hidden.h\"\n" + "int a;\n" * (MAX_LINES + 1),
+        "src/core/hidden.h": "// " * 1 + "\n",
+        "include/phonglab/core/lonely.h": "\n".join(["// why"] * (MAX_COMMENT_LINES + 1)) + "\n",
+        "src/gl/g.cpp": "#include \"core/hidden.h\"\n#include \"phonglab/app/cli/bench/b.h\"\n",
+        "src/gl/bench_x.cpp": "",
+        "src/app/cli/bench/b.cpp": "",
+        "include/phonglab/app/cli/bench/b.h": "",
+        "src/program/p.cpp": "",
+    }
+    for path, text in files.items():
+        os.makedirs(os.path.dirname(os.path.join(root, path)), exist_ok=True)
+        with open(os.path.join(root, path), "w", encoding="utf-8") as f:
+            f.write(text)
+
+
+def check_self_test(_root):
+    import tempfile
+    expected = {
+        "sizes": "src/core/a.cpp: 402 lines",
+        "comments": "include/phonglab/core/lonely.h:1: a comment block of 11 lines",
+        "headers": "src/core/hidden.h: private, but src/gl/g.cpp:1",
+        "arrows": "src/gl/g.cpp:2: phonglab_gl includes include/phonglab/app/cli/bench/b.h of phonglab_bench",
+        "rooms": "src/gl/bench_x.cpp: the bench's, outside its room",
+    }
+    with tempfile.TemporaryDirectory() as root:
+        make_tree(root)
+        for rule, breach in expected.items():
+            found = list(globals()["check_" + rule](root))
+            if not any(line.startswith(breach) for line in found):
+                yield f"self-test: {rule} did not find \"{breach}\" (it found: {found})"
+        if not any("src/program" in line for line in check_rooms(root)):
+            yield "self-test: rooms did not find src/program"
+
+
 def main():
-    if len(sys.argv) != 3 or sys.argv[2] not in ("sizes", "comments", "headers", "arrows", "rooms"):
+    rules = ("sizes", "comments", "headers", "arrows", "rooms", "self-test")
+    if len(sys.argv) != 3 or sys.argv[2] not in rules:
         print(__doc__.strip(), file=sys.stderr)
         return 2
     root, rule = sys.argv[1], sys.argv[2]
-    breaches = list(globals()["check_" + rule](root))
+    breaches = list(globals()["check_" + rule.replace("-", "_")](root))
     for breach in breaches:
         print(breach)
     print(f"house {rule}: {len(breaches)} breaches")
