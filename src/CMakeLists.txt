@@ -36,14 +36,15 @@ add_library(phonglab_core STATIC
   core/scene/scene_edit.cpp
   core/scene/camera_clearance.cpp
   core/scene/term_view.cpp
-  # render: the rasterizer, the reference and exact renderers, auto tessellation
+  # raster: the GL-rules rasterizer, clip -> setup -> scan, and the sample patterns
+  core/raster/raster_clip.cpp
+  core/raster/setup_triangle.cpp
+  core/raster/setup_line.cpp
+  core/raster/rasterizer.cpp
+  core/raster/sample_pattern.cpp
+  # render: the reference and exact renderers, auto tessellation
   core/render/frame.cpp
-  core/render/raster_clip.cpp
-  core/render/setup_triangle.cpp
-  core/render/setup_line.cpp
   core/render/line_recorder.cpp
-  core/render/rasterizer.cpp
-  core/render/sample_pattern.cpp
   core/render/reference_renderer.cpp
   core/render/tie_layer.cpp
   core/render/exact_renderer.cpp

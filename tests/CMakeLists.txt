@@ -35,8 +35,8 @@ add_executable(phonglab_core_tests
   core/image/heatmap_test.cpp
   core/image/match_level_test.cpp
   core/render/rasterizer_test.cpp
-  core/render/diamond_exit_test.cpp
-  core/render/multisample_raster_test.cpp
+  core/raster/diamond_exit_test.cpp
+  core/raster/multisample_raster_test.cpp
   core/render/reference_multisample_test.cpp
   core/image/image_compare_test.cpp
   core/image/image_compare_ties_test.cpp

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "catch_compat.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/sample_pattern.h"
 
 namespace phonglab::test {
 namespace {

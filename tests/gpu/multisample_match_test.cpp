@@ -15,7 +15,7 @@
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/orbit.h"
 #include "phonglab/core/render/reference_renderer.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/sample_pattern.h"
 #include "phonglab/core/scene/scene_json.h"
 
 namespace phonglab {

@@ -17,8 +17,8 @@
 #include "gpu_test_support.h"
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/lines.h"
-#include "phonglab/core/render/rasterizer.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/rasterizer.h"
+#include "phonglab/core/raster/sample_pattern.h"
 #include "phonglab/gl/multisample_target.h"
 
 namespace phonglab {

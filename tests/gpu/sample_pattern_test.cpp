@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gpu_test_support.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/sample_pattern.h"
 
 namespace phonglab {
 

@@ -17,7 +17,7 @@
 #include "phonglab/core/image/image_compare_ties.h"
 #include "phonglab/core/image/png_text.h"
 #include "phonglab/core/render/reference_renderer.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/sample_pattern.h"
 #include "phonglab/core/scene/scene_json.h"
 #include "phonglab/core/scene/term_view.h"
 #include "phonglab/headless/headless_renderer.h"

@@ -10,7 +10,7 @@
 #include "phonglab/core/image/atomic_file.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/render/reference_renderer.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/sample_pattern.h"
 #include "phonglab/core/scene/scene_json.h"
 #include "phonglab/core/sweep/verification_sweep.h"
 #include "phonglab/headless/headless_renderer.h"

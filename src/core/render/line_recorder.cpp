@@ -1,6 +1,6 @@
 // Lines recorded as the reference draws them: their ideal fragments in image coordinates, each
 // position's reach counted per pixel, and the positions where a line cannot be told apart unmarked.
-#include "line_recorder.h"
+#include "core/render/line_recorder.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -9,7 +9,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "raster_clip.h"
+#include "core/raster/raster_clip.h"
 
 namespace phonglab {
 namespace {
@@ -80,7 +80,7 @@ LineRecorder::LineRecorder(int width, int height)
     : width_(width), height_(height), reach_(static_cast<std::size_t>(width) * height, 0) {}
 
 // The reference's fragments are llvmpipe's approximation of the diamond-exit rule, which may put an
-// end a fragment from the rule's (measured in tests/core/render/diamond_exit_test.cpp), and a GPU
+// end a fragment from the rule's (measured in tests/core/raster/diamond_exit_test.cpp), and a GPU
 // applies the rule to its float ends: the slack of each end is how far the rule's first and last
 // fragment lie from the record's, the ends as the reference has them or moved by kLineTieDistance
 // diagonally. A placement the rule draws nothing for frees the whole run.

@@ -21,10 +21,10 @@
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/lines.h"
 #include "phonglab/core/model/mesh_edges.h"
-#include "phonglab/core/render/rasterizer.h"
-#include "phonglab/core/render/sample_pattern.h"
-#include "line_recorder.h"
-#include "tie_layer.h"
+#include "phonglab/core/raster/rasterizer.h"
+#include "phonglab/core/raster/sample_pattern.h"
+#include "core/render/line_recorder.h"
+#include "core/render/tie_layer.h"
 
 namespace phonglab {
 namespace {

@@ -1,4 +1,4 @@
-#include "tie_layer.h"
+#include "core/render/tie_layer.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "phonglab/core/render/rasterizer.h"
+#include "phonglab/core/raster/rasterizer.h"
 
 using namespace phonglab;
 

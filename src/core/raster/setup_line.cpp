@@ -1,6 +1,6 @@
 // Line setup: window-space ends, where a fragment sits along the line, llvmpipe's diamond test and
 // its rectangles, and the line ties (the ends moved by kLineTieDistance, or by the conformant latitude).
-#include "setup_line.h"
+#include "core/raster/setup_line.h"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "raster_scan.h"
+#include "core/raster/raster_scan.h"
 
 namespace phonglab::raster {
 namespace {

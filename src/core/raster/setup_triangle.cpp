@@ -1,6 +1,6 @@
 // Triangle setup: window coordinates, the snapped vertices' edge functions, the barycentric plane, and
 // the ties of the exact level (tie_placements) and the conformant level (scan_with_latitude).
-#include "setup_triangle.h"
+#include "core/raster/setup_triangle.h"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "raster_scan.h"
+#include "core/raster/raster_scan.h"
 
 namespace phonglab::raster {
 namespace {

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "phonglab/core/render/rasterizer.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/rasterizer.h"
+#include "phonglab/core/raster/sample_pattern.h"
 
 using namespace phonglab;
 

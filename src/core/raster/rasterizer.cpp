@@ -1,7 +1,7 @@
 // The GL-rules rasterizer's entry points: a primitive clipped (raster_clip.h), then set up as a
 // triangle (setup_triangle.cpp) or a line (setup_line.cpp), each filled by one scan of integer edge
 // functions (raster_scan.h); and the sample layouts and per-sample depth that they share.
-#include "phonglab/core/render/rasterizer.h"
+#include "phonglab/core/raster/rasterizer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "raster_clip.h"
-#include "raster_scan.h"
-#include "setup_line.h"
-#include "setup_triangle.h"
+#include "core/raster/raster_clip.h"
+#include "core/raster/raster_scan.h"
+#include "core/raster/setup_line.h"
+#include "core/raster/setup_triangle.h"
 
 namespace phonglab {
 

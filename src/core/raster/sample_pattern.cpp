@@ -1,4 +1,4 @@
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/sample_pattern.h"
 
 #include <cmath>
 

@@ -3,8 +3,8 @@
 // with the coverage ties of the exact and the conformant level. Private to the rasterizer.
 #pragma once
 
-#include "phonglab/core/render/rasterizer.h"
-#include "raster_clip.h"
+#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/raster_clip.h"
 
 namespace phonglab::raster {
 

@@ -1,4 +1,4 @@
-#include "raster_clip.h"
+#include "core/raster/raster_clip.h"
 
 #include <algorithm>
 
