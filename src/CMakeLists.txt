@@ -41,6 +41,7 @@ add_library(phonglab_core STATIC
   core/raster/setup_triangle.cpp
   core/raster/setup_line.cpp
   core/raster/rasterizer.cpp
+  core/raster/raster_ties.cpp
   core/raster/sample_pattern.cpp
   # render: the reference and exact renderers, auto tessellation
   core/render/frame.cpp

@@ -339,14 +339,15 @@ TEST_CASE("calibration: the normal lines of the views that once differed cover t
         for (const glm::vec3& p : normal_lines(build_object_mesh(scene.object), 1.0f))
             clip.push_back(mvp * glm::vec4(p, 1.0f));
         std::vector<std::uint8_t> expected(kSize * kSize), tie(kSize * kSize);
-        RasterState state{kSize, kSize, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true};
+        RasterState state{kSize, kSize, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0};
+        state.ties.line_ties = true;
         for (std::size_t i = 0; i + 1 < clip.size(); i += 2) {
             RasterVertex a, b;
             a.clip = glm::dvec4(clip[i]);
             b.clip = glm::dvec4(clip[i + 1]);
             rasterize_line({a, b}, state, [&](const Fragment& f) {
                 std::size_t at = static_cast<std::size_t>(f.y) * kSize + f.x;
-                (f.coverage_tie == CoverageTie::none ? expected : tie)[at] = 1;
+                (f.ties.coverage_tie == CoverageTie::none ? expected : tie)[at] = 1;
             });
         }
         std::vector<std::uint8_t> got = gpu.draw(GL_LINES, clip, false, kSize, kSize);

@@ -20,11 +20,6 @@ using raster::kHalfPixel;
 using raster::kSubpixelOne;
 using raster::snap;
 
-double conformant_edge_latitude(int subpixel_bits) {
-    double half_step = std::ldexp(0.5, -subpixel_bits);
-    return std::sqrt(2.0) * (half_step + kTriangleTieDistance);
-}
-
 SampleLayout sample_layout(const std::vector<glm::dvec2>& positions) {
     if (positions.empty() || positions.size() > static_cast<std::size_t>(kMaxSamples))
         throw std::invalid_argument("a sample layout has 1 to " + std::to_string(kMaxSamples) +
@@ -56,7 +51,7 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
     if (polygon.count == 3 && std::all_of(triangle.begin(), triangle.end(), raster::inside_all_planes))
         return raster::fill_polygon(polygon, state, shader);
     RasterState clipped = state;  // new edges, shared with nothing known
-    clipped.shared_edges = {};
+    clipped.ties.shared_edges = {};
     raster::fill_polygon(polygon, clipped, shader);
 }
 

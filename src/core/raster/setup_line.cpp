@@ -237,7 +237,7 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
     auto emit = [&](int x, int y, unsigned coverage, CoverageTie tie) {
         Fragment f = line_fragment(a, b, x, y, major_x, rectangular, state.varying_count);
         f.coverage = coverage;
-        f.coverage_tie = tie;
+        f.ties.coverage_tie = tie;
         shader(f);
     };
     auto cover = [&](const LineEnd& from, const LineEnd& to, auto&& visit) {
@@ -246,7 +246,7 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
         else
             cover_window_line(from, to, state, visit);
     };
-    if (!state.line_ties) {
+    if (!state.ties.line_ties) {
         cover(a, b, [&](int x, int y, unsigned coverage) { emit(x, y, coverage, CoverageTie::none); });
         return;
     }
@@ -265,9 +265,9 @@ void draw_window_line(const LineEnd& a, const LineEnd& b, const RasterState& sta
     // The float ties: both ends moved diagonally. The conformant latitude: to every neighbouring
     // pixel, straight or diagonal (§14.5.1: a fragment may be one unit off in x or in y).
     constexpr double kMoves[8][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    const bool latitude = state.line_latitude > 0.0;
+    const bool latitude = state.ties.line_latitude > 0.0;
     const int moves = latitude ? 8 : 4;
-    const double distance = latitude ? state.line_latitude : kLineTieDistance;
+    const double distance = latitude ? state.ties.line_latitude : kLineTieDistance;
     for (int m = 0; m < moves; ++m) {
         LineEnd moved_a = a, moved_b = b;
         for (LineEnd* end : {&moved_a, &moved_b}) {

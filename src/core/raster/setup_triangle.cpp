@@ -184,12 +184,12 @@ double edge_distance(glm::dvec2 a, glm::dvec2 b, double px, double py) {
 }
 
 // As scan_with_ties, for the conformant level: a sample covered here is certain (none) where it
-// lies deeper than state.edge_latitude inside every unsnapped edge, else a tie (drawn); a sample
+// lies deeper than state.ties.edge_latitude inside every unsnapped edge, else a tie (drawn); a sample
 // not covered here within that distance outside the triangle is a tie too (undrawn).
 template <class Visit>
 void scan_with_latitude(const std::array<WindowVertex, 3>& v, const RasterState& state, Visit&& visit) {
     TriangleEdges edges(v, state.horizontal_edges);
-    const double d = state.edge_latitude;
+    const double d = state.ties.edge_latitude;
     const auto reach = static_cast<std::int64_t>(std::ceil(d * static_cast<double>(kSubpixelOne)));
     auto [x_min, x_max] = std::minmax({v[0].x, v[1].x, v[2].x});
     auto [y_min, y_max] = std::minmax({v[0].y, v[1].y, v[2].y});
@@ -204,7 +204,7 @@ void scan_with_latitude(const std::array<WindowVertex, 3>& v, const RasterState&
                 for (int i = 0; i < 3; ++i) {
                     double distance = edge_distance(v[i].position, v[(i + 1) % 3].position, px, py);
                     inside = std::min(inside, distance);
-                    if (distance <= d && !state.shared_edges[i]) open |= 1u << s;  // near an edge of the outline
+                    if (distance <= d && !state.ties.shared_edges[i]) open |= 1u << s;  // near an edge of the outline
                 }
                 if (inside > d) every |= 1u << s;
                 if (inside >= -d) some |= 1u << s;
@@ -229,8 +229,8 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
         area = -area;
     }
     BarycentricPlane plane(v, area);
-    const bool snapped = state.snapped_interpolation_bits > 0;
-    const std::array<WindowVertex, 3> on_grid = snapped ? snapped_to_grid(v, state.snapped_interpolation_bits) : v;
+    const bool snapped = state.ties.snapped_interpolation_bits > 0;
+    const std::array<WindowVertex, 3> on_grid = snapped ? snapped_to_grid(v, state.ties.snapped_interpolation_bits) : v;
     const BarycentricPlane snapped_plane(on_grid, area);
     glm::dvec2 depth_slope{0.0};
     if (state.samples.count > 1) {
@@ -243,28 +243,28 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
                               shaded = plane.shading_at(x + 0.5, y + 0.5, e);
         Fragment f = interpolate(v, b, state.varying_count);
         if (shaded != b) f.varyings = interpolate(v, shaded, state.varying_count).varyings;
-        f.snapped_depth = f.depth;
-        f.snapped_varyings = f.varyings;
+        f.ties.snapped_depth = f.depth;
+        f.ties.snapped_varyings = f.varyings;
         if (snapped) {
-            f.snapped_depth = interpolate(on_grid, snapped_plane.at(x + 0.5, y + 0.5, e), 0).depth;
-            f.snapped_varyings =
+            f.ties.snapped_depth = interpolate(on_grid, snapped_plane.at(x + 0.5, y + 0.5, e), 0).depth;
+            f.ties.snapped_varyings =
                 interpolate(on_grid, snapped_plane.shading_at(x + 0.5, y + 0.5, e), state.varying_count).varyings;
         }
-        if (state.interpolate_snapped) {
-            f.depth = f.snapped_depth;
-            f.varyings = f.snapped_varyings;
+        if (state.ties.interpolate_snapped) {
+            f.depth = f.ties.snapped_depth;
+            f.varyings = f.ties.snapped_varyings;
         }
         f.x = x;
         f.y = y;
         f.front_facing = front;
         f.coverage = coverage;
-        f.coverage_tie = tie;
-        f.across_shared_edge = across_shared_edge;
+        f.ties.coverage_tie = tie;
+        f.ties.across_shared_edge = across_shared_edge;
         f.depth_slope = depth_slope;
         shader(f);
     };
-    if (state.edge_latitude > 0.0) return scan_with_latitude(v, state, emit);
-    if (state.triangle_ties) {
+    if (state.ties.edge_latitude > 0.0) return scan_with_latitude(v, state, emit);
+    if (state.ties.triangle_ties) {
         std::vector<std::array<WindowVertex, 3>> placements = tie_placements(v);
         if (placements.size() > 1) {
             scan_with_ties(placements, state, emit);

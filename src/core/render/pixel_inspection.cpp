@@ -45,7 +45,7 @@ RasterVertex raster_vertex(const Vertex& vertex, const FrameSetup& frame, int co
 // The nearest front-facing fragment at GL window pixel (x, y), GL_LESS: the first of equal depths.
 Nearest nearest_fragment(const Mesh& mesh, const FrameSetup& frame, int width, int height, int x, int y) {
     Nearest nearest;
-    RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, kMaxVaryings, false, {}};
+    RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, kMaxVaryings, {}};
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         std::array<RasterVertex, 3> triangle;
         for (int c = 0; c < 3; ++c) triangle[c] = raster_vertex(mesh.vertices[mesh.indices[i + c]], frame, c);

@@ -98,7 +98,7 @@ public:
     // triangle's): the tie has the other outcome, not drawn or drawn, in the alternative image, where
     // the depth test lets the fragment be seen.
     void draw_with_ties(const Fragment& fragment, Colours colour, double reach = 0.0) {
-        if (fragment.coverage_tie == CoverageTie::undrawn) {
+        if (fragment.ties.coverage_tie == CoverageTie::undrawn) {
             int row = image_.height - 1 - fragment.y;
             for_each_sample(fragment, [&](int s, int column) {
                 float stored = depth_.at(column, fragment.y);
@@ -113,7 +113,7 @@ public:
             return;
         }
         SampleResults results = depth_test(fragment, reach);
-        if (fragment.coverage_tie == CoverageTie::drawn) {
+        if (fragment.ties.coverage_tie == CoverageTie::drawn) {
             // Not drawn in the other outcome: there the alternative keeps what it holds, the old
             // sample or an earlier tie's other outcome (a neighbouring triangle's undrawn tie).
             int row = image_.height - 1 - fragment.y;
@@ -125,8 +125,8 @@ public:
                 set_snapped(column, row, colour.snapped);
                 // The conformant level keeps the sample undrawn by this primitive among its outcomes,
                 // except across a shared edge, where the neighbour's undrawn tie gives the other one.
-                if (conformant_ && !fragment.across_shared_edge) set_other_outcome(column, row, old);
-                if (conformant_ && fragment.across_shared_edge) forget_uncovered(column, row);
+                if (conformant_ && !fragment.ties.across_shared_edge) set_other_outcome(column, row, old);
+                if (conformant_ && fragment.ties.across_shared_edge) forget_uncovered(column, row);
                 result.passes = false;  // drawn
             });
         }
@@ -335,17 +335,17 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
     std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
     RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3,
-                      false, samples};
+                      samples};
     // Multisampled, a sample near the outline is covered or not as the GPU's float vertex stage
     // snaps a vertex: those samples are ties (one sample, that is the coverage check's allowance).
-    state.triangle_ties = samples.count > 1;
+    state.ties.triangle_ties = samples.count > 1;
     if (conformance) {
-        state.edge_latitude = conformant_edge_latitude(conformance->subpixel_bits);
-        state.snapped_interpolation_bits = conformance->subpixel_bits;
+        state.ties.edge_latitude = conformant_edge_latitude(conformance->subpixel_bits);
+        state.ties.snapped_interpolation_bits = conformance->subpixel_bits;
     }
     if (interpolation_grid_bits > 0) {
-        state.snapped_interpolation_bits = interpolation_grid_bits;
-        state.interpolate_snapped = true;
+        state.ties.snapped_interpolation_bits = interpolation_grid_bits;
+        state.ties.interpolate_snapped = true;
     }
     auto colour_at = [&](const Varyings& v) {
         return per_fragment ? shade(scene.material, frame.lights, scene.lighting.model, {v[0], v[1], v[2]},
@@ -355,8 +355,8 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     auto colours_of = [&](const Fragment& f) {
         glm::dvec3 own = colour_at(f.varyings);
         // Shaded again only where the snapped plane gives other varyings.
-        bool same = state.snapped_interpolation_bits == 0 || f.snapped_varyings == f.varyings;
-        return Framebuffer::Colours{own, same ? own : colour_at(f.snapped_varyings)};
+        bool same = state.ties.snapped_interpolation_bits == 0 || f.ties.snapped_varyings == f.varyings;
+        return Framebuffer::Colours{own, same ? own : colour_at(f.ties.snapped_varyings)};
     };
     std::vector<std::array<bool, 3>> shared;
     if (conformance) {
@@ -365,14 +365,14 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
         shared = shared_edges(mesh, clip, width, height);
     }
     auto fragment_shader = [&](const Fragment& f) {  // shaded once per pixel, at its centre
-        double reach = std::abs(f.snapped_depth - f.depth);
-        if (f.coverage_tie != CoverageTie::none) return framebuffer.draw_with_ties(f, colours_of(f), reach);
+        double reach = std::abs(f.ties.snapped_depth - f.depth);
+        if (f.ties.coverage_tie != CoverageTie::none) return framebuffer.draw_with_ties(f, colours_of(f), reach);
         Framebuffer::SampleResults depth = framebuffer.depth_test(f, reach);
         if (!depth.drawn()) return;
         framebuffer.draw(f, colours_of(f), depth);
     };
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-        if (conformance) state.shared_edges = shared[i / 3];
+        if (conformance) state.ties.shared_edges = shared[i / 3];
         rasterize_triangle(
             {vertices[mesh.indices[i]], vertices[mesh.indices[i + 1]], vertices[mesh.indices[i + 2]]}, state,
             fragment_shader);
@@ -393,11 +393,12 @@ double depth_per_pixel(const glm::dvec4& a, const glm::dvec4& b, int width, int 
 void draw_lines(const std::vector<glm::vec3>& points, const glm::dmat4& model_view_projection,
                 glm::dvec3 colour, Framebuffer& framebuffer, int width, int height,
                 const SampleLayout& samples, bool conformant, LineRecorder* recorder) {
-    RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, true, samples};
-    if (conformant) state.line_latitude = kConformantLineLatitude;
+    RasterState state{width, height, CullFace::none, kLlvmpipeHorizontalEdgeRule, 0, samples};
+    state.ties.line_ties = true;
+    if (conformant) state.ties.line_latitude = kConformantLineLatitude;
     RasterState unmoved = state;  // the reference's own fragments, without the ties' placements
-    unmoved.line_ties = false;
-    unmoved.line_latitude = 0.0;
+    unmoved.ties.line_ties = false;
+    unmoved.ties.line_latitude = 0.0;
     const std::array<std::uint8_t, 4> rgba{unorm8(colour.r), unorm8(colour.g), unorm8(colour.b), 255};
     auto in_front = [&](int x, int y, double depth) { return framebuffer.surely_in_front(x, y, depth); };
     framebuffer.set_line_depth_latitude(conformant);

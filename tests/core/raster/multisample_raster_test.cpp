@@ -150,7 +150,7 @@ TEST_CASE(
 TEST_CASE("triangle ties: the samples a vertex's snapping decides, the triangle's own coverage unchanged",
           "[raster][multisample]") {
     RasterState state = four_samples(CullFace::back);
-    state.triangle_ties = true;
+    state.ties.triangle_ties = true;
     // A left edge through sample 0's column of x = 5 (offset 96/256): its vertices at 96.5/256 snap
     // to 96 (on the sample: a left edge owns it) or, moved by the tie distance, to 97 (past it).
     auto edge_at = [](double subpixel) { return 5.0 + subpixel / 256.0; };
@@ -158,7 +158,7 @@ TEST_CASE("triangle ties: the samples a vertex's snapping decides, the triangle'
     for (auto [x, ties] : {std::pair{edge_at(96.5), &on_boundary}, std::pair{edge_at(96.25), &off_boundary}})
         rasterize_triangle({at_window(x, 1.0), at_window(12.0, 8.0), at_window(x, 14.0)}, state,
                            [&, ties = ties](const Fragment& f) {
-                               (*ties)[f.coverage_tie][{f.x, f.y}] |= f.coverage;
+                               (*ties)[f.ties.coverage_tie][{f.x, f.y}] |= f.coverage;
                            });
     CHECK(off_boundary.size() == 1);  // none but CoverageTie::none: no coordinate near a boundary
     REQUIRE(on_boundary.count(CoverageTie::drawn) == 1);
@@ -179,8 +179,8 @@ TEST_CASE("triangle ties: the samples a vertex's snapping decides, the triangle'
         }
         std::map<std::pair<int, int>, unsigned> with_ties, without;
         rasterize_triangle(triangle, state, [&](const Fragment& f) {
-            if (f.coverage_tie != CoverageTie::undrawn) with_ties[{f.x, f.y}] |= f.coverage;
-            tied += f.coverage_tie != CoverageTie::none;
+            if (f.ties.coverage_tie != CoverageTie::undrawn) with_ties[{f.x, f.y}] |= f.coverage;
+            tied += f.ties.coverage_tie != CoverageTie::none;
         });
         rasterize_triangle(triangle, plain, [&](const Fragment& f) { without[{f.x, f.y}] |= f.coverage; });
         CHECK(with_ties == without);
