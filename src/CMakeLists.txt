@@ -46,6 +46,7 @@ add_library(phonglab_core STATIC
   # render: the reference and exact renderers, auto tessellation
   core/render/frame.cpp
   core/render/line_recorder.cpp
+  core/render/framebuffer.cpp
   core/render/reference_renderer.cpp
   core/render/tie_layer.cpp
   core/render/exact_renderer.cpp
