@@ -51,6 +51,8 @@ add_library(phonglab_core STATIC
   core/render/tie_layer.cpp
   core/render/exact_renderer.cpp
   core/render/area_truth.cpp
+  core/render/outline_predictor.cpp
+  core/render/shading_predictor.cpp
   core/render/auto_tessellation.cpp
   core/render/pixel_inspection.cpp
   core/render/inspection_arrows.cpp

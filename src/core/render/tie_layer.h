@@ -32,7 +32,7 @@ public:
     }
 
     // The layer resolved to pixels of `count` samples each (the multisample resolve of
-    // reference_renderer.cpp), as its differences from `pixels`, the image resolved the same way.
+    // framebuffer.cpp), as its differences from `pixels`, the image resolved the same way.
     SparseLayer resolved(int count, const Image& pixels) const;
 
 private:
