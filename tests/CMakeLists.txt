@@ -34,7 +34,11 @@ add_executable(phonglab_core_tests
   core/image/png_text_test.cpp
   core/image/heatmap_test.cpp
   core/image/match_level_test.cpp
-  core/render/rasterizer_test.cpp
+  core/raster/scan_coverage_test.cpp
+  core/raster/setup_triangle_test.cpp
+  core/raster/depth_buffer_test.cpp
+  core/raster/raster_clip_test.cpp
+  core/raster/setup_line_test.cpp
   core/raster/diamond_exit_test.cpp
   core/raster/multisample_raster_test.cpp
   core/render/reference_multisample_test.cpp
