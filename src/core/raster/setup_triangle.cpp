@@ -204,7 +204,8 @@ void scan_with_latitude(const std::array<WindowVertex, 3>& v, const RasterState&
                 for (int i = 0; i < 3; ++i) {
                     double distance = edge_distance(v[i].position, v[(i + 1) % 3].position, px, py);
                     inside = std::min(inside, distance);
-                    if (distance <= d && !state.ties.shared_edges[i]) open |= 1u << s;  // near an edge of the outline
+                    // near an edge of the outline
+                    if (distance <= d && !state.ties.shared_edges[i]) open |= 1u << s;
                 }
                 if (inside > d) every |= 1u << s;
                 if (inside >= -d) some |= 1u << s;
@@ -230,7 +231,8 @@ void fill_window_triangle(std::array<WindowVertex, 3> v, const RasterState& stat
     }
     BarycentricPlane plane(v, area);
     const bool snapped = state.ties.snapped_interpolation_bits > 0;
-    const std::array<WindowVertex, 3> on_grid = snapped ? snapped_to_grid(v, state.ties.snapped_interpolation_bits) : v;
+    const std::array<WindowVertex, 3> on_grid =
+        snapped ? snapped_to_grid(v, state.ties.snapped_interpolation_bits) : v;
     const BarycentricPlane snapped_plane(on_grid, area);
     glm::dvec2 depth_slope{0.0};
     if (state.samples.count > 1) {
