@@ -14,7 +14,7 @@
 #include "phonglab/core/image/atomic_file.h"
 #include "phonglab/core/render/exact_renderer.h"
 #include "phonglab/core/render/reference_renderer.h"
-#include "phonglab/core/render/sample_pattern.h"
+#include "phonglab/core/raster/sample_pattern.h"
 #include "phonglab/core/scene/scene_error.h"
 #include "phonglab/core/scene/scene_input.h"
 #include "phonglab/core/scene/term_view.h"

@@ -1,7 +1,7 @@
 // The GL-rules rasterizer's entry points: a primitive clipped (raster_clip.h), then set up as a
 // triangle (setup_triangle.cpp) or a line (setup_line.cpp), each filled by one scan of integer edge
 // functions (raster_scan.h); and the sample layouts and per-sample depth that they share.
-#include "phonglab/core/render/rasterizer.h"
+#include "phonglab/core/raster/rasterizer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,21 +9,16 @@
 #include <stdexcept>
 #include <string>
 
-#include "raster_clip.h"
-#include "raster_scan.h"
-#include "setup_line.h"
-#include "setup_triangle.h"
+#include "core/raster/raster_clip.h"
+#include "core/raster/raster_scan.h"
+#include "core/raster/setup_line.h"
+#include "core/raster/setup_triangle.h"
 
 namespace phonglab {
 
 using raster::kHalfPixel;
 using raster::kSubpixelOne;
 using raster::snap;
-
-double conformant_edge_latitude(int subpixel_bits) {
-    double half_step = std::ldexp(0.5, -subpixel_bits);
-    return std::sqrt(2.0) * (half_step + kTriangleTieDistance);
-}
 
 SampleLayout sample_layout(const std::vector<glm::dvec2>& positions) {
     if (positions.empty() || positions.size() > static_cast<std::size_t>(kMaxSamples))
@@ -56,7 +51,7 @@ void rasterize_triangle(const std::array<RasterVertex, 3>& triangle, const Raste
     if (polygon.count == 3 && std::all_of(triangle.begin(), triangle.end(), raster::inside_all_planes))
         return raster::fill_polygon(polygon, state, shader);
     RasterState clipped = state;  // new edges, shared with nothing known
-    clipped.shared_edges = {};
+    clipped.ties.shared_edges = {};
     raster::fill_polygon(polygon, clipped, shader);
 }
 
