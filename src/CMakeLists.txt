@@ -55,6 +55,7 @@ add_library(phonglab_core STATIC
   core/render/outline_predictor.cpp
   core/render/shading_predictor.cpp
   core/render/auto_tessellation.cpp
+  core/render/sample_counts.cpp
   core/render/pixel_inspection.cpp
   core/render/inspection_report.cpp
   core/render/inspection_arrows.cpp

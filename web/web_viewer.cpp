@@ -9,6 +9,7 @@
 #include <GLES3/gl3.h>
 #include <emscripten.h>
 
+#include "phonglab/core/render/sample_counts.h"
 #include "phonglab/app/viewer/drag_frame.h"
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/scene/scene_edit.h"
@@ -49,12 +50,6 @@ std::string screenshot_name(int n) {
     return name;
 }
 
-std::string counts_text(const std::vector<int>& counts) {
-    std::string text;
-    for (std::size_t i = 0; i < counts.size(); ++i) text += (i ? ", " : "") + std::to_string(counts[i]);
-    return text;
-}
-
 }  // namespace
 
 WebViewer::WebViewer()
@@ -77,9 +72,9 @@ bool WebViewer::open_scene(const std::string& text, const std::string& name) {
         return false;
     }
     const std::vector<int>& offered = state_.offered_samples;
-    if (std::find(offered.begin(), offered.end(), scene.samples) == offered.end()) {
+    if (!offers_samples(offered, scene.samples)) {
         std::cerr << name << ": /samples: " << scene.samples << ": this WebGL context offers "
-                  << counts_text(offered) << " (the scene on screen is kept)" << std::endl;
+                  << sample_counts_text(offered) << " (the scene on screen is kept)" << std::endl;
         return false;
     }
     app::ViewerState state = app::initial_state(scene, window_.window_size().x, name);

@@ -1,4 +1,4 @@
-#include "phonglab/gl/multisample_target.h"
+#include "gl/multisample_target.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,3 +1,4 @@
+#include "phonglab/core/render/sample_counts.h"
 #include "phonglab/gl/renderer.h"
 
 #include <algorithm>
@@ -13,7 +14,7 @@
 #include "phonglab/gl/frame_target.h"
 #include "phonglab/gl/gpu_mesh.h"
 #include "phonglab/gl/line_program.h"
-#include "phonglab/gl/multisample_target.h"
+#include "gl/multisample_target.h"
 #include "phonglab/gl/object_programs.h"
 #include "phonglab/gl/overlays.h"
 
@@ -28,12 +29,6 @@ std::vector<ProgramKey> default_scene_programs() {
     for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex})
         keys.push_back({rate, defaults.lighting.model.model, static_cast<int>(defaults.lights.size())});
     return keys;
-}
-
-std::string counts_text(const std::vector<int>& counts) {
-    std::string text;
-    for (std::size_t i = 0; i < counts.size(); ++i) text += (i ? ", " : "") + std::to_string(counts[i]);
-    return text;
 }
 
 }  // namespace
@@ -97,10 +92,9 @@ void Renderer::draw(const Scene& scene, int width, int height) {
     State& s = *state_;
     const bool multisampled = scene.samples > 1;
     if (multisampled) {
-        if (std::find(s.offered_samples.begin(), s.offered_samples.end(), scene.samples) ==
-            s.offered_samples.end())
+        if (!offers_samples(s.offered_samples, scene.samples))
             throw GlError(std::to_string(scene.samples) + " samples per pixel: this GL context offers " +
-                          counts_text(s.offered_samples));
+                          sample_counts_text(s.offered_samples));
         s.multisample.bind(width, height, scene.samples);
     }
     s.update_meshes(scene, width, height);

@@ -8,7 +8,7 @@
 #include <glad/gl.h>
 
 #include "gpu_test_support.h"
-#include "phonglab/gl/multisample_target.h"
+#include "gl/multisample_target.h"
 
 namespace phonglab {
 namespace {

@@ -17,9 +17,9 @@
 #include "gpu_test_support.h"
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/lines.h"
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 #include "phonglab/core/raster/sample_pattern.h"
-#include "phonglab/gl/multisample_target.h"
+#include "gl/multisample_target.h"
 
 namespace phonglab {
 namespace {

@@ -1,4 +1,4 @@
-#include "phonglab/app/viewer/coefficient_keys.h"
+#include "app/viewer/coefficient_keys.h"
 
 #include <algorithm>
 #include <cmath>

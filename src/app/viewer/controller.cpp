@@ -6,7 +6,7 @@
 
 #include "app/viewer/controller_support.h"
 #include "app/viewer/pointer_events.h"
-#include "phonglab/app/viewer/coefficient_keys.h"
+#include "app/viewer/coefficient_keys.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/model/camera.h"
 #include "phonglab/core/scene/term_view.h"

@@ -1,7 +1,7 @@
 // The H overlay's text (controller.h): the status block, always shown, and the key lists.
 #include <cstdio>
 
-#include "phonglab/app/viewer/coefficient_keys.h"
+#include "app/viewer/coefficient_keys.h"
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/light_drag.h"
 #include "phonglab/core/scene/term_view.h"

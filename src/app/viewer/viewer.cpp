@@ -19,6 +19,7 @@
 #include "phonglab/gl/text_overlay.h"
 #include "phonglab/headless/headless_renderer.h"
 #include "phonglab/core/exit_status.h"
+#include "phonglab/core/render/sample_counts.h"
 #include "phonglab/core/scene/scene_input.h"
 #include "phonglab/app/viewer/viewer_frame.h"
 #include "phonglab/app/viewer/viewer_inspect.h"

@@ -1,5 +1,5 @@
 // Which edges of a mesh two front-facing triangles share: where GL lets no sample go uncovered.
-#include "phonglab/core/model/mesh_edges.h"
+#include "core/model/mesh_edges.h"
 
 #include <map>
 #include <tuple>

@@ -9,7 +9,7 @@
 
 #include <glm/vec4.hpp>
 
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 namespace phonglab::raster {
 

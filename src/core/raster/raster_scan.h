@@ -12,7 +12,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 namespace phonglab::raster {
 

@@ -1,5 +1,5 @@
 // The conformant level's edge latitude (raster_ties.h says what it bounds).
-#include "phonglab/core/raster/raster_ties.h"
+#include "core/raster/raster_ties.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // The GL-rules rasterizer's entry points: a primitive clipped (raster_clip.h), then set up as a
 // triangle (setup_triangle.cpp) or a line (setup_line.cpp), each filled by one scan of integer edge
 // functions (raster_scan.h); and the sample layouts and per-sample depth that they share.
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // of the same scan (raster_scan.h), with its line ties. Private to the rasterizer.
 #pragma once
 
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 namespace phonglab::raster {
 

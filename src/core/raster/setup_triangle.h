@@ -3,7 +3,7 @@
 // with the coverage ties of the exact and the conformant level. Private to the rasterizer.
 #pragma once
 
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 #include "core/raster/raster_clip.h"
 
 namespace phonglab::raster {

@@ -133,8 +133,10 @@ Ray pixel_ray(const FrameSetup& frame, int width, int height, int x, int row) {
     return PixelRays(frame, width, height).through(x, row);
 }
 
-bool exact_samples_valid(int samples) {
-    return rays_per_side(samples) > 0;
+std::vector<int> exact_sample_counts() {
+    std::vector<int> counts;
+    for (int side = 1; side <= 16; ++side) counts.push_back(side * side);
+    return counts;
 }
 
 Image render_exact(const Scene& scene, int width, int height) {

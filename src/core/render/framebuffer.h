@@ -13,7 +13,7 @@
 
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/image/sparse_layer.h"
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 #include "phonglab/core/render/reference_renderer.h"
 #include "core/render/tie_layer.h"
 

@@ -11,7 +11,7 @@
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/image/line_record.h"
 #include "phonglab/core/image/sparse_layer.h"
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 namespace phonglab {
 

@@ -14,7 +14,7 @@
 #include "phonglab/core/model/egg.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/render/frame.h"
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 namespace phonglab {
 namespace {

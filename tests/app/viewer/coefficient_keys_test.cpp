@@ -6,7 +6,7 @@
 
 #include "key_presses.h"
 
-#include "phonglab/app/viewer/coefficient_keys.h"
+#include "app/viewer/coefficient_keys.h"
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/model/lines.h"

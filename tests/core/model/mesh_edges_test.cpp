@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "phonglab/core/model/mesh_edges.h"
+#include "core/model/mesh_edges.h"
 
 using namespace phonglab;
 

@@ -15,7 +15,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 using namespace phonglab;
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 #include "phonglab/core/raster/sample_pattern.h"
 
 using namespace phonglab;

@@ -13,7 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "catch_compat.h"
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 
 namespace phonglab::raster_test {
 

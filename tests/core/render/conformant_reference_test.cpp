@@ -11,7 +11,7 @@
 
 #include "phonglab/core/image/image_compare.h"
 #include "phonglab/core/image/image_compare_ties.h"
-#include "phonglab/core/raster/rasterizer.h"
+#include "core/raster/rasterizer.h"
 #include "phonglab/core/render/reference_renderer.h"
 #include "phonglab/core/scene/scene.h"
 #include "phonglab/core/scene/scene_json.h"

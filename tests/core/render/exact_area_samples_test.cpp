@@ -12,6 +12,7 @@
 #include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "phonglab/core/render/sample_counts.h"
 #include "phonglab/core/render/exact_renderer.h"
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/lighting.h"
@@ -153,10 +154,10 @@ TEST_CASE("the area average converges: 64 rays within a little of 256, 4 rays fa
 }
 
 TEST_CASE("the exact renderer takes a square number of rays per pixel, and nothing else", "[exact]") {
-    for (int k = 1; k <= 16; ++k) CHECK(exact_samples_valid(k * k));
+    for (int k = 1; k <= 16; ++k) CHECK(offers_samples(exact_sample_counts(), k * k));
     for (int samples : {0, 2, 3, 8, 15, 17, 32, 128, 255, 257, 289, -4}) {
         CAPTURE(samples);
-        CHECK_FALSE(exact_samples_valid(samples));
+        CHECK_FALSE(offers_samples(exact_sample_counts(), samples));
     }
     CHECK_THROWS_AS(render_exact(plain_scene(3), 4, 4), std::invalid_argument);
     CHECK_NOTHROW(render_exact(plain_scene(9), 4, 4));

@@ -29,7 +29,7 @@ OutlineDistance exact_outline_distance(const Scene& scene, int width, int height
 // What render_exact takes as scene.samples: a square K = k × k rays per pixel, k = 1 … 16.
 inline constexpr const char* kExactSamplesRule =
     "the exact backend takes a square number of rays per pixel: 1, 4, 9, 16, ... 256 (k x k, k = 1 ... 16)";
-bool exact_samples_valid(int samples);
+std::vector<int> exact_sample_counts();  // 1, 4, 9, ... 256, for offers_samples (sample_counts.h)
 
 // The object only: overlays (light markers, normal lines) are no part of the ground truth, and the
 // tessellation is ignored. RGBA, top row first. scene.samples = 1: one ray through each pixel centre,

@@ -14,7 +14,7 @@
 
 #include "app/cli/bench/bench_samples.h"
 #include "phonglab/app/cli/bench/bench_command.h"
-#include "phonglab/app/cli/bench/comparison_renderer.h"
+#include "app/cli/bench/comparison_renderer.h"
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/image/render_error.h"
 #include "phonglab/core/scene/scene.h"

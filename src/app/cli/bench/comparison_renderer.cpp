@@ -1,4 +1,4 @@
-#include "phonglab/app/cli/bench/comparison_renderer.h"
+#include "app/cli/bench/comparison_renderer.h"
 
 #include <algorithm>
 

@@ -14,6 +14,7 @@
 #include "phonglab/core/image/atomic_file.h"
 #include "phonglab/core/render/exact_renderer.h"
 #include "phonglab/core/render/reference_renderer.h"
+#include "phonglab/core/render/sample_counts.h"
 #include "phonglab/core/raster/sample_pattern.h"
 #include "phonglab/core/scene/scene_error.h"
 #include "phonglab/core/scene/scene_input.h"
@@ -116,7 +117,7 @@ int render_command(const RenderOptions& options) {
         std::cerr << error.what() << "\n";
         return kExitBadInput;
     }
-    if (options.backend == Backend::exact && !exact_samples_valid(scene.samples)) {
+    if (options.backend == Backend::exact && !offers_samples(exact_sample_counts(), scene.samples)) {
         std::cerr << "phonglab render: "
                   << (options.samples ? "--samples "
                                       : options.scene_file.value_or("the scene") + ": /samples: ")

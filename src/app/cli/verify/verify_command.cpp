@@ -13,6 +13,7 @@
 #include "phonglab/core/image/atomic_file.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/render/reference_renderer.h"
+#include "phonglab/core/render/sample_counts.h"
 #include "phonglab/core/raster/sample_pattern.h"
 #include "phonglab/core/scene/scene_json.h"
 #include "phonglab/core/sweep/verification_sweep.h"
@@ -27,8 +28,7 @@ SweepContext sweep_context(const HeadlessRenderer& renderer, const std::optional
     SweepContext context;
     context.level = forced ? *forced : level_for_renderer(renderer.gl_renderer());
     context.subpixel_bits = std::max(renderer.subpixel_bits(), kLeastSubpixelBits);
-    std::vector<int> offered = renderer.offered_sample_counts();
-    context.four_samples = std::find(offered.begin(), offered.end(), 4) != offered.end() &&
+    context.four_samples = offers_samples(renderer.offered_sample_counts(), 4) &&
                            reference_positions_differ(renderer.sample_positions(4), 4).empty();
     return context;
 }

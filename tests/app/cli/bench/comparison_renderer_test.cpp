@@ -3,7 +3,7 @@
 #include "catch_compat.h"
 
 #include "gpu_test_support.h"
-#include "phonglab/app/cli/bench/comparison_renderer.h"
+#include "app/cli/bench/comparison_renderer.h"
 #include "phonglab/core/scene/scene.h"
 
 namespace phonglab {

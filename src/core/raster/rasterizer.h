@@ -11,8 +11,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
-#include "phonglab/core/raster/raster_ties.h"
-#include "phonglab/core/raster/varyings.h"
+#include "core/raster/raster_ties.h"
+#include "core/raster/varyings.h"
 
 namespace phonglab {
 

@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include "phonglab/core/raster/varyings.h"
+#include "core/raster/varyings.h"
 
 namespace phonglab {
 
