@@ -48,6 +48,12 @@ TEST_CASE("compare's readers: the refusals of the corpus's broken files", "[fuzz
     CHECK(refusal("valid-conformant-ties-with-lines.png", ties) == "read");
     CHECK(refusal("valid-conformant-ties-with-lines.png", lines) == "read");
     CHECK(refusal("huge-dimensions.png", image).starts_with(": cannot read as PNG"));
+    // A chunk claiming 1.5 GB with 4 bytes left: refused before stb_image allocates for it.
+    const std::string overlong =
+        ": cannot read as PNG: truncated: the chunk at byte 5499 claims 1581193487 bytes, and 8 are left";
+    CHECK(refusal("finding-overlong-idat-chunk.png", image) == overlong);
+    auto decoded = [](const std::string& path) { decode_png(test::read_bytes(path), path); };
+    CHECK(refusal("finding-overlong-idat-chunk.png", decoded) == overlong);
     CHECK(refusal("truncated-conformant.png", lines) == ": a PNG chunk runs past the end of the file");
     CHECK(refusal("ties-record-control-characters.png", ties) ==
           ": its ties record \"of=40x40\\x1b[2J fnv1a64=1 marked=1\" is not of=WxH fnv1a64=HEX marked=N");

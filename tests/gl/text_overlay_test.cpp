@@ -95,7 +95,7 @@ TEST_CASE("text overlay: an unchanged text draws no letters, and a moved one dra
     Blocks moved = kBefore;
     for (gl::TextPlacement& block : moved) block.origin.x += 1.0f;
     CHECK(differing_pixels(frame_with(overlay, moved), drawn_anew(moved)) == 0);
-    CHECK(overlay.lines_drawn() - lines == 5);
+    CHECK(overlay.lines_drawn() - lines == 10);  // the five lines where they go, and where they were
 }
 
 }  // namespace phonglab

@@ -5,8 +5,11 @@
 #include <climits>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
+#include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -40,6 +43,25 @@ std::string failure_reason() {
     return shown;
 }
 
+// stb_image grows its buffer to an IDAT chunk's declared length before it reads the chunk, so a
+// file of a few bytes whose chunk claims 2 GB has it allocate 2 GB. The chunks are walked first,
+// up to IEND, `header(at)` giving the 8 bytes (length, type) at byte `at`; a chunk longer than
+// what is left of the `size` bytes is refused. Empty where every chunk fits.
+std::string overlong_chunk(std::uint64_t size, const std::function<std::string(std::uint64_t)>& header) {
+    for (std::uint64_t at = 8; at + 8 <= size;) {
+        const std::string h = header(at);
+        if (h.size() < 8) return {};
+        std::uint64_t length = 0;
+        for (int i = 0; i < 4; ++i) length = length << 8 | static_cast<unsigned char>(h[i]);
+        if (length > size - at - 8)
+            return "truncated: the chunk at byte " + std::to_string(at) + " claims " + std::to_string(length) +
+                   " bytes, and " + std::to_string(size - at - 8) + " are left";
+        if (h.compare(4, 4, "IEND") == 0) return {};
+        at += 12 + length;
+    }
+    return {};
+}
+
 }  // namespace
 
 std::string encode_png(const Image& image) {
@@ -63,6 +85,9 @@ void save_png(const std::filesystem::path& path, const Image& image) {
 Image decode_png(std::string_view png, const std::string& name) {
     int width = 0, height = 0, channels = 0;
     if (png.size() > static_cast<std::size_t>(INT_MAX)) throw std::runtime_error(name + ": cannot read as PNG: over 2 GiB");
+    if (std::string why = overlong_chunk(png.size(), [&](std::uint64_t at) { return std::string(png.substr(at, 8)); });
+        !why.empty())
+        throw std::runtime_error(name + ": cannot read as PNG: " + why);
     std::unique_ptr<stbi_uc, void (*)(void*)> data(
         stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(png.data()), static_cast<int>(png.size()), &width,
                               &height, &channels, 4),
@@ -74,6 +99,17 @@ Image decode_png(std::string_view png, const std::string& name) {
 }
 
 Image load_png(const std::filesystem::path& path) {
+    if (std::ifstream file{path, std::ios::binary}) {
+        std::error_code error;
+        const std::uint64_t size = std::filesystem::file_size(path, error);
+        std::string why = error ? std::string() : overlong_chunk(size, [&](std::uint64_t at) {
+            std::string header(8, '\0');
+            file.seekg(static_cast<std::streamoff>(at));
+            file.read(header.data(), 8);
+            return file ? header : std::string();
+        });
+        if (!why.empty()) throw std::runtime_error(path.string() + ": cannot read as PNG: " + why);
+    }
     int width = 0, height = 0, channels = 0;
     std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 4),
                                                    stbi_image_free);
