@@ -30,7 +30,7 @@ void on_error(int code, const char* description) {
 
 // Whether a Wayland compositor can be reached as libwayland-client looks for one: the socket handed
 // over in WAYLAND_SOCKET, else WAYLAND_DISPLAY (default wayland-0), absolute or in XDG_RUNTIME_DIR.
-bool wayland_display_reachable() {
+[[maybe_unused]] bool wayland_display_reachable() {  // unused where the system has its own windows
     if (const char* socket = std::getenv("WAYLAND_SOCKET"); socket && *socket) return true;
     const char* display = std::getenv("WAYLAND_DISPLAY");
     std::string name = display && *display ? display : "wayland-0";

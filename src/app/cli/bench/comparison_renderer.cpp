@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "phonglab/core/render/frame.h"
+#include "phonglab/gl/culling.h"
+#include "phonglab/gl/frame_target.h"
 
 namespace phonglab::bench {
 

@@ -12,8 +12,6 @@
 #include "phonglab/core/image/image.h"
 #include "phonglab/core/model/mesh.h"
 #include "phonglab/core/scene/scene.h"
-#include "phonglab/gl/culling.h"
-#include "phonglab/gl/frame_target.h"
 #include "phonglab/gl/gpu_mesh.h"
 #include "phonglab/gl/line_program.h"
 #include "phonglab/gl/object_programs.h"
