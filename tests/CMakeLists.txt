@@ -188,6 +188,14 @@ foreach(section bad-input terms)
   set_tests_properties("cli: inspect ${section}" PROPERTIES LABELS cli)
 endforeach()
 
+# phonglab bench --quick writes its tables and CSVs under their names (not under the sanitizers: the
+# bench is a release tool, and its study takes minutes there).
+if(NOT PHONGLAB_SANITIZE)
+  add_test(NAME "cli: bench --quick writes its tables and CSVs"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/bench_files_test.sh $<TARGET_FILE:phonglab>)
+  set_tests_properties("cli: bench --quick writes its tables and CSVs" PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+endif()
+
 add_test(NAME "cli: verify" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/verify_test.sh $<TARGET_FILE:phonglab>)
 set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 

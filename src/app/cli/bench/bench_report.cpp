@@ -155,7 +155,7 @@ void report_frame_targets(const FrameParts& measured) {
 // bench.csv, samples.csv and bench.txt, then the two plots (or how to make them by hand).
 int write_results(const std::filesystem::path& out_dir, const Plan& plan, const Measured& measured) {
     std::filesystem::path csv = out_dir / "bench.csv", txt = out_dir / "bench.txt",
-                          png = out_dir / "bench.png", samples_csv = out_dir / "measured.samples.csv",
+                          png = out_dir / "bench.png", samples_csv = out_dir / "samples.csv",
                           frontier_png = out_dir / "frontier.png";
     try {
         write_file_atomically(csv, csv_of(measured.rows));
