@@ -48,6 +48,8 @@ std::string failure_reason() {
 // up to IEND, `header(at)` giving the 8 bytes (length, type) at byte `at`; a chunk longer than
 // what is left of the `size` bytes is refused. Empty where every chunk fits.
 std::string overlong_chunk(std::uint64_t size, const std::function<std::string(std::uint64_t)>& header) {
+    // Not a PNG (no signature): stb says so better than a walk over chunks that are not there.
+    if (size < 8 || header(0) != std::string("\x89PNG\r\n\x1a\n", 8)) return {};
     for (std::uint64_t at = 8; at + 8 <= size;) {
         const std::string h = header(at);
         if (h.size() < 8) return {};

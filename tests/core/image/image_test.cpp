@@ -87,8 +87,13 @@ TEST_CASE("loading a file that is not a PNG, or no file, throws naming the path"
     TempDir dir;
     write_bytes(dir / "not.png", "this is text, not a PNG");
     CHECK_THROWS_WITH(load_png(dir / "not.png"), Catch::Matchers::ContainsSubstring((dir / "not.png").string()));
+    // stb's own reason: its text is no PNG's chunks, so no chunk of it is called truncated.
+    CHECK_THROWS_WITH(load_png(dir / "not.png"), Catch::Matchers::EndsWith("cannot read as PNG: unknown image type"));
     CHECK_THROWS_WITH(load_png(dir / "missing.png"), Catch::Matchers::ContainsSubstring((dir / "missing.png").string()));
     const std::string truncated = encode_png(random_image(8, 8, 3)).substr(0, 40);
     write_bytes(dir / "truncated.png", truncated);
     CHECK_THROWS_WITH(load_png(dir / "truncated.png"), Catch::Matchers::ContainsSubstring((dir / "truncated.png").string()));
+    // Cut inside the image data, with its chunk's header whole: refused before stb allocates for it.
+    write_bytes(dir / "cut.png", encode_png(random_image(8, 8, 3)).substr(0, 50));
+    CHECK_THROWS_WITH(load_png(dir / "cut.png"), Catch::Matchers::ContainsSubstring("truncated: the chunk at byte 33"));
 }
