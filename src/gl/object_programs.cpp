@@ -5,12 +5,14 @@
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
 
 #include "gl/gl_api.h"
 #include "gl/shader_program.h"
 #include "shaders/lighting_glsl.h"
 #include "shaders/object_frag.h"
 #include "shaders/object_vert.h"
+#include "shaders/surface_glsl.h"
 
 namespace phonglab::gl {
 namespace {
@@ -25,6 +27,7 @@ struct ObjectUniforms {
     GLint light_count;
     Light lights[kMaxLights];
     GLint model, attenuation_distance, global_ambient, term, term_scale;
+    GLint surface_shape, surface_sphere_radius, surface_raw_normals, surface_eye_to_object, surface_object_to_eye;
 
     explicit ObjectUniforms(GLuint program) {
         auto at = [program](const std::string& name) { return uniform_location(program, name); };
@@ -51,6 +54,11 @@ struct ObjectUniforms {
         global_ambient = at("lighting.global_ambient");
         term = at("lighting.term");
         term_scale = at("lighting.term_scale");
+        surface_shape = at("surface.shape");  // -1, and ignored by glUniform, outside the surface rate
+        surface_sphere_radius = at("surface.sphere_radius");
+        surface_raw_normals = at("surface.raw_normals");
+        surface_eye_to_object = at("surface.eye_to_object");
+        surface_object_to_eye = at("surface.object_to_eye");
     }
 };
 
@@ -60,18 +68,31 @@ struct ObjectProgram {
     explicit ObjectProgram(GLuint program) : id(program), uniforms(program) {}
 };
 
+constexpr std::size_t kShadingRates = 3;
+
 std::size_t index_of(const ProgramKey& key) {
-    std::size_t by_rate = key.rate == ShadingRate::vertex ? 1u : 0u;
-    if (key.generic) return 4 * (kMaxLights + 1) + by_rate;
+    auto by_rate = static_cast<std::size_t>(key.rate);
+    if (key.generic) return 2 * kShadingRates * (kMaxLights + 1) + by_rate;
     return (2 * by_rate + (key.model == LightingModel::phong ? 0u : 1u)) * (kMaxLights + 1) +
            static_cast<std::size_t>(key.lights);
 }
-constexpr std::size_t kObjectPrograms = 4 * (kMaxLights + 1) + 2;
+constexpr std::size_t kObjectPrograms = 2 * kShadingRates * (kMaxLights + 1) + kShadingRates;
+
+const char* rate_words(ShadingRate rate) {
+    switch (rate) {
+    case ShadingRate::vertex: return "per vertex, ";
+    case ShadingRate::surface: return "on the surface, ";
+    case ShadingRate::fragment: break;
+    }
+    return "per fragment, ";
+}
 
 GLuint link_object_program(const ProgramKey& key) {
     bool per_vertex = key.rate == ShadingRate::vertex, phong = key.model == LightingModel::phong;
-    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0")};
-    std::string name = std::string("object, per ") + (per_vertex ? "vertex, " : "fragment, ");
+    bool on_surface = key.rate == ShadingRate::surface;
+    std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0"),
+                                        std::string("SHADE_ON_SURFACE ") + (on_surface ? "1" : "0")};
+    std::string name = std::string("object, ") + rate_words(key.rate);
     if (key.generic) {
         name += "any model, any number of lights";
     } else {
@@ -80,7 +101,7 @@ GLuint link_object_program(const ProgramKey& key) {
         name += (phong ? "phong, " : "fixed-function, ") + std::to_string(key.lights) + " lights";
     }
     return link_program(name.c_str(), shader_source(defines, {lighting_glsl_source, object_vert_source}),
-                        shader_source(defines, {lighting_glsl_source, object_frag_source}));
+                        shader_source(defines, {lighting_glsl_source, surface_glsl_source, object_frag_source}));
 }
 
 }  // namespace
@@ -134,6 +155,12 @@ void ObjectPrograms::use(const ProgramKey& key, const Scene& scene, const FrameS
     set_vec3(u.global_ambient, settings.global_ambient);
     glUniform1i(u.term, static_cast<int>(settings.term));  // LightingTerm's order is the shader's TERM_*
     glUniform1f(u.term_scale, static_cast<float>(settings.term_scale));
+    const ObjectSettings& object = scene.object;
+    glUniform1i(u.surface_shape, object.shape == Shape::egg ? 0 : 1);
+    glUniform1f(u.surface_sphere_radius, static_cast<float>(object.radius));
+    glUniform1i(u.surface_raw_normals, object.normals == NormalMode::raw ? 1 : 0);
+    glUniformMatrix4fv(u.surface_eye_to_object, 1, GL_FALSE, glm::value_ptr(glm::mat4(glm::inverse(frame.view))));
+    glUniformMatrix3fv(u.surface_object_to_eye, 1, GL_FALSE, glm::value_ptr(glm::mat3(glm::dmat3(frame.view))));
 }
 
 }  // namespace phonglab::gl

@@ -26,7 +26,7 @@ namespace {
 std::vector<ProgramKey> default_scene_programs() {
     const Scene defaults = default_scene();
     std::vector<ProgramKey> keys;
-    for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex})
+    for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex, ShadingRate::surface})
         keys.push_back({rate, defaults.lighting.model.model, static_cast<int>(defaults.lights.size())});
     return keys;
 }

@@ -109,8 +109,11 @@ void toggle_fixed(Update& u) {
 
 void toggle_shading(Update& u) {
     ShadingRate& rate = u.state.scene.lighting.shading;
-    rate = rate == ShadingRate::fragment ? ShadingRate::vertex : ShadingRate::fragment;
-    say(u, rate == ShadingRate::fragment ? "shading: fragment" : "shading: vertex");
+    // fragment → vertex → surface → fragment: the lab's two rates first, as G always cycled them
+    rate = rate == ShadingRate::fragment ? ShadingRate::vertex
+           : rate == ShadingRate::vertex ? ShadingRate::surface
+                                         : ShadingRate::fragment;
+    say(u, std::string("shading: ") + shading_rate_name(rate));
 }
 
 void toggle_model(Update& u) {

@@ -60,8 +60,13 @@ TessellationEstimate estimate_tessellation(const Scene& scene, int width, int he
     estimate.silhouette_n = even_at_least(needed);
     bool silhouette_met = needed <= kMaxTessellation;
     ShadingProbe probe(scene, width, height);
-    std::optional<int> shading_n = smallest_even_from(estimate.silhouette_n, kShadingMargin * target.max_mean,
-                                                      [&](int n) { return probe.mean_error(n); });
+    // The surface rate shades the true surface's point and normal whatever N is: only the outline
+    // asks for more triangles.
+    bool on_surface = scene.lighting.shading == ShadingRate::surface;
+    std::optional<int> shading_n =
+        on_surface ? std::optional<int>(estimate.silhouette_n)
+                   : smallest_even_from(estimate.silhouette_n, kShadingMargin * target.max_mean,
+                                        [&](int n) { return probe.mean_error(n); });
     estimate.shading_n = shading_n.value_or(kMaxTessellation);
     estimate.n = std::max(estimate.silhouette_n, estimate.shading_n);
     if (probe.at_pixel_centres()) estimate.n = std::max(estimate.n, kSmallObjectTessellation);

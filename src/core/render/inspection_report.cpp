@@ -75,8 +75,12 @@ std::string inspection_text(const Scene& scene, const PixelInspection& in, const
     std::ostringstream out;
     out << "pixel " << in.x << "," << in.row << " (row 0 at the top), the object alone (no overlays), one sample at its centre\n";
     out << "model: " << (fixed_function(scene) ? "fixed-function" : "phong") << ", shading: "
-        << (in.per_vertex ? "per vertex (Gouraud)" : "per fragment (Phong)") << "\n";
+        << (in.per_vertex ? "per vertex (Gouraud)" : in.surface ? "on the surface" : "per fragment (Phong)") << "\n";
     out << "surface point (world): " << vec(in.world_position) << "\n";
+    if (in.surface)
+        out << "moved onto the surface along the view ray in " << in.surface->steps << " Newton steps: "
+            << vec(in.surface->world_position) << ", normal " << vec(in.surface->world_normal)
+            << (in.surface->on_surface ? "" : " (the ray misses the surface: the last step's point)") << "\n";
     if (in.exact && scene.object.shape == Shape::egg)
         out << "egg parameters at the exact hit: u = " << in.exact->u << ", v = " << in.exact->v << "\n";
     out << "normal as drawn (" << (scene.object.shape == Shape::sphere ? "sphere" : scene.object.normals == NormalMode::fixed ? "fixed" : "raw")
@@ -145,7 +149,7 @@ std::string inspection_json(const Scene& scene, const PixelInspection& in, const
     nlohmann::json out;
     out["pixel"] = {in.x, in.row};
     out["model"] = fixed_function(scene) ? "fixed-function" : "phong";
-    out["shading"] = in.per_vertex ? "vertex" : "fragment";
+    out["shading"] = shading_rate_name(scene.lighting.shading);
     out["position"] = rgb(in.world_position);
     out["normal"] = rgb(in.drawn_normal);
     out["base"] = rgb(in.terms.base);
@@ -160,6 +164,9 @@ std::string inspection_json(const Scene& scene, const PixelInspection& in, const
     } else {
         out["exact"] = nullptr;
     }
+    if (in.surface)
+        out["surface"] = {{"position", rgb(in.surface->world_position)}, {"normal", rgb(in.surface->world_normal)},
+                          {"steps", in.surface->steps}, {"on_surface", in.surface->on_surface}};
     if (in.per_vertex) {
         nlohmann::json vertices = nlohmann::json::array();
         for (const InspectedVertex& v : in.vertices)

@@ -14,6 +14,7 @@
 #include "phonglab/core/model/egg.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/render/frame.h"
+#include "core/model/surface_step.h"
 #include "core/raster/rasterizer.h"
 
 namespace phonglab {
@@ -104,10 +105,17 @@ std::optional<PixelInspection> inspect_pixel(const Scene& scene, int width, int 
     out.world_position = glm::dvec3(world_of_eye * glm::dvec4(out.eye_position, 1.0));
     out.drawn_normal = safe_normalize(glm::dmat3(world_of_eye) * eye_normal);
     out.light_world_positions = frame.marker_centres;
-    if (scene.lighting.shading == ShadingRate::vertex)
+    if (scene.lighting.shading == ShadingRate::vertex) {
         shade_per_vertex(out, scene, frame, mesh, nearest);
-    else
+    } else if (scene.lighting.shading == ShadingRate::surface) {
+        SurfacePoint point = step_onto_surface(scene.object, frame.view, out.eye_position);
+        out.surface = InspectedSurfacePoint{glm::dvec3(world_of_eye * glm::dvec4(point.position, 1.0)),
+                                            glm::dmat3(world_of_eye) * point.normal, point.steps,
+                                            point.on_surface};
+        out.terms = shade_terms(scene.material, frame.lights, scene.lighting.model, point.position, point.normal);
+    } else {
         out.terms = shade_terms(scene.material, frame.lights, scene.lighting.model, out.eye_position, eye_normal);
+    }
     out.exact = intersect_object(pixel_ray(frame, width, height, x, row), scene.object);
     if (out.exact) {
         out.exact_normal = exact_normal_at(scene.object, out.exact->position);

@@ -21,6 +21,7 @@
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/model/lines.h"
 #include "core/model/mesh_edges.h"
+#include "core/model/surface_step.h"
 #include "core/raster/rasterizer.h"
 #include "phonglab/core/raster/sample_pattern.h"
 #include "core/render/framebuffer.h"
@@ -33,7 +34,7 @@ namespace {
 // its upper 3×3 is its own inverse transpose), then either both as varyings or Gouraud's colour.
 std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, const FrameSetup& frame) {
     glm::dmat3 normal_matrix(frame.view);
-    bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
+    bool per_fragment = scene.lighting.shading != ShadingRate::vertex;
     std::vector<RasterVertex> out(mesh.vertices.size());
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
         glm::dvec3 eye_position(frame.view * glm::dvec4(glm::dvec3(mesh.vertices[i].position), 1.0));
@@ -53,7 +54,8 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
 void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, Framebuffer& framebuffer,
                  int width, int height, const SampleLayout& samples, const std::optional<Conformance>& conformance,
                  int interpolation_grid_bits) {
-    bool per_fragment = scene.lighting.shading == ShadingRate::fragment;
+    bool per_fragment = scene.lighting.shading != ShadingRate::vertex;
+    bool on_surface = scene.lighting.shading == ShadingRate::surface;
     std::vector<RasterVertex> vertices = shade_vertices(mesh, scene, frame);
     RasterState state{width, height, CullFace::back, kLlvmpipeHorizontalEdgeRule, per_fragment ? 6 : 3,
                       samples};
@@ -69,9 +71,12 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
         state.ties.interpolate_snapped = true;
     }
     auto colour_at = [&](const Varyings& v) {
-        return per_fragment ? shade(scene.material, frame.lights, scene.lighting.model, {v[0], v[1], v[2]},
-                                    {v[3], v[4], v[5]})
-                            : glm::dvec3(v[0], v[1], v[2]);
+        if (!per_fragment) return glm::dvec3(v[0], v[1], v[2]);
+        if (on_surface) {
+            SurfacePoint point = step_onto_surface(scene.object, frame.view, {v[0], v[1], v[2]});
+            return shade(scene.material, frame.lights, scene.lighting.model, point.position, point.normal);
+        }
+        return shade(scene.material, frame.lights, scene.lighting.model, {v[0], v[1], v[2]}, {v[3], v[4], v[5]});
     };
     auto colours_of = [&](const Fragment& f) {
         glm::dvec3 own = colour_at(f.varyings);

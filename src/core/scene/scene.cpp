@@ -47,4 +47,13 @@ glm::dvec3 light_position(const SceneLight& light) {
     return orbit_offset(light.orbit);
 }
 
+const char* shading_rate_name(ShadingRate rate) {
+    switch (rate) {
+    case ShadingRate::vertex: return "vertex";
+    case ShadingRate::surface: return "surface";
+    case ShadingRate::fragment: break;
+    }
+    return "fragment";
+}
+
 }  // namespace phonglab

@@ -94,7 +94,8 @@ inline constexpr EnumName<NormalMode> kNormalModeNames[] = {{"raw", NormalMode::
 inline constexpr EnumName<LightingModel> kLightingModelNames[] = {
     {"phong", LightingModel::phong}, {"fixed-function", LightingModel::fixed_function}};
 inline constexpr EnumName<ShadingRate> kShadingRateNames[] = {{"fragment", ShadingRate::fragment},
-                                                              {"vertex", ShadingRate::vertex}};
+                                                              {"vertex", ShadingRate::vertex},
+                                                              {"surface", ShadingRate::surface}};
 inline constexpr EnumName<AttenuationDistance> kAttenuationDistanceNames[] = {
     {"light", AttenuationDistance::light}, {"viewer", AttenuationDistance::viewer}};
 

@@ -193,7 +193,7 @@ std::string describe_case(const SweepCase& c) {
                   c.width, c.height, s.object.shape == Shape::egg ? "egg" : "sphere",
                   s.object.normals == NormalMode::fixed ? "fixed" : "raw",
                   s.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function",
-                  s.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex", s.lights.size(),
+                  shading_rate_name(s.lighting.shading), s.lights.size(),
                   s.camera.fovy_deg, distance_to_object(s.object, s.camera.eye),
                   std::asin(std::clamp(offset.y / glm::length(offset), -1.0, 1.0)) * 180.0 / 3.14159265358979,
                   s.samples > 1 ? (", " + std::to_string(s.samples) + " samples").c_str() : "");

@@ -20,6 +20,14 @@ struct InspectedVertex {
     double weight = 0.0;  // its perspective-correct barycentric weight at the pixel centre
 };
 
+// The surface rate's point: the mesh's point moved along the view ray onto the true surface.
+struct InspectedSurfacePoint {
+    glm::dvec3 world_position{0.0};
+    glm::dvec3 world_normal{0.0};  // unit, as shaded (raw egg normals keep the seed's sign)
+    int steps = 0;                 // Newton's evaluations of the surface
+    bool on_surface = true;        // false: the ray misses the surface, the last step's point is shaded
+};
+
 struct PixelInspection {
     int x = 0, row = 0;                  // the pixel, row 0 at the top
     glm::dvec3 world_position{0.0};      // the mesh point at the pixel centre (interpolated)
@@ -35,6 +43,7 @@ struct PixelInspection {
     // no vertex colour was clamped.
     ShadeTerms terms;
     bool per_vertex = false;
+    std::optional<InspectedSurfacePoint> surface;  // the surface rate only: where the terms are taken
     std::array<InspectedVertex, 3> vertices{};  // per vertex only
 };
 

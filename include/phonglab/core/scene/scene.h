@@ -13,7 +13,9 @@
 namespace phonglab {
 
 enum class Shape { egg, sphere };
-enum class ShadingRate { fragment, vertex };  // Phong shading, or Gouraud
+// Phong shading (the interpolated normal), Gouraud, or the true surface's point and normal on each
+// fragment's view ray (core/model/surface_step.h).
+enum class ShadingRate { fragment, vertex, surface };
 
 // "tessellation": "auto": N chosen for the output size (auto_tessellation.h resolves it).
 inline constexpr int kAutoTessellation = 0;
@@ -76,6 +78,9 @@ struct Scene {
 // Lab 5 finished: the egg with fixed normals under the seed's yellow light and a second, blue light
 // on the other side of the egg.
 Scene default_scene();
+
+// The scene file's word for a shading rate: "fragment", "vertex" or "surface".
+const char* shading_rate_name(ShadingRate rate);
 
 // The light's world-space position: its orbit around the origin.
 glm::dvec3 light_position(const SceneLight& light);

@@ -18,7 +18,7 @@ const char* model_name(LightingModel model) {
     return model == LightingModel::phong ? "phong" : "fixed-function";
 }
 const char* rate_name(ShadingRate rate) {
-    return rate == ShadingRate::fragment ? "fragment" : "vertex";
+    return shading_rate_name(rate);
 }
 
 std::string setting_name(const Setting& s) {

@@ -30,7 +30,7 @@ struct SampledRow {
 };
 
 const char* rate_word(ShadingRate rate) {
-    return rate == ShadingRate::fragment ? "fragment" : "vertex";
+    return shading_rate_name(rate);
 }
 
 std::string setting_of(const SampledRow& r) {

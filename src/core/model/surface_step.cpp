@@ -1,0 +1,79 @@
+// Newton along the view ray onto the egg or the sphere, in double; shaders/surface.glsl runs the same
+// steps in float.
+#include "core/model/surface_step.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
+
+namespace phonglab {
+namespace {
+
+// dr²/dy at the poles: r²(y) continues past them along its tangent, so F stays convex and smooth
+// beyond the egg's slab, where a step from the eye may land.
+constexpr double kSquaredRadiusSlopeAtBottom = 2025.0 / 160.0;
+constexpr double kSquaredRadiusSlopeAtTop = -2025.0 / 160.0 * 0.75 * 0.375;
+
+// r²(y) = 2025·(1 − 4w)·w²·(1 − w)² with w = sqrt((y + 5) / 160), and its slope; 1 − 4w as
+// (5 − y) / (10·(1 + 4w)), which keeps its digits near the top pole (egg.cpp does the same).
+double egg_squared_radius(double y, double& slope) {
+    if (y <= -5.0) {
+        slope = kSquaredRadiusSlopeAtBottom;
+        return slope * (y + 5.0);
+    }
+    if (y >= 5.0) {
+        slope = kSquaredRadiusSlopeAtTop;
+        return slope * (y - 5.0);
+    }
+    double w = std::sqrt((y + 5.0) / 160.0);
+    double one_minus_4w = (5.0 - y) / (10.0 * (1.0 + 4.0 * w));
+    slope = 2025.0 / 160.0 * (1.0 - w) * (one_minus_4w * (1.0 - 2.0 * w) - 2.0 * w * (1.0 - w));
+    return 2025.0 * one_minus_4w * w * w * (1.0 - w) * (1.0 - w);
+}
+
+}  // namespace
+
+SurfaceSample surface_sample(const ObjectSettings& object, glm::dvec3 p) {
+    if (object.shape == Shape::sphere) return {glm::dot(p, p) - object.radius * object.radius, 2.0 * p};
+    double slope = 0.0;
+    double squared_radius = egg_squared_radius(p.y, slope);
+    return {p.x * p.x + p.z * p.z - squared_radius, {2.0 * p.x, -slope, 2.0 * p.z}};
+}
+
+SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point) {
+    glm::dmat4 eye_to_object = glm::inverse(view);
+    glm::dvec3 origin(eye_to_object * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    glm::dvec3 direction = glm::dmat3(eye_to_object) * mesh_point;
+    double t = 1.0, outside = 0.0;  // outside: a t in front of the surface (the eye at first)
+    bool on_surface = true;
+    int steps = 0;
+    SurfaceSample at{};
+    while (steps < kMaxSurfaceSteps) {
+        at = surface_sample(object, origin + t * direction);
+        ++steps;
+        double slope = glm::dot(at.gradient, direction), next = 0.0;
+        if (slope < 0.0) {  // F falls towards the surface: from inside a step lands in front, by convexity
+            if (at.value > 0.0) outside = t;
+            next = std::max(t - at.value / slope, outside);
+        } else if (at.value <= 0.0) {
+            next = outside;  // inside, past the deepest point: a step would head for the back
+        } else {
+            on_surface = false;  // outside, past the nearest approach: this ray misses
+            break;
+        }
+        bool converged = std::abs(next - t) <= kSurfaceStepTolerance * t;
+        t = next;
+        if (converged) break;
+    }
+    glm::dvec3 object_point = origin + t * direction;
+    glm::dvec3 normal = glm::normalize(surface_sample(object, object_point).gradient);
+    // The seed's cross product points inward on the half u > ½, which is z > 0 (ray_hit.cpp's egg_hit).
+    if (object.shape == Shape::egg && object.normals == NormalMode::raw && object_point.z > 0.0) normal = -normal;
+    return {t * mesh_point, glm::dmat3(view) * normal, t, steps, on_surface};
+}
+
+}  // namespace phonglab

@@ -1,0 +1,38 @@
+// The surface shading rate: a fragment's point on the mesh moved along the view ray onto the true
+// surface by Newton steps, and the exact normal there. shaders/surface.glsl is the twin, name for name.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "phonglab/core/scene/scene.h"
+
+namespace phonglab {
+
+// Newton stops once a step moves t by at most this share of t (float keeps 2⁻²³ of it), or after
+// kMaxSurfaceSteps evaluations.
+inline constexpr double kSurfaceStepTolerance = 1.0 / 1048576.0;  // 2⁻²⁰
+inline constexpr int kMaxSurfaceSteps = 16;
+
+// The surface as F(p) = 0 in object space, F < 0 inside: x² + z² − r²(y) for the egg, |p|² − R² for
+// the sphere. F is convex along every line, which is what makes the steps below safe.
+struct SurfaceSample {
+    double value;
+    glm::dvec3 gradient;  // ∇F: outward, finite at the egg's poles
+};
+SurfaceSample surface_sample(const ObjectSettings& object, glm::dvec3 p);
+
+struct SurfacePoint {
+    glm::dvec3 position;  // eye space, on the view ray through the mesh's point
+    glm::dvec3 normal;    // eye space, unit: the outward normal, or for raw egg normals the seed's sign
+    double t;             // the point is t × the mesh's point (1: the mesh's point itself)
+    int steps;            // F evaluations spent
+    bool on_surface;      // false where the ray misses the surface (a mesh point float put outside)
+};
+
+// From the mesh's point (eye space; the eye is at the origin and outside the object), the ray's entry
+// into the object: Newton on F(eye + t·d), restarted from the eye where a step would head for the
+// back of the object.
+SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point);
+
+}  // namespace phonglab
