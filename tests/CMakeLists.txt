@@ -21,6 +21,7 @@ add_executable(phonglab_core_tests
   core/model/camera_test.cpp
   core/model/lighting_test.cpp
   core/model/lighting_terms_test.cpp
+  core/model/surface_step_test.cpp
   core/model/ray_hit_test.cpp
   core/model/mesh_edges_test.cpp
   core/render/inspection_arrows_test.cpp
@@ -49,6 +50,7 @@ add_executable(phonglab_core_tests
   core/image/atomic_file_set_test.cpp
   core/render/conformant_reference_test.cpp
   core/render/reference_renderer_test.cpp
+  core/render/surface_rate_test.cpp
   core/render/sparse_reference_test.cpp
   fuzz/scene_round_trip.cpp
   fuzz/scene_corpus_test.cpp

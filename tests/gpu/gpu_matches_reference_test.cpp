@@ -26,7 +26,7 @@ struct Variant {
 std::string name_of(const Variant& v) {
     return std::string(v.shape == Shape::egg ? "egg" : "sphere") + "-" +
            (v.model == LightingModel::phong ? "phong" : "fixed-function") + "-" +
-           (v.rate == ShadingRate::fragment ? "fragment" : "vertex") + "-" +
+           shading_rate_name(v.rate) + "-" +
            (v.shape == Shape::egg ? (v.normals == NormalMode::fixed ? "fixed-" : "raw-") : "") +
            (v.overlays ? "overlays-" : "plain-") + std::to_string(v.lights) + "lights-" + std::to_string(v.width) + "x" +
            std::to_string(v.height);
@@ -65,7 +65,7 @@ Scene scene_of(const Variant& v) {
 
 std::vector<Variant> matrix(Shape shape, LightingModel model) {
     std::vector<Variant> variants;
-    for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex})
+    for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex, ShadingRate::surface})
         for (NormalMode normals : {NormalMode::fixed, NormalMode::raw}) {
             if (shape == Shape::sphere && normals == NormalMode::raw) continue;  // the sphere has one kind
             for (bool overlays : {false, true})

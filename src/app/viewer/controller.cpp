@@ -237,7 +237,7 @@ const Binding kBindings[] = {
     {{Key::down, Key::minus},                  "Down -", "selected value down",              "Down -",      true,  lower},
     {{Key::n, Key::n},                         "N",      "normal lines on/off",              "N lines",     false, plain<toggle_normals>},
     {{Key::f, Key::f},                         "F",      "egg normals fixed/raw",            "F fix",       false, plain<toggle_fixed>},
-    {{Key::g, Key::g},                         "G",      "shading fragment/vertex",          "G shading",   false, plain<toggle_shading>},
+    {{Key::g, Key::g},                         "G",      "shading fragment/vertex/surface",  "G shading",   false, plain<toggle_shading>},
     {{Key::m, Key::m},                         "M",      "model phong/fixed-function",       "M model",     false, plain<toggle_model>},
     {{Key::o, Key::o},                         "O",      "object egg/sphere",                "O object",    false, plain<toggle_shape>},
     {{Key::left_bracket, Key::left_bracket},   "[",      "egg N halved",                     "[ N/2",       false, coarser},

@@ -144,6 +144,10 @@ SweepCase sweep_case(std::uint64_t seed, int index, int max_side) {
     // samples per pixel were swept.
     Random multisample(~(seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(index)));
     scene.samples = multisample.chance(0.5) ? 4 : 1;
+    // Likewise the surface rate: half the cases that shade per fragment shade on the surface instead.
+    Random surface(~(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index)));
+    if (scene.lighting.shading == ShadingRate::fragment && surface.chance(0.5))
+        scene.lighting.shading = ShadingRate::surface;
     return c;
 }
 

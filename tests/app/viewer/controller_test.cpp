@@ -275,6 +275,18 @@ TEST_CASE("± change the selected light, not light 0", "[controller]") {
     CHECK(only_line(u).starts_with("light 1  "));
 }
 
+TEST_CASE("G cycles the shading rates fragment, vertex, surface and says so", "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    Update vertex = press(s, Key::g);
+    Update surface = press(vertex.state, Key::g);
+    Update fragment = press(surface.state, Key::g);
+    CHECK(only_line(vertex) == "shading: vertex");
+    CHECK(only_line(surface) == "shading: surface");
+    CHECK(only_line(fragment) == "shading: fragment");
+    CHECK(surface.state.scene.lighting.shading == ShadingRate::surface);
+    CHECK(fragment.state.scene == s.scene);
+}
+
 TEST_CASE("the switches N F G O L H flip and say so", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
     struct Case {
@@ -284,7 +296,7 @@ TEST_CASE("the switches N F G O L H flip and say so", "[controller]") {
     };
     for (Case c :
          {Case{Key::n, "normals: shown", "normals: hidden"}, Case{Key::f, "normals: raw", "normals: fixed"},
-          Case{Key::g, "shading: vertex", "shading: fragment"}, Case{Key::o, "object: sphere", "object: egg"},
+          Case{Key::o, "object: sphere", "object: egg"},
           Case{Key::l, "markers: hidden", "markers: shown"}, Case{Key::h, "help: shown", "help: hidden"}}) {
         Update once = press(s, c.key);
         Update twice = press(once.state, c.key);

@@ -56,4 +56,9 @@ check_inspection inspect-fixed-vertex "fixed-function" "per vertex"
 press m
 expect "model: phong"
 check_inspection inspect-phong-vertex "phong" "per vertex"
+press g
+expect "shading: surface"
+check_inspection inspect-phong-surface "phong" "on the surface"
+grep -q "^moved onto the surface along the view ray in [0-9]* Newton steps" inspect-phong-surface.txt ||
+    fail "the surface rate's breakdown does not say where the point moved: $(sed -n 4p inspect-phong-surface.txt)"
 quit_viewer

@@ -134,8 +134,9 @@ expect "normals: shown"
 expect "normals: hidden"
 press f
 expect "normals: the sphere's are exact (position / radius), nothing to fix; F changes the egg's"
-press g g
+press g g g
 expect "shading: vertex"
+expect "shading: surface"
 expect "shading: fragment"
 press m m
 expect "model: fixed-function"

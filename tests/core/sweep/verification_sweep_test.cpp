@@ -24,7 +24,7 @@ TEST_CASE("sweep cases are the same for the same seed and index, and differ othe
 TEST_CASE("sweep cases are valid scenes and reach the ends of the space", "[sweep]") {
     int narrow = 0, wide = 0, polar_above = 0, polar_below = 0, touching = 0, far = 0, small = 0, large = 0;
     int no_lights = 0, eight_lights = 0, vertex = 0, fixed_function = 0, shininess_ends = 0,
-        attenuation_ends = 0, multisampled = 0;
+        attenuation_ends = 0, multisampled = 0, on_surface = 0;
     for (int k = 0; k < 600; ++k) {
         SweepCase c = sweep_case(1, k);
         const Scene& s = c.scene;
@@ -48,6 +48,7 @@ TEST_CASE("sweep cases are valid scenes and reach the ends of the space", "[swee
         no_lights += s.lights.empty();
         eight_lights += s.lights.size() == 8;
         vertex += s.lighting.shading == ShadingRate::vertex;
+        on_surface += s.lighting.shading == ShadingRate::surface;
         fixed_function += s.lighting.model.model == LightingModel::fixed_function;
         REQUIRE((s.samples == 1 || s.samples == 4));
         multisampled += s.samples == 4;
@@ -59,6 +60,7 @@ TEST_CASE("sweep cases are valid scenes and reach the ends of the space", "[swee
                       eight_lights, shininess_ends, attenuation_ends})
         CHECK(count >= 10);
     CHECK(vertex > 200);
+    CHECK(on_surface > 100);  // half of the other half
     CHECK(fixed_function > 200);
     CHECK(multisampled > 200);
     CHECK(multisampled < 400);
