@@ -16,8 +16,9 @@ pick(size, model, rate, auto) = column(1) == size && strcol(2) eq model && strco
 
 if (!exists("sizes")) sizes = system(sprintf("tail -n +2 '%s' | cut -d, -f1 | sort -un | tr '\\n' ' '", csv))
 models = "phong fixed-function"
-rates = "fragment vertex"
-colour(m, r) = (m eq "phong" ? 0 : 2) + (r eq "fragment" ? 1 : 2)
+rates = "fragment vertex surface"
+colour(m, r) = (m eq "phong" ? 0 : 3) + (r eq "fragment" ? 1 : r eq "vertex" ? 2 : 3)
+rate_title(r) = r eq "surface" ? "on the surface" : "per ".r
 
 set logscale xy
 set grid
@@ -30,7 +31,7 @@ do for [s in sizes] {
     set title sprintf('%dx%d', size, size)
     plot for [m in models] for [r in rates] \
              csv using (pick(size, m, r, 0) ? $8 : NaN):(at_least($13)) with linespoints lc colour(m, r) pt 7 ps 0.8 \
-             title sprintf('%s, per %s', m, r), \
+             title sprintf('%s, %s', m, rate_title(r)), \
          for [r in rates] csv using (pick(size, "phong", r, 0) ? $8 : NaN):(at_least($13)):4 with labels \
              offset char 0.8, char 0.6 font ',8' notitle, \
          for [m in models] for [r in rates] \

@@ -1,6 +1,6 @@
 # The frontier plot of `phonglab bench`: for each setting of the samples axis (N, shading rate,
 # samples per pixel, at 512x512) its mean error against the area-sampled truth versus its GPU frame
-# time, one colour per samples count, one point shape per shading rate, the frontier (the settings no
+# time, one colour per samples count, one point shape per shading rate (per fragment, per vertex, on the surface), the frontier (the settings no
 # other one beats on both) as a line. The bench runs it with csv and png set; by hand:
 #   gnuplot -e "csv='docs/samples.csv'; png='docs/frontier.png'" scripts/plot_frontier.gp
 if (!exists("csv")) csv = 'bench-results/samples.csv'
@@ -29,5 +29,7 @@ plot frontier using 6:7 with lines lw 2 lc rgb 'black' title 'frontier', \
          title sprintf('%s sample%s, per fragment', k, k + 0 == 1 ? '' : 's'), \
      for [k in counts] csv using (pick("vertex", k + 0) ? $6 : NaN):7 with points pt 5 ps 1.0 lc colour(k + 0) \
          title sprintf('%s sample%s, per vertex', k, k + 0 == 1 ? '' : 's'), \
+     for [k in counts] csv using (pick("surface", k + 0) ? $6 : NaN):7 with points pt 9 ps 1.3 lc colour(k + 0) \
+         title sprintf('%s sample%s, on the surface', k, k + 0 == 1 ? '' : 's'), \
      csv using (strcol(2) eq "fragment" ? $6 : NaN):7:(column(4) == 1 ? sprintf('auto %d', $3) : sprintf('%d', $3)) \
          with labels offset char 0.9, char 0.5 font ',8' notitle

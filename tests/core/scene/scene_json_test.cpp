@@ -266,7 +266,7 @@ TEST_CASE("each kind of bad input gives its exact message", "[scene]") {
         {R"({"lighting": {"model": "blinn"}})",
          "scene.json: /lighting/model: \"blinn\" is not one of \"phong\", \"fixed-function\""},
         {R"({"lighting": {"shading": "gouraud"}})",
-         "scene.json: /lighting/shading: \"gouraud\" is not one of \"fragment\", \"vertex\""},
+         "scene.json: /lighting/shading: \"gouraud\" is not one of \"fragment\", \"vertex\", \"surface\""},
         {R"({"lighting": {"attenuation_distance": 1}})",
          "scene.json: /lighting/attenuation_distance: 1 is not one of \"light\", \"viewer\""},
         {R"({"object": {"shape": "Egg"}})",

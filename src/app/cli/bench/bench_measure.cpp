@@ -21,9 +21,18 @@ const char* rate_name(ShadingRate rate) {
     return shading_rate_name(rate);
 }
 
+const char* rate_phrase(ShadingRate rate) {
+    switch (rate) {
+    case ShadingRate::vertex: return "per vertex";
+    case ShadingRate::surface: return "on the surface";
+    case ShadingRate::fragment: break;
+    }
+    return "per fragment";
+}
+
 std::string setting_name(const Setting& s) {
-    return std::to_string(s.size) + "x" + std::to_string(s.size) + " " + model_name(s.model) + " per " +
-           rate_name(s.rate);
+    return std::to_string(s.size) + "x" + std::to_string(s.size) + " " + model_name(s.model) + " " +
+           rate_phrase(s.rate);
 }
 
 // The object alone: overlays are no part of the exact image, so they are neither drawn nor timed.
@@ -62,7 +71,7 @@ void measure_settings(HeadlessRenderer& gpu, const Scene& base, const Plan& plan
                       Measured& measured) {
     for (int size : plan.sizes)
         for (LightingModel model : {LightingModel::phong, LightingModel::fixed_function})
-            for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex}) {
+            for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex, ShadingRate::surface}) {
                 Setting setting{size, model, rate};
                 std::string name = setting_name(setting);
                 progress.show(name + ": exact image");

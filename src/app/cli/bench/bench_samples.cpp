@@ -1,5 +1,7 @@
 #include "bench_samples.h"
 
+#include "app/cli/bench/bench_study.h"
+
 #include <algorithm>
 #include <iterator>
 #include <sstream>
@@ -29,12 +31,8 @@ struct SampledRow {
     bool pareto = false;      // no other setting is both faster and closer to the area-sampled truth
 };
 
-const char* rate_word(ShadingRate rate) {
-    return shading_rate_name(rate);
-}
-
 std::string setting_of(const SampledRow& r) {
-    return printf_text("N = %s%d, per %s, %d sample%s", r.is_auto ? "auto " : "", r.n, rate_word(r.rate),
+    return printf_text("N = %s%d, %s, %d sample%s", r.is_auto ? "auto " : "", r.n, rate_phrase(r.rate),
                        r.samples, r.samples == 1 ? "" : "s");
 }
 
@@ -114,7 +112,7 @@ std::string csv_of(std::vector<SampledRow> rows) {
     out << "size,rate,n,auto,samples,gpu_ms,area_mean,area_p99,area_outline_mean,area_outline_p99,point_mean,"
            "point_p99,silhouette_max_px,frontier\n";
     for (const SampledRow& r : rows)
-        out << kSize << ',' << rate_word(r.rate) << ',' << r.n << ',' << (r.is_auto ? 1 : 0) << ','
+        out << kSize << ',' << rate_name(r.rate) << ',' << r.n << ',' << (r.is_auto ? 1 : 0) << ','
             << r.samples << ',' << r.gpu_ms << ',' << r.area.mean << ',' << r.area.p99 << ','
             << r.area.outline_mean << ',' << r.area.outline_p99 << ',' << r.point.mean << ',' << r.point.p99
             << ',' << r.point.silhouette_max.value_or(-1.0) << ',' << (r.pareto ? 1 : 0) << '\n';
@@ -160,7 +158,7 @@ SamplesStudy study_samples(HeadlessRenderer& gpu, const Scene& base, const std::
     OutlineDistance distance = exact_outline_distance(truth_scene, kSize, kSize);
 
     std::vector<SampledRow> rows;
-    for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex}) {
+    for (ShadingRate rate : {ShadingRate::fragment, ShadingRate::vertex, ShadingRate::surface}) {
         std::vector<std::pair<int, bool>> ns;
         for (int n : tessellations) ns.push_back({n, false});
         ns.push_back(
