@@ -5,6 +5,7 @@ const int SURFACE_SHAPE_EGG = 0;
 const int SURFACE_SHAPE_SPHERE = 1;
 const float SURFACE_STEP_TOLERANCE = 1.0 / 1048576.0;  // 2⁻²⁰ of t
 const int MAX_SURFACE_STEPS = 16;
+const int MAX_RAY_CAST_STEPS = 32;  // from the bounding sphere: a grazing ray halves its distance a step
 const float SQUARED_RADIUS_SLOPE_AT_BOTTOM = 2025.0 / 160.0;
 const float SQUARED_RADIUS_SLOPE_AT_TOP = -2025.0 / 160.0 * 0.75 * 0.375;
 
@@ -34,6 +35,14 @@ SurfaceSample surface_sample(SurfaceSettings surface, vec3 p) {
                          vec3(2.0 * p.x, -squared_radius.y, 2.0 * p.z));
 }
 
+// The normal shaded at an object-space point: ∇F's direction, or for raw egg normals the seed's sign
+// (the seed's cross product points inward on the half u > ½, which is z > 0).
+vec3 shaded_normal(SurfaceSettings surface, vec3 object_point) {
+    vec3 normal = normalize(surface_sample(surface, object_point).gradient);
+    if (surface.shape == SURFACE_SHAPE_EGG && surface.raw_normals && object_point.z > 0.0) normal = -normal;
+    return normal;
+}
+
 SurfacePoint step_onto_surface(SurfaceSettings surface, vec3 mesh_point) {
     vec3 origin = (surface.eye_to_object * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
     vec3 direction = mat3(surface.eye_to_object) * mesh_point;
@@ -59,9 +68,46 @@ SurfacePoint step_onto_surface(SurfaceSettings surface, vec3 mesh_point) {
         t = next;
         if (converged) break;
     }
-    vec3 object_point = origin + t * direction;
-    vec3 normal = normalize(surface_sample(surface, object_point).gradient);
-    // The seed's cross product points inward on the half u > ½, which is z > 0.
-    if (surface.shape == SURFACE_SHAPE_EGG && surface.raw_normals && object_point.z > 0.0) normal = -normal;
+    vec3 normal = shaded_normal(surface, origin + t * direction);
     return SurfacePoint(t * mesh_point, surface.object_to_eye * normal, t, steps, on_surface);
+}
+
+// ---- the ray-cast object: no mesh, the view ray met with the surface itself ----
+
+// Whether a ray meets the sphere |p| = radius about the origin, and where it enters: the egg lies
+// within 5 of its centre (its poles), the sphere within its radius.
+bool enters_bounding_sphere(vec3 origin, vec3 direction, float radius, out float entry) {
+    float a = dot(direction, direction), b = dot(origin, direction), c = dot(origin, origin) - radius * radius;
+    float discriminant = b * b - a * c;
+    entry = discriminant < 0.0 ? 0.0 : (-b - sqrt(discriminant)) / a;
+    return discriminant >= 0.0;
+}
+
+// Newton on F from a point in front of the surface: F is convex along the ray, so each step lands
+// short of the first root and the steps climb to it; a step that meets F rising while still outside
+// has passed the ray's nearest approach: a miss.
+SurfacePoint cast_onto_surface(SurfaceSettings surface, vec3 direction_eye) {
+    vec3 origin = (surface.eye_to_object * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
+    vec3 direction = mat3(surface.eye_to_object) * direction_eye;
+    float bound = (surface.shape == SURFACE_SHAPE_SPHERE ? surface.sphere_radius : 5.0) * 1.0001;
+    float entry;
+    bool on_surface = enters_bounding_sphere(origin, direction, bound, entry);
+    float t = max(entry, 0.0);
+    int steps = 0;
+    for (int i = 0; i < MAX_RAY_CAST_STEPS && on_surface; ++i) {
+        SurfaceSample at = surface_sample(surface, origin + t * direction);
+        ++steps;
+        float slope = dot(at.gradient, direction);
+        if (at.value <= 0.0) break;  // inside by rounding at the root: the root itself, to float
+        if (!(slope < 0.0)) {
+            on_surface = false;
+            break;
+        }
+        float next = t - at.value / slope;
+        bool converged = abs(next - t) <= SURFACE_STEP_TOLERANCE * t;
+        t = next;
+        if (converged) break;
+    }
+    vec3 normal = shaded_normal(surface, origin + t * direction);
+    return SurfacePoint(t * direction_eye, surface.object_to_eye * normal, t, steps, on_surface);
 }

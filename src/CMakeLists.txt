@@ -75,7 +75,7 @@ if(PHONGLAB_SANITIZE OR PHONGLAB_FUZZ)
 endif()
 
 # shaders/ embedded into the binary: one generated header per file, e.g. object_frag_source in shaders/object_frag.h.
-set(SHADER_FILES lighting.glsl surface.glsl object.vert object.frag line.vert line.frag text.vert text_copy.frag)
+set(SHADER_FILES lighting.glsl surface.glsl object.vert object.frag line.vert line.frag text.vert text_copy.frag ray_cast.vert ray_cast.frag)
 set(EMBEDDED_DIR ${CMAKE_CURRENT_BINARY_DIR}/embedded)
 set(EMBEDDED_HEADERS)
 foreach(shader ${SHADER_FILES})

@@ -7,11 +7,15 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "phonglab/core/model/egg.h"
+
 #include "gl/gl_api.h"
 #include "gl/shader_program.h"
 #include "shaders/lighting_glsl.h"
 #include "shaders/object_frag.h"
 #include "shaders/object_vert.h"
+#include "shaders/ray_cast_frag.h"
+#include "shaders/ray_cast_vert.h"
 #include "shaders/surface_glsl.h"
 
 namespace phonglab::gl {
@@ -28,6 +32,7 @@ struct ObjectUniforms {
     Light lights[kMaxLights];
     GLint model, attenuation_distance, global_ambient, term, term_scale;
     GLint surface_shape, surface_sphere_radius, surface_raw_normals, surface_eye_to_object, surface_object_to_eye;
+    GLint box_half_size;
 
     explicit ObjectUniforms(GLuint program) {
         auto at = [program](const std::string& name) { return uniform_location(program, name); };
@@ -59,6 +64,7 @@ struct ObjectUniforms {
         surface_raw_normals = at("surface.raw_normals");
         surface_eye_to_object = at("surface.eye_to_object");
         surface_object_to_eye = at("surface.object_to_eye");
+        box_half_size = at("box_half_size");
     }
 };
 
@@ -70,13 +76,14 @@ struct ObjectProgram {
 
 constexpr std::size_t kShadingRates = 3;
 
+// The ray-cast after the three rates, as if a fourth: its programs never collide with theirs.
 std::size_t index_of(const ProgramKey& key) {
-    auto by_rate = static_cast<std::size_t>(key.rate);
-    if (key.generic) return 2 * kShadingRates * (kMaxLights + 1) + by_rate;
+    auto by_rate = key.ray_cast ? kShadingRates : static_cast<std::size_t>(key.rate);
+    if (key.generic) return 2 * (kShadingRates + 1) * (kMaxLights + 1) + by_rate;
     return (2 * by_rate + (key.model == LightingModel::phong ? 0u : 1u)) * (kMaxLights + 1) +
            static_cast<std::size_t>(key.lights);
 }
-constexpr std::size_t kObjectPrograms = 2 * kShadingRates * (kMaxLights + 1) + kShadingRates;
+constexpr std::size_t kObjectPrograms = 2 * (kShadingRates + 1) * (kMaxLights + 1) + kShadingRates + 1;
 
 const char* rate_words(ShadingRate rate) {
     switch (rate) {
@@ -92,7 +99,7 @@ GLuint link_object_program(const ProgramKey& key) {
     bool on_surface = key.rate == ShadingRate::surface;
     std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0"),
                                         std::string("SHADE_ON_SURFACE ") + (on_surface ? "1" : "0")};
-    std::string name = std::string("object, ") + rate_words(key.rate);
+    std::string name = std::string("object, ") + (key.ray_cast ? "ray-cast, " : rate_words(key.rate));
     if (key.generic) {
         name += "any model, any number of lights";
     } else {
@@ -100,6 +107,9 @@ GLuint link_object_program(const ProgramKey& key) {
         defines.push_back("LIGHT_COUNT " + std::to_string(key.lights));
         name += (phong ? "phong, " : "fixed-function, ") + std::to_string(key.lights) + " lights";
     }
+    if (key.ray_cast)
+        return link_program(name.c_str(), shader_source(defines, {ray_cast_vert_source}),
+                            shader_source(defines, {lighting_glsl_source, surface_glsl_source, ray_cast_frag_source}));
     return link_program(name.c_str(), shader_source(defines, {lighting_glsl_source, object_vert_source}),
                         shader_source(defines, {lighting_glsl_source, surface_glsl_source, object_frag_source}));
 }
@@ -161,6 +171,10 @@ void ObjectPrograms::use(const ProgramKey& key, const Scene& scene, const FrameS
     glUniform1i(u.surface_raw_normals, object.normals == NormalMode::raw ? 1 : 0);
     glUniformMatrix4fv(u.surface_eye_to_object, 1, GL_FALSE, glm::value_ptr(glm::mat4(glm::inverse(frame.view))));
     glUniformMatrix3fv(u.surface_object_to_eye, 1, GL_FALSE, glm::value_ptr(glm::mat3(glm::dmat3(frame.view))));
+    // The ray-cast's box: the egg within |x|, |z| ≤ 3.64 and |y| ≤ 5, the sphere within its radius.
+    glm::vec3 box = object.shape == Shape::egg ? glm::vec3(kEggBoundingRadius, kEggHalfHeight, kEggBoundingRadius)
+                                               : glm::vec3(static_cast<float>(object.radius));
+    glUniform3fv(u.box_half_size, 1, glm::value_ptr(box * 1.001f));
 }
 
 }  // namespace phonglab::gl

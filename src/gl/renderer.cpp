@@ -44,6 +44,8 @@ struct Renderer::State {
     TessellationResolver resolver;
     ObjectSettings uploaded_object;  // resolved: never "auto"
     MarkerStyle marker_style;
+    ObjectDrawing drawing = ObjectDrawing::mesh;
+    GLuint empty_vertex_array = 0;  // the ray-cast's box comes from gl_VertexID; core GL wants a VAO bound
     Mesh mesh;  // kept for rebuilding the normal lines when only their length changes
     std::size_t uploads = 0;
     std::size_t sent_indices = 0;   // the object's indices sent in the last frame
@@ -52,6 +54,8 @@ struct Renderer::State {
 
     // Rebuilds and uploads only what the scene changed since the last frame.
     void update_meshes(const Scene& scene, int width, int height) {
+        // Ray-cast, a mesh only for the normal lines: none at all while they are hidden.
+        if (drawing == ObjectDrawing::ray_cast && !scene.overlays.normals) return;
         const ObjectSettings& resolved = resolver.resolve(scene, width, height);
         bool mesh_changed = !has_mesh || !same_mesh(uploaded_object, resolved);
         if (mesh_changed) {
@@ -67,7 +71,23 @@ struct Renderer::State {
 
     // Back faces culled twice: runs of triangles that all face away are not sent at all, and GL's
     // own test takes the rest.
+    // The box's far faces (front faces culled), each pixel's ray cast in the fragment shader.
+    void ray_cast_object(const Scene& scene, const FrameSetup& frame) {
+        programs.use({scene.lighting.shading, scene.lighting.model.model, static_cast<int>(frame.lights.size()),
+                      false, true},
+                     scene, frame);
+        if (empty_vertex_array == 0) glGenVertexArrays(1, &empty_vertex_array);
+        glBindVertexArray(empty_vertex_array);
+        glCullFace(GL_FRONT);
+        cull_back_faces(true);
+        glDrawArrays(GL_TRIANGLES, 0, 36);
+        cull_back_faces(false);
+        glCullFace(GL_BACK);
+        glBindVertexArray(0);
+    }
+
     void draw_object(const Scene& scene, const FrameSetup& frame) {
+        if (drawing == ObjectDrawing::ray_cast) return ray_cast_object(scene, frame);
         programs.use(
             {scene.lighting.shading, scene.lighting.model.model, static_cast<int>(frame.lights.size())},
             scene, frame);
@@ -86,7 +106,9 @@ Renderer::Renderer(GlLoader loader) {
     state_ = std::make_unique<State>();
 }
 
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+    if (state_->empty_vertex_array != 0) glDeleteVertexArrays(1, &state_->empty_vertex_array);
+}
 
 void Renderer::draw(const Scene& scene, int width, int height) {
     State& s = *state_;
@@ -128,6 +150,10 @@ int Renderer::drawn_tessellation() const {
 
 void Renderer::set_marker_style(const MarkerStyle& style) {
     state_->marker_style = style;
+}
+
+void Renderer::set_object_drawing(ObjectDrawing drawing) {
+    state_->drawing = drawing;
 }
 
 std::size_t Renderer::mesh_uploads() const {

@@ -1,4 +1,5 @@
-// The programs that light the object, one per shading rate, lighting model and number of lights.
+// The programs that light the object, one per shading rate (or the ray-cast), lighting model and number
+// of lights.
 // One of the pieces gl::Renderer draws its frame with, public so that another renderer (the bench's
 // comparison renderers) is built from the same code instead of a copy. Like every piece, it needs a
 // current GL 3.3 core context in which GL is loaded (a gl::Renderer made in it).
@@ -23,6 +24,7 @@ struct ProgramKey {
     LightingModel model;
     int lights;  // 0 … kMaxLights
     bool generic = false;
+    bool ray_cast = false;  // the object with no mesh (ray_cast.vert/.frag); `rate` unused
 };
 
 // The object's programs, each linked when first used.
@@ -36,7 +38,7 @@ public:
     ObjectPrograms& operator=(const ObjectPrograms&) = delete;
 
     // Links key's program where it is not yet (throwing the same errors), makes it current and sets the
-    // frame's uniforms: the matrices, the material, the lights and the lighting model.
+    // frame's uniforms: the matrices, the material, the lights, the lighting model and the surface.
     void use(const ProgramKey& key, const Scene& scene, const FrameSetup& frame);
 
 private:

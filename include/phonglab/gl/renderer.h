@@ -35,6 +35,10 @@ struct MarkerStyle {
     int selected = -1;        // with for_viewer, this light's marker gets a ring around it (overlays.cpp)
 };
 
+// How the object is drawn: its mesh (the scene's tessellation and shading rate), or ray-cast with no
+// mesh at all — the surface itself met by each pixel's view ray (shaders/ray_cast.frag).
+enum class ObjectDrawing { mesh, ray_cast };
+
 class Renderer {
 public:
     // Loads GL through `loader`, checks for 3.3 core, compiles and links the default scene's programs
@@ -62,6 +66,10 @@ public:
 
     // The markers of the frames drawn from now on (plain until set).
     void set_marker_style(const MarkerStyle& style);
+
+    // How the object of the frames drawn from now on is drawn (its mesh until set). Ray-cast, no mesh
+    // is built or uploaded unless the normal lines need one, and one sample per pixel is shaded.
+    void set_object_drawing(ObjectDrawing drawing);
 
     // The egg's N in the last frame drawn (what "auto" resolved to); 0 before the first frame.
     int drawn_tessellation() const;

@@ -10,6 +10,8 @@
 #include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
+#include "phonglab/core/model/egg.h"
+
 namespace phonglab {
 namespace {
 
@@ -33,6 +35,24 @@ double egg_squared_radius(double y, double& slope) {
     double one_minus_4w = (5.0 - y) / (10.0 * (1.0 + 4.0 * w));
     slope = 2025.0 / 160.0 * (1.0 - w) * (one_minus_4w * (1.0 - 2.0 * w) - 2.0 * w * (1.0 - w));
     return 2025.0 * one_minus_4w * w * w * (1.0 - w) * (1.0 - w);
+}
+
+// Whether a ray meets the sphere |p| = radius about the origin, and where it enters: the egg lies
+// within 5 of its centre (its poles), the sphere within its radius.
+bool enters_bounding_sphere(glm::dvec3 origin, glm::dvec3 direction, double radius, double& entry) {
+    double a = glm::dot(direction, direction), b = glm::dot(origin, direction),
+           c = glm::dot(origin, origin) - radius * radius;
+    double discriminant = b * b - a * c;
+    entry = discriminant < 0.0 ? 0.0 : (-b - std::sqrt(discriminant)) / a;
+    return discriminant >= 0.0;
+}
+
+// The normal shaded at an object-space point: ∇F's direction, or for raw egg normals the seed's sign
+// (the seed's cross product points inward on the half u > ½, which is z > 0: ray_hit.cpp's egg_hit).
+glm::dvec3 shaded_normal(const ObjectSettings& object, glm::dvec3 object_point) {
+    glm::dvec3 normal = glm::normalize(surface_sample(object, object_point).gradient);
+    if (object.shape == Shape::egg && object.normals == NormalMode::raw && object_point.z > 0.0) normal = -normal;
+    return normal;
 }
 
 }  // namespace
@@ -69,11 +89,35 @@ SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& v
         t = next;
         if (converged) break;
     }
-    glm::dvec3 object_point = origin + t * direction;
-    glm::dvec3 normal = glm::normalize(surface_sample(object, object_point).gradient);
-    // The seed's cross product points inward on the half u > ½, which is z > 0 (ray_hit.cpp's egg_hit).
-    if (object.shape == Shape::egg && object.normals == NormalMode::raw && object_point.z > 0.0) normal = -normal;
+    glm::dvec3 normal = shaded_normal(object, origin + t * direction);
     return {t * mesh_point, glm::dmat3(view) * normal, t, steps, on_surface};
+}
+
+SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 direction_eye) {
+    glm::dmat4 eye_to_object = glm::inverse(view);
+    glm::dvec3 origin(eye_to_object * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    glm::dvec3 direction = glm::dmat3(eye_to_object) * direction_eye;
+    double bound = (object.shape == Shape::sphere ? object.radius : kEggHalfHeight) * 1.0001;
+    double entry = 0.0;
+    bool on_surface = enters_bounding_sphere(origin, direction, bound, entry);
+    double t = std::max(entry, 0.0);
+    int steps = 0;
+    while (on_surface && steps < kMaxRayCastSteps) {
+        SurfaceSample at = surface_sample(object, origin + t * direction);
+        ++steps;
+        double slope = glm::dot(at.gradient, direction);
+        if (at.value <= 0.0) break;  // inside by rounding at the root: the root itself
+        if (!(slope < 0.0)) {
+            on_surface = false;  // F rising while still outside: past the nearest approach, a miss
+            break;
+        }
+        double next = t - at.value / slope;
+        bool converged = std::abs(next - t) <= kSurfaceStepTolerance * t;
+        t = next;
+        if (converged) break;
+    }
+    glm::dvec3 normal = shaded_normal(object, origin + t * direction);
+    return {t * direction_eye, glm::dmat3(view) * normal, t, steps, on_surface};
 }
 
 }  // namespace phonglab

@@ -13,6 +13,7 @@ namespace phonglab {
 // kMaxSurfaceSteps evaluations.
 inline constexpr double kSurfaceStepTolerance = 1.0 / 1048576.0;  // 2⁻²⁰
 inline constexpr int kMaxSurfaceSteps = 16;
+inline constexpr int kMaxRayCastSteps = 32;  // from the bounding sphere: a grazing ray halves its distance a step
 
 // The surface as F(p) = 0 in object space, F < 0 inside: x² + z² − r²(y) for the egg, |p|² − R² for
 // the sphere. F is convex along every line, which is what makes the steps below safe.
@@ -34,5 +35,10 @@ struct SurfacePoint {
 // into the object: Newton on F(eye + t·d), restarted from the eye where a step would head for the
 // back of the object.
 SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point);
+
+// The ray-cast object's hit: the eye ray along `direction` (eye space) met with the surface by Newton
+// steps from where it enters the object's bounding sphere, each landing short of the first root (F is
+// convex along the ray); on_surface false where the ray misses. t is in units of `direction`.
+SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 direction);
 
 }  // namespace phonglab

@@ -96,6 +96,17 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
     HeadlessRenderer renderer(options.context ? *parse_context(*options.context)
                                               : context_from_environment());
     gl_context = renderer.gl_renderer() + " (" + renderer.gl_version() + "), " + renderer.platform();
+    if (options.backend == Backend::ray_cast) {
+        // One ray per pixel: the box's coverage is all GL multisamples, so more samples would only
+        // copy the pixel's one colour into each.
+        if (scene.samples > 1)
+            throw SamplesRefused((options.samples ? "--samples " + std::to_string(scene.samples)
+                                                  : options.scene_file.value_or("the default scene") +
+                                                        ": /samples: " + std::to_string(scene.samples)) +
+                                 ": the ray-cast shades one ray per pixel; 1 sample only (the gl backend "
+                                 "multisamples the mesh)");
+        renderer.renderer().set_object_drawing(gl::ObjectDrawing::ray_cast);
+    }
     check_samples(options, scene, renderer.offered_sample_counts(), "this GL context offers");
     out.drawn_by.subpixel_bits = renderer.subpixel_bits();
     out.drawn_by.renderer = renderer.gl_renderer();

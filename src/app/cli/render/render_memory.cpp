@@ -15,7 +15,7 @@ double bytes_per_pixel(Backend backend, int samples) {
     const double s = samples;
     if (backend == Backend::reference)  // the exact render's image kept; the conformant one's samples, depth, ties
         return samples == 1 ? 13.5 : 4.0 + 8.0 * s + 4.0 + 1.5 * s;
-    if (backend == Backend::gl)  // llvmpipe's colour and depth samples, the resolved target, the image read back
+    if (backend == Backend::gl || backend == Backend::ray_cast)  // llvmpipe's colour and depth samples, the resolved target, the image read back
         return samples == 1 ? 12.5 : 11.5 * s + 2.0;
     return 9.0;  // exact: the image, then the image and the PNG encoder's filtered copy of it
 }

@@ -13,6 +13,7 @@ const char* backend_name(Backend backend) {
         case Backend::gl: return "gl";
         case Backend::reference: return "reference";
         case Backend::exact: return "exact";
+        case Backend::ray_cast: return "ray-cast";
     }
     return "gl";
 }
@@ -35,8 +36,8 @@ Command add_render_command(CLI::App& top) {
     render_cli
         ->add_option("--backend", parsed->backend,
                      "gl (GL shaders, headless), reference (CPU rasterizer), exact (ray-cast analytic "
-                     "surface, object only)")
-        ->check(CLI::IsMember({"gl", "reference", "exact"}));
+                     "surface, object only), ray-cast (gl with the object ray-cast on the GPU, no mesh)")
+        ->check(CLI::IsMember({"gl", "reference", "exact", "ray-cast"}));
     render_cli->add_option("--context", render.context, "the gl backend's headless context: egl or osmesa")
         ->check(CLI::IsMember({"egl", "osmesa"}))
         ->default_str(default_context_text());
@@ -73,6 +74,7 @@ Command add_render_command(CLI::App& top) {
                 std::tie(options.width, options.height) = *size;
                 options.backend = parsed->backend == "reference" ? Backend::reference
                                   : parsed->backend == "exact"   ? Backend::exact
+                                  : parsed->backend == "ray-cast" ? Backend::ray_cast
                                                                  : Backend::gl;
                 return render_command(options);
             }};

@@ -9,8 +9,8 @@
 namespace phonglab::cli {
 
 // The renderer: parsed from --backend once, here, and a type from then on.
-enum class Backend { gl, reference, exact };
-const char* backend_name(Backend backend);  // "gl" | "reference" | "exact", as --backend spells it
+enum class Backend { gl, reference, exact, ray_cast };
+const char* backend_name(Backend backend);  // "gl" | "reference" | "exact" | "ray-cast", as --backend spells it
 
 struct RenderOptions {
     std::optional<std::string> scene_file;  // the default scene when empty

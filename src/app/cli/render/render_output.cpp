@@ -60,7 +60,7 @@ void print_render_report(const RenderOptions& options, const Scene& scene, const
               << output << "\n";
     if (!gl_context.empty()) std::cout << "GL renderer: " << gl_context << "\n";
     if (options.term) std::cout << "term view: " << term_description(scene) << "\n";
-    if (scene.object.shape == Shape::egg && options.backend != Backend::exact)
+    if (scene.object.shape == Shape::egg && options.backend != Backend::exact && options.backend != Backend::ray_cast)
         std::cout << "egg tessellation: N = "
                   << resolved_object(scene, options.width, options.height).tessellation
                   << (scene.object.tessellation == kAutoTessellation ? " (auto)" : "") << "\n";

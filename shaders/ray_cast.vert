@@ -1,0 +1,21 @@
+// The ray-cast object's proxy: the box around the object, made from gl_VertexID with no vertex buffer;
+// its faces that look away from the eye (front faces are culled) cover every pixel the object does,
+// once each, wherever the eye is outside the object.
+uniform mat4 model_view;
+uniform mat4 projection;
+uniform vec3 box_half_size;
+
+out vec3 position_eye;
+
+// The 36 corners of the cube's 12 triangles, counter-clockwise seen from outside, as bits of a
+// corner index (x, y, z each 0 or 1).
+const int CUBE_CORNERS[36] = int[36](0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                     2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5);
+
+void main() {
+    int corner = CUBE_CORNERS[gl_VertexID];
+    vec3 unit = vec3(float(corner & 1), float((corner >> 1) & 1), float((corner >> 2) & 1)) * 2.0 - 1.0;
+    vec4 eye = model_view * vec4(unit * box_half_size, 1.0);
+    position_eye = eye.xyz;
+    gl_Position = projection * eye;
+}
