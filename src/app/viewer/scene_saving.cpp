@@ -17,11 +17,22 @@ bool free_for_us(const std::filesystem::path& path, const std::set<std::filesyst
            std::filesystem::symlink_status(path, error).type() == std::filesystem::file_type::not_found;
 }
 
+// NAME for NAME-<digits>, so that a scene opened from NAME-2.json goes on as NAME-3.json, not as
+// NAME-2-2.json; a stem that would be left empty ("-5") or has no digits after its dash stays whole.
+std::string unnumbered_stem(const std::string& stem) {
+    std::size_t dash = stem.find_last_of('-');
+    if (dash == std::string::npos || dash == 0 || dash + 1 == stem.size()) return stem;
+    for (std::size_t i = dash + 1; i < stem.size(); ++i)
+        if (stem[i] < '0' || stem[i] > '9') return stem;
+    return stem.substr(0, dash);
+}
+
 }  // namespace
 
 std::filesystem::path numbered_path(const std::filesystem::path& path, int k) {
     std::filesystem::path numbered = path;
-    numbered.replace_filename(path.stem().string() + "-" + std::to_string(k) + path.extension().string());
+    numbered.replace_filename(unnumbered_stem(path.stem().string()) + "-" + std::to_string(k) +
+                              path.extension().string());
     return numbered;
 }
 

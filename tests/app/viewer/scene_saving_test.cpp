@@ -77,6 +77,36 @@ TEST_CASE("the student's own file is left untouched and the scene saved beside i
     }
 }
 
+TEST_CASE("a numbered name is stripped of its number before the next one is put on", "[save]") {
+    CHECK(numbered_path("dir/scene-2.json", 3) == fs::path("dir/scene-3.json"));
+    CHECK(numbered_path("dir/scene-12-7.json", 2) == fs::path("dir/scene-12-2.json"));
+    CHECK(numbered_path("scene-", 2) == fs::path("scene--2"));  // no digits: nothing to strip
+    CHECK(numbered_path("-5.json", 2) == fs::path("-5-2.json"));  // nothing would be left of the stem
+}
+
+TEST_CASE("a scene opened from an earlier session's NAME-2 is saved to the next free NAME-K", "[save]") {
+    Folder folder;
+    write(folder.path / "scene.json", kStudentFile);
+    fs::path earlier = folder.path / "scene-2.json";  // what an earlier session saved
+    write(earlier, kStudentFile);
+    write(folder.path / "scene-3.json", kStudentFile);
+    Scene start = parse_scene(kStudentFile, "scene-2.json");
+    Scene now = start;
+    now.lights[0].orbit.phi_deg = 33.0;
+
+    SceneSaver saver(earlier, kStudentFile);
+    fs::path next = folder.path / "scene-4.json";
+    CHECK(saver.save(start, now) == "saved scene " + next.string() + " (" + earlier.string() +
+                                        " was not written by this viewer, so it is left as it was)");
+    CHECK(load_scene(next) == now);
+    CHECK(read(earlier) == kStudentFile);
+    CHECK_FALSE(fs::exists(folder.path / "scene-2-2.json"));
+    now.lights[0].orbit.phi_deg = 44.0;
+    saver.save(start, now);
+    CHECK(load_scene(next) == now);
+    CHECK_FALSE(fs::exists(folder.path / "scene-5.json"));
+}
+
 TEST_CASE("a name with nothing there is written and then the viewer's own", "[save]") {
     Folder folder;
     fs::path target = folder.path / "phonglab-scene.json";

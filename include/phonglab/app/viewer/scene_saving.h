@@ -1,7 +1,7 @@
 // S in the viewer: the scene saved without destroying anything. A file the viewer did not write
 // since it started (the student's own scene, a shipped example, a file of an earlier session) is
 // never overwritten: the scene goes to the first free name beside it, NAME-2.json, NAME-3.json, …,
-// and the console says so. What is written is the loaded file's own text with what changed since
+// and the console says so (from NAME-2.json itself, to NAME-3.json and on: one number, never two). What is written is the loaded file's own text with what changed since
 // (scene_edit.h), not every default.
 #pragma once
 
@@ -13,7 +13,8 @@
 
 namespace phonglab::app {
 
-// NAME-K.EXT beside `path` (K ≥ 2): scene.json → scene-3.json, scene → scene-3.
+// NAME-K.EXT beside `path` (K ≥ 2), a number NAME already ends in replaced: scene.json →
+// scene-3.json, scene → scene-3, scene-2.json → scene-3.json.
 std::filesystem::path numbered_path(const std::filesystem::path& path, int k);
 
 // Where to save instead of `wanted`: `wanted` itself where the viewer wrote it or nothing is there,
