@@ -265,8 +265,14 @@ void on_key(Update& u, const KeyEvent& e) {
         if (e.repeat && !b.repeats) return;
         Scene before = u.state.scene;
         b.act(u, e.shift);
-        // A key held at the end of the range: its first press said so, the repeats stay quiet.
-        if (e.repeat && u.state.scene == before) u.lines.clear();
+        // A held key says where the range stops once, as a press there does: a repeat that changes
+        // nothing is quiet when its key said the same before (or no press of it came first).
+        std::vector<std::string>& said = u.state.held_key_lines;
+        if (e.repeat && u.state.scene == before && (said.empty() || u.lines == said)) u.lines.clear();
+        if (!b.repeats)
+            said.clear();
+        else if (!u.lines.empty())
+            said = u.lines;
         return;
     }
 }

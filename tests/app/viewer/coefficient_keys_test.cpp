@@ -203,6 +203,37 @@ TEST_CASE("a held key at a coefficient's end says so once, then stays quiet", "[
     CHECK(held(top, Key::down).lines.size() == 1);
 }
 
+TEST_CASE("a held key that runs into a coefficient's end says so once, as a press there does", "[controller]") {
+    SECTION("k_d.R held up from 0.80") {
+        ViewerState s = on(3);
+        s.scene.material.diffuse.r = 0.8;
+        Update u = press(s, Key::up);
+        u = held(u.state, Key::up);
+        CHECK(only_line(u).find("clamped") == std::string::npos);
+        u = held(u.state, Key::up);
+        CHECK(only_line(u) == only_line(press(u.state, Key::up)));
+        CHECK(u.lines[0].find("(clamped: 1.00 is the top)") != std::string::npos);
+        CHECK(held(u.state, Key::up).lines.empty());
+    }
+    SECTION("the radius held down to the lowest one the marker allows") {
+        Update u = press(on(kRadiusCoefficient), Key::down);
+        for (int repeat = 0; repeat < 20 && u.lines.size() == 1 && u.lines[0].find("clamped") == std::string::npos;
+             ++repeat)
+            u = held(u.state, Key::down);
+        CHECK(only_line(u).find("(clamped: the marker would touch the egg below radius") != std::string::npos);
+        CHECK(held(u.state, Key::down).lines.empty());
+    }
+    SECTION("n held up past the fixed-function model's 128: said once where it stops") {
+        ViewerState s = on(kShininessCoefficient);
+        s.scene.lighting.model.model = LightingModel::fixed_function;
+        s.scene.material.shininess = 50.0;
+        Update u = press(s, Key::up);
+        u = held(u.state, Key::up);
+        CHECK(only_line(u).find("(clamped: 128 is the fixed-function model's top)") != std::string::npos);
+        CHECK(held(u.state, Key::up).lines.empty());
+    }
+}
+
 TEST_CASE("no sequence of coefficient keys leaves a scene the scene file refuses", "[controller]") {
     std::mt19937 random(7);
     const Key keys[] = {Key::k, Key::k, Key::c, Key::up, Key::up, Key::down, Key::down, Key::down, Key::tab, Key::m};

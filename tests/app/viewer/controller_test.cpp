@@ -222,6 +222,38 @@ TEST_CASE("a step at the end of the range says it is clamped", "[controller]") {
     CHECK(only_line(press(s, Key::up)).find("clamped") == std::string::npos);
 }
 
+TEST_CASE("a held key that runs into the end of the range says it is clamped once, as a press there does",
+          "[controller]") {
+    ViewerState s = initial_state(two_lights(), 800);
+    s.scene.lights[0].ambient.r = 0.8;
+    const std::string top =
+        "light 0  ambient 1.00 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.R] "
+        "(clamped: 1.00 is the top)";
+    // Separate presses: each one at the top says so once.
+    ViewerState at_top = pressed(s, Key::up, 2);
+    CHECK(only_line(press(at_top, Key::up)) == top);
+    // Held: the press, a repeat to 1.00, the repeat the top stops, then quiet repeats.
+    Update u = press(s, Key::up);
+    u = held(u.state, Key::up);
+    CHECK(only_line(u).find("ambient 1.00") != std::string::npos);
+    CHECK(u.lines[0].find("clamped") == std::string::npos);
+    u = held(u.state, Key::up);
+    CHECK(only_line(u) == top);
+    for (int repeat = 0; repeat < 5; ++repeat) {
+        u = held(u.state, Key::up);
+        CHECK(u.lines.empty());
+    }
+    SECTION("the bottom alike, and a press after the held key says it again") {
+        u = press(u.state, Key::down);
+        for (int repeat = 0; repeat < 9; ++repeat) u = held(u.state, Key::down);
+        CHECK(u.state.scene.lights[0].ambient.r == 0.0);
+        u = held(u.state, Key::down);
+        CHECK(only_line(u).find("(clamped: 0.00 is the bottom)") != std::string::npos);
+        CHECK(held(u.state, Key::down).lines.empty());
+        CHECK(only_line(press(u.state, Key::down)).find("(clamped: 0.00 is the bottom)") != std::string::npos);
+    }
+}
+
 TEST_CASE("an unbound key says that H shows the keys and changes nothing", "[controller]") {
     ViewerState s = initial_state(two_lights(), 800);
     Update u = handle_event(s, KeyEvent{Key::other, false, false, "j"});

@@ -91,6 +91,9 @@ struct ViewerState {
     LightGrab grab;
     Orbit said_orbit;  // where the console last said the dragged light was (kLiveStepDeg)
     TessellationSteps steps;
+    // What the last key that repeats (the ± keys) said, so that a held one that runs into the end of
+    // the range says the clamp once and then stays quiet; empty after any other key.
+    std::vector<std::string> held_key_lines;
     bool help = false;
     int window_width = 800;
     int window_height = 800;              // with the width, what "auto" tessellation resolves for
