@@ -105,7 +105,8 @@ phonglab_target_defaults(phonglab_gl)
 # The viewer's input handling, GL-free so that its tests need no window (src/app/viewer).
 add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/pointer_events.cpp app/viewer/coefficient_keys.cpp
                                        app/viewer/help_text.cpp app/viewer/help_layout.cpp app/viewer/light_drag.cpp
-                                       app/viewer/scene_saving.cpp app/viewer/drag_frame.cpp app/viewer/scene_mask.cpp)
+                                       app/viewer/scene_saving.cpp app/viewer/drag_frame.cpp app/viewer/scene_mask.cpp
+                                       app/viewer/inspection_change.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 

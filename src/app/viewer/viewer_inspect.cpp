@@ -23,14 +23,17 @@ glm::dvec3 frame_colour(const Image& frame, int x, int row) {
 }  // namespace
 
 bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, int light, std::string& console,
-                       std::vector<std::string>& screen, std::vector<Arrow>& arrows) {
+                       std::vector<std::string>& screen, std::vector<Arrow>& arrows,
+                       std::optional<PixelInspection>& inspection) {
     screen.clear();
     arrows.clear();
+    inspection.reset();
     if (x < 0 || row < 0 || x >= frame.width || row >= frame.height) {
         console = "inspect: the cursor is outside the window\n";
         return false;
     }
-    std::optional<PixelInspection> in = inspect_pixel(scene, frame.width, frame.height, x, row);
+    std::optional<PixelInspection>& in = inspection;
+    in = inspect_pixel(scene, frame.width, frame.height, x, row);
     if (!in) {
         console = "inspect: pixel " + std::to_string(x) + "," + std::to_string(row) + " sees no object\n";
         return false;
@@ -61,31 +64,30 @@ bool inspect_in_viewer(const Scene& scene, const Image& frame, int x, int row, i
 }
 
 void ViewerInspector::select(glm::ivec2 pixel) {
-    pixel_ = pixel;
-    due_ = true;
+    inspected_.press_i(pixel);
+    if (inspected_.pixel()) return;
+    screen_.clear();
+    arrows_.clear();
 }
 
 void ViewerInspector::follow(bool scene_or_light_changed, bool dragging) {
-    if (pixel_ && scene_or_light_changed) stale_ = true;
-    if (stale_ && !dragging) {
-        due_ = true;
-        stale_ = false;
-    }
+    inspected_.follow(scene_or_light_changed, dragging);
 }
 
 bool ViewerInspector::after_scene(gl::Renderer& renderer, const Scene& scene, int light, glm::ivec2 size,
                                   std::ostream& console) {
-    const bool read = pixel_ && due_;
+    const std::optional<glm::ivec2> pixel = inspected_.pixel();
+    const bool read = pixel && inspected_.due();
     if (read) {
-        std::string text;
+        std::string report;
         std::vector<Arrow> arrows;
-        inspect_in_viewer(scene, renderer.read_pixels(size.x, size.y), pixel_->x, pixel_->y, light, text, screen_,
-                          arrows);
+        std::optional<PixelInspection> inspection;
+        inspect_in_viewer(scene, renderer.read_pixels(size.x, size.y), pixel->x, pixel->y, light, report, screen_,
+                          arrows, inspection);
         arrows_.clear();
         for (const Arrow& arrow : arrows)
             arrows_.push_back({arrow_lines(arrow, arrow_length(scene, arrow.from)), arrow.colour});
-        console << text << std::flush;
-        due_ = false;
+        console << inspected_.take(scene, inspection, report) << std::flush;
     }
     arrow_lines_.draw(arrows_, scene, size.x, size.y);
     return read;

@@ -1,7 +1,9 @@
 # Sourced by viewer_e2e.sh after viewer_e2e_drag.sh (its helpers and its X server).
 # 17. The inspector: I over the egg prints the pixel's breakdown, whose base and contributions add up
 #     to its sum and whose GPU value is the reference's (inspect_sum_check.py, shown to catch a wrong
-#     sum); it follows the scene through M (fixed-function) and G (per vertex); the arrows are drawn.
+#     sum); it follows the scene through M (fixed-function) and G (per vertex) with a line or two of
+#     what changed at the pixel, not the breakdown again; I again there turns it off (no arrows), and
+#     I after that prints the new breakdown; the arrows are drawn.
 
 check_inspection() {  # reads the next breakdown from the console into $1.txt and checks it
     : > "$1.txt"
@@ -15,6 +17,26 @@ check_inspection() {  # reads the next breakdown from the console into $1.txt an
     grep -q "^model: $2, shading: $3" "$1.txt" || fail "the $1 breakdown is not for $2 $3: $(sed -n 2p "$1.txt")"
     python3 "$here/inspect_sum_check.py" < "$1.txt" > "$1-check.txt" || fail "$1: $(cat "$1-check.txt")"
     echo "$1: $(cat "$1-check.txt")"
+}
+check_change() {  # the line or two a change prints at the pixel, into $1.txt: its colour, then the terms
+    next_line
+    [[ "$line" =~ ^pixel\ 432,378\ \ colour\ \( ]] || fail "a change with the inspector on printed '$line'"
+    echo "$line" > "$1.txt"
+    sleep 0.2  # the lines come in one write; a second one is there by now
+    local after
+    after=$(sed -n "$((seen + 1))p" console.txt)
+    if [[ "$after" == "  "* ]]; then
+        next_line
+        echo "$line" >> "$1.txt"
+    fi
+    echo "$1: $(tr '\n' '|' < "$1.txt")"
+}
+inspector_off_then_on() {  # I on the inspected pixel: off, no line and no arrows; I again: on, into $1
+    press i
+    shoot "$1-off"
+    [ "$(arrow_pixels "$1-off")" -le $(($(arrow_pixels before-inspect) + 10)) ] ||
+        fail "the arrows stayed after I turned the inspector off: $(arrow_pixels "$1-off") pixels"
+    press i
 }
 arrow_pixels() {  # pixels of the N arrow's cyan and of the R or H arrow's magenta around the point in $1.png
     echo $(($(python3 "$pixels" "$1.png" 0 255 255 232 178 632 578 | sed -n 's/.*matching=\([0-9]*\).*/\1/p') +
@@ -46,14 +68,21 @@ python3 "$here/inspect_sum_check.py" < inspect-wrong.txt > inspect-wrong-check.t
     fail "the inspect check passed a wrong sum: $(cat inspect-wrong-check.txt)"
 echo "a contribution off by 0.01: $(cat inspect-wrong-check.txt)"
 
-# It follows the scene: M and G inspect the same pixel again.
+# It follows the scene: M and G say what they changed at the pixel, in a line or two (the next line
+# is the screenshot's, or shoot fails), then I twice prints the breakdown again.
 press m
 expect "model: fixed-function"
+check_change change-fixed
+inspector_off_then_on inspect-fixed
 check_inspection inspect-fixed "fixed-function" "per fragment"
 press g
 expect "shading: vertex"
+check_change change-fixed-vertex
+inspector_off_then_on inspect-fixed-vertex
 check_inspection inspect-fixed-vertex "fixed-function" "per vertex"
 press m
 expect "model: phong"
+check_change change-phong-vertex
+inspector_off_then_on inspect-phong-vertex
 check_inspection inspect-phong-vertex "phong" "per vertex"
 quit_viewer
