@@ -109,8 +109,11 @@ void toggle_fixed(Update& u) {
 
 void toggle_shading(Update& u) {
     ShadingRate& rate = u.state.scene.lighting.shading;
-    rate = rate == ShadingRate::fragment ? ShadingRate::vertex : ShadingRate::fragment;
-    say(u, rate == ShadingRate::fragment ? "shading: fragment" : "shading: vertex");
+    // fragment → vertex → surface → fragment: the lab's two rates first, as G always cycled them
+    rate = rate == ShadingRate::fragment ? ShadingRate::vertex
+           : rate == ShadingRate::vertex ? ShadingRate::surface
+                                         : ShadingRate::fragment;
+    say(u, std::string("shading: ") + shading_rate_name(rate));
 }
 
 void toggle_model(Update& u) {
@@ -234,7 +237,7 @@ const Binding kBindings[] = {
     {{Key::down, Key::minus},                  "Down -", "selected value down",              "Down -",      true,  lower},
     {{Key::n, Key::n},                         "N",      "normal lines on/off",              "N lines",     false, plain<toggle_normals>},
     {{Key::f, Key::f},                         "F",      "egg normals fixed/raw",            "F fix",       false, plain<toggle_fixed>},
-    {{Key::g, Key::g},                         "G",      "shading fragment/vertex",          "G shading",   false, plain<toggle_shading>},
+    {{Key::g, Key::g},                         "G",      "shading fragment/vertex/surface",  "G shading",   false, plain<toggle_shading>},
     {{Key::m, Key::m},                         "M",      "model phong/fixed-function",       "M model",     false, plain<toggle_model>},
     {{Key::o, Key::o},                         "O",      "object egg/sphere",                "O object",    false, plain<toggle_shape>},
     {{Key::left_bracket, Key::left_bracket},   "[",      "egg N halved",                     "[ N/2",       false, coarser},

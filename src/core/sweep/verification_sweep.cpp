@@ -144,6 +144,10 @@ SweepCase sweep_case(std::uint64_t seed, int index, int max_side) {
     // samples per pixel were swept.
     Random multisample(~(seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(index)));
     scene.samples = multisample.chance(0.5) ? 4 : 1;
+    // Likewise the surface rate: half the cases that shade per fragment shade on the surface instead.
+    Random surface(~(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index)));
+    if (scene.lighting.shading == ShadingRate::fragment && surface.chance(0.5))
+        scene.lighting.shading = ShadingRate::surface;
     return c;
 }
 
@@ -193,7 +197,7 @@ std::string describe_case(const SweepCase& c) {
                   c.width, c.height, s.object.shape == Shape::egg ? "egg" : "sphere",
                   s.object.normals == NormalMode::fixed ? "fixed" : "raw",
                   s.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function",
-                  s.lighting.shading == ShadingRate::fragment ? "fragment" : "vertex", s.lights.size(),
+                  shading_rate_name(s.lighting.shading), s.lights.size(),
                   s.camera.fovy_deg, distance_to_object(s.object, s.camera.eye),
                   std::asin(std::clamp(offset.y / glm::length(offset), -1.0, 1.0)) * 180.0 / 3.14159265358979,
                   s.samples > 1 ? (", " + std::to_string(s.samples) + " samples").c_str() : "");
