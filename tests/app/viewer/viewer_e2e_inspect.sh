@@ -1,9 +1,9 @@
 # Sourced by viewer_e2e.sh after viewer_e2e_drag.sh (its helpers and its X server).
 # 17. The inspector: I over the egg prints the pixel's breakdown, whose base and contributions add up
 #     to its sum and whose GPU value is the reference's (inspect_sum_check.py, shown to catch a wrong
-#     sum); it follows the scene through M (fixed-function) and G (per vertex) with a line or two of
-#     what changed at the pixel, not the breakdown again; I again there turns it off (no arrows), and
-#     I after that prints the new breakdown; the arrows are drawn.
+#     sum); it follows the scene through M (fixed-function) and G (per vertex, on the surface) with
+#     a line or two of what changed at the pixel, not the breakdown again; I again there turns it off
+#     (no arrows), and I after that prints the new breakdown; the arrows are drawn.
 
 check_inspection() {  # reads the next breakdown from the console into $1.txt and checks it
     : > "$1.txt"
@@ -87,6 +87,8 @@ inspector_off_then_on inspect-phong-vertex
 check_inspection inspect-phong-vertex "phong" "per vertex"
 press g
 expect "shading: surface"
+check_change change-phong-surface
+inspector_off_then_on inspect-phong-surface
 check_inspection inspect-phong-surface "phong" "on the surface"
 grep -q "^moved onto the surface along the view ray in [0-9]* Newton steps" inspect-phong-surface.txt ||
     fail "the surface rate's breakdown does not say where the point moved: $(sed -n 4p inspect-phong-surface.txt)"
