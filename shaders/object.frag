@@ -11,6 +11,7 @@ uniform PointLight lights[MAX_LIGHTS];
 uniform int light_count;
 uniform LightingModelSettings lighting;
 #if SHADE_ON_SURFACE
+in vec3 position_object;
 uniform SurfaceSettings surface;
 #endif
 #endif
@@ -21,7 +22,7 @@ void main() {
 #if SHADE_PER_VERTEX
     frag_colour = vec4(vertex_colour, 1.0);
 #elif SHADE_ON_SURFACE
-    SurfacePoint point = step_onto_surface(surface, position_eye);
+    SurfacePoint point = step_onto_surface(surface, position_eye, position_object);
     frag_colour = vec4(shade(material, lights, light_count, lighting, point.position, point.normal), 1.0);
 #else
     frag_colour = vec4(shade(material, lights, light_count, lighting, position_eye, normal_eye), 1.0);

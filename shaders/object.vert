@@ -17,6 +17,9 @@ out vec3 vertex_colour;
 out vec3 position_eye;
 out vec3 normal_eye;
 #endif
+#if SHADE_ON_SURFACE
+out vec3 position_object;  // the mesh's point where the model matrix (the identity) leaves it: float's best
+#endif
 
 void main() {
     vec4 eye = model_view * vec4(position, 1.0);
@@ -26,5 +29,8 @@ void main() {
 #else
     position_eye = eye.xyz;
     normal_eye = normal_matrix * normal;
+#endif
+#if SHADE_ON_SURFACE
+    position_object = position;
 #endif
 }

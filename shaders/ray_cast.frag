@@ -15,7 +15,7 @@ void main() {
     SurfacePoint point = cast_onto_surface(surface, position_eye);
     if (!point.on_surface) discard;
     vec4 clip = projection * vec4(point.position, 1.0);
-    if (clip.z < -clip.w) discard;  // nearer than the near plane, which clips a mesh there too
+    if (clip.z < -clip.w || clip.z > clip.w) discard;  // beyond the near or far plane, which clip a mesh too
     gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
     frag_colour = vec4(shade(material, lights, light_count, lighting, point.position, point.normal), 1.0);
 }

@@ -1,6 +1,6 @@
 // The ray-cast object's proxy: the box around the object, made from gl_VertexID with no vertex buffer;
-// its faces that look away from the eye (front faces are culled) cover every pixel the object does,
-// once each, wherever the eye is outside the object.
+// either its faces towards the eye or those away from it (the renderer culls the others) cover every
+// pixel the object does, once each.
 uniform mat4 model_view;
 uniform mat4 projection;
 uniform vec3 box_half_size;

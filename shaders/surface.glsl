@@ -43,33 +43,36 @@ vec3 shaded_normal(SurfaceSettings surface, vec3 object_point) {
     return normal;
 }
 
-SurfacePoint step_onto_surface(SurfaceSettings surface, vec3 mesh_point) {
-    vec3 origin = (surface.eye_to_object * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
-    vec3 direction = mat3(surface.eye_to_object) * mesh_point;
-    float t = 1.0;
-    float outside = 0.0;  // a t in front of the surface (the eye at first)
+// The ray from the eye through the mesh's point, p(s) = mesh point + s·(mesh point − eye): s = 0 at the
+// mesh, −1 at the eye. Measured from the mesh's point, which the steps barely leave, float keeps the
+// point to the mesh point's own precision (from the eye it would be the eye's distance's).
+SurfacePoint step_onto_surface(SurfaceSettings surface, vec3 mesh_point_eye, vec3 mesh_point) {
+    vec3 eye = (surface.eye_to_object * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
+    vec3 direction = mesh_point - eye;
+    float s = 0.0;
+    float outside = -1.0;  // an s in front of the surface (the eye at first)
     bool on_surface = true;
     int steps = 0;
     for (int i = 0; i < MAX_SURFACE_STEPS; ++i) {
-        SurfaceSample at = surface_sample(surface, origin + t * direction);
+        SurfaceSample at = surface_sample(surface, mesh_point + s * direction);
         ++steps;
         float slope = dot(at.gradient, direction);
         float next = 0.0;
         if (slope < 0.0) {  // F falls towards the surface: from inside a step lands in front, by convexity
-            if (at.value > 0.0) outside = t;
-            next = max(t - at.value / slope, outside);
+            if (at.value > 0.0) outside = s;
+            next = max(s - at.value / slope, outside);
         } else if (at.value <= 0.0) {
             next = outside;  // inside, past the deepest point: a step would head for the back
         } else {
             on_surface = false;  // outside, past the nearest approach: this ray misses
             break;
         }
-        bool converged = abs(next - t) <= SURFACE_STEP_TOLERANCE * t;
-        t = next;
+        bool converged = abs(next - s) <= SURFACE_STEP_TOLERANCE * (1.0 + s);
+        s = next;
         if (converged) break;
     }
-    vec3 normal = shaded_normal(surface, origin + t * direction);
-    return SurfacePoint(t * mesh_point, surface.object_to_eye * normal, t, steps, on_surface);
+    vec3 normal = shaded_normal(surface, mesh_point + s * direction);
+    return SurfacePoint((1.0 + s) * mesh_point_eye, surface.object_to_eye * normal, 1.0 + s, steps, on_surface);
 }
 
 // ---- the ray-cast object: no mesh, the view ray met with the surface itself ----

@@ -116,6 +116,12 @@ GLuint link_object_program(const ProgramKey& key) {
 
 }  // namespace
 
+glm::dvec3 ray_cast_box_half_size(const ObjectSettings& object) {
+    glm::dvec3 box = object.shape == Shape::egg ? glm::dvec3(kEggBoundingRadius, kEggHalfHeight, kEggBoundingRadius)
+                                                : glm::dvec3(object.radius);
+    return 1.001 * box;
+}
+
 struct ObjectPrograms::Programs {
     std::vector<std::optional<ObjectProgram>> by_key{kObjectPrograms};  // by index_of(key)
 
@@ -171,10 +177,7 @@ void ObjectPrograms::use(const ProgramKey& key, const Scene& scene, const FrameS
     glUniform1i(u.surface_raw_normals, object.normals == NormalMode::raw ? 1 : 0);
     glUniformMatrix4fv(u.surface_eye_to_object, 1, GL_FALSE, glm::value_ptr(glm::mat4(glm::inverse(frame.view))));
     glUniformMatrix3fv(u.surface_object_to_eye, 1, GL_FALSE, glm::value_ptr(glm::mat3(glm::dmat3(frame.view))));
-    // The ray-cast's box: the egg within |x|, |z| ≤ 3.64 and |y| ≤ 5, the sphere within its radius.
-    glm::vec3 box = object.shape == Shape::egg ? glm::vec3(kEggBoundingRadius, kEggHalfHeight, kEggBoundingRadius)
-                                               : glm::vec3(static_cast<float>(object.radius));
-    glUniform3fv(u.box_half_size, 1, glm::value_ptr(box * 1.001f));
+    set_vec3(u.box_half_size, ray_cast_box_half_size(object));
 }
 
 }  // namespace phonglab::gl

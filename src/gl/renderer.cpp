@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <string>
 
+#include <glm/common.hpp>
+
 #include "gl/gl_api.h"
 #include "gl/gl_loading.h"
 #include "phonglab/core/render/auto_tessellation.h"
@@ -71,14 +73,19 @@ struct Renderer::State {
 
     // Back faces culled twice: runs of triangles that all face away are not sent at all, and GL's
     // own test takes the rest.
-    // The box's far faces (front faces culled), each pixel's ray cast in the fragment shader.
+    // The box's near faces, each pixel's ray cast in the fragment shader; its far faces (front faces
+    // culled) where the eye is inside the box or so close that the near plane would clip the near ones
+    // (the far faces may lie beyond the far plane, but not then).
     void ray_cast_object(const Scene& scene, const FrameSetup& frame) {
+        glm::dvec3 box = ray_cast_box_half_size(scene.object) + glm::dvec3(scene.camera.near);
+        glm::dvec3 eye = glm::abs(scene.camera.eye);  // the model matrix is the identity
+        bool far_faces = eye.x < box.x && eye.y < box.y && eye.z < box.z;
         programs.use({scene.lighting.shading, scene.lighting.model.model, static_cast<int>(frame.lights.size()),
                       false, true},
                      scene, frame);
         if (empty_vertex_array == 0) glGenVertexArrays(1, &empty_vertex_array);
         glBindVertexArray(empty_vertex_array);
-        glCullFace(GL_FRONT);
+        if (far_faces) glCullFace(GL_FRONT);
         cull_back_faces(true);
         glDrawArrays(GL_TRIANGLES, 0, 36);
         cull_back_faces(false);

@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "phonglab/core/render/frame.h"
 #include "phonglab/core/scene/scene.h"
 #include "phonglab/gl/renderer.h"
@@ -26,6 +28,10 @@ struct ProgramKey {
     bool generic = false;
     bool ray_cast = false;  // the object with no mesh (ray_cast.vert/.frag); `rate` unused
 };
+
+// The ray-cast's proxy box about the origin, a little larger than the object: the egg within
+// |x|, |z| ≤ 3.64 and |y| ≤ 5, the sphere within its radius.
+glm::dvec3 ray_cast_box_half_size(const ObjectSettings& object);
 
 // The object's programs, each linked when first used.
 class ObjectPrograms {

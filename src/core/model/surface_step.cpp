@@ -64,33 +64,35 @@ SurfaceSample surface_sample(const ObjectSettings& object, glm::dvec3 p) {
     return {p.x * p.x + p.z * p.z - squared_radius, {2.0 * p.x, -slope, 2.0 * p.z}};
 }
 
-SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point) {
-    glm::dmat4 eye_to_object = glm::inverse(view);
-    glm::dvec3 origin(eye_to_object * glm::dvec4(0.0, 0.0, 0.0, 1.0));
-    glm::dvec3 direction = glm::dmat3(eye_to_object) * mesh_point;
-    double t = 1.0, outside = 0.0;  // outside: a t in front of the surface (the eye at first)
+// The ray p(s) = mesh point + s·(mesh point − eye): s = 0 at the mesh, −1 at the eye (surface.glsl says
+// why from the mesh's point).
+SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point_eye,
+                               glm::dvec3 mesh_point) {
+    glm::dvec3 eye(glm::inverse(view) * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    glm::dvec3 direction = mesh_point - eye;
+    double s = 0.0, outside = -1.0;  // outside: an s in front of the surface (the eye at first)
     bool on_surface = true;
     int steps = 0;
     SurfaceSample at{};
     while (steps < kMaxSurfaceSteps) {
-        at = surface_sample(object, origin + t * direction);
+        at = surface_sample(object, mesh_point + s * direction);
         ++steps;
         double slope = glm::dot(at.gradient, direction), next = 0.0;
         if (slope < 0.0) {  // F falls towards the surface: from inside a step lands in front, by convexity
-            if (at.value > 0.0) outside = t;
-            next = std::max(t - at.value / slope, outside);
+            if (at.value > 0.0) outside = s;
+            next = std::max(s - at.value / slope, outside);
         } else if (at.value <= 0.0) {
             next = outside;  // inside, past the deepest point: a step would head for the back
         } else {
             on_surface = false;  // outside, past the nearest approach: this ray misses
             break;
         }
-        bool converged = std::abs(next - t) <= kSurfaceStepTolerance * t;
-        t = next;
+        bool converged = std::abs(next - s) <= kSurfaceStepTolerance * (1.0 + s);
+        s = next;
         if (converged) break;
     }
-    glm::dvec3 normal = shaded_normal(object, origin + t * direction);
-    return {t * mesh_point, glm::dmat3(view) * normal, t, steps, on_surface};
+    glm::dvec3 normal = shaded_normal(object, mesh_point + s * direction);
+    return {(1.0 + s) * mesh_point_eye, glm::dmat3(view) * normal, 1.0 + s, steps, on_surface};
 }
 
 SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 direction_eye) {

@@ -31,10 +31,11 @@ struct SurfacePoint {
     bool on_surface;      // false where the ray misses the surface (a mesh point float put outside)
 };
 
-// From the mesh's point (eye space; the eye is at the origin and outside the object), the ray's entry
-// into the object: Newton on F(eye + t·d), restarted from the eye where a step would head for the
-// back of the object.
-SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point);
+// From the mesh's point (in eye space, and in object space as the mesh has it; the eye is outside the
+// object), the ray's entry into the object: Newton on F along the ray, measured from the mesh's point,
+// restarted from the eye where a step would head for the back of the object.
+SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point_eye,
+                               glm::dvec3 mesh_point);
 
 // The ray-cast object's hit: the eye ray along `direction` (eye space) met with the surface by Newton
 // steps from where it enters the object's bounding sphere, each landing short of the first root (F is

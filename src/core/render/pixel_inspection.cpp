@@ -108,7 +108,7 @@ std::optional<PixelInspection> inspect_pixel(const Scene& scene, int width, int 
     if (scene.lighting.shading == ShadingRate::vertex) {
         shade_per_vertex(out, scene, frame, mesh, nearest);
     } else if (scene.lighting.shading == ShadingRate::surface) {
-        SurfacePoint point = step_onto_surface(scene.object, frame.view, out.eye_position);
+        SurfacePoint point = step_onto_surface(scene.object, frame.view, out.eye_position, out.world_position);
         out.surface = InspectedSurfacePoint{glm::dvec3(world_of_eye * glm::dvec4(point.position, 1.0)),
                                             glm::dmat3(world_of_eye) * point.normal, point.steps,
                                             point.on_surface};

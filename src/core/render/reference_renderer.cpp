@@ -31,7 +31,8 @@ namespace phonglab {
 namespace {
 
 // The vertex shader: eye-space position and normal (the view is a rotation and a translation, so
-// its upper 3×3 is its own inverse transpose), then either both as varyings or Gouraud's colour.
+// its upper 3×3 is its own inverse transpose), then either both as varyings or Gouraud's colour; the
+// surface rate hands on the object-space position in the normal's place, as object.vert does.
 std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, const FrameSetup& frame) {
     glm::dmat3 normal_matrix(frame.view);
     bool per_fragment = scene.lighting.shading != ShadingRate::vertex;
@@ -41,6 +42,7 @@ std::vector<RasterVertex> shade_vertices(const Mesh& mesh, const Scene& scene, c
         glm::dvec3 eye_normal = normal_matrix * glm::dvec3(mesh.vertices[i].normal);
         out[i].clip = frame.projection * glm::dvec4(eye_position, 1.0);
         glm::dvec3 first = eye_position, second = eye_normal;
+        if (scene.lighting.shading == ShadingRate::surface) second = glm::dvec3(mesh.vertices[i].position);
         if (!per_fragment)
             first = shade(scene.material, frame.lights, scene.lighting.model, eye_position, eye_normal);
         for (int k = 0; k < 3; ++k) {
@@ -73,7 +75,7 @@ void draw_object(const Mesh& mesh, const Scene& scene, const FrameSetup& frame, 
     auto colour_at = [&](const Varyings& v) {
         if (!per_fragment) return glm::dvec3(v[0], v[1], v[2]);
         if (on_surface) {
-            SurfacePoint point = step_onto_surface(scene.object, frame.view, {v[0], v[1], v[2]});
+            SurfacePoint point = step_onto_surface(scene.object, frame.view, {v[0], v[1], v[2]}, {v[3], v[4], v[5]});
             return shade(scene.material, frame.lights, scene.lighting.model, point.position, point.normal);
         }
         return shade(scene.material, frame.lights, scene.lighting.model, {v[0], v[1], v[2]}, {v[3], v[4], v[5]});

@@ -177,15 +177,21 @@ SweepResult check_case(const SweepCase& c, const GpuRender& gpu, const SweepCont
     result.multisample_skipped = scene.samples > 1 && !context.four_samples;
     if (scene.samples > 1 && context.four_samples)
         result.multisampled_vs_reference = gpu_against_reference(scene, multisampled);
-    if (result.egg) {
-        Image exact = render_exact(point_sampled, c.width, c.height);
-        result.exact_covered = covered_pixels(exact);
-        result.gpu_covered = covered_pixels(image);
-        result.error = render_error(image, exact, exact_outline_distance(point_sampled, c.width, c.height));
-        if (!result.multisample_skipped) result.band = check_outline_band(c, gpu);  // needs the samples
-    } else if (result.gpu_vs_reference.both_empty()) {
-        result.exact_covered = covered_pixels(render_exact(point_sampled, c.width, c.height));
+    // The exact image: the egg's error target, the ray-cast's, and whether a sphere reaches any pixel.
+    std::optional<Image> exact;
+    if (result.egg || context.ray_cast || result.gpu_vs_reference.both_empty()) {
+        exact = render_exact(point_sampled, c.width, c.height);
+        result.exact_covered = covered_pixels(*exact);
     }
+    std::optional<OutlineDistance> outline;
+    if (result.egg || context.ray_cast) outline = exact_outline_distance(point_sampled, c.width, c.height);
+    if (result.egg) {
+        result.gpu_covered = covered_pixels(image);
+        result.error = render_error(image, *exact, *outline);
+        if (!result.multisample_skipped) result.band = check_outline_band(c, gpu);  // needs the samples
+    }
+    if (context.ray_cast)
+        result.ray_cast_error = render_error(context.ray_cast(point_sampled, c.width, c.height), *exact, *outline);
     return result;
 }
 

@@ -41,7 +41,7 @@ struct Landing {
 Landing land(const ObjectSettings& object, glm::dvec3 eye, glm::dvec3 inside) {
     glm::dmat4 view = view_from(eye);
     glm::dvec3 mesh_point(view * glm::dvec4(inside, 1.0));
-    Landing out{step_onto_surface(object, view, mesh_point), std::nullopt, {}, {}};
+    Landing out{step_onto_surface(object, view, mesh_point, inside), std::nullopt, {}, {}};
     Ray ray{eye, inside - eye, 0.0, 1e300};
     out.hit = object.shape == Shape::egg ? intersect_egg(ray, object.normals) : intersect_sphere(ray, object.radius);
     glm::dmat4 world_of_eye = glm::inverse(view);

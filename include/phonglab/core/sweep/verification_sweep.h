@@ -52,6 +52,16 @@ struct SweepResult {
     // 0 of many; a view where the object covers no pixel centre shows as 0 and 0.
     std::size_t exact_covered = 0, gpu_covered = 0;
     std::optional<OutlineBandCheck> band;  // egg views with several samples per pixel
+    // The ray-cast object (no mesh) against the exact image at one sample, egg and sphere alike, where
+    // the context gave a ray-cast renderer: held to the auto N's error target.
+    std::optional<RenderError> ray_cast_error;
+    bool ray_cast_holds() const {
+        if (!ray_cast_error) return true;
+        if (ray_cast_error->covered_both == 0 && exact_covered == 0) return true;  // nothing to see
+        return ray_cast_error->silhouette_max &&
+               *ray_cast_error->silhouette_max <= ErrorTarget{}.max_silhouette_deviation &&
+               ray_cast_error->mean <= ErrorTarget{}.max_mean;
+    }
     // Two empty images never match (they would prove nothing); in a view where the exact image is
     // empty too, the object reaches no pixel centre, all three renderers agree, and that is no failure.
     bool nothing_to_see(const Comparison& comparison) const {
@@ -68,7 +78,8 @@ struct SweepResult {
         return holds(gpu_vs_reference) && (!multisampled_vs_reference || holds(*multisampled_vs_reference));
     }
     bool passes() const {
-        return matches() && (!egg || (meets_outline() && meets_mean())) && (!band || band->holds());
+        return matches() && (!egg || (meets_outline() && meets_mean())) && (!band || band->holds()) &&
+               ray_cast_holds();
     }
 };
 
@@ -81,6 +92,7 @@ struct SweepContext {
     MatchLevel level = MatchLevel::exact;
     int subpixel_bits = 8;
     bool four_samples = true;
+    GpuRender ray_cast;  // the same GL drawing the object ray-cast (render --backend ray-cast); empty: not checked
 };
 
 SweepResult check_case(const SweepCase& sweep_case, const GpuRender& gpu, const SweepContext& context = {});

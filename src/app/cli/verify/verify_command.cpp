@@ -43,6 +43,12 @@ int verify_command(const VerifyOptions& options) {
     HeadlessRenderer renderer;
     GpuRender gpu = [&](const Scene& scene, int w, int h) { return renderer.render(scene, w, h); };
     SweepContext context = sweep_context(renderer, options.level);
+    context.ray_cast = [&](const Scene& scene, int w, int h) {
+        renderer.renderer().set_object_drawing(gl::ObjectDrawing::ray_cast);
+        Image image = renderer.render(scene, w, h);
+        renderer.renderer().set_object_drawing(gl::ObjectDrawing::mesh);
+        return image;
+    };
     std::vector<Row> rows;
     for (int k = 0; k < options.count; ++k) {
         SweepCase c = sweep_case(options.seed, k, options.max_side);
@@ -65,6 +71,9 @@ int verify_command(const VerifyOptions& options) {
                     : r.holds(*r.multisampled_vs_reference) ? ", at 4 samples match"
                                                             : ", at 4 samples DIFFER",
                     r.error.silhouette_max.value_or(0.0), r.error.mean);
+        if (r.ray_cast_error)
+            std::printf("; ray-cast outline %.3f px, mean %.3f/255%s", r.ray_cast_error->silhouette_max.value_or(0.0),
+                        r.ray_cast_error->mean, r.ray_cast_holds() ? "" : " (MISSES the target)");
         if (options.out_dir) {
             try {
                 std::filesystem::create_directories(*options.out_dir);

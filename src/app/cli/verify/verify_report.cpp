@@ -49,6 +49,24 @@ void print_band_summary(const std::vector<Row>& rows) {
                 describe_case(worst->sweep_case).c_str());
 }
 
+// The ray-cast object against the exact image, every view (egg and sphere), with its worst figures.
+void print_ray_cast_summary(const std::vector<Row>& rows) {
+    std::size_t views = 0, held = 0;
+    double worst_mean = 0.0, worst_outline = 0.0;
+    for (const Row& row : rows) {
+        const std::optional<RenderError>& e = row.result.ray_cast_error;
+        if (!e) continue;
+        ++views;
+        held += row.result.ray_cast_holds();
+        worst_mean = std::max(worst_mean, e->mean);
+        worst_outline = std::max(worst_outline, e->silhouette_max.value_or(0.0));
+    }
+    if (views == 0) return;
+    std::printf("ray-cast (no mesh) against the exact image, all views  %zu\n", views);
+    std::printf("  outline within 1/2 px and mean <= 1/255  %s\n", percent(held, views).c_str());
+    std::printf("  worst mean %.3f/255, worst outline %.3f px\n", worst_mean, worst_outline);
+}
+
 }  // namespace
 
 void print_verify_table(const std::vector<Row>& rows, const std::string& offers, const VerifyOptions& options,
@@ -104,6 +122,7 @@ void print_verify_table(const std::vector<Row>& rows, const std::string& offers,
                     worst_outline->result.error.silhouette_max.value_or(0.0), worst_outline->index,
                     worst_outline->result.n, describe_case(worst_outline->sweep_case).c_str());
     print_band_summary(rows);
+    print_ray_cast_summary(rows);
     std::printf("auto estimate at 1024x1024: median %.2f ms over the egg views\n", median_estimate_ms(rows));
 
     for (const Row& row : rows)
