@@ -100,6 +100,7 @@ add_executable(phonglab_gpu_tests
   gpu/conformant_level_test.cpp
   gpu/conformant_lines_test.cpp
   gpu/term_views_test.cpp
+  gpu/ray_cast_test.cpp
   gl/renderer_test.cpp
   gl/multisample_test.cpp
   gl/text_overlay_test.cpp)
