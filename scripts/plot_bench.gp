@@ -1,6 +1,6 @@
 # The plot of `phonglab bench`: mean error against the exact image versus GPU frame time, one line
-# per lighting model and shading rate (points N = 4 … 1024, labelled), the auto N as a star; one
-# panel per size. The bench runs it through gnuplot with csv and png set; by hand:
+# per lighting model and shading rate (points N = 4 … 1024, labelled), the auto N as a star, the
+# ray-cast (no mesh) as a triangle; one panel per size. The bench runs it through gnuplot with csv and png set; by hand:
 #   gnuplot -e "csv='bench-results/bench.csv'; png='bench-results/bench.png'" scripts/plot_bench.gp
 if (!exists("csv")) csv = 'bench-results/bench.csv'
 if (!exists("png")) png = 'bench-results/bench.png'
@@ -37,6 +37,8 @@ do for [s in sizes] {
          for [m in models] for [r in rates] \
              csv using (pick(size, m, r, 1) ? $8 : NaN):(at_least($13)) with points lc colour(m, r) pt 3 ps 2.5 lw 2 \
              notitle, \
+         for [m in models] csv using (pick(size, m, "ray-cast", 0) ? $8 : NaN):(at_least($13)) with points \
+             pt 9 ps 2.2 lc rgb (m eq "phong" ? 'black' : 'gray40') title sprintf('%s, ray-cast (no mesh)', m), \
          1 with lines dt 2 lc rgb 'black' title 'target: mean 1/255'
 }
 unset multiplot

@@ -31,5 +31,7 @@ plot frontier using 6:7 with lines lw 2 lc rgb 'black' title 'frontier', \
          title sprintf('%s sample%s, per vertex', k, k + 0 == 1 ? '' : 's'), \
      for [k in counts] csv using (pick("surface", k + 0) ? $6 : NaN):7 with points pt 9 ps 1.3 lc colour(k + 0) \
          title sprintf('%s sample%s, on the surface', k, k + 0 == 1 ? '' : 's'), \
+     csv using (strcol(2) eq "ray-cast" ? $6 : NaN):7 with points pt 3 ps 2.5 lw 2 lc rgb 'black' \
+         title 'ray-cast (no mesh), 1 sample', \
      csv using (strcol(2) eq "fragment" ? $6 : NaN):7:(column(4) == 1 ? sprintf('auto %d', $3) : sprintf('%d', $3)) \
          with labels offset char 0.9, char 0.5 font ',8' notitle

@@ -164,6 +164,7 @@ phonglab_target_defaults(phonglab_command_line)
 add_library(phonglab_bench STATIC app/cli/bench/bench_command.cpp app/cli/bench/bench_measure.cpp
                                   app/cli/bench/bench_timing.cpp app/cli/bench/bench_report.cpp
                                   app/cli/bench/bench_samples.cpp app/cli/bench/bench_sweep.cpp
+                                  app/cli/bench/ray_cast_bench.cpp
                                   app/cli/bench/comparison_renderer.cpp app/cli/bench/mesh_build_timing.cpp
                                   app/cli/bench/viewer_frames_bench.cpp ${PLOT_SCRIPT_HEADERS})
 target_include_directories(phonglab_bench PRIVATE ${EMBEDDED_DIR})

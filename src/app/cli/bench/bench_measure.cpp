@@ -65,8 +65,24 @@ Row measure(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, c
     return row;
 }
 
+// The ray-cast object against the same exact image: no mesh to build, no CPU reference (the exact
+// image is its truth).
+Row measure_ray_cast(HeadlessRenderer& gpu, const Scene& scene, const Setting& setting, const Image& exact,
+                     const Plan& plan) {
+    gl::Renderer& renderer = gpu.renderer();
+    renderer.set_object_drawing(gl::ObjectDrawing::ray_cast);
+    Row row;
+    row.setting = setting;
+    row.ray_cast = true;
+    row.error = render_error(gpu.render(scene, setting.size, setting.size), exact,
+                             exact_outline_distance(scene, setting.size, setting.size));
+    row.gpu_ms = gpu_frame_ms(gpu, scene, setting.size, setting.size, plan);
+    renderer.set_object_drawing(gl::ObjectDrawing::mesh);
+    return row;
+}
+
 // Every size, model and rate: the exact image, each N of the plan, then the auto N; a row each,
-// printed as it is measured.
+// printed as it is measured; after the surface rate's, the ray-cast's row.
 void measure_settings(HeadlessRenderer& gpu, const Scene& base, const Plan& plan, Progress& progress,
                       Measured& measured) {
     for (int size : plan.sizes)
@@ -99,6 +115,11 @@ void measure_settings(HeadlessRenderer& gpu, const Scene& base, const Plan& plan
                 measured.auto_rows.push_back(measured.rows.back());
                 print_row(measured.rows.back());
                 progress.step();
+                if (rate != ShadingRate::surface) continue;
+                progress.show(name + ": ray-cast");
+                measured.rows.push_back(measure_ray_cast(gpu, study_scene(base, setting, 0), setting, exact, plan));
+                measured.rows.back().exact_ms = exact_ms;
+                print_row(measured.rows.back());
             }
 }
 

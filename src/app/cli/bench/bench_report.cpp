@@ -64,7 +64,7 @@ void print_header() {
 }
 
 void print_row(const Row& r) {
-    std::string n = r.is_auto ? "auto " + std::to_string(r.n) : std::to_string(r.n);
+    std::string n = r.ray_cast ? "ray-cast" : r.is_auto ? "auto " + std::to_string(r.n) : std::to_string(r.n);
     print("%7s %9zu %8.2f %8.2f %8.1f %8.1f %8zu %8.3f %7.3f %7.3f %4d %4d %s\n", n.c_str(), r.triangles,
           r.build_ms, r.gpu_ms, r.reference_ms, r.exact_ms, r.error.coverage_mismatch,
           r.error.silhouette_deviation(), r.error.silhouette_max.value_or(-1.0), r.error.mean, r.error.p99,
@@ -76,7 +76,8 @@ std::string csv_of(const std::vector<Row>& rows) {
     out << "size,model,rate,n,auto,triangles,build_ms,gpu_ms,reference_ms,exact_ms,coverage_mismatch,"
            "silhouette_mean_px,mean_error,p99_error,max_error,meets_target,silhouette_max_px\n";
     for (const Row& r : rows)
-        out << r.setting.size << ',' << model_name(r.setting.model) << ',' << rate_name(r.setting.rate) << ','
+        out << r.setting.size << ',' << model_name(r.setting.model) << ','
+            << (r.ray_cast ? "ray-cast" : rate_name(r.setting.rate)) << ','
             << r.n << ',' << (r.is_auto ? 1 : 0) << ',' << r.triangles << ',' << r.build_ms << ',' << r.gpu_ms
             << ',' << r.reference_ms << ',' << r.exact_ms << ',' << r.error.coverage_mismatch << ','
             << r.error.silhouette_deviation() << ',' << r.error.mean << ',' << r.error.p99 << ','
@@ -97,7 +98,7 @@ void report_auto(Renderers gpu, const Scene& base, const std::vector<Row>& rows,
     for (const Row& r : rows) {
         bool same = r.setting.size == automatic.setting.size && r.setting.model == automatic.setting.model &&
                     r.setting.rate == automatic.setting.rate;
-        if (same && !r.is_auto && meets(r.error) && (!fastest || r.gpu_ms < fastest->gpu_ms)) fastest = &r;
+        if (same && !r.is_auto && !r.ray_cast && meets(r.error) && (!fastest || r.gpu_ms < fastest->gpu_ms)) fastest = &r;
     }
     print("  auto, %s: N = %d, silhouette within %.3f px, mean %.3f/255: %s the error target",
           setting_name(automatic.setting).c_str(), automatic.n, automatic.error.silhouette_max.value_or(-1.0),

@@ -23,6 +23,7 @@ constexpr double kP99Levels[] = {32.0, 16.0, 8.0, 4.0};
 
 struct SampledRow {
     ShadingRate rate = ShadingRate::fragment;
+    bool ray_cast = false;  // the object ray-cast, no mesh (one sample per pixel; n and rate unused)
     int n = 0;
     bool is_auto = false;
     int samples = 1;
@@ -32,6 +33,7 @@ struct SampledRow {
 };
 
 std::string setting_of(const SampledRow& r) {
+    if (r.ray_cast) return "ray-cast (no mesh), 1 sample";
     return printf_text("N = %s%d, %s, %d sample%s", r.is_auto ? "auto " : "", r.n, rate_phrase(r.rate),
                        r.samples, r.samples == 1 ? "" : "s");
 }
@@ -112,7 +114,7 @@ std::string csv_of(std::vector<SampledRow> rows) {
     out << "size,rate,n,auto,samples,gpu_ms,area_mean,area_p99,area_outline_mean,area_outline_p99,point_mean,"
            "point_p99,silhouette_max_px,frontier\n";
     for (const SampledRow& r : rows)
-        out << kSize << ',' << rate_name(r.rate) << ',' << r.n << ',' << (r.is_auto ? 1 : 0) << ','
+        out << kSize << ',' << (r.ray_cast ? "ray-cast" : rate_name(r.rate)) << ',' << r.n << ',' << (r.is_auto ? 1 : 0) << ','
             << r.samples << ',' << r.gpu_ms << ',' << r.area.mean << ',' << r.area.p99 << ','
             << r.area.outline_mean << ',' << r.area.outline_p99 << ',' << r.point.mean << ',' << r.point.p99
             << ',' << r.point.silhouette_max.value_or(-1.0) << ',' << (r.pareto ? 1 : 0) << '\n';
@@ -176,6 +178,19 @@ SamplesStudy study_samples(HeadlessRenderer& gpu, const Scene& base, const std::
                 row.gpu_ms = frame_ms(gpu, scene, kSize, frames, min_ms);
                 rows.push_back(row);
             }
+    }
+    {  // the ray-cast at one sample: more would copy its one colour into each (render refuses them)
+        SampledRow row;
+        row.ray_cast = true;
+        progress("samples: " + setting_of(row));
+        Scene scene = object_scene(base, ShadingRate::fragment, 0, 1);
+        gpu.renderer().set_object_drawing(gl::ObjectDrawing::ray_cast);
+        Image image = gpu.render(scene, kSize, kSize);
+        row.area = render_error(image, area, nullptr, kAreaTruthSamples);
+        row.point = render_error(image, point, distance);
+        row.gpu_ms = frame_ms(gpu, scene, kSize, frames, min_ms);
+        gpu.renderer().set_object_drawing(gl::ObjectDrawing::mesh);
+        rows.push_back(row);
     }
     mark_pareto(rows);
 

@@ -45,6 +45,7 @@ std::string setting_name(const Setting& s);
 
 struct Row {
     Setting setting;
+    bool ray_cast = false;  // the object ray-cast with no mesh: n and triangles 0, the rate unused
     int n = 0;
     bool is_auto = false;
     std::size_t triangles = 0;
@@ -131,6 +132,8 @@ inline constexpr int kFramePartsSize = 800;  // `phonglab render`'s default size
 
 std::vector<FramePart> frame_parts();
 FrameParts measure_frame_parts(Renderers gpu, const Scene& base, const Plan& plan, Progress& progress);
+// The ray-cast's frames against the auto mesh's in turns, its memory and its error (ray_cast_bench.cpp).
+std::string report_ray_cast(Renderers gpu, const Scene& base, const Plan& plan, Progress& progress);
 std::string report_contexts(const Scene& base, const Plan& plan, Progress& progress);
 std::string report_mesh_build(const Plan& plan, Progress& progress);
 

@@ -26,8 +26,13 @@ double gpu_frame_ms(HeadlessRenderer& gpu, const Scene& scene, int width, int he
 std::vector<double> frame_ms_in_turns(Renderers gpu, const std::vector<Variant>& variants, const Plan& plan) {
     constexpr int kTurn = kTurnFrames;
     auto draw = [&](const Variant& v) {
-        if (v.options == DrawOptions{})
-            return time_ms([&] { gpu.phonglab.draw(v.scene, v.size, v.size); });
+        if (v.options == DrawOptions{} || v.options == DrawOptions{.ray_cast = true}) {
+            gl::Renderer& renderer = gpu.phonglab.renderer();
+            renderer.set_object_drawing(v.options.ray_cast ? gl::ObjectDrawing::ray_cast : gl::ObjectDrawing::mesh);
+            double ms = time_ms([&] { gpu.phonglab.draw(v.scene, v.size, v.size); });
+            renderer.set_object_drawing(gl::ObjectDrawing::mesh);
+            return ms;
+        }
         gpu.comparison.set_draw_options(v.options);
         return time_ms([&] { gpu.comparison.draw(v.scene, v.size, v.size); });
     };

@@ -21,7 +21,7 @@
 namespace phonglab::bench {
 
 // How a comparison frame is drawn; the defaults draw what gl::Renderer draws. Every choice but
-// flat_colour draws the same image.
+// flat_colour and ray_cast draws the same image.
 struct DrawOptions {
     bool cull_back_faces = true;      // false: back faces rasterised too, as a renderer without culling does
     bool cull_clusters = true;        // with cull_back_faces: runs of triangles that all face away are not
@@ -32,6 +32,8 @@ struct DrawOptions {
     bool one_program = false;         // true: one program for every scene, the lighting model chosen and
                                       // the lights looped over at run time
     bool upload_every_frame = false;  // true: the object's mesh sent again before every frame
+    bool ray_cast = false;            // true: gl::Renderer's own frame with the object ray-cast, no mesh
+                                      // (ObjectDrawing::ray_cast); the other choices are then the defaults
     bool operator==(const DrawOptions&) const = default;
 
     // A "plain VBO renderer": one unindexed buffer, one program, no culling.
