@@ -72,6 +72,7 @@ ReferenceCheck check_against_reference(gl::Renderer& renderer, const Scene& scen
     {
         OffscreenTarget target(width, height);
         renderer.set_marker_style({});  // plain markers, as the reference draws them
+        renderer.set_object_drawing(gl::ObjectDrawing::mesh);  // the reference draws the mesh
         renderer.draw(scene, width, height);
         gpu = renderer.read_pixels(width, height);
     }

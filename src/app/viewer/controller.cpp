@@ -160,6 +160,14 @@ void step_tessellation(Update& u, int direction) {
     say(u, "tessellation: N = " + std::to_string(n));
 }
 
+void toggle_ray_cast(Update& u) {
+    bool& cast = u.state.ray_cast;
+    cast = !cast;
+    if (!cast) return say(u, "object: drawn from its mesh");
+    say(u, u.state.scene.samples > 1 ? "object: ray-cast, no mesh (one ray per pixel: the samples smooth the mesh only)"
+                                     : "object: ray-cast, no mesh");
+}
+
 void toggle_markers(Update& u) {
     bool& shown = u.state.scene.overlays.light_markers;
     shown = !shown;
@@ -240,6 +248,7 @@ const Binding kBindings[] = {
     {{Key::g, Key::g},                         "G",      "shading fragment/vertex/surface",  "G shading",   false, plain<toggle_shading>},
     {{Key::m, Key::m},                         "M",      "model phong/fixed-function",       "M model",     false, plain<toggle_model>},
     {{Key::o, Key::o},                         "O",      "object egg/sphere",                "O object",    false, plain<toggle_shape>},
+    {{Key::x, Key::x},                         "X",      "object from its mesh/ray-cast",    "X ray-cast",  false, plain<toggle_ray_cast>},
     {{Key::left_bracket, Key::left_bracket},   "[",      "egg N halved",                     "[ N/2",       false, coarser},
     {{Key::right_bracket, Key::right_bracket}, "]",      "egg N doubled",                    "] N*2",       false, finer},
     {{Key::l, Key::l},                         "L",      "light markers on/off",             "L markers",   false, plain<toggle_markers>},

@@ -95,6 +95,7 @@ std::optional<Key> key_of(int glfw_key) {
         {GLFW_KEY_T, Key::t},
         {GLFW_KEY_I, Key::i},
         {GLFW_KEY_K, Key::k},
+        {GLFW_KEY_X, Key::x},
     };
     for (auto [glfw, key] : kKeys)
         if (glfw == glfw_key) return key;

@@ -112,7 +112,7 @@ HelpText help_text(const ViewerState& s, const FrameFacts& facts) {
     const Scene& scene = s.scene;
     help.status.push_back(object_line(scene.object, facts.drawn_tessellation));
     help.status.push_back(
-        std::string("shading ") + shading_rate_name(scene.lighting.shading) +
+        (s.ray_cast ? std::string("ray-cast (no mesh)") : std::string("shading ") + shading_rate_name(scene.lighting.shading)) +
         "  model " + (scene.lighting.model.model == LightingModel::phong ? "phong" : "fixed-function") +
         "  samples " + std::to_string(scene.samples));
     if (scene.lighting.model.term != LightingTerm::colour)

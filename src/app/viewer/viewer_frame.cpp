@@ -26,6 +26,7 @@ double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels
     auto start = std::chrono::steady_clock::now();
     Scene drawn = scene_to_draw(state, renderer_.drawn_tessellation(), settled);
     renderer_.set_marker_style({.for_viewer = true, .selected = state.light});
+    renderer_.set_object_drawing(state.ray_cast ? gl::ObjectDrawing::ray_cast : gl::ObjectDrawing::mesh);
     renderer_.draw(drawn, size.x, size.y);
     if (after_scene) after_scene();
     draw_text(state, drawn, size, pixels_per_point, view_lines);

@@ -138,6 +138,9 @@ press g g g
 expect "shading: vertex"
 expect "shading: surface"
 expect "shading: fragment"
+press x x
+expect "object: ray-cast, no mesh"
+expect "object: drawn from its mesh"
 press m m
 expect "model: fixed-function"
 expect "model: phong"

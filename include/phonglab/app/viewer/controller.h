@@ -17,7 +17,7 @@ namespace phonglab::app {
 // The keys the viewer binds, independent of any window library; `other` is any key it does not bind.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i, k,
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i, k, x,
     other
 };
 // clang-format on
@@ -95,6 +95,9 @@ struct ViewerState {
     // the range says the clamp once and then stays quiet; empty after any other key.
     std::vector<std::string> held_key_lines;
     bool help = false;
+    // X: the object ray-cast with no mesh (gl::ObjectDrawing::ray_cast) instead of drawn from its mesh.
+    // How it is drawn, not what: the scene file does not keep it.
+    bool ray_cast = false;
     int window_width = 800;
     int window_height = 800;              // with the width, what "auto" tessellation resolves for
     std::vector<int> offered_samples{1};  // the window's GL offers these samples per pixel (A cycles them)
