@@ -2,6 +2,7 @@
 // cast_onto_surface), shaded there with the exact normal, its depth written so that the markers and
 // the normal lines test against the surface itself; a ray that misses is discarded.
 in vec3 position_eye;
+in vec3 position_object;
 uniform Material material;
 uniform PointLight lights[MAX_LIGHTS];
 uniform int light_count;
@@ -12,7 +13,7 @@ uniform mat4 projection;
 out vec4 frag_colour;
 
 void main() {
-    SurfacePoint point = cast_onto_surface(surface, position_eye);
+    SurfacePoint point = cast_onto_surface(surface, position_eye, position_object);
     if (!point.on_surface) discard;
     vec4 clip = projection * vec4(point.position, 1.0);
     if (clip.z < -clip.w || clip.z > clip.w) discard;  // beyond the near or far plane, which clip a mesh too

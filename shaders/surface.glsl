@@ -78,7 +78,8 @@ SurfacePoint step_onto_surface(SurfaceSettings surface, vec3 mesh_point_eye, vec
 // ---- the ray-cast object: no mesh, the view ray met with the surface itself ----
 
 // Whether a ray meets the sphere |p| = radius about the origin, and where it enters: the egg lies
-// within 5 of its centre (its poles), the sphere within its radius.
+// within 5.01 of its centre (egg.h's kEggBoundingSphereRadius: it bulges past 5 near its bottom
+// pole), the sphere within its radius.
 bool enters_bounding_sphere(vec3 origin, vec3 direction, float radius, out float entry) {
     float a = dot(direction, direction), b = dot(origin, direction), c = dot(origin, origin) - radius * radius;
     float discriminant = b * b - a * c;
@@ -86,19 +87,21 @@ bool enters_bounding_sphere(vec3 origin, vec3 direction, float radius, out float
     return discriminant >= 0.0;
 }
 
-// Newton on F from a point in front of the surface: F is convex along the ray, so each step lands
-// short of the first root and the steps climb to it; a step that meets F rising while still outside
-// has passed the ray's nearest approach: a miss.
-SurfacePoint cast_onto_surface(SurfaceSettings surface, vec3 direction_eye) {
-    vec3 origin = (surface.eye_to_object * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
-    vec3 direction = mat3(surface.eye_to_object) * direction_eye;
-    float bound = (surface.shape == SURFACE_SHAPE_SPHERE ? surface.sphere_radius : 5.0) * 1.0001;
+// The ray through the proxy's point, p(s) = box point + s·(box point − eye), s = −1 at the eye, met
+// with F by Newton from where it enters the bounding sphere (or from the eye, inside it): F is convex
+// along the ray, so each step lands short of the first root and the steps climb to it; a step that
+// meets F rising while still outside has passed the ray's nearest approach: a miss. Measured from the
+// box's point, float keeps the hit to that point's precision, whatever the eye's distance.
+SurfacePoint cast_onto_surface(SurfaceSettings surface, vec3 box_point_eye, vec3 box_point) {
+    vec3 eye = (surface.eye_to_object * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
+    vec3 direction = box_point - eye;
+    float bound = (surface.shape == SURFACE_SHAPE_SPHERE ? surface.sphere_radius : 5.01) * 1.0001;
     float entry;
-    bool on_surface = enters_bounding_sphere(origin, direction, bound, entry);
-    float t = max(entry, 0.0);
+    bool on_surface = enters_bounding_sphere(box_point, direction, bound, entry);
+    float s = max(entry, -1.0);
     int steps = 0;
     for (int i = 0; i < MAX_RAY_CAST_STEPS && on_surface; ++i) {
-        SurfaceSample at = surface_sample(surface, origin + t * direction);
+        SurfaceSample at = surface_sample(surface, box_point + s * direction);
         ++steps;
         float slope = dot(at.gradient, direction);
         if (at.value <= 0.0) break;  // inside by rounding at the root: the root itself, to float
@@ -106,11 +109,11 @@ SurfacePoint cast_onto_surface(SurfaceSettings surface, vec3 direction_eye) {
             on_surface = false;
             break;
         }
-        float next = t - at.value / slope;
-        bool converged = abs(next - t) <= SURFACE_STEP_TOLERANCE * t;
-        t = next;
+        float next = s - at.value / slope;
+        bool converged = abs(next - s) <= SURFACE_STEP_TOLERANCE * (1.0 + s);
+        s = next;
         if (converged) break;
     }
-    vec3 normal = shaded_normal(surface, origin + t * direction);
-    return SurfacePoint(t * direction_eye, surface.object_to_eye * normal, t, steps, on_surface);
+    vec3 normal = shaded_normal(surface, box_point + s * direction);
+    return SurfacePoint((1.0 + s) * box_point_eye, surface.object_to_eye * normal, 1.0 + s, steps, on_surface);
 }

@@ -39,6 +39,10 @@ struct MarkerStyle {
 // mesh at all — the surface itself met by each pixel's view ray (shaders/ray_cast.frag).
 enum class ObjectDrawing { mesh, ray_cast };
 
+// The ray-cast meets its error target with the eye up to this far from the object's centre; beyond,
+// float's step at the eye (0.06 at 1e6) moves its proxy and its rays by pixels (docs/accuracy.md).
+inline constexpr double kRayCastMaxEyeDistance = 1e5;
+
 class Renderer {
 public:
     // Loads GL through `loader`, checks for 3.3 core, compiles and links the default scene's programs

@@ -38,7 +38,7 @@ double egg_squared_radius(double y, double& slope) {
 }
 
 // Whether a ray meets the sphere |p| = radius about the origin, and where it enters: the egg lies
-// within 5 of its centre (its poles), the sphere within its radius.
+// within kEggBoundingSphereRadius of its centre, the sphere within its radius.
 bool enters_bounding_sphere(glm::dvec3 origin, glm::dvec3 direction, double radius, double& entry) {
     double a = glm::dot(direction, direction), b = glm::dot(origin, direction),
            c = glm::dot(origin, origin) - radius * radius;
@@ -95,17 +95,18 @@ SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& v
     return {(1.0 + s) * mesh_point_eye, glm::dmat3(view) * normal, 1.0 + s, steps, on_surface};
 }
 
-SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 direction_eye) {
-    glm::dmat4 eye_to_object = glm::inverse(view);
-    glm::dvec3 origin(eye_to_object * glm::dvec4(0.0, 0.0, 0.0, 1.0));
-    glm::dvec3 direction = glm::dmat3(eye_to_object) * direction_eye;
-    double bound = (object.shape == Shape::sphere ? object.radius : kEggHalfHeight) * 1.0001;
+// The ray p(s) = point + s·(point − eye), s = −1 at the eye (surface.glsl says why from the point).
+SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 point_eye,
+                               glm::dvec3 point) {
+    glm::dvec3 eye(glm::inverse(view) * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    glm::dvec3 direction = point - eye;
+    double bound = (object.shape == Shape::sphere ? object.radius : kEggBoundingSphereRadius) * 1.0001;
     double entry = 0.0;
-    bool on_surface = enters_bounding_sphere(origin, direction, bound, entry);
-    double t = std::max(entry, 0.0);
+    bool on_surface = enters_bounding_sphere(point, direction, bound, entry);
+    double s = std::max(entry, -1.0);
     int steps = 0;
     while (on_surface && steps < kMaxRayCastSteps) {
-        SurfaceSample at = surface_sample(object, origin + t * direction);
+        SurfaceSample at = surface_sample(object, point + s * direction);
         ++steps;
         double slope = glm::dot(at.gradient, direction);
         if (at.value <= 0.0) break;  // inside by rounding at the root: the root itself
@@ -113,13 +114,13 @@ SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& v
             on_surface = false;  // F rising while still outside: past the nearest approach, a miss
             break;
         }
-        double next = t - at.value / slope;
-        bool converged = std::abs(next - t) <= kSurfaceStepTolerance * t;
-        t = next;
+        double next = s - at.value / slope;
+        bool converged = std::abs(next - s) <= kSurfaceStepTolerance * (1.0 + s);
+        s = next;
         if (converged) break;
     }
-    glm::dvec3 normal = shaded_normal(object, origin + t * direction);
-    return {t * direction_eye, glm::dmat3(view) * normal, t, steps, on_surface};
+    glm::dvec3 normal = shaded_normal(object, point + s * direction);
+    return {(1.0 + s) * point_eye, glm::dmat3(view) * normal, 1.0 + s, steps, on_surface};
 }
 
 }  // namespace phonglab

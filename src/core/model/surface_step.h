@@ -37,9 +37,11 @@ struct SurfacePoint {
 SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 mesh_point_eye,
                                glm::dvec3 mesh_point);
 
-// The ray-cast object's hit: the eye ray along `direction` (eye space) met with the surface by Newton
-// steps from where it enters the object's bounding sphere, each landing short of the first root (F is
-// convex along the ray); on_surface false where the ray misses. t is in units of `direction`.
-SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 direction);
+// The ray-cast object's hit: the eye ray through a point (eye space, and object space: the proxy's)
+// met with the surface by Newton steps from where it enters the object's bounding sphere, each landing
+// short of the first root (F is convex along the ray); on_surface false where the ray misses. t is in
+// units of the point (1: the point itself).
+SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 point_eye,
+                               glm::dvec3 point);
 
 }  // namespace phonglab

@@ -211,7 +211,14 @@ bad_input() {
   new_case "a size that is not WxH"
   refused 2 "phonglab render: --size 10: expected WxH, each in [1, 16384]" "$phonglab" render --size 10 -o out.png
   new_case "an unknown backend"
-  refused 2 "--backend: vulkan not in {gl,reference,exact}" "$phonglab" render --backend vulkan -o out.png
+  refused 2 "--backend: vulkan not in {gl,reference,exact,ray-cast}" "$phonglab" render --backend vulkan -o out.png
+  new_case "the ray-cast at more than one sample per pixel"
+  refused 2 "phonglab render: --samples 4: the ray-cast shades one ray per pixel; 1 sample only (the gl backend multisamples the mesh)" \
+    "$phonglab" render --backend ray-cast --samples 4 --size 8x8 -o out.png
+  new_case "the ray-cast with the eye beyond float's reach"
+  printf '{"camera": {"eye": [0, 0, 200000], "near": 199990, "far": 200010}}' >scene.json
+  refused 2 "phonglab render: scene.json: /camera/eye: 200000 from the object: the ray-cast keeps its error target in float only to 1e5 (docs/accuracy.md); the gl backend draws the mesh" \
+    "$phonglab" render --backend ray-cast --scene scene.json --size 8x8 -o out.png
   new_case "the exact backend: rays per pixel that are no square"
   refused 2 "phonglab render: --samples 3: the exact backend takes a square number of rays per pixel: 1, 4, 9, 16, ... 256 (k x k, k = 1 ... 16)" \
     "$phonglab" render --backend exact --samples 3 --size 8x8 -o out.png

@@ -128,3 +128,40 @@ TEST_CASE("surface steps: a point just outside whose ray misses says so", "[surf
 }
 
 }  // namespace phonglab
+
+namespace phonglab {
+
+TEST_CASE("ray-cast steps: the ray's entry and its misses as intersect_egg finds them", "[surface]") {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    ObjectSettings object;
+    int hits = 0, misses = 0;
+    for (int k = 0; k < 4000; ++k) {
+        double theta = 6.283185307179586 * unit(random), phi = 3.14159265 * (unit(random) - 0.5);
+        glm::dvec3 eye = (5.5 + 40.0 * unit(random)) *
+                         glm::dvec3(std::cos(phi) * std::cos(theta), std::sin(phi), std::cos(phi) * std::sin(theta));
+        glm::dvec3 aim{8.0 * unit(random) - 4.0, 11.0 * unit(random) - 5.5, 8.0 * unit(random) - 4.0};
+        Camera camera;
+        camera.eye = eye;
+        glm::dmat4 view = view_matrix(camera);
+        glm::dvec3 aim_eye(view * glm::dvec4(aim, 1.0));
+        SurfacePoint cast = cast_onto_surface(object, view, aim_eye, aim);
+        std::optional<SurfaceHit> hit = intersect_egg({eye, aim - eye, 0.0, 1e300}, NormalMode::fixed);
+        CAPTURE(k, eye.x, eye.y, eye.z, aim.x, aim.y, aim.z, cast.steps);
+        CHECK(cast.steps <= kMaxRayCastSteps);
+        if (!hit) {
+            ++misses;
+            CHECK_FALSE(cast.on_surface);
+            continue;
+        }
+        ++hits;
+        REQUIRE(cast.on_surface);
+        glm::dvec3 world(glm::inverse(view) * glm::dvec4(cast.position, 1.0));
+        CHECK(glm::length(world - hit->position) < 1e-6);
+        CHECK(glm::length(glm::dmat3(glm::inverse(view)) * cast.normal - egg_normal_fixed(hit->u, hit->v)) < 1e-5);
+    }
+    CHECK(hits > 1000);
+    CHECK(misses > 1000);
+}
+
+}  // namespace phonglab

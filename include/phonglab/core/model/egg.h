@@ -46,6 +46,9 @@ glm::dvec3 egg_normal_fixed(double u, double v);
 // tessellation's bounds rely on.
 inline constexpr double kEggHalfHeight = 5.0;
 inline constexpr double kEggBoundingRadius = 3.64;  // above max r(y) = 3.633229…, at y ≈ −1.153
+// Above max |p| = 5.009379… at y ≈ −4.886: just above the bottom pole the egg bulges past the
+// sphere through both poles.
+inline constexpr double kEggBoundingSphereRadius = 5.01;
 
 double egg_radius_at(double y);                  // r(y) for y ∈ [−5, 5], 0 at both poles
 double egg_u_at(double y);                       // the u ∈ [0, ½] with g(u) = y

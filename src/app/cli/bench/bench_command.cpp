@@ -67,8 +67,9 @@ int bench_command(const BenchOptions& options) {
     const Plan plan = plan_for(options);
     const int viewer_frames = options.frames > 0 ? options.frames : 40;
     if (options.viewer_frames) return viewer_frames_only(options, base, viewer_frames);
-    const int settings = static_cast<int>(plan.sizes.size()) * 4;
-    Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + 5);
+    const int sizes = static_cast<int>(plan.sizes.size()), settings = sizes * 2 * 3;  // models × rates
+    // Each setting's exact image, N and auto; each size and model's ray-cast row; the rest.
+    Progress progress(settings * (static_cast<int>(plan.tessellations.size()) + 2) + sizes * 2 + 5);
     Measured measured;
     // First, while the heap is small: the fresh-memory measurement needs blocks that come from mmap.
     const std::string mesh_build = report_mesh_build(plan, progress);

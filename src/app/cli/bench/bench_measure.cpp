@@ -120,6 +120,7 @@ void measure_settings(HeadlessRenderer& gpu, const Scene& base, const Plan& plan
                 measured.rows.push_back(measure_ray_cast(gpu, study_scene(base, setting, 0), setting, exact, plan));
                 measured.rows.back().exact_ms = exact_ms;
                 print_row(measured.rows.back());
+                progress.step();
             }
 }
 

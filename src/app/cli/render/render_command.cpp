@@ -2,6 +2,7 @@
 // then saved and reported (render_output.h).
 #include "app/cli/render/render_options.h"
 
+#include <cstdio>
 #include <iostream>
 #include <new>
 #include <stdexcept>
@@ -20,6 +21,8 @@
 #include "phonglab/core/scene/scene_input.h"
 #include "phonglab/core/scene/term_view.h"
 #include "phonglab/headless/headless_renderer.h"
+
+#include <glm/geometric.hpp>
 
 namespace phonglab::cli {
 namespace {
@@ -53,6 +56,26 @@ void check_samples(const RenderOptions& options, const Scene& scene, const std::
     if (std::string refusal = samples_refusal(scene.samples, offered, origin, backend_offers);
         !refusal.empty())
         throw SamplesRefused(refusal);
+}
+
+// Why the ray-cast cannot draw this scene, or empty. It shades one ray per pixel: GL multisamples the
+// proxy's coverage, so more samples would copy the pixel's one colour into each. And it casts its
+// rays in float: beyond gl::kRayCastMaxEyeDistance float's step at the eye moves them off the target.
+std::string ray_cast_refusal(const RenderOptions& options, const Scene& scene) {
+    const std::string file = options.scene_file.value_or("the default scene");
+    if (scene.samples > 1)
+        return (options.samples ? "--samples " : file + ": /samples: ") + std::to_string(scene.samples) +
+               ": the ray-cast shades one ray per pixel; 1 sample only (the gl backend multisamples the mesh)";
+    double distance = glm::length(scene.camera.eye);  // the object sits at the origin
+    if (distance > gl::kRayCastMaxEyeDistance) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "%s: /camera/eye: %.6g from the object: the ray-cast keeps its error target in float "
+                      "only to 1e5 (docs/accuracy.md); the gl backend draws the mesh",
+                      file.c_str(), distance);
+        return text;
+    }
+    return {};
 }
 
 // The image, and with frames > 0 the median time of that many more frames after kWarmupFrames.
@@ -96,17 +119,7 @@ Image render_with_backend(const RenderOptions& options, const Scene& scene, doub
     HeadlessRenderer renderer(options.context ? *parse_context(*options.context)
                                               : context_from_environment());
     gl_context = renderer.gl_renderer() + " (" + renderer.gl_version() + "), " + renderer.platform();
-    if (options.backend == Backend::ray_cast) {
-        // One ray per pixel: the box's coverage is all GL multisamples, so more samples would only
-        // copy the pixel's one colour into each.
-        if (scene.samples > 1)
-            throw SamplesRefused((options.samples ? "--samples " + std::to_string(scene.samples)
-                                                  : options.scene_file.value_or("the default scene") +
-                                                        ": /samples: " + std::to_string(scene.samples)) +
-                                 ": the ray-cast shades one ray per pixel; 1 sample only (the gl backend "
-                                 "multisamples the mesh)");
-        renderer.renderer().set_object_drawing(gl::ObjectDrawing::ray_cast);
-    }
+    if (options.backend == Backend::ray_cast) renderer.renderer().set_object_drawing(gl::ObjectDrawing::ray_cast);
     check_samples(options, scene, renderer.offered_sample_counts(), "this GL context offers");
     out.drawn_by.subpixel_bits = renderer.subpixel_bits();
     out.drawn_by.renderer = renderer.gl_renderer();
@@ -135,6 +148,11 @@ int render_command(const RenderOptions& options) {
                   << scene.samples << ": " << kExactSamplesRule << "\n";
         return kExitBadInput;
     }
+    if (options.backend == Backend::ray_cast)
+        if (std::string refusal = ray_cast_refusal(options, scene); !refusal.empty()) {
+            std::cerr << "phonglab render: " << refusal << "\n";
+            return kExitBadInput;
+        }
     double frame_ms = 0.0;
     Rendered rendered;
     Image image;
