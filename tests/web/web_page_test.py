@@ -173,6 +173,16 @@ def run(args):
                   console(driver).splitlines()[-1])
             check('the canvas changes with the colour', canvas_png(driver) != before)
 
+            # X: the object ray-cast with no mesh (WebGL 2 compiles the ray-cast's shaders too), and back.
+            mesh_png = canvas_png(driver)
+            press(driver, 'x')
+            check('X ray-casts the object', wait_for_console(driver, 'object: ray-cast, no mesh'),
+                  console(driver).splitlines()[-1])
+            check('... and the canvas shows the surface itself', canvas_png(driver) != mesh_png)
+            press(driver, 'x')
+            check('X again draws the mesh', wait_for_console(driver, 'object: drawn from its mesh'),
+                  console(driver).splitlines()[-1])
+
             # A drag from light 0's marker (where the default scene puts it at 800x800) moves the light
             # (light_drag.h): the console says where.
             canvas = driver.find_element('id', 'canvas')
@@ -236,6 +246,15 @@ def run(args):
             check('V checks the frame too', console(driver).count('reference check: MATCH') > checks_said,
                   driver.find_element('id', 'verdict').text)
             times.append(('the default scene', frame_times(driver, args.frames)))
+            # The surface rate (G twice: vertex, then surface), matched in the page like the others.
+            press(driver, 'g')
+            press(driver, 'g')
+            check('G G shades on the surface', wait_for_console(driver, 'shading: surface'),
+                  console(driver).splitlines()[-1])
+            scene_check(driver, 'the default scene on the surface')
+            press(driver, 'g')
+            check('G again shades per fragment', wait_for_console(driver, 'shading: fragment'),
+                  console(driver).splitlines()[-1])
             wrong = driver.execute_script('return window.phonglab.check(true)')
             check('the in-page match fails on a wrong image (red + 8/255 on every covered pixel)',
                   not wrong['matches'], ' '.join([line for line in wrong['report'].splitlines() if 'interior' in line][:1]))
