@@ -90,6 +90,7 @@ int bench_command(const BenchOptions& options) {
         for (const Row& r : measured.auto_rows) report_auto(renderers, base, measured.rows, r, plan, progress);
         report_frame_targets(parts);
         print("%s", report_ray_cast(renderers, base, plan, progress).c_str());
+        print("%s", report_highest_n_views(renderers, plan, options.quick, progress).c_str());
         print("%s", report_sweep(gpu, options.quick).c_str());
         measured.samples = study_samples(gpu, base, gpu.offered_sample_counts(), options.quick,
                                 [&](const std::string& what) { progress.show(what); });

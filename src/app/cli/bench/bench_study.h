@@ -96,7 +96,8 @@ double gpu_frame_ms(HeadlessRenderer& gpu, const Scene& scene, int width, int he
 struct Variant {
     Scene scene;
     DrawOptions options;
-    int size;
+    int size;        // the width
+    int height = 0;  // 0: size × size
 };
 
 struct Renderers {
@@ -134,6 +135,7 @@ std::vector<FramePart> frame_parts();
 FrameParts measure_frame_parts(Renderers gpu, const Scene& base, const Plan& plan, Progress& progress);
 // The ray-cast's frames against the auto mesh's in turns, its memory and its error (ray_cast_bench.cpp).
 std::string report_ray_cast(Renderers gpu, const Scene& base, const Plan& plan, Progress& progress);
+std::string report_highest_n_views(Renderers gpu, const Plan& plan, bool quick, Progress& progress);
 std::string report_contexts(const Scene& base, const Plan& plan, Progress& progress);
 std::string report_mesh_build(const Plan& plan, Progress& progress);
 

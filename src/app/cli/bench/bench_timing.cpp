@@ -29,12 +29,12 @@ std::vector<double> frame_ms_in_turns(Renderers gpu, const std::vector<Variant>&
         if (v.options == DrawOptions{} || v.options == DrawOptions{.ray_cast = true}) {
             gl::Renderer& renderer = gpu.phonglab.renderer();
             renderer.set_object_drawing(v.options.ray_cast ? gl::ObjectDrawing::ray_cast : gl::ObjectDrawing::mesh);
-            double ms = time_ms([&] { gpu.phonglab.draw(v.scene, v.size, v.size); });
+            double ms = time_ms([&] { gpu.phonglab.draw(v.scene, v.size, v.height > 0 ? v.height : v.size); });
             renderer.set_object_drawing(gl::ObjectDrawing::mesh);
             return ms;
         }
         gpu.comparison.set_draw_options(v.options);
-        return time_ms([&] { gpu.comparison.draw(v.scene, v.size, v.size); });
+        return time_ms([&] { gpu.comparison.draw(v.scene, v.size, v.height > 0 ? v.height : v.size); });
     };
     double slowest = 0.01;
     for (const Variant& v : variants) {

@@ -3,9 +3,12 @@
 // with the GPU memory each holds for the object and its error against the exact image.
 #include "app/cli/bench/bench_study.h"
 
+#include <algorithm>
+
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/render/exact_renderer.h"
 #include "phonglab/core/render/frame.h"
+#include "phonglab/core/sweep/verification_sweep.h"
 #include "printf_text.h"
 
 namespace phonglab::bench {
@@ -40,6 +43,53 @@ std::string report_ray_cast(Renderers gpu, const Scene& base, const Plan& plan, 
             static_cast<double>(mesh_bytes) / 1024.0, mesh_error.mean, mesh_error.silhouette_max.value_or(-1.0),
             surface_error.mean, surface_error.silhouette_max.value_or(-1.0), cast_error.mean,
             cast_error.silhouette_max.value_or(-1.0));
+    }
+    return text;
+}
+
+// The same three drawings in the sweep's views where the auto N per fragment is highest, at one
+// sample per pixel: where a mesh costs most, what the ray-cast saves.
+std::string report_highest_n_views(Renderers gpu, const Plan& plan, bool quick, Progress& progress) {
+    const int count = quick ? 40 : 200, max_side = quick ? 256 : 1024;
+    std::vector<std::pair<int, SweepCase>> views;  // auto N, the view
+    for (int k = 0; k < count; ++k) {
+        SweepCase c = sweep_case(1, k, max_side);
+        c.scene.samples = 1;
+        c.scene.lighting.shading = ShadingRate::fragment;
+        if (c.scene.object.shape != Shape::egg) continue;
+        views.push_back({resolved_object(c.scene, c.width, c.height).tessellation, c});
+    }
+    std::sort(views.begin(), views.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    views.resize(std::min<std::size_t>(views.size(), 3));
+    std::string text = printf_text(
+        "\nthe sweep's views (seed 1, %d of them up to %d) where the auto N per fragment is highest, one sample "
+        "per pixel (frames in turns; errors against the exact image: mean/255, sil max px)\n",
+        count, max_side);
+    for (auto& [n, c] : views) {
+        progress.show("ray-cast in a view of N = " + std::to_string(n));
+        Scene fragment = c.scene;
+        fragment.object = resolved_object(fragment, c.width, c.height);
+        Scene surface = fragment;
+        surface.lighting.shading = ShadingRate::surface;
+        std::vector<double> ms = frame_ms_in_turns(gpu,
+                                                   {{fragment, {}, c.width, c.height},
+                                                    {surface, {}, c.width, c.height},
+                                                    {fragment, {.ray_cast = true}, c.width, c.height}},
+                                                   plan);
+        Image exact = render_exact(fragment, c.width, c.height);
+        OutlineDistance outline = exact_outline_distance(fragment, c.width, c.height);
+        auto error_of = [&](const Scene& scene, gl::ObjectDrawing drawing) {
+            gpu.phonglab.renderer().set_object_drawing(drawing);
+            RenderError e = render_error(gpu.phonglab.render(scene, c.width, c.height), exact, outline);
+            gpu.phonglab.renderer().set_object_drawing(gl::ObjectDrawing::mesh);
+            return printf_text("%.3f %.3f", e.mean, e.silhouette_max.value_or(-1.0));
+        };
+        text += printf_text("  %s\n    N = %d (%.0f KB of mesh): per fragment %.2f ms (%s), on the surface %.2f ms "
+                            "(%s), ray-cast %.2f ms (%s): %.2fx per fragment's frame\n",
+                            describe_case(c).c_str(), n, build_object_mesh(fragment.object).bytes() / 1024.0, ms[0],
+                            error_of(fragment, gl::ObjectDrawing::mesh).c_str(), ms[1],
+                            error_of(surface, gl::ObjectDrawing::mesh).c_str(), ms[2],
+                            error_of(fragment, gl::ObjectDrawing::ray_cast).c_str(), ms[2] / ms[0]);
     }
     return text;
 }
