@@ -73,9 +73,8 @@ SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& v
     double s = 0.0, outside = -1.0;  // outside: an s in front of the surface (the eye at first)
     bool on_surface = true;
     int steps = 0;
-    SurfaceSample at{};
     while (steps < kMaxSurfaceSteps) {
-        at = surface_sample(object, mesh_point + s * direction);
+        SurfaceSample at = surface_sample(object, mesh_point + s * direction);
         ++steps;
         double slope = glm::dot(at.gradient, direction), next = 0.0;
         if (slope < 0.0) {  // F falls towards the surface: from inside a step lands in front, by convexity

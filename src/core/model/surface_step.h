@@ -1,5 +1,6 @@
-// The surface shading rate: a fragment's point on the mesh moved along the view ray onto the true
-// surface by Newton steps, and the exact normal there. shaders/surface.glsl is the twin, name for name.
+// The surface itself, met along a view ray by Newton steps: the surface shading rate (a fragment's
+// point on the mesh moved onto the true surface) and the ray-cast object (no mesh), each with the
+// exact normal there. shaders/surface.glsl is the twin, name for name (docs/surface.md).
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -9,8 +10,8 @@
 
 namespace phonglab {
 
-// Newton stops once a step moves t by at most this share of t (float keeps 2⁻²³ of it), or after
-// kMaxSurfaceSteps evaluations.
+// Newton stops once a step moves the point by at most this share of its distance from the eye (float
+// keeps 2⁻²³ of it), or after kMaxSurfaceSteps (kMaxRayCastSteps) evaluations.
 inline constexpr double kSurfaceStepTolerance = 1.0 / 1048576.0;  // 2⁻²⁰
 inline constexpr int kMaxSurfaceSteps = 16;
 inline constexpr int kMaxRayCastSteps = 32;  // from the bounding sphere: a grazing ray halves its distance a step
@@ -26,7 +27,7 @@ SurfaceSample surface_sample(const ObjectSettings& object, glm::dvec3 p);
 struct SurfacePoint {
     glm::dvec3 position;  // eye space, on the view ray through the mesh's point
     glm::dvec3 normal;    // eye space, unit: the outward normal, or for raw egg normals the seed's sign
-    double t;             // the point is t × the mesh's point (1: the mesh's point itself)
+    double t;             // the point is t × the given point (1: that point itself), in eye space
     int steps;            // F evaluations spent
     bool on_surface;      // false where the ray misses the surface (a mesh point float put outside)
 };
