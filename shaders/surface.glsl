@@ -15,7 +15,7 @@ struct SurfaceSettings {
 
 struct SurfaceSample { float value; vec3 gradient; };
 
-struct SurfacePoint { vec3 position; vec3 normal; float t; int steps; bool on_surface; };
+struct SurfacePoint { vec3 position; vec3 normal; int steps; bool on_surface; };
 
 // r²(y) and its slope (returned in .y), continued past the poles along its tangent.
 vec2 egg_squared_radius(float y) {
@@ -72,7 +72,7 @@ SurfacePoint step_onto_surface(SurfaceSettings surface, vec3 mesh_point_eye, vec
         if (converged) break;
     }
     vec3 normal = shaded_normal(surface, mesh_point + s * direction);
-    return SurfacePoint((1.0 + s) * mesh_point_eye, surface.object_to_eye * normal, 1.0 + s, steps, on_surface);
+    return SurfacePoint((1.0 + s) * mesh_point_eye, surface.object_to_eye * normal, steps, on_surface);
 }
 
 // ---- the ray-cast object: no mesh, the view ray met with the surface itself ----
@@ -115,5 +115,5 @@ SurfacePoint cast_onto_surface(SurfaceSettings surface, vec3 box_point_eye, vec3
         if (converged) break;
     }
     vec3 normal = shaded_normal(surface, box_point + s * direction);
-    return SurfacePoint((1.0 + s) * box_point_eye, surface.object_to_eye * normal, 1.0 + s, steps, on_surface);
+    return SurfacePoint((1.0 + s) * box_point_eye, surface.object_to_eye * normal, steps, on_surface);
 }

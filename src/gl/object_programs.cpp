@@ -85,21 +85,12 @@ std::size_t index_of(const ProgramKey& key) {
 }
 constexpr std::size_t kObjectPrograms = 2 * (kShadingRates + 1) * (kMaxLights + 1) + kShadingRates + 1;
 
-const char* rate_words(ShadingRate rate) {
-    switch (rate) {
-    case ShadingRate::vertex: return "per vertex, ";
-    case ShadingRate::surface: return "on the surface, ";
-    case ShadingRate::fragment: break;
-    }
-    return "per fragment, ";
-}
-
 GLuint link_object_program(const ProgramKey& key) {
     bool per_vertex = key.rate == ShadingRate::vertex, phong = key.model == LightingModel::phong;
     bool on_surface = key.rate == ShadingRate::surface;
     std::vector<std::string> defines = {std::string("SHADE_PER_VERTEX ") + (per_vertex ? "1" : "0"),
                                         std::string("SHADE_ON_SURFACE ") + (on_surface ? "1" : "0")};
-    std::string name = std::string("object, ") + (key.ray_cast ? "ray-cast, " : rate_words(key.rate));
+    std::string name = std::string("object, ") + (key.ray_cast ? "ray-cast" : shading_rate_phrase(key.rate)) + ", ";
     if (key.generic) {
         name += "any model, any number of lights";
     } else {
@@ -175,7 +166,8 @@ void ObjectPrograms::use(const ProgramKey& key, const Scene& scene, const FrameS
     glUniform1i(u.surface_shape, object.shape == Shape::egg ? 0 : 1);
     glUniform1f(u.surface_sphere_radius, static_cast<float>(object.radius));
     glUniform1i(u.surface_raw_normals, object.normals == NormalMode::raw ? 1 : 0);
-    glUniformMatrix4fv(u.surface_eye_to_object, 1, GL_FALSE, glm::value_ptr(glm::mat4(glm::inverse(frame.view))));
+    if (u.surface_eye_to_object >= 0)  // the surface rate's and the ray-cast's programs only
+        glUniformMatrix4fv(u.surface_eye_to_object, 1, GL_FALSE, glm::value_ptr(glm::mat4(glm::inverse(frame.view))));
     glUniformMatrix3fv(u.surface_object_to_eye, 1, GL_FALSE, glm::value_ptr(glm::mat3(glm::dmat3(frame.view))));
     set_vec3(u.box_half_size, ray_cast_box_half_size(object));
 }

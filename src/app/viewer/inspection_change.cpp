@@ -5,26 +5,15 @@
 
 #include <glm/common.hpp>
 
+#include "phonglab/core/render/inspection_report.h"
+
 namespace phonglab::app {
 namespace {
 
-// The report's spellings (inspection_report.cpp), so that a change reads as the report it follows.
-std::string vec(glm::dvec3 v) {
-    char text[96];
-    std::snprintf(text, sizeof text, "(%.4f, %.4f, %.4f)", v.x, v.y, v.z);
-    return text;
-}
-
+// The report's spellings (inspection_report.h), so that a change reads as the report it follows.
 std::string number(double v) {
     char text[48];
     std::snprintf(text, sizeof text, "%.4f", v);
-    return text;
-}
-
-std::string bytes(glm::dvec3 c) {
-    char text[64];
-    glm::dvec3 b = glm::round(glm::clamp(c, 0.0, 1.0) * 255.0);
-    std::snprintf(text, sizeof text, "(%d, %d, %d)/255", int(b.r), int(b.g), int(b.b));
     return text;
 }
 
@@ -38,24 +27,24 @@ struct Term {
 void add_light_terms(std::vector<Term>& terms, const std::string& light, const LightTerms& now,
                      const LightTerms& before, bool fixed_function, bool per_vertex) {
     if (per_vertex) {
-        terms.push_back({light + " adds", "", vec(now.contribution), vec(before.contribution)});
+        terms.push_back({light + " adds", "", vector_text(now.contribution), vector_text(before.contribution)});
         return;
     }
     const char* dot = fixed_function ? "N.H" : "R.V";
-    terms.push_back({light + " ambient", " ka*Ia", vec(now.ambient), vec(before.ambient)});
-    terms.push_back({light + " diffuse", " kd*Id*max(N.L, 0)", vec(now.diffuse), vec(before.diffuse)});
-    terms.push_back({light + " specular", std::string(" ks*Is*max(") + dot + ", 0)^n", vec(now.specular),
-                     vec(before.specular)});
+    terms.push_back({light + " ambient", " ka*Ia", vector_text(now.ambient), vector_text(before.ambient)});
+    terms.push_back({light + " diffuse", " kd*Id*max(N.L, 0)", vector_text(now.diffuse), vector_text(before.diffuse)});
+    terms.push_back({light + " specular", std::string(" ks*Is*max(") + dot + ", 0)^n", vector_text(now.specular),
+                     vector_text(before.specular)});
     terms.push_back({light + " attenuation", "", number(now.attenuation), number(before.attenuation)});
     terms.push_back({light + " N.L", "", number(now.n_dot_l), number(before.n_dot_l)});
     terms.push_back({light + " " + dot, "", number(now.specular_dot), number(before.specular_dot)});
-    terms.push_back({light + " adds", "", vec(now.contribution), vec(before.contribution)});
+    terms.push_back({light + " adds", "", vector_text(now.contribution), vector_text(before.contribution)});
 }
 
 // "light 0 diffuse kd*Id*max(N.L, 0) (0.48, …), was (0.42, …); also light 0 adds": the first changed
 // term in full, the others by name; empty where none changed.
 std::string changed_terms(const Scene& scene, const PixelInspection& now, const PixelInspection& before) {
-    std::vector<Term> terms{{"base", "", vec(now.terms.base), vec(before.terms.base)}};
+    std::vector<Term> terms{{"base", "", vector_text(now.terms.base), vector_text(before.terms.base)}};
     bool fixed_function = scene.lighting.model.model == LightingModel::fixed_function;
     bool per_vertex = now.per_vertex || before.per_vertex;
     std::size_t lights = std::min(now.terms.lights.size(), before.terms.lights.size());
@@ -81,11 +70,11 @@ std::vector<std::string> inspection_change(const Scene& scene, const std::option
                                            const std::optional<PixelInspection>& now, int x, int row) {
     std::string pixel = "pixel " + std::to_string(x) + "," + std::to_string(row);
     if (!before && !now) return {};
-    if (!now) return {pixel + " sees no object now (it was " + bytes(before->terms.colour) + ")"};
-    std::string colour = pixel + "  colour " + bytes(now->terms.colour);
+    if (!now) return {pixel + " sees no object now (it was " + colour_in_bytes(before->terms.colour) + ")"};
+    std::string colour = pixel + "  colour " + colour_in_bytes(now->terms.colour);
     if (!before) return {colour + ", was the background (I twice there prints the whole report)"};
-    bool same = bytes(now->terms.colour) == bytes(before->terms.colour);
-    colour += same ? ", unchanged" : ", was " + bytes(before->terms.colour);
+    bool same = colour_in_bytes(now->terms.colour) == colour_in_bytes(before->terms.colour);
+    colour += same ? ", unchanged" : ", was " + colour_in_bytes(before->terms.colour);
     std::string terms = changed_terms(scene, *now, *before);
     if (terms.empty()) return {colour};
     return {colour, terms};

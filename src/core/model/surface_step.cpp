@@ -91,7 +91,7 @@ SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& v
         if (converged) break;
     }
     glm::dvec3 normal = shaded_normal(object, mesh_point + s * direction);
-    return {(1.0 + s) * mesh_point_eye, glm::dmat3(view) * normal, 1.0 + s, steps, on_surface};
+    return {(1.0 + s) * mesh_point_eye, glm::dmat3(view) * normal, steps, on_surface};
 }
 
 // The ray p(s) = point + s·(point − eye), s = −1 at the eye (surface.glsl says why from the point).
@@ -119,7 +119,7 @@ SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& v
         if (converged) break;
     }
     glm::dvec3 normal = shaded_normal(object, point + s * direction);
-    return {(1.0 + s) * point_eye, glm::dmat3(view) * normal, 1.0 + s, steps, on_surface};
+    return {(1.0 + s) * point_eye, glm::dmat3(view) * normal, steps, on_surface};
 }
 
 }  // namespace phonglab

@@ -27,7 +27,6 @@ SurfaceSample surface_sample(const ObjectSettings& object, glm::dvec3 p);
 struct SurfacePoint {
     glm::dvec3 position;  // eye space, on the view ray through the mesh's point
     glm::dvec3 normal;    // eye space, unit: the outward normal, or for raw egg normals the seed's sign
-    double t;             // the point is t × the given point (1: that point itself), in eye space
     int steps;            // F evaluations spent
     bool on_surface;      // false where the ray misses the surface (a mesh point float put outside)
 };
@@ -40,8 +39,7 @@ SurfacePoint step_onto_surface(const ObjectSettings& object, const glm::dmat4& v
 
 // The ray-cast object's hit: the eye ray through a point (eye space, and object space: the proxy's)
 // met with the surface by Newton steps from where it enters the object's bounding sphere, each landing
-// short of the first root (F is convex along the ray); on_surface false where the ray misses. t is in
-// units of the point (1: the point itself).
+// short of the first root (F is convex along the ray); on_surface false where the ray misses.
 SurfacePoint cast_onto_surface(const ObjectSettings& object, const glm::dmat4& view, glm::dvec3 point_eye,
                                glm::dvec3 point);
 

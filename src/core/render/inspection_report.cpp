@@ -16,19 +16,6 @@
 namespace phonglab {
 namespace {
 
-std::string vec(glm::dvec3 v) {
-    char text[96];
-    std::snprintf(text, sizeof text, "(%.4f, %.4f, %.4f)", v.x, v.y, v.z);
-    return text;
-}
-
-// A colour 0..1 in 1/255: the 8-bit value each channel rounds to.
-std::string bytes(glm::dvec3 c) {
-    char text[64];
-    glm::dvec3 b = glm::round(glm::clamp(c, 0.0, 1.0) * 255.0);
-    std::snprintf(text, sizeof text, "(%d, %d, %d)/255", int(b.r), int(b.g), int(b.b));
-    return text;
-}
 
 // The largest channel difference of two colours 0..1, in 1/255, as a signed-free figure.
 std::string diff255(glm::dvec3 a, glm::dvec3 b) {
@@ -48,14 +35,14 @@ void light_text(std::ostream& out, const Scene& scene, const LightTerms& t, glm:
     const bool ff = fixed_function(scene);
     char head[256];
     std::snprintf(head, sizeof head, "light %d at %s (world): d = %.4f, attenuation 1/(a + b*d + c*d^2) = %.4f, "
-                  "N.L = %.4f, %s = %.4f\n", index, vec(world).c_str(), t.distance, t.attenuation, t.n_dot_l,
+                  "N.L = %.4f, %s = %.4f\n", index, vector_text(world).c_str(), t.distance, t.attenuation, t.n_dot_l,
                   ff ? "N.H" : "R.V", t.specular_dot);
     out << head;
-    out << "  ambient   ka*Ia                 " << vec(t.ambient) << "\n";
-    out << "  diffuse   kd*Id*max(N.L, 0)     " << vec(t.diffuse) << "\n";
-    out << "  specular  ks*Is*max(" << (ff ? "N.H" : "R.V") << ", 0)^n   " << vec(t.specular) << "\n";
+    out << "  ambient   ka*Ia                 " << vector_text(t.ambient) << "\n";
+    out << "  diffuse   kd*Id*max(N.L, 0)     " << vector_text(t.diffuse) << "\n";
+    out << "  specular  ks*Is*max(" << (ff ? "N.H" : "R.V") << ", 0)^n   " << vector_text(t.specular) << "\n";
     out << "  adds      " << (ff ? "att*(ambient + diffuse + specular)" : "ambient + (diffuse + specular)*att")
-        << " = " << vec(t.contribution) << "\n";
+        << " = " << vector_text(t.contribution) << "\n";
 }
 
 void vertices_text(std::ostream& out, const PixelInspection& in) {
@@ -64,29 +51,42 @@ void vertices_text(std::ostream& out, const PixelInspection& in) {
         const InspectedVertex& v = in.vertices[c];
         char line[200];
         std::snprintf(line, sizeof line, "  vertex %d at %s: weight %.4f, colour %s\n", c,
-                      vec(v.world_position).c_str(), v.weight, vec(v.terms.colour).c_str());
+                      vector_text(v.world_position).c_str(), v.weight, vector_text(v.terms.colour).c_str());
         out << line;
     }
 }
 
 }  // namespace
 
+std::string vector_text(glm::dvec3 v) {
+    char text[96];
+    std::snprintf(text, sizeof text, "(%.4f, %.4f, %.4f)", v.x, v.y, v.z);
+    return text;
+}
+
+std::string colour_in_bytes(glm::dvec3 c) {
+    char text[64];
+    glm::dvec3 b = glm::round(glm::clamp(c, 0.0, 1.0) * 255.0);
+    std::snprintf(text, sizeof text, "(%d, %d, %d)/255", int(b.r), int(b.g), int(b.b));
+    return text;
+}
+
 std::string inspection_text(const Scene& scene, const PixelInspection& in, const DrawnColours& drawn) {
     std::ostringstream out;
     out << "pixel " << in.x << "," << in.row << " (row 0 at the top), the object alone (no overlays), one sample at its centre\n";
     out << "model: " << (fixed_function(scene) ? "fixed-function" : "phong") << ", shading: "
         << (in.per_vertex ? "per vertex (Gouraud)" : in.surface ? "on the surface" : "per fragment (Phong)") << "\n";
-    out << "surface point (world): " << vec(in.world_position) << "\n";
+    out << "surface point (world): " << vector_text(in.world_position) << "\n";
     if (in.surface)
         out << "moved onto the surface along the view ray in " << in.surface->steps << " Newton steps: "
-            << vec(in.surface->world_position) << ", normal " << vec(in.surface->world_normal)
+            << vector_text(in.surface->world_position) << ", normal " << vector_text(in.surface->world_normal)
             << (in.surface->on_surface ? "" : " (the ray misses the surface: the last step's point)") << "\n";
     if (in.exact && scene.object.shape == Shape::egg)
         out << "egg parameters at the exact hit: u = " << in.exact->u << ", v = " << in.exact->v << "\n";
     out << "normal as drawn (" << (scene.object.shape == Shape::sphere ? "sphere" : scene.object.normals == NormalMode::fixed ? "fixed" : "raw")
-        << ", interpolated): " << vec(in.drawn_normal) << "\n";
+        << ", interpolated): " << vector_text(in.drawn_normal) << "\n";
     if (in.exact)
-        out << "exact normal: " << vec(in.exact_normal) << ", " << angle_degrees(in.drawn_normal, in.exact_normal)
+        out << "exact normal: " << vector_text(in.exact_normal) << ", " << angle_degrees(in.drawn_normal, in.exact_normal)
             << " degrees from the drawn one\n";
     if (in.per_vertex) {
         vertices_text(out, in);
@@ -96,30 +96,30 @@ std::string inspection_text(const Scene& scene, const PixelInspection& in, const
                 light_text(out, scene, in.vertices[c].terms.lights[l], in.light_world_positions[l], int(l));
         }
         for (std::size_t l = 0; l < in.terms.lights.size(); ++l)
-            out << "light " << l << " adds at the pixel (weighted): " << vec(in.terms.lights[l].contribution) << "\n";
+            out << "light " << l << " adds at the pixel (weighted): " << vector_text(in.terms.lights[l].contribution) << "\n";
     } else {
         for (std::size_t l = 0; l < in.terms.lights.size(); ++l)
             light_text(out, scene, in.terms.lights[l], in.light_world_positions[l], int(l));
     }
     glm::dvec3 sum = in.terms.base;
     for (const LightTerms& t : in.terms.lights) sum += t.contribution;
-    out << "base (" << (fixed_function(scene) ? "ka*Ga" : "none in phong") << "): " << vec(in.terms.base) << "\n";
-    out << "sum: " << vec(sum) << ", clamped: " << vec(glm::clamp(sum, 0.0, 1.0)) << "\n";
+    out << "base (" << (fixed_function(scene) ? "ka*Ga" : "none in phong") << "): " << vector_text(in.terms.base) << "\n";
+    out << "sum: " << vector_text(sum) << ", clamped: " << vector_text(glm::clamp(sum, 0.0, 1.0)) << "\n";
     if (in.per_vertex && glm::any(glm::greaterThan(glm::abs(glm::clamp(sum, 0.0, 1.0) - in.terms.colour), glm::dvec3(1e-9))))
         out << "a vertex colour was clamped before the blend: the colour is the weighted vertex colours, not the "
                "clamped sum of the weighted contributions\n";
-    out << "colour (reference): " << vec(in.terms.colour) << " = " << bytes(in.terms.colour) << "\n";
+    out << "colour (reference): " << vector_text(in.terms.colour) << " = " << colour_in_bytes(in.terms.colour) << "\n";
     if (scene.lighting.model.term != LightingTerm::colour)
         out << "drawn as a term view (" << term_description(scene)
             << "): the reference and the GPU below drew that view, the terms above make the colour\n";
-    out << "reference drew:     " << bytes(drawn.reference) << ", " << diff255(drawn.reference, in.terms.colour) << " from the colour\n";
+    out << "reference drew:     " << colour_in_bytes(drawn.reference) << ", " << diff255(drawn.reference, in.terms.colour) << " from the colour\n";
     if (drawn.gpu)
-        out << "GPU drew:           " << bytes(*drawn.gpu) << ", " << diff255(*drawn.gpu, drawn.reference)
+        out << "GPU drew:           " << colour_in_bytes(*drawn.gpu) << ", " << diff255(*drawn.gpu, drawn.reference)
             << " from the reference (" << drawn.gpu_note << ")\n";
     else
         out << "GPU:                " << drawn.gpu_note << "\n";
     if (in.exact)
-        out << "exact surface:      " << vec(in.exact_colour) << " = " << bytes(in.exact_colour) << ", "
+        out << "exact surface:      " << vector_text(in.exact_colour) << " = " << colour_in_bytes(in.exact_colour) << ", "
             << diff255(in.exact_colour, in.terms.colour) << " from the colour\n";
     else
         out << "exact surface:      the pixel-centre ray misses it (the mesh's outline lies outside the surface's)\n";

@@ -47,13 +47,27 @@ glm::dvec3 light_position(const SceneLight& light) {
     return orbit_offset(light.orbit);
 }
 
-const char* shading_rate_name(ShadingRate rate) {
-    switch (rate) {
-    case ShadingRate::vertex: return "vertex";
-    case ShadingRate::surface: return "surface";
-    case ShadingRate::fragment: break;
-    }
-    return "fragment";
+namespace {
+
+// Each shading rate's word in the scene file and its phrase in the reports.
+struct ShadingRateWords {
+    ShadingRate rate;
+    const char* name;
+    const char* phrase;
+};
+constexpr ShadingRateWords kShadingRateWords[] = {{ShadingRate::fragment, "fragment", "per fragment"},
+                                                  {ShadingRate::vertex, "vertex", "per vertex"},
+                                                  {ShadingRate::surface, "surface", "on the surface"}};
+
+const ShadingRateWords& words_of(ShadingRate rate) {
+    for (const ShadingRateWords& words : kShadingRateWords)
+        if (words.rate == rate) return words;
+    return kShadingRateWords[0];
 }
+
+}  // namespace
+
+const char* shading_rate_name(ShadingRate rate) { return words_of(rate).name; }
+const char* shading_rate_phrase(ShadingRate rate) { return words_of(rate).phrase; }
 
 }  // namespace phonglab

@@ -81,6 +81,8 @@ Scene default_scene();
 
 // The scene file's word for a shading rate: "fragment", "vertex" or "surface".
 const char* shading_rate_name(ShadingRate rate);
+// The same in a phrase: "per fragment", "per vertex" or "on the surface".
+const char* shading_rate_phrase(ShadingRate rate);
 
 // The light's world-space position: its orbit around the origin.
 glm::dvec3 light_position(const SceneLight& light);

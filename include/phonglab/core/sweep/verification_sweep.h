@@ -57,7 +57,9 @@ struct SweepResult {
     std::optional<RenderError> ray_cast_error;
     bool ray_cast_holds() const {
         if (!ray_cast_error) return true;
-        if (ray_cast_error->covered_both == 0 && exact_covered == 0) return true;  // nothing to see
+        // nothing to see: the exact image and the ray-cast both empty
+        if (exact_covered == 0 && ray_cast_error->covered_both == 0 && ray_cast_error->coverage_mismatch == 0)
+            return true;
         return ray_cast_error->silhouette_max &&
                *ray_cast_error->silhouette_max <= ErrorTarget{}.max_silhouette_deviation &&
                ray_cast_error->mean <= ErrorTarget{}.max_mean;

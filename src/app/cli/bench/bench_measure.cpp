@@ -17,22 +17,10 @@ namespace phonglab::bench {
 const char* model_name(LightingModel model) {
     return model == LightingModel::phong ? "phong" : "fixed-function";
 }
-const char* rate_name(ShadingRate rate) {
-    return shading_rate_name(rate);
-}
-
-const char* rate_phrase(ShadingRate rate) {
-    switch (rate) {
-    case ShadingRate::vertex: return "per vertex";
-    case ShadingRate::surface: return "on the surface";
-    case ShadingRate::fragment: break;
-    }
-    return "per fragment";
-}
 
 std::string setting_name(const Setting& s) {
     return std::to_string(s.size) + "x" + std::to_string(s.size) + " " + model_name(s.model) + " " +
-           rate_phrase(s.rate);
+           shading_rate_phrase(s.rate);
 }
 
 // The object alone: overlays are no part of the exact image, so they are neither drawn nor timed.

@@ -77,7 +77,7 @@ std::string csv_of(const std::vector<Row>& rows) {
            "silhouette_mean_px,mean_error,p99_error,max_error,meets_target,silhouette_max_px\n";
     for (const Row& r : rows)
         out << r.setting.size << ',' << model_name(r.setting.model) << ','
-            << (r.ray_cast ? "ray-cast" : rate_name(r.setting.rate)) << ','
+            << (r.ray_cast ? "ray-cast" : shading_rate_name(r.setting.rate)) << ','
             << r.n << ',' << (r.is_auto ? 1 : 0) << ',' << r.triangles << ',' << r.build_ms << ',' << r.gpu_ms
             << ',' << r.reference_ms << ',' << r.exact_ms << ',' << r.error.coverage_mismatch << ','
             << r.error.silhouette_deviation() << ',' << r.error.mean << ',' << r.error.p99 << ','

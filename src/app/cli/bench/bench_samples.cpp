@@ -34,7 +34,7 @@ struct SampledRow {
 
 std::string setting_of(const SampledRow& r) {
     if (r.ray_cast) return "ray-cast (no mesh), 1 sample";
-    return printf_text("N = %s%d, %s, %d sample%s", r.is_auto ? "auto " : "", r.n, rate_phrase(r.rate),
+    return printf_text("N = %s%d, %s, %d sample%s", r.is_auto ? "auto " : "", r.n, shading_rate_phrase(r.rate),
                        r.samples, r.samples == 1 ? "" : "s");
 }
 
@@ -114,7 +114,7 @@ std::string csv_of(std::vector<SampledRow> rows) {
     out << "size,rate,n,auto,samples,gpu_ms,area_mean,area_p99,area_outline_mean,area_outline_p99,point_mean,"
            "point_p99,silhouette_max_px,frontier\n";
     for (const SampledRow& r : rows)
-        out << kSize << ',' << (r.ray_cast ? "ray-cast" : rate_name(r.rate)) << ',' << r.n << ',' << (r.is_auto ? 1 : 0) << ','
+        out << kSize << ',' << (r.ray_cast ? "ray-cast" : shading_rate_name(r.rate)) << ',' << r.n << ',' << (r.is_auto ? 1 : 0) << ','
             << r.samples << ',' << r.gpu_ms << ',' << r.area.mean << ',' << r.area.p99 << ','
             << r.area.outline_mean << ',' << r.area.outline_p99 << ',' << r.point.mean << ',' << r.point.p99
             << ',' << r.point.silhouette_max.value_or(-1.0) << ',' << (r.pareto ? 1 : 0) << '\n';

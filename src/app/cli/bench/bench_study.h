@@ -39,8 +39,6 @@ struct Setting {
 };
 
 const char* model_name(LightingModel model);
-const char* rate_name(ShadingRate rate);
-const char* rate_phrase(ShadingRate rate);  // "per fragment", "per vertex", "on the surface"
 std::string setting_name(const Setting& s);
 
 struct Row {
