@@ -18,6 +18,9 @@ find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
+# The desktop viewer's panel: Dear ImGui as Debian's libimgui-dev builds it, its OpenGL 3 back end inside.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # The headless contexts (docs/headless.md): EGL and OSMesa, each ON by default where its library is
 # found; asked for ON where it is missing, configuring fails. With neither, the GPU tests are skipped.

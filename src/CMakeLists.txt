@@ -107,7 +107,8 @@ phonglab_target_defaults(phonglab_gl)
 add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/pointer_events.cpp app/viewer/coefficient_keys.cpp
                                        app/viewer/help_text.cpp app/viewer/help_layout.cpp app/viewer/light_drag.cpp
                                        app/viewer/scene_saving.cpp app/viewer/drag_frame.cpp app/viewer/scene_mask.cpp
-                                       app/viewer/inspection_change.cpp)
+                                       app/viewer/inspection_change.cpp app/viewer/scene_settings.cpp
+                                       app/viewer/panel_model.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
@@ -118,7 +119,8 @@ target_link_libraries(phonglab_viewer PUBLIC phonglab_controller phonglab_gl)
 if(EMSCRIPTEN)  # emscripten's GLFW (-sUSE_GLFW=3, web/): its header is 3.2's, which names no GLFW_NO_ERROR (3.3: 0)
   target_compile_definitions(phonglab_viewer PRIVATE GLFW_NO_ERROR=0)
 else()
-  target_link_libraries(phonglab_viewer PRIVATE glfw)
+  target_sources(phonglab_viewer PRIVATE app/viewer/imgui_panel.cpp)  # the page has controls of its own
+  target_link_libraries(phonglab_viewer PRIVATE glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 endif()
 phonglab_target_defaults(phonglab_viewer)
 

@@ -113,6 +113,51 @@ Step step_coefficient(const Scene& scene, int light, int coefficient, int steps)
     return attenuation_step(selected.attenuation, coefficient - kShininessCoefficient - 1, steps);
 }
 
+namespace {
+
+// 0 or [lowest, highest]: a value between 0 and lowest goes to the nearer of the two.
+Step zero_or_within(double wanted, double lowest, double highest, const std::string& top) {
+    if (wanted > highest) return {highest, "clamped: " + top + " is the top"};
+    if (wanted <= 0.0) return {0.0, wanted < 0.0 ? "clamped: 0 is the bottom" : ""};
+    if (wanted < lowest) return {wanted < lowest / 2 ? 0.0 : lowest, "clamped: 0 or at least 1e-06"};
+    return {wanted, ""};
+}
+
+}  // namespace
+
+Step settled_coefficient(const Scene& scene, int light, int coefficient, double wanted) {
+    if (coefficient < kShininessCoefficient) {
+        double value = std::clamp(wanted, 0.0, 1.0);
+        if (value == wanted) return {value, ""};
+        return {value, wanted > 1.0 ? "clamped: 1.00 is the top" : "clamped: 0.00 is the bottom"};
+    }
+    if (coefficient == kShininessCoefficient) {
+        if (scene.lighting.model.model == LightingModel::fixed_function && wanted > kMaxFixedFunctionShininess)
+            return {kMaxFixedFunctionShininess, "clamped: 128 is the fixed-function model's top"};
+        return zero_or_within(wanted, kLowestAttenuation, kHighestShininess, "10000");
+    }
+    const SceneLight& selected = scene.lights.at(static_cast<std::size_t>(light));
+    if (coefficient == kRadiusCoefficient) {
+        double lowest = lowest_light_radius(scene.object, selected.orbit);
+        if (wanted > kHighestRadius) return {kHighestRadius, "clamped: 1000000 is the top"};
+        if (wanted < lowest)
+            return {lowest, "clamped: the marker would touch the " +
+                                std::string(scene.object.shape == Shape::egg ? "egg" : "sphere") + " below radius " +
+                                printed("%.0f", lowest)};
+        return {wanted, ""};
+    }
+    int which = coefficient - kShininessCoefficient - 1;
+    Step step = zero_or_within(wanted, kLowestAttenuation, kHighestAttenuation, "1e+06");
+    Attenuation changed = selected.attenuation;
+    attenuation_value(changed, which) = step.value;
+    if (changed.constant == 0.0 && changed.linear == 0.0 && changed.quadratic == 0.0) {
+        Attenuation before = selected.attenuation;
+        return {attenuation_value(before, which),
+                "clamped: a, b and c cannot all be 0 (the light would be infinitely bright)"};
+    }
+    return step;
+}
+
 double step_one_two_five(double value, int steps, double lowest, double highest) {
     constexpr double kSlack = 1e-9;  // relative: a value read from a file as 0.05 is on the ladder
     std::vector<double> ladder{0.0};

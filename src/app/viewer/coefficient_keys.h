@@ -30,6 +30,11 @@ struct Step {
 // by whole units, at most 10⁶ and never so small that the light's marker touches the object.
 Step step_coefficient(const Scene& scene, int light, int coefficient, int steps);
 
+// `wanted` for coefficient `coefficient` made what the scene file allows, as the steps keep it, with
+// why it was changed where it was: the panel's value, which a slider or a typed number may take
+// anywhere.
+Step settled_coefficient(const Scene& scene, int light, int coefficient, double wanted);
+
 // The value itself, for reading and writing (light `light` for a, b, c and the radius).
 double& coefficient_value(Scene& scene, int light, int coefficient);
 

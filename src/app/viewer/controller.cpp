@@ -7,6 +7,8 @@
 #include "app/viewer/controller_support.h"
 #include "app/viewer/pointer_events.h"
 #include "app/viewer/coefficient_keys.h"
+#include "app/viewer/panel_events.h"
+#include "app/viewer/scene_settings.h"
 #include "phonglab/core/render/auto_tessellation.h"
 #include "phonglab/core/model/camera.h"
 #include "phonglab/core/scene/term_view.h"
@@ -51,23 +53,12 @@ void step_selected(Update& u, int steps) {
     u.state.tuning_coefficient ? tune_coefficient(u, steps) : step_colour(u, steps);
 }
 
-// "light 1 at theta 30.0 phi 20.0 radius 10.00", as the help shows it.
-std::string orbit_line(const ViewerState& s) {
-    const Orbit& orbit = s.scene.lights.at(s.light).orbit;
-    return "light " + std::to_string(s.light) + " at theta " + fixed1(orbit.theta_deg) + " phi " +
-           fixed1(orbit.phi_deg) + " radius " + fixed2(orbit.radius);
-}
-
 // Shift goes backwards: Shift+Tab the previous light, Shift+C the previous component, Shift+K the
 // previous coefficient.
 void next_light(Update& u, bool backwards) {
     int count = static_cast<int>(u.state.scene.lights.size());
     if (count == 0) return say(u, "no lights to select: the scene has none");
-    u.state.light = (u.state.light + (backwards ? count - 1 : 1)) % count;
-    say(u, "selected light " + std::to_string(u.state.light) + (count == 1 ? " (the only light)" : ""));
-    say(u, orbit_line(u.state));
-    say(u, colour_line(u.state));
-    say(u, attenuation_line(u.state.scene, u.state.light, u.state.tuning_coefficient ? u.state.coefficient : -1));
+    select_light(u, (u.state.light + (backwards ? count - 1 : 1)) % count);
 }
 
 // C after K goes back to the colour component it had; after that it steps round the nine.
@@ -92,45 +83,23 @@ void next_coefficient(Update& u, bool backwards) {
     say(u, "selected " + coefficient_name(s.coefficient) + " (the scene has no lights)");
 }
 
-void toggle_normals(Update& u) {
-    bool& shown = u.state.scene.overlays.normals;
-    shown = !shown;
-    say(u, shown ? "normals: shown" : "normals: hidden");
-}
-
+// The toggles: each key sets the next value (scene_settings.h says it).
+void toggle_normals(Update& u) { set_normal_lines(u, !u.state.scene.overlays.normals); }
 void toggle_fixed(Update& u) {
-    if (u.state.scene.object.shape == Shape::sphere)
-        return say(
-            u, "normals: the sphere's are exact (position / radius), nothing to fix; F changes the egg's");
-    NormalMode& mode = u.state.scene.object.normals;
-    mode = mode == NormalMode::fixed ? NormalMode::raw : NormalMode::fixed;
-    say(u, mode == NormalMode::fixed ? "normals: fixed" : "normals: raw");
+    set_normal_mode(u, u.state.scene.object.normals == NormalMode::fixed ? NormalMode::raw : NormalMode::fixed);
 }
-
+// fragment → vertex → surface → fragment: the lab's two rates first, as G always cycled them
 void toggle_shading(Update& u) {
-    ShadingRate& rate = u.state.scene.lighting.shading;
-    // fragment → vertex → surface → fragment: the lab's two rates first, as G always cycled them
-    rate = rate == ShadingRate::fragment ? ShadingRate::vertex
-           : rate == ShadingRate::vertex ? ShadingRate::surface
-                                         : ShadingRate::fragment;
-    say(u, std::string("shading: ") + shading_rate_name(rate));
+    ShadingRate rate = u.state.scene.lighting.shading;
+    set_shading(u, rate == ShadingRate::fragment ? ShadingRate::vertex
+                   : rate == ShadingRate::vertex ? ShadingRate::surface
+                                                 : ShadingRate::fragment);
 }
-
 void toggle_model(Update& u) {
-    LightingModel& model = u.state.scene.lighting.model.model;
-    double shininess = u.state.scene.material.shininess;
-    if (model == LightingModel::phong && shininess > kMaxFixedFunctionShininess)
-        return say(u, "model: stays phong: shininess " + fixed1(shininess) +
-                          " is above fixed-function's limit of " + fixed1(kMaxFixedFunctionShininess));
-    model = model == LightingModel::phong ? LightingModel::fixed_function : LightingModel::phong;
-    say(u, model == LightingModel::phong ? "model: phong" : "model: fixed-function");
+    set_model(u, u.state.scene.lighting.model.model == LightingModel::phong ? LightingModel::fixed_function
+                                                                          : LightingModel::phong);
 }
-
-void toggle_shape(Update& u) {
-    Shape& shape = u.state.scene.object.shape;
-    shape = shape == Shape::egg ? Shape::sphere : Shape::egg;
-    say(u, shape == Shape::egg ? "object: egg" : "object: sphere");
-}
+void toggle_shape(Update& u) { set_shape(u, u.state.scene.object.shape == Shape::egg ? Shape::sphere : Shape::egg); }
 
 // The egg's N one step down (−1) or up (+1) the ladder of TessellationSteps, never to an empty mesh
 // or past kMaxTessellation; the line gives the N drawn. The sphere keeps the slices and stacks of its
@@ -160,32 +129,19 @@ void step_tessellation(Update& u, int direction) {
     say(u, "tessellation: N = " + std::to_string(n));
 }
 
-void toggle_ray_cast(Update& u) {
-    bool& cast = u.state.ray_cast;
-    cast = !cast;
-    if (!cast) return say(u, "object: drawn from its mesh");
-    say(u, u.state.scene.samples > 1 ? "object: ray-cast, no mesh (one ray per pixel: the samples smooth the mesh only)"
-                                     : "object: ray-cast, no mesh");
-}
-
-void toggle_markers(Update& u) {
-    bool& shown = u.state.scene.overlays.light_markers;
-    shown = !shown;
-    say(u, shown ? "markers: shown" : "markers: hidden");
-}
+void toggle_ray_cast(Update& u) { set_ray_cast(u, !u.state.ray_cast); }
+void toggle_markers(Update& u) { set_markers(u, !u.state.scene.overlays.light_markers); }
 
 // The next count of samples per pixel the GL context offers (Shift: the previous), round the ring.
 void next_samples(Update& u, bool backwards) {
     const std::vector<int>& offered = u.state.offered_samples;
-    int& samples = u.state.scene.samples;
+    int samples = u.state.scene.samples;
     if (offered.size() < 2)
         return say(u, "samples: this GL context offers only " + std::to_string(samples) + " per pixel");
     auto at = std::find(offered.begin(), offered.end(), samples);
     std::size_t index = at == offered.end() ? 0 : static_cast<std::size_t>(at - offered.begin());
     index = (index + (backwards ? offered.size() - 1 : 1)) % offered.size();
-    samples = offered[index];
-    say(u, samples == 1 ? "samples: 1 per pixel (no antialiasing)"
-                        : "samples: " + std::to_string(samples) + " per pixel (multisampled)");
+    set_samples(u, offered[index]);
 }
 
 // The next term view (Shift: the previous), round the ring colour, ambient, diffuse, specular,
@@ -193,15 +149,11 @@ void next_samples(Update& u, bool backwards) {
 void next_term(Update& u, bool backwards) {
     constexpr int kViews = 6;
     int term = static_cast<int>(u.state.scene.lighting.model.term);
-    term = (term + (backwards ? kViews - 1 : 1)) % kViews;
-    u.state.scene = with_term_view(std::move(u.state.scene), static_cast<LightingTerm>(term));
-    say(u, "term view: " + term_description(u.state.scene));
+    set_term(u, static_cast<LightingTerm>((term + (backwards ? kViews - 1 : 1)) % kViews));
 }
 
-void toggle_help(Update& u) {
-    u.state.help = !u.state.help;
-    say(u, u.state.help ? "help: shown" : "help: hidden");
-}
+void toggle_help(Update& u) { set_help(u, !u.state.help); }
+void toggle_panel(Update& u) { set_panel(u, !u.state.panel); }
 
 void reset(Update& u) {
     ViewerState& s = u.state;
@@ -259,6 +211,7 @@ const Binding kBindings[] = {
     {{Key::s, Key::s},                         "S",      "save the scene",                   "S save",      false, ask_save_scene},
     {{Key::r, Key::r},                         "R",      "reset scene and selection",        "R reset",     false, plain<reset>},
     {{Key::h, Key::h},                         "H",      "this help on/off",                 "H help",      false, plain<toggle_help>},
+    {{Key::v, Key::v},                         "V",      "the panel of values on/off",       "V panel",     false, plain<toggle_panel>},
     {{Key::escape, Key::q},                    "Esc Q",  "quit",                             "Q quit",      false, ask_quit},
 };
 // clang-format on
@@ -318,6 +271,7 @@ Update handle_event(ViewerState state, const Event& event) {
             if constexpr (std::is_same_v<E, ButtonEvent>) on_button(u, e);
             if constexpr (std::is_same_v<E, CursorEvent>) on_cursor(u, e);
             if constexpr (std::is_same_v<E, ScrollEvent>) on_scroll(u, e);
+            if constexpr (std::is_same_v<E, PanelEvent>) on_panel(u, e);
             if constexpr (std::is_same_v<E, ResizeEvent>) {
                 u.state.window_width = e.width;
                 u.state.window_height = e.height;

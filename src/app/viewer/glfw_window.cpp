@@ -96,6 +96,7 @@ std::optional<Key> key_of(int glfw_key) {
         {GLFW_KEY_I, Key::i},
         {GLFW_KEY_K, Key::k},
         {GLFW_KEY_X, Key::x},
+        {GLFW_KEY_V, Key::v},
     };
     for (auto [glfw, key] : kKeys)
         if (glfw == glfw_key) return key;
@@ -224,6 +225,9 @@ glm::ivec2 GlfwWindow::window_size() const {
 
 void GlfwWindow::set_title(const std::string& title) {
     glfwSetWindowTitle(window_, title.c_str());
+}
+void GlfwWindow::set_size(glm::ivec2 size) {
+    glfwSetWindowSize(window_, size.x, size.y);
 }
 void GlfwWindow::swap_buffers() {
     glfwSwapBuffers(window_);

@@ -57,9 +57,7 @@ void on_button(Update& u, const ButtonEvent& e) {
     }
     if (s.drag != drag) return;
     s.drag = Drag::none;
-    if (drag == Drag::camera)
-        return say(u, "camera at theta " + fixed1(s.camera.theta_deg) + " phi " + fixed1(s.camera.phi_deg) +
-                          " distance " + fixed2(s.camera.radius));
+    if (drag == Drag::camera) return say(u, camera_line(s));
     if (const SceneLight* light = selected_light(s))
         say(u, "light " + std::to_string(s.light) + " at theta " + fixed1(light->orbit.theta_deg) + " phi " +
                    fixed1(light->orbit.phi_deg));
@@ -88,18 +86,25 @@ void on_scroll(Update& u, const ScrollEvent& e) {
     ViewerState& s = u.state;
     if (e.dy == 0.0) return;
     double before = s.camera.radius;
-    // Never into the object or so close that the near plane cuts it: the closest point from this side.
+    s.camera.radius = allowed_camera_distance(s, s.camera.radius * std::pow(kScrollFactor, e.dy));
+    if (s.camera.radius == before) return;
+    s.scene.camera = orbit_camera(s.scene.camera, s.camera);
+    bool at_limit = s.camera.radius != before * std::pow(kScrollFactor, e.dy);
+    say(u, "camera distance " + fixed2(s.camera.radius) + (at_limit ? " (the limit)" : ""));
+}
+
+double allowed_camera_distance(const ViewerState& s, double wanted) {
     double aspect = s.window_height > 0 ? static_cast<double>(s.window_width) / s.window_height : 1.0;
     double closest =
         std::max(kMinCameraDistance, closest_camera_distance(s.scene, s.scene.camera.target,
                                                              glm::normalize(orbit_offset(s.camera)), aspect));
-    double wanted = s.camera.radius * std::pow(kScrollFactor, e.dy);
     double lowest = std::min(closest, s.camera.radius);  // a camera already closer is not pushed out
-    s.camera.radius = std::clamp(wanted, lowest, std::max(closest, kMaxCameraDistance));
-    if (s.camera.radius == before) return;
-    s.scene.camera = orbit_camera(s.scene.camera, s.camera);
-    bool at_limit = s.camera.radius == lowest || s.camera.radius == kMaxCameraDistance;
-    say(u, "camera distance " + fixed2(s.camera.radius) + (at_limit ? " (the limit)" : ""));
+    return std::clamp(wanted, lowest, std::max(closest, kMaxCameraDistance));
+}
+
+std::string camera_line(const ViewerState& s) {
+    return "camera at theta " + fixed1(s.camera.theta_deg) + " phi " + fixed1(s.camera.phi_deg) + " distance " +
+           fixed2(s.camera.radius);
 }
 
 }  // namespace phonglab::app

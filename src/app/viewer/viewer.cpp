@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,8 @@
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/drag_frame.h"
 #include "phonglab/app/viewer/help_layout.h"
+#include "phonglab/app/viewer/imgui_panel.h"
+#include "phonglab/app/viewer/panel_model.h"
 #include "phonglab/app/viewer/scene_saving.h"
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/scene/scene_json.h"
@@ -102,11 +105,12 @@ public:
         : window_(window),
           renderer_(GlfwWindow::loader()),
           overlay_(GlfwWindow::loader()),
-          state_(
-              initial_state(scene, window.window_size().x, options.scene_file.value_or("the default scene"))),
-          saver_(options.scene_file.value_or(kDefaultSceneFile), std::move(original)) {
+          state_(initial_state(scene, window.window_size().x - ImguiPanel::kWidth,
+                               options.scene_file.value_or("the default scene"))),
+          saver_(options.scene_file.value_or(kDefaultSceneFile), original) {
         state_.offered_samples = renderer_.offered_sample_counts();
         state_.window_height = window.window_size().y;
+        if (options.scene_file) state_.file_pointers = scene_file_pointers(original);
     }
 
     // Why the scene cannot be drawn here (its samples per pixel), or empty.
@@ -125,7 +129,9 @@ public:
         while (!window_.should_close()) {
             // While a drag keeps N (drag_frame.h), a rest of kSettleSeconds draws the frame with N estimated.
             bool keeping = keeps_n(state_, renderer_.drawn_tessellation()) && !settled_;
-            std::vector<Event> events = window_.wait_events(keeping ? kSettleSeconds : -1.0);
+            // Dear ImGui shows some answers to a click a frame later (a list opening): one more frame.
+            bool panel_frame = std::exchange(panel_took_input_, false);
+            std::vector<Event> events = window_.wait_events(panel_frame ? 0.0 : keeping ? kSettleSeconds : -1.0);
             if (!events.empty())
                 settled_ = false;
             else if (keeping)
@@ -133,19 +139,29 @@ public:
             std::vector<Effect> effects;
             bool changed = apply(events, effects) || (keeping && settled_);
             auto screenshots = std::ranges::count(effects, Effect::save_screenshot);
-            bool drawn =
-                (window_.needs_repaint() || changed || screenshots > 0) && draw_frame(screenshots, settled_);
+            bool drawn = (window_.needs_repaint() || changed || screenshots > 0 || panel_frame) &&
+                         draw_frame(screenshots, settled_);
             for (Effect effect : effects) perform(effect, drawn);
         }
     }
 
 private:
-    // Hands the events to the controller; true when the picture may have changed.
+    // The panel's width in the cursor's coordinates: its strip at the window's right, or none.
+    int panel_width() const { return state_.panel ? ImguiPanel::kWidth : 0; }
+
+    // Hands the events to the panel or the controller; true when the picture may have changed.
     bool apply(const std::vector<Event>& events, std::vector<Effect>& effects) {
         bool changed = false;
         const Scene before = state_.scene;
         const int light_before = state_.light;
-        for (const Event& event : events) {
+        const bool panel_before = state_.panel;
+        for (Event event : events) {
+            if (state_.panel && panel_.take(event, state_.window_width)) {
+                changed = panel_took_input_ = true;
+                continue;
+            }
+            if (auto* resize = std::get_if<ResizeEvent>(&event)) resize->width -= panel_width();  // the scene's part
+            if (state_.panel && std::holds_alternative<CursorEvent>(event) && panel_.wants_frames()) changed = true;
             Update update = handle_event(std::move(state_), event);
             state_ = std::move(update.state);
             for (const std::string& line : update.lines) print_line(line);
@@ -153,19 +169,35 @@ private:
             changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
         }
         inspector_.follow(state_.scene != before || state_.light != light_before, state_.drag != Drag::none);
+        if (state_.panel != panel_before) {  // the window grows or shrinks by the strip: the scene keeps its size
+            glm::ivec2 size = window_.window_size();
+            window_.set_size({size.x + (state_.panel ? ImguiPanel::kWidth : -ImguiPanel::kWidth), size.y});
+        }
         return changed;
     }
 
     // Draws, takes the screenshots asked for (from the back buffer, before the swap) and shows the
     // frame; false when minimised, with nothing to draw into.
     bool draw_frame(std::ptrdiff_t screenshots, bool settled) {
-        glm::ivec2 size = window_.framebuffer_size();
+        glm::ivec2 window_size = window_.window_size();
+        glm::ivec2 framebuffer = window_.framebuffer_size();
+        float pixels_per_point = static_cast<float>(framebuffer.x) / std::max(1, window_size.x);
+        // The scene's part of the framebuffer: left of the panel's strip, where there is one.
+        glm::ivec2 size{framebuffer.x - static_cast<int>(std::lround(panel_width() * pixels_per_point)), framebuffer.y};
         if (size.x <= 0 || size.y <= 0) return false;
-        float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
+        if (state_.panel) {  // the panel first: a value changed there shows in this frame
+            std::vector<Event> edits;
+            for (const PanelValue& value : panel_.build(panel_values(state_),
+                                                        window_size, pixels_per_point))
+                edits.push_back(PanelEvent{value.value, value.id});
+            std::vector<Effect> none;
+            apply(edits, none);
+        }
         frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled, [&] {
             inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout);
         }, view_lines());
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
+        if (state_.panel) panel_.render();
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
         return true;
@@ -223,12 +255,14 @@ private:
     GlfwWindow& window_;
     gl::Renderer renderer_;
     gl::TextOverlay overlay_;
+    ImguiPanel panel_;
     ViewerState state_;
     SceneSaver saver_;
     ViewerFrame frame_{renderer_, overlay_};
     double frame_ms_ = 0.0;
     bool settled_ = false;  // the mouse has rested in this drag since the last motion
     bool told_opaque_ = false;
+    bool panel_took_input_ = false;  // since the last frame
     ViewerInspector inspector_;
 };
 
@@ -240,7 +274,7 @@ int viewer_command(const ViewerOptions& options) {
     const Scene& scene = input->scene;
     std::string original = std::move(input->text);
     try {
-        GlfwWindow window("phonglab", kWindowSize, kWindowSize);
+        GlfwWindow window("phonglab", kWindowSize + ImguiPanel::kWidth, kWindowSize);  // the panel on
         Viewer viewer(window, scene, std::move(original), options);
         if (std::string refusal = viewer.refusal(); !refusal.empty()) {
             std::cerr << refusal << "\n";

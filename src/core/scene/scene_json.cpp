@@ -303,6 +303,15 @@ Scene parse_scene(std::string_view json_text, std::string_view source) {
     }
 }
 
+std::vector<std::string> scene_file_pointers(std::string_view json_text) {
+    std::vector<std::string> pointers;
+    nlohmann::json document = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+    if (document.is_discarded()) return pointers;
+    // flatten lists every leaf by its pointer, an empty object or array as null.
+    for (const auto& [pointer, value] : document.flatten().items()) pointers.push_back(pointer);
+    return pointers;
+}
+
 std::string scene_to_json(const Scene& scene) {
     if (std::string problem = scene_problem(scene); !problem.empty())
         throw SceneError("cannot write an invalid scene: " + problem);

@@ -2,11 +2,13 @@
 // so every key and drag can be tested without a window. The window system only translates its events.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "phonglab/app/viewer/light_drag.h"
 #include "phonglab/core/model/orbit.h"
@@ -17,7 +19,7 @@ namespace phonglab::app {
 // The keys the viewer binds, independent of any window library; `other` is any key it does not bind.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i, k, x,
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i, k, x, v,
     other
 };
 // clang-format on
@@ -44,7 +46,13 @@ struct ScrollEvent {
 struct ResizeEvent {
     int width, height;  // window size in the cursor's coordinates (pix2angle uses the width)
 };
-using Event = std::variant<KeyEvent, ButtonEvent, CursorEvent, ScrollEvent, ResizeEvent>;
+// A value the panel changed (panel_model.h): its PanelValue::id and its new PanelValue::value. It
+// prints the line its key prints.
+struct PanelEvent {
+    glm::dvec3 value;
+    std::string id;
+};
+using Event = std::variant<KeyEvent, ButtonEvent, CursorEvent, ScrollEvent, ResizeEvent, PanelEvent>;
 
 // What the controller asks the viewer to do; the viewer prints what came of it.
 enum class Effect { save_scene, save_screenshot, quit, inspect_pixel };
@@ -95,6 +103,10 @@ struct ViewerState {
     // the range says the clamp once and then stays quiet; empty after any other key.
     std::vector<std::string> held_key_lines;
     bool help = false;
+    bool panel = true;  // V: the panel of values (panel_model.h) beside the scene
+    // The JSON pointers of what the scene file wrote (every leaf, scene_file_pointers in
+    // scene_json.h), for the panel to mark the values it left out; none for the default scene.
+    std::optional<std::vector<std::string>> file_pointers;
     // X: the object ray-cast with no mesh (gl::ObjectDrawing::ray_cast) instead of drawn from its mesh.
     // How it is drawn, not what: the scene file does not keep it.
     bool ray_cast = false;

@@ -48,6 +48,7 @@ public:
     glm::ivec2 framebuffer_size() const;
     glm::ivec2 window_size() const;  // in the cursor's coordinates
     void set_title(const std::string& title);
+    void set_size(glm::ivec2 size);  // in the cursor's coordinates; the window system may refuse it
     void swap_buffers();
 
     struct Input;  // what the callbacks collect; public so that they can reach it

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "phonglab/core/scene/scene.h"
 #include "phonglab/core/scene/scene_error.h"
@@ -16,6 +17,11 @@ inline constexpr std::size_t kMaxSceneFileBytes = 1 << 20;
 // Every key is optional (a missing one keeps the default scene's value); an unknown key, a wrong
 // type or a value outside its range throws SceneError naming `source` and the JSON pointer.
 Scene parse_scene(std::string_view json_text, std::string_view source);
+
+// The JSON pointers of every value a valid scene file's text writes, down to its leaves
+// ("/lights/1/diffuse/0", "/material/shininess"; an empty object or array as itself): what the
+// viewer's panel marks as written rather than filled in from the default. Empty for "".
+std::vector<std::string> scene_file_pointers(std::string_view json_text);
 
 // Every key, pretty-printed; parse_scene(scene_to_json(s)) == s. A scene with a scene_problem()
 // throws SceneError: its file could not be loaded back.

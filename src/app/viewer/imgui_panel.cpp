@@ -1,0 +1,206 @@
+#include "phonglab/app/viewer/imgui_panel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+// From 1.87 on Dear ImGui takes input as a queue of events; 1.86 (Debian 12) reads the mouse's
+// state once a frame, so a press and its release within one frame are kept as a press there.
+#if IMGUI_VERSION_NUM >= 18700
+#define PHONGLAB_IMGUI_INPUT_EVENTS 1
+#endif
+
+namespace phonglab::app {
+
+struct ImguiPanel::Input {
+    glm::dvec2 cursor{-1.0};
+    int scene_width = 0;
+    bool held[2] = {false, false};  // a press that began over the strip, by MouseButton
+    bool pressed[2] = {false, false};  // pressed since the last frame (a click within one frame counts)
+    float wheel = 0.0f;
+    bool on_grid = true;  // the colours on the lab's 0.1 grid
+    std::chrono::steady_clock::time_point last_frame = std::chrono::steady_clock::now();
+};
+
+namespace {
+
+std::string widget_label(const PanelValue& v) {
+    // "###id": the widget's identity is its id alone, so that a label that gains or loses "(default)"
+    // keeps the item held under the cursor.
+    return v.label + (v.filled_in ? " (default)" : "") + "###" + v.id;
+}
+
+// One value's widget; true, with `v` changed, where it was edited in this frame.
+bool edit(PanelValue& v, bool on_grid) {
+    std::string label = widget_label(v);
+    switch (v.control) {
+        case PanelControl::colour: {
+            float rgb[3] = {float(v.value.r), float(v.value.g), float(v.value.b)};
+            if (!ImGui::ColorEdit3(label.c_str(), rgb, ImGuiColorEditFlags_Float)) return false;
+            for (int c = 0; c < 3; ++c) {
+                double value = std::clamp(double(rgb[c]), 0.0, 1.0);
+                // Only a channel that moved is snapped: the others keep what the file holds.
+                if (rgb[c] != float(v.value[c])) v.value[c] = on_grid ? std::round(value * 10.0) / 10.0 : value;
+            }
+            return true;
+        }
+        case PanelControl::slider: {
+            float value = float(v.value.x);
+            int flags = ImGuiSliderFlags_NoInput | (v.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+            if (!ImGui::SliderFloat(label.c_str(), &value, float(v.low), float(v.high), "%.4g", flags)) return false;
+            v.value.x = value;
+            return true;
+        }
+        case PanelControl::choice: {
+            int index = int(v.value.x);
+            std::vector<const char*> words;
+            for (const std::string& word : v.choices) words.push_back(word.c_str());
+            if (!ImGui::Combo(label.c_str(), &index, words.data(), int(words.size()))) return false;
+            v.value.x = index;
+            return true;
+        }
+        case PanelControl::toggle: {
+            bool on = v.value.x != 0.0;
+            if (!ImGui::Checkbox(label.c_str(), &on)) return false;
+            v.value.x = on ? 1 : 0;
+            return true;
+        }
+        case PanelControl::tessellation: {
+            bool automatic = v.value.x == 0.0;
+            // One row: "auto" ticked draws the N it resolves to, shown greyed in the slider.
+            std::string tick = "auto###auto" + v.id;
+            if (ImGui::Checkbox(tick.c_str(), &automatic)) {
+                v.value.x = automatic ? 0.0 : std::max(v.value.y, v.low);
+                return true;
+            }
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - ImGui::GetItemRectSize().x - ImGui::GetStyle().ItemSpacing.x);
+            ImGui::BeginDisabled(automatic);
+            int n = automatic ? int(v.value.y) : int(v.value.x);
+            bool moved = ImGui::SliderInt(label.c_str(), &n, int(v.low), int(v.high), "%d",
+                                          ImGuiSliderFlags_NoInput | ImGuiSliderFlags_Logarithmic);
+            ImGui::EndDisabled();
+            if (moved) v.value.x = n;
+            return moved;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+ImguiPanel::ImguiPanel() : input_(std::make_unique<Input>()) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the panel's place is fixed: nothing to remember in an imgui.ini
+    io.LogFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.WindowRounding = 0.0f;
+    style.Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque over its strip
+    style.ItemSpacing.y = 2.0f;  // every value in 800 rows, with the camera's last
+    style.FramePadding.y = 2.0f;
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+ImguiPanel::~ImguiPanel() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext();
+}
+
+bool ImguiPanel::take(const Event& event, int scene_width) {
+    Input& in = *input_;
+    in.scene_width = scene_width;
+    bool over = in.cursor.x >= scene_width;
+    bool holding = in.held[0] || in.held[1];
+#ifdef PHONGLAB_IMGUI_INPUT_EVENTS
+    ImGuiIO& io = ImGui::GetIO();
+#endif
+    if (const auto* cursor = std::get_if<CursorEvent>(&event)) {
+        in.cursor = cursor->cursor;
+#ifdef PHONGLAB_IMGUI_INPUT_EVENTS
+        io.AddMousePosEvent(float(in.cursor.x), float(in.cursor.y));
+#endif
+        return holding;
+    }
+    if (const auto* button = std::get_if<ButtonEvent>(&event)) {
+        in.cursor = button->cursor;
+        int b = button->button == MouseButton::left ? 0 : 1;
+        bool mine = button->pressed ? button->cursor.x >= scene_width : in.held[b];
+        if (!mine) return false;
+        in.held[b] = button->pressed;
+        in.pressed[b] = in.pressed[b] || button->pressed;
+#ifdef PHONGLAB_IMGUI_INPUT_EVENTS
+        io.AddMousePosEvent(float(in.cursor.x), float(in.cursor.y));
+        io.AddMouseButtonEvent(b, button->pressed);
+#endif
+        return true;
+    }
+    if (const auto* scroll = std::get_if<ScrollEvent>(&event); scroll && (over || holding)) {
+#ifdef PHONGLAB_IMGUI_INPUT_EVENTS
+        io.AddMouseWheelEvent(0.0f, float(scroll->dy));
+#else
+        in.wheel += float(scroll->dy);
+#endif
+        return true;
+    }
+    return false;
+}
+
+bool ImguiPanel::wants_frames() const {
+    return input_->cursor.x >= input_->scene_width || input_->held[0] || input_->held[1] ||
+           ImGui::IsAnyItemActive();
+}
+
+std::vector<PanelValue> ImguiPanel::build(const std::vector<PanelValue>& values, glm::ivec2 window_size,
+                                          float pixels_per_point) {
+    Input& in = *input_;
+    ImGuiIO& io = ImGui::GetIO();
+    auto now = std::chrono::steady_clock::now();
+    io.DeltaTime = std::max(1e-4f, std::chrono::duration<float>(now - in.last_frame).count());
+    in.last_frame = now;
+    io.DisplaySize = ImVec2(float(window_size.x), float(window_size.y));
+    io.DisplayFramebufferScale = ImVec2(pixels_per_point, pixels_per_point);
+#ifndef PHONGLAB_IMGUI_INPUT_EVENTS
+    io.MousePos = ImVec2(float(in.cursor.x), float(in.cursor.y));
+    for (int b = 0; b < 2; ++b) io.MouseDown[b] = in.held[b] || in.pressed[b];
+    io.MouseWheel = std::exchange(in.wheel, 0.0f);
+#endif
+    in.pressed[0] = in.pressed[1] = false;
+    ImGui_ImplOpenGL3_NewFrame();  // builds the font atlas's texture on the first frame
+    ImGui::NewFrame();
+
+    float left = float(window_size.x - kWidth);
+    ImGui::SetNextWindowPos(ImVec2(left, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(float(kWidth), float(window_size.y)));
+    ImGui::Begin("values", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::Checkbox("colours on the 0.1 grid (V hides the panel)", &in.on_grid);
+    ImGui::PushItemWidth(float(kWidth) * 0.5f);
+    std::vector<PanelValue> changed;
+    std::string group;
+    for (PanelValue v : values) {
+        if (v.group != group) {
+            group = v.group;
+            ImGui::TextDisabled("%s", group.c_str());
+            ImGui::Separator();
+        }
+        if (edit(v, in.on_grid)) changed.push_back(v);
+    }
+    ImGui::PopItemWidth();
+    ImGui::End();
+    ImGui::Render();
+    return changed;
+}
+
+void ImguiPanel::render() {
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace phonglab::app
