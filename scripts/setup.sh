@@ -12,12 +12,12 @@ set -euo pipefail
 
 build_packages=(
   build-essential cmake ninja-build pkg-config git
-  libglfw3-dev libglm-dev catch2 libstb-dev python3-glad
+  libglfw3-dev libglm-dev catch2 libstb-dev python3-glad libimgui-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri
   nlohmann-json3-dev libcli11-dev
   gnuplot-nox
 )
-test_tools=(xvfb xauth xdotool procps)
+test_tools=(xvfb xauth xdotool procps x11-apps)  # x11-apps: xwd, the whole window for the panel tests
 # emscripten's JavaScript optimiser needs acorn; selenium is installed for Debian's python3.
 web_packages=(emscripten node-acorn chromium chromium-driver python3-selenium)
 

@@ -205,7 +205,7 @@ set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/viewer/controller_test.cpp app/viewer/light_drag_test.cpp app/viewer/help_layout_test.cpp
                                       app/viewer/scene_saving_test.cpp app/viewer/drag_frame_test.cpp app/viewer/inspect_keys_test.cpp
-                                      app/viewer/coefficient_keys_test.cpp)
+                                      app/viewer/coefficient_keys_test.cpp app/viewer/panel_model_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "

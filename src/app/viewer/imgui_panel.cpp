@@ -49,6 +49,13 @@ bool edit(PanelValue& v, bool on_grid) {
             return true;
         }
         case PanelControl::slider: {
+            if (v.whole) {
+                int whole = int(v.value.x);
+                if (!ImGui::SliderInt(label.c_str(), &whole, int(v.low), int(v.high), "%d", ImGuiSliderFlags_NoInput))
+                    return false;
+                v.value.x = whole;
+                return true;
+            }
             float value = float(v.value.x);
             int flags = ImGuiSliderFlags_NoInput | (v.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
             if (!ImGui::SliderFloat(label.c_str(), &value, float(v.low), float(v.high), "%.4g", flags)) return false;

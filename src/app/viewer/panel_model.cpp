@@ -20,6 +20,7 @@ namespace {
 constexpr LightingTerm kTerms[] = {LightingTerm::colour,   LightingTerm::ambient,     LightingTerm::diffuse,
                                    LightingTerm::specular, LightingTerm::attenuation, LightingTerm::n_dot_l};
 const char* const kColourNames[] = {"ambient", "diffuse", "specular"};
+constexpr int kMaxSphereDivisions = 239;  // the scene file's most slices and stacks, as gluSphere draws
 
 PanelValue value_of(std::string id, std::string label, std::string group, PanelControl control, glm::dvec3 value) {
     PanelValue v;
@@ -84,11 +85,19 @@ std::vector<PanelValue> listed(const ViewerState& s) {
                        fixed_function ? kMaxFixedFunctionShininess : 10000, true));
     const ObjectSettings& o = scene.object;
     v.push_back(choice("/object/shape", "shape (O)", "object", o.shape == Shape::egg ? 0 : 1, {"egg", "sphere"}));
-    v.push_back(slider("/object/tessellation", "tessellation (N)", "object", o.tessellation, kMinKeyTessellation, 512,
-                       true, PanelControl::tessellation,
-                       resolved_object(scene, s.window_width, s.window_height).tessellation));
-    v.push_back(choice("/object/normals", "normals (F)", "object", o.normals == NormalMode::fixed ? 0 : 1,
-                       {"fixed", "raw"}));
+    if (o.shape == Shape::egg) {  // the shape drawn's settings; the other's are kept as they are
+        v.push_back(slider("/object/tessellation", "tessellation (N)", "object", o.tessellation, kMinKeyTessellation,
+                           512, true, PanelControl::tessellation,
+                           resolved_object(scene, s.window_width, s.window_height).tessellation));
+        v.push_back(choice("/object/normals", "normals (F)", "object", o.normals == NormalMode::fixed ? 0 : 1,
+                           {"fixed", "raw"}));
+    } else {
+        v.push_back(slider("/object/radius", "radius", "object", o.radius, 0.1, 10, true));
+        v.push_back(slider("/object/slices", "slices", "object", o.slices, 3, kMaxSphereDivisions));
+        v.back().whole = true;
+        v.push_back(slider("/object/stacks", "stacks", "object", o.stacks, 2, kMaxSphereDivisions));
+        v.back().whole = true;
+    }
     const LightingSettings& l = scene.lighting;
     v.push_back(choice("/lighting/model", "model (M)", "lighting", fixed_function ? 1 : 0, {"phong", "fixed-function"}));
     v.push_back(choice("/lighting/shading", "shading (G)", "lighting", static_cast<int>(l.shading),
@@ -115,6 +124,7 @@ std::vector<PanelValue> listed(const ViewerState& s) {
     v.push_back(slider("viewer/camera/phi_deg", "phi_deg", "camera", s.camera.phi_deg, -180, 180));
     v.push_back(slider("viewer/camera/distance", "distance", "camera", s.camera.radius, kMinCameraDistance,
                        kMaxCameraDistance, true));
+    v.push_back(slider("/camera/fovy_deg", "fovy_deg", "camera", scene.camera.fovy_deg, 10, 150));
     return v;
 }
 
@@ -205,6 +215,20 @@ void set_tessellation(Update& u, double wanted) {
                std::to_string(s.window_height));
 }
 
+// The sphere's gluSphere parameters, within the scene file's ranges; the [ and ] keys' line for the
+// sphere says the same.
+void set_sphere(Update& u, const std::string& id, double wanted) {
+    ObjectSettings& o = u.state.scene.object;
+    if (id == "/object/radius") {
+        o.radius = std::clamp(wanted, 0.01, 1000.0);
+        return say(u, "sphere: radius " + fixed2(o.radius));
+    }
+    int whole = static_cast<int>(std::lround(wanted));
+    (id == "/object/slices" ? o.slices : o.stacks) = std::clamp(whole, id == "/object/slices" ? 3 : 2, kMaxSphereDivisions);
+    say(u, "tessellation: the sphere has " + std::to_string(o.slices) + " slices and " + std::to_string(o.stacks) +
+               " stacks");
+}
+
 void set_camera(Update& u, const std::string& id, double wanted) {
     ViewerState& s = u.state;
     if (id == "viewer/camera/theta_deg") s.camera.theta_deg = wrap_degrees(wanted);
@@ -257,6 +281,11 @@ void on_panel(Update& u, const PanelEvent& event) {
     if (id == "/material/shininess") return set_coefficient(u, kShininessCoefficient, v.value.x);
     if (id == "/object/shape") return set_shape(u, index == 0 ? Shape::egg : Shape::sphere);
     if (id == "/object/tessellation") return set_tessellation(u, v.value.x);
+    if (id == "/object/radius" || id == "/object/slices" || id == "/object/stacks") return set_sphere(u, id, v.value.x);
+    if (id == "/camera/fovy_deg") {
+        s.scene.camera.fovy_deg = std::clamp(v.value.x, 1.0, 179.0);
+        return say(u, "camera fovy_deg " + fixed1(s.scene.camera.fovy_deg));
+    }
     if (id == "/object/normals") return set_normal_mode(u, index == 0 ? NormalMode::fixed : NormalMode::raw);
     if (id == "/lighting/model") return set_model(u, index == 0 ? LightingModel::phong : LightingModel::fixed_function);
     if (id == "/lighting/shading") return set_shading(u, static_cast<ShadingRate>(std::clamp(index, 0, 2)));

@@ -308,7 +308,8 @@ std::vector<std::string> scene_file_pointers(std::string_view json_text) {
     nlohmann::json document = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
     if (document.is_discarded()) return pointers;
     // flatten lists every leaf by its pointer, an empty object or array as null.
-    for (const auto& [pointer, value] : document.flatten().items()) pointers.push_back(pointer);
+    const nlohmann::json leaves = document.flatten();  // kept: items() only refers to it
+    for (const auto& [pointer, value] : leaves.items()) pointers.push_back(pointer);
     return pointers;
 }
 

@@ -15,7 +15,7 @@ pixels="$here/png_pixels.py"
 # (The preset sets the same suppressions; a run by hand gets them here.)
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/../../sanitizers/lsan-system.supp}"
 source "$here/../../xvfb_session.sh"
-require_tools Xvfb xdotool python3
+require_tools Xvfb xdotool xwd python3
 start_session
 
 # Two lights at known places, so that every angle a drag gives can be computed by hand.
@@ -264,6 +264,7 @@ quit_viewer
 source "$here/viewer_e2e_student.sh"
 source "$here/viewer_e2e_drag.sh"
 source "$here/viewer_e2e_inspect.sh"
+source "$here/viewer_e2e_panel.sh"
 
 passed=1
 echo "viewer end to end: all checks passed"

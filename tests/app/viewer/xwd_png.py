@@ -1,6 +1,7 @@
 """Converts an X window dump (xwd -silent -id W, 24-bit TrueColor, as Xvfb makes it) read from stdin
-into a PNG, so that a test or a docs screenshot sees the whole window: the scene, the text over it and
-the panel, as the X server shows them. Python's standard library only.
+into an opaque 8-bit RGBA PNG, as png_pixels.py reads them, so that a test or a docs screenshot sees
+the whole window: the scene, the text over it and the panel, as the X server shows them. Python's
+standard library only.
 
 usage: xwd -silent -id WINDOW | python3 xwd_png.py OUT.png
 """
@@ -25,7 +26,7 @@ def read_xwd(data):
         row = bytearray()
         for x in range(width):
             b0, b1, b2, b3 = line[4 * x: 4 * x + 4]
-            row += bytes((b2, b1, b0)) if byte_order == 0 else bytes((b1, b2, b3))
+            row += bytes((b2, b1, b0, 255)) if byte_order == 0 else bytes((b1, b2, b3, 255))
         rows.append(bytes(row))
     return width, height, rows
 
@@ -35,7 +36,7 @@ def write_png(path, width, height, rows):
         return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
 
     raw = b"".join(b"\0" + row for row in rows)
-    png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
+    png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
     png += chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b"")
     with open(path, "wb") as out:
         out.write(png)

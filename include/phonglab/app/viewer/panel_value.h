@@ -29,6 +29,7 @@ struct PanelValue {
     double low = 0.0;       // a slider's ends; values beyond them are the controller's to refuse
     double high = 1.0;
     bool logarithmic = false;          // a, b, c, n and the radii span decades
+    bool whole = false;                // a slider of whole numbers (the sphere's slices and stacks)
     std::vector<std::string> choices;  // a choice's words, the scene file's where it has them
     bool filled_in = false;            // the scene file left it out and the viewer took the default
 

@@ -1,0 +1,78 @@
+# Sourced by viewer_e2e.sh after viewer_e2e_inspect.sh (its helpers and its X server).
+# 18. The panel: a strip of its own at the window's right, so that the scene's pixels are the same
+#     with it shown, hidden (V: the window shrinks by the strip) and shown again, and P saves the
+#     scene's part alone; a drag on a slider prints the key's line and is in the saved scene; a
+#     choice made in a list prints the line of the key for it. The rows' places are the panel's
+#     layout for the default scene's two lights (imgui_panel.cpp): a change there moves them.
+
+window_shot() {  # the whole window as the X server shows it, into $1.png
+    xwd -silent -id "$window" | python3 "$here/xwd_png.py" "$1.png" || fail "xwd could not take the window"
+}
+window_width() {
+    xdotool getwindowgeometry "$window" | sed -n 's/.*Geometry: \([0-9]*\)x[0-9]*/\1/p'
+}
+wait_width() {  # the window resized to $1 (the window system answers a moment later)
+    for _ in $(seq 50); do [ "$(window_width)" = "$1" ] && return; sleep 0.1; done
+    fail "the window is $(window_width) wide, not $1"
+}
+same_scene() {  # the top left 800×800 of $1.png and $2.png hold the same pixels
+    local report
+    report=$(python3 "$here/same_pixels.py" "$1.png" "$2.png" 800 800) || fail "$1 and $2: $report"
+    echo "$1 against $2: $report"
+}
+
+cp "$here/../../../scenes/default-lab5.json" panel.json
+start_viewer panel.json console-before-panel
+expect "phonglab viewer: H shows the keys, Esc or Q quits"
+next_line
+wait_width 1160
+sleep 0.3
+shoot panel-scene
+window_shot panel-shown
+same_scene panel-shown panel-scene
+python3 "$pixels" panel-shown.png 0 0 0 800 0 1160 800 > panel-strip.txt
+strip_black=$(sed -n 's/.*matching=\([0-9]*\).*/\1/p' panel-strip.txt)
+[ "$strip_black" -lt 200000 ] || fail "the panel's strip is the scene's black background: $(cat panel-strip.txt)"
+
+press v
+expect "panel: hidden"
+wait_width 800
+sleep 0.3
+window_shot panel-hidden
+same_scene panel-hidden panel-shown
+press v
+expect "panel: shown"
+wait_width 1160
+sleep 0.3
+
+# The linear attenuation b of light 0, dragged from 0.05 to the slider's left end: 0.
+xdotool mousemove --window "$window" 927 221
+sleep 0.2
+xdotool mousedown 1
+for x in 900 870 840 815 805; do
+    xdotool mousemove --window "$window" "$x" 221
+    sleep 0.15
+done
+xdotool mouseup 1
+next_line
+while [[ "$line" =~ ^light\ 0\ \ a\ 1\ \ b\ [0-9.e-]+\ \ c\ 0.001\ \ radius\ 10.00\ \ \[b\]$ && "$line" != *" b 0 "* ]]; do next_line; done
+[ "$line" = "light 0  a 1  b 0  c 0.001  radius 10.00  [b]" ] || fail "the slider's drag printed '$line'"
+press s
+next_line
+[[ "$line" =~ ^saved\ scene\ (panel-2\.json) ]] || fail "S printed '$line'"
+python3 - "${BASH_REMATCH[1]}" <<'PY' || fail "the saved scene does not hold the slider's b: $(cat panel-2.json)"
+import json, sys
+scene = json.load(open(sys.argv[1]))
+assert scene["lights"][0]["attenuation"]["linear"] == 0, scene["lights"][0]
+PY
+
+# A choice in a list: shading, from fragment to vertex, says what G says.
+xdotool mousemove --window "$window" 880 462
+sleep 0.2
+xdotool click 1
+sleep 0.5
+xdotool mousemove --window "$window" 850 499
+sleep 0.3
+xdotool click 1
+expect "shading: vertex"
+quit_viewer
