@@ -14,7 +14,6 @@
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/scene/scene_edit.h"
 #include "phonglab/core/scene/scene_json.h"
-#include "phonglab/core/scene/term_view.h"
 #include "phonglab/app/viewer/viewer_inspect.h"
 
 // EM_ASM's JavaScript names its arguments $0, $1, …
@@ -151,16 +150,11 @@ void WebViewer::step() {
 void WebViewer::draw(bool screenshot) {
     glm::ivec2 size = window_.framebuffer_size();
     if (size.x <= 0 || size.y <= 0) return;
-    std::vector<std::string> view_lines;  // what a term view shows, and the inspected pixel's summary
-    if (state_.scene.lighting.model.term != LightingTerm::colour)
-        view_lines.push_back("term view: " + term_description(state_.scene));
-    view_lines.insert(view_lines.end(), inspector_.screen().begin(), inspector_.screen().end());
     float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
-    bool inspected_now = false;  // its lines go on screen with the next frame
     double ms = frame_.draw(
         state_, size, pixels_per_point, settled_,
-        [&] { inspected_now = inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout); },
-        view_lines);
+        [&] { inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout); },
+        [&] { return app::view_lines(state_.scene, inspector_); });
     if (screenshot) {
         std::string name = screenshot_name(++screenshots_);
         offer_download(name, encode_png(as_the_canvas_shows(renderer_.read_pixels(size.x, size.y))),
@@ -169,7 +163,7 @@ void WebViewer::draw(bool screenshot) {
     }
     window_.swap_buffers();
     window_.set_title(app::window_title(state_, ms));
-    dirty_ = inspected_now;
+    dirty_ = false;
 }
 
 // S: the scene file's own text with what changed since it was opened (scene_edit.h), as the desktop

@@ -164,20 +164,11 @@ private:
         float pixels_per_point = static_cast<float>(size.x) / std::max(1, window_.window_size().x);
         frame_ms_ = frame_.draw(state_, size, pixels_per_point, settled, [&] {
             inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout);
-        }, view_lines());
+        }, [&] { return view_lines(state_.scene, inspector_); });
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
         return true;
-    }
-
-    // What a term view shows, and the inspected pixel's summary.
-    std::vector<std::string> view_lines() const {
-        std::vector<std::string> lines;
-        if (state_.scene.lighting.model.term != LightingTerm::colour)
-            lines.push_back("term view: " + term_description(state_.scene));
-        lines.insert(lines.end(), inspector_.screen().begin(), inspector_.screen().end());
-        return lines;
     }
 
     void save_screenshot(glm::ivec2 size) {

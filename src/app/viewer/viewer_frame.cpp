@@ -19,17 +19,31 @@ std::vector<gl::TextPlacement> placements(const std::vector<TextBlock>& blocks) 
     return placed;
 }
 
+// The view's lines first, so that they stay longest where the status gives way, then a blank line
+// and the status without the lines it already had (the term view's).
+HelpText with_view_lines(HelpText help, const std::vector<std::string>& view_lines) {
+    std::vector<std::string> status;
+    for (const std::string& line : view_lines)
+        if (std::ranges::find(help.status, line) == help.status.end()) status.push_back(line);
+    if (status.empty()) return help;
+    status.push_back("");
+    status.insert(status.end(), help.status.begin(), help.status.end());
+    help.status = std::move(status);
+    return help;
+}
+
 }  // namespace
 
 double ViewerFrame::draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled,
-                         const std::function<void()>& after_scene, const std::vector<std::string>& view_lines) {
+                         const std::function<void()>& after_scene,
+                         const std::function<std::vector<std::string>()>& view_lines) {
     auto start = std::chrono::steady_clock::now();
     Scene drawn = scene_to_draw(state, renderer_.drawn_tessellation(), settled);
     renderer_.set_marker_style({.for_viewer = true, .selected = state.light});
     renderer_.set_object_drawing(state.ray_cast ? gl::ObjectDrawing::ray_cast : gl::ObjectDrawing::mesh);
     renderer_.draw(drawn, size.x, size.y);
     if (after_scene) after_scene();
-    draw_text(state, drawn, size, pixels_per_point, view_lines);
+    draw_text(state, drawn, size, pixels_per_point, view_lines ? view_lines() : std::vector<std::string>{});
     renderer_.finish();
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return ms;
@@ -59,13 +73,14 @@ const std::vector<gl::TextPlacement>& ViewerFrame::laid_out(const HelpText& text
     return laid_out_->placed;
 }
 
-// The help, or without it the no-lights hint or else the view's lines, over the untouched image.
+// The help with the view's lines opening its status, or without it the no-lights hint or else the
+// view's lines, over the untouched image.
 void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size,
                             float pixels_per_point, const std::vector<std::string>& view_lines) {
     float scale = kHelpScale * pixels_per_point;
     HelpText text;
     if (state.help)
-        text = help_text(state, {renderer_.drawn_tessellation()});
+        text = with_view_lines(help_text(state, {renderer_.drawn_tessellation()}), view_lines);
     else if (std::string hint = no_lights_hint(state); !hint.empty())
         text = {{hint}, {}, {}};
     else if (!view_lines.empty())

@@ -5,6 +5,7 @@
 #include "phonglab/core/render/inspection_report.h"
 #include "phonglab/core/render/pixel_inspection.h"
 #include "phonglab/core/render/reference_renderer.h"
+#include "phonglab/core/scene/term_view.h"
 
 namespace phonglab::app {
 namespace {
@@ -91,6 +92,13 @@ bool ViewerInspector::after_scene(gl::Renderer& renderer, const Scene& scene, in
     }
     arrow_lines_.draw(arrows_, scene, size.x, size.y);
     return read;
+}
+
+std::vector<std::string> view_lines(const Scene& scene, const ViewerInspector& inspector) {
+    std::vector<std::string> lines;
+    if (scene.lighting.model.term != LightingTerm::colour) lines.push_back("term view: " + term_description(scene));
+    lines.insert(lines.end(), inspector.screen().begin(), inspector.screen().end());
+    return lines;
 }
 
 }  // namespace phonglab::app

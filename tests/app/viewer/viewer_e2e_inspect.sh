@@ -93,3 +93,54 @@ check_inspection inspect-phong-surface "phong" "on the surface"
 grep -q "^moved onto the surface along the view ray in [0-9]* Newton steps" inspect-phong-surface.txt ||
     fail "the surface rate's breakdown does not say where the point moved: $(sed -n 4p inspect-phong-surface.txt)"
 quit_viewer
+
+# 18. The window's text is the frame's own: right after I (no redraw, the X window read as it was
+#     left, window_grab.py) it shows the pixel the console just printed, as P's fresh frame does; the
+#     same whether another pixel was inspected first; I twice gives back the window before them; with
+#     the help on, the inspector's lines open its status (they used to be hidden by the help).
+grab() {  # the window as the last frame left it, into $1.png
+    sleep 0.5
+    python3 "$here/window_grab.py" "$window" "$1.png" > grab.txt 2>&1 || fail "cannot read the window: $(cat grab.txt)"
+}
+differing() {  # pixels where $1.png and $2.png differ (in the rectangle $3 … $6 where given)
+    python3 "$here/png_diff.py" "$1.png" "$2.png" "${@:3}" | sed -n 's/^differing=//p'
+}
+same_window() {  # $1.png and $2.png must be the same, pixel for pixel
+    local n
+    n=$(differing "$1" "$2")
+    [ "$n" = 0 ] || fail "$3: $1.png and $2.png differ in $n pixels"
+}
+inspect_at() {  # I at ($1, $2): the breakdown for that pixel, up to its last line
+    xdotool mousemove --window "$window" "$1" "$2"
+    sleep 0.3
+    press i
+    next_line
+    [[ "$line" =~ ^pixel\ $1,$2\ \(row\ 0\ at\ the\ top\) ]] || fail "I at $1,$2 printed '$line'"
+    while [[ ! "$line" =~ ^exact\ surface: ]]; do next_line; done
+}
+start_viewer inspect.json console-inspect-phong-surface
+expect "phonglab viewer: H shows the keys, Esc or Q quits"
+next_line
+grab window-before
+inspect_at 318 440
+grab window-b
+shoot window-b-redrawn
+same_window window-b window-b-redrawn "the window right after I is not the frame drawn anew"
+press i
+grab window-b-off
+same_window window-before window-b-off "I, I did not give back the window"
+inspect_at 432 378
+inspect_at 318 440
+grab window-a-b
+same_window window-b window-a-b "I at A then at B is not the window of I at B alone"
+press i h
+expect "help: shown"
+grab window-help
+inspect_at 318 440
+grab window-help-b
+shoot window-help-b-redrawn
+same_window window-help-b window-help-b-redrawn "with the help, the window right after I is not the frame drawn anew"
+top=$(differing window-help window-help-b 0 0 800 24)
+echo "with the help: I changed $top pixels of the status's first line"
+[ "$top" -gt 100 ] || fail "with the help on, the inspector's lines are not at the top of its status ($top pixels changed there)"
+quit_viewer

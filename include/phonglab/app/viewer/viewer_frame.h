@@ -25,10 +25,12 @@ public:
     // Draws into the bound framebuffer of `size` pixels and waits for it to finish (glFinish);
     // `pixels_per_point`: framebuffer pixels per window pixel; `settled`: the mouse rests in a drag;
     // `after_scene`: called once the scene is drawn, before any text goes over it (the inspector reads
-    // the frame there); `view_lines`: shown, where the help is off, in its place (a term view, an
-    // inspected pixel). Returns how long that took, in milliseconds.
+    // the frame there); `view_lines`: asked after it, so that they are this frame's (a term view, an
+    // inspected pixel), shown in the help's place or with the help, opening its status (help_layout.h).
+    // Returns how long that took, in milliseconds.
     double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false,
-                const std::function<void()>& after_scene = {}, const std::vector<std::string>& view_lines = {});
+                const std::function<void()>& after_scene = {},
+                const std::function<std::vector<std::string>()>& view_lines = {});
 
 private:
     void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point,

@@ -50,4 +50,8 @@ private:
     std::vector<gl::ColouredLines> arrows_;  // the inspected point's N, V, L, R (or H)
 };
 
+// The window's lines for the frame just drawn: what a term view shows, then the inspected pixel's.
+// Asked after the after-scene hook (ViewerFrame::draw), where the inspector has read this frame.
+std::vector<std::string> view_lines(const Scene& scene, const ViewerInspector& inspector);
+
 }  // namespace phonglab::app
