@@ -60,6 +60,7 @@ function phonglabCheck(wrongImage) {
   if (size > 0) {
     heat.src = URL.createObjectURL(new Blob([HEAPU8.slice(pointer, pointer + size)], {type: 'image/png'}));
     heat.title = Module.ccall('phonglab_heat_legend', 'string', [], []);
+    heat.hidden = false;
   }
   verdict.textContent = (result === 1 ? 'MATCH' : 'NO MATCH') + (wrongImage ? ' (GPU image perturbed on purpose)' : '');
   verdict.className = result === 1 ? 'match' : 'mismatch';

@@ -162,6 +162,11 @@ def run(args):
                                                                          '\n' + console(driver)))
             if state != 'running':
                 return 1
+            # Before any check the heat map has no source: an <img> shown so would be a broken image.
+            unloaded = driver.execute_script(
+                'return Array.from(document.images).filter(i => i.getClientRects().length > 0 &&'
+                ' !(i.complete && i.naturalWidth > 0)).map(i => i.id || i.alt)')
+            check('before the first check no image without a source is shown', not unloaded, ', '.join(unloaded))
             default_line = 'light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00'
             check('the default scene loads', default_line in console(driver), console(driver).splitlines()[-1])
 
@@ -238,6 +243,10 @@ def run(args):
             driver.execute_script('return window.phonglab.openSceneText(arguments[0], "default")',
                                   json.dumps({}))
             scene_check(driver, 'the default scene')
+            heat_shown = driver.execute_script(
+                'const i = document.getElementById("heatmap"); return new Promise(done => i.decode()'
+                '.then(() => done(i.getClientRects().length > 0 && i.naturalWidth > 0), () => done(false)))')
+            check('after a check the heat map is shown, loaded', heat_shown)
             checks_said = console(driver).count('reference check: MATCH')
             press(driver, 'v')  # V: the same check, from the keyboard
             end = time.time() + 20
