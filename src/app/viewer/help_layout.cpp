@@ -27,6 +27,7 @@ struct Placing {
     float scale;
     const MeasureText& measure;
     const SceneMask& scene;
+    const std::vector<TextBlock>& previous;
 };
 
 bool overlaps(const TextBlock& a, glm::vec2 a_size, glm::vec2 low, glm::vec2 high) {
@@ -34,26 +35,48 @@ bool overlaps(const TextBlock& a, glm::vec2 a_size, glm::vec2 low, glm::vec2 hig
            low.y < a.origin.y + a_size.y;
 }
 
-// The blocks of a candidate, each in the first corner where it fits clear of the scene and of the
-// blocks before it (the outline reaches a pixel or two past the letters: kept clear too); else none.
+glm::vec2 corner_origin(Corner corner, glm::vec2 far) {
+    switch (corner) {
+        case Corner::top_left: return glm::vec2(kHelpMargin);
+        case Corner::top_right: return {far.x, kHelpMargin};
+        case Corner::bottom_left: return {kHelpMargin, far.y};
+        case Corner::bottom_right: return far;
+    }
+    return glm::vec2(kHelpMargin);
+}
+
+// The corners in the order block `index` tries them: the one it had in the last layout first.
+std::vector<Corner> corner_order(std::size_t index, const std::vector<TextBlock>& previous) {
+    std::vector<Corner> order = {Corner::top_left, Corner::top_right, Corner::bottom_left, Corner::bottom_right};
+    if (index < previous.size()) {  // std::find: the web build's libc++ has no ranges::find
+        auto kept = std::find(order.begin(), order.end(), previous[index].corner);
+        std::rotate(order.begin(), kept, kept + 1);
+    }
+    return order;
+}
+
+// The blocks of a candidate, each in the first corner where it fits clear of the scene and at least
+// a line from the blocks before it (the outline reaches a pixel or two past the letters: kept clear
+// too); else none.
 std::vector<TextBlock> placed(const Candidate& candidate, const Placing& p) {
     std::vector<TextBlock> blocks;
     std::vector<glm::vec2> sizes;
     const float pad = std::ceil(p.scale / 2.0f) + 1.0f;
+    const float gap = help_block_gap(p.scale, p.measure);
     for (const std::vector<std::string>& lines : candidate) {
         glm::vec2 extent = p.scale * p.measure(joined(lines));
         glm::vec2 far = p.size - kHelpMargin - extent;
         if (far.x < kHelpMargin || far.y < kHelpMargin) return {};  // larger than the window
         bool done = false;
-        for (glm::vec2 origin :
-             {glm::vec2(kHelpMargin), glm::vec2(far.x, kHelpMargin), glm::vec2(kHelpMargin, far.y), far}) {
+        for (Corner corner : corner_order(blocks.size(), p.previous)) {
+            glm::vec2 origin = corner_origin(corner, far);
             glm::vec2 low = origin - pad, high = origin + extent + pad;
             if (!p.scene.clear(low, high)) continue;
             bool overlapping = false;  // a loop: the web build's libc++ has no views::iota
             for (std::size_t i = 0; i < blocks.size() && !overlapping; ++i)
-                overlapping = overlaps(blocks[i], sizes[i], low, high);
+                overlapping = overlaps(blocks[i], sizes[i], low - gap, high + gap);
             if (overlapping) continue;
-            blocks.push_back({joined(lines), origin, p.scale});
+            blocks.push_back({joined(lines), origin, p.scale, corner});
             sizes.push_back(extent);
             done = true;
             break;
@@ -88,21 +111,24 @@ std::vector<std::vector<Candidate>> candidate_groups(const HelpText& help) {
 
 }  // namespace
 
+float help_block_gap(float scale, const MeasureText& measure) { return scale * measure("X").y; }
+
 std::vector<TextBlock> help_layout(const HelpText& help, glm::ivec2 size, float max_scale,
-                                   const MeasureText& measure, const SceneMask& scene) {
+                                   const MeasureText& measure, const SceneMask& scene,
+                                   const std::vector<TextBlock>& previous) {
     if (help.status.empty()) return {};
     const float largest = std::max(1.0f, std::floor(max_scale));
     std::vector<std::vector<Candidate>> groups = candidate_groups(help);
     for (std::size_t g = 0; g + 1 < groups.size(); ++g)
         for (float scale = largest; scale >= 1.0f; scale -= 1.0f)
             for (const Candidate& c : groups[g])
-                if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene});
+                if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene, previous});
                     !blocks.empty())
                     return blocks;
     // The status's first lines: as many as fit at any size, then as large as they fit.
     for (const Candidate& c : groups.back())
         for (float scale = largest; scale >= 1.0f; scale -= 1.0f)
-            if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene});
+            if (std::vector<TextBlock> blocks = placed(c, {glm::vec2(size), scale, measure, scene, previous});
                 !blocks.empty())
                 return blocks;
     return {{help.status.front(), glm::vec2(kHelpMargin), 1.0f}};  // over the scene: nowhere is clear

@@ -24,7 +24,7 @@ std::vector<gl::TextPlacement> placements(const std::vector<TextBlock>& blocks) 
 HelpText with_view_lines(HelpText help, const std::vector<std::string>& view_lines) {
     std::vector<std::string> status;
     for (const std::string& line : view_lines)
-        if (std::ranges::find(help.status, line) == help.status.end()) status.push_back(line);
+        if (std::find(help.status.begin(), help.status.end(), line) == help.status.end()) status.push_back(line);
     if (status.empty()) return help;
     status.push_back("");
     status.insert(status.end(), help.status.begin(), help.status.end());
@@ -67,9 +67,12 @@ const std::vector<gl::TextPlacement>& ViewerFrame::laid_out(const HelpText& text
                                                             glm::ivec2 size, float scale) {
     const SceneMask& mask = mask_of(drawn, size);
     if (!laid_out_ || !(laid_out_->text == text) || laid_out_->size != size || laid_out_->scale != scale ||
-        laid_out_->mask != mask_count_)
-        laid_out_ = Layout{text, size, scale, mask_count_,
-                           placements(help_layout(text, size, scale, gl::TextOverlay::measure, mask))};
+        laid_out_->mask != mask_count_) {
+        std::vector<TextBlock> blocks = help_layout(text, size, scale, gl::TextOverlay::measure, mask,
+                                                    laid_out_ ? laid_out_->blocks : std::vector<TextBlock>{});
+        std::vector<gl::TextPlacement> placed = placements(blocks);
+        laid_out_ = Layout{text, size, scale, mask_count_, std::move(blocks), std::move(placed)};
+    }
     return laid_out_->placed;
 }
 

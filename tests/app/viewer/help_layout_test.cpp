@@ -1,5 +1,6 @@
 // The help's layout: the status whole at every size down to 320×240, the keys as far as they fit.
 #include "catch_compat.h"
+#include <cmath>
 
 #include "phonglab/app/viewer/help_layout.h"
 
@@ -112,6 +113,88 @@ TEST_CASE("the scene mask is the same for a new colour and differs for a moved l
     scene.lights[0].orbit.theta_deg += 40.0;
     CHECK_FALSE(scene_on_screen(scene, {800, 800}) == before);
     CHECK_FALSE(scene_on_screen(default_scene(), {800, 600}) == before);
+}
+
+namespace {
+
+struct Box {
+    glm::vec2 low, high;
+};
+Box letters(const TextBlock& b) { return {b.origin, b.origin + b.scale * monospaced(b.text)}; }
+
+// How far apart two boxes are: the larger of their gaps along x and y (negative where they overlap).
+float apart(const Box& a, const Box& b) {
+    glm::vec2 gap = glm::max(a.low - b.high, b.low - a.high);
+    return std::max(gap.x, gap.y);
+}
+
+// The same blocks (texts, sizes) as before, each still clear of the scene where it was, outline included.
+bool still_clear(const std::vector<TextBlock>& before, const std::vector<TextBlock>& now, const SceneMask& scene) {
+    if (before.empty() || before.size() != now.size()) return false;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        float pad = std::ceil(before[i].scale / 2.0f) + 1.0f;
+        Box box = letters(before[i]);
+        if (before[i].text != now[i].text || before[i].scale != now[i].scale ||
+            !scene.clear(box.low - pad, box.high + pad))
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("the help's blocks keep their corners while a light moves and they stay clear", "[help]") {
+    int kept = 0, jumps = 0;
+    for (glm::ivec2 size : {glm::ivec2(800, 800), glm::ivec2(640, 480), glm::ivec2(1280, 600)}) {
+        ViewerState s = initial_state(default_scene(), size.x);
+        s.window_height = size.y;
+        std::vector<TextBlock> previous;
+        for (int step = 0; step < 144; ++step) {  // light 1 twice around, going up and down as it goes
+            s.scene.lights[1].orbit.theta_deg = 150.0 + 5.0 * step;
+            s.scene.lights[1].orbit.phi_deg = 60.0 * std::sin(step * 0.13);
+            SceneMask scene = scene_on_screen(s.scene, size);
+            std::vector<TextBlock> blocks = help_layout(help_text(s, {52}), size, 2.0f, monospaced, scene, previous);
+            INFO(size.x << "x" << size.y << ", step " << step);
+            if (still_clear(previous, blocks, scene)) {
+                ++kept;
+                for (std::size_t i = 0; i < blocks.size(); ++i) {
+                    CHECK(blocks[i].corner == previous[i].corner);
+                    CHECK(blocks[i].origin == previous[i].origin);
+                }
+            } else if (!previous.empty()) {
+                ++jumps;
+            }
+            previous = blocks;
+        }
+    }
+    CHECK(kept > 100);
+    CHECK(jumps > 0);  // the path does take corners away
+}
+
+TEST_CASE("no two blocks of the help come closer than a line of text", "[help]") {
+    int pairs = 0;
+    for (int width = 240; width <= 1920; width += 16)  // fine steps: where two blocks just fit side by side
+        for (int height : {240, 320, 480, 600, 800, 1080})
+            for (int theta = 0; theta < 360; theta += 60)
+                for (double phi : {-40.0, 20.0}) {
+                    glm::ivec2 size(width, height);
+                    ViewerState s = initial_state(default_scene(), size.x);
+                    s.window_height = size.y;
+                    s.scene.lights[0].orbit.theta_deg = theta;
+                    s.scene.lights[0].orbit.phi_deg = phi;
+                    std::vector<TextBlock> blocks =
+                        help_layout(help_text(s, {52}), size, 2.0f, monospaced, scene_on_screen(s.scene, size));
+                    for (std::size_t i = 0; i < blocks.size(); ++i)
+                        for (std::size_t j = i + 1; j < blocks.size(); ++j, ++pairs) {
+                            float gap = apart(letters(blocks[i]), letters(blocks[j]));
+                            float least = help_block_gap(blocks[i].scale, monospaced);
+                            if (gap < least) {
+                                INFO(width << "x" << height << ", light 0 at theta " << theta << " phi " << phi);
+                                CHECK(gap >= least);
+                            }
+                        }
+                }
+    CHECK(pairs > 100);
 }
 
 }  // namespace phonglab::app

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 
 #include "phonglab/app/viewer/controller.h"
+#include "phonglab/app/viewer/help_layout.h"
 #include "phonglab/app/viewer/scene_mask.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
@@ -41,12 +42,13 @@ private:
 
     // The text's placement, kept while the text, the window and where the scene lies stay the same:
     // laying it out measures and tries every corner at every size, each frame it would cost more
-    // than drawing the letters does.
+    // than drawing the letters does. Its blocks' corners are the next layout's first choice.
     struct Layout {
         HelpText text;
         glm::ivec2 size;
         float scale;
         std::size_t mask;  // mask_count_ when it was laid out
+        std::vector<TextBlock> blocks;
         std::vector<gl::TextPlacement> placed;
     };
     std::optional<Layout> laid_out_;
