@@ -94,7 +94,7 @@ endforeach()
 
 add_library(phonglab_gl STATIC gl/renderer.cpp gl/gl_loading.cpp gl/gpu_mesh.cpp gl/object_programs.cpp gl/line_program.cpp
                             gl/overlays.cpp gl/culling.cpp gl/frame_target.cpp gl/annotation_lines.cpp
-                            gl/multisample_target.cpp gl/shader_program.cpp gl/text_overlay.cpp ${EMBEDDED_HEADERS})
+                            gl/multisample_target.cpp gl/shader_program.cpp gl/text_overlay.cpp gl/grey_ramp.cpp ${EMBEDDED_HEADERS})
 target_include_directories(phonglab_gl PRIVATE ${EMBEDDED_DIR})
 target_include_directories(phonglab_gl SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core)
@@ -107,7 +107,7 @@ phonglab_target_defaults(phonglab_gl)
 add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/pointer_events.cpp app/viewer/coefficient_keys.cpp
                                        app/viewer/help_text.cpp app/viewer/help_layout.cpp app/viewer/light_drag.cpp
                                        app/viewer/scene_saving.cpp app/viewer/drag_frame.cpp app/viewer/scene_mask.cpp
-                                       app/viewer/inspection_change.cpp)
+                                       app/viewer/inspection_change.cpp app/viewer/term_scale_bar.cpp)
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 

@@ -103,9 +103,10 @@ add_executable(phonglab_gpu_tests
   gpu/ray_cast_test.cpp
   gl/renderer_test.cpp
   gl/multisample_test.cpp
-  gl/text_overlay_test.cpp)
+  gl/text_overlay_test.cpp
+  app/viewer/scale_bar_frame_test.cpp)
 target_include_directories(phonglab_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)  # gpu_test_support.h
-target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless glad phonglab_catch)
+target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless phonglab_viewer glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
   PHONGLAB_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression"
   PHONGLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
@@ -205,7 +206,7 @@ set_tests_properties("cli: verify" PROPERTIES LABELS cli)
 # [controller]: the viewer's input handling, without a window.
 add_executable(phonglab_app_tests app/viewer/controller_test.cpp app/viewer/light_drag_test.cpp app/viewer/help_layout_test.cpp
                                       app/viewer/scene_saving_test.cpp app/viewer/drag_frame_test.cpp app/viewer/inspect_keys_test.cpp
-                                      app/viewer/coefficient_keys_test.cpp)
+                                      app/viewer/coefficient_keys_test.cpp app/viewer/term_scale_bar_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "

@@ -6,6 +6,8 @@
 
 #include "phonglab/app/viewer/drag_frame.h"
 #include "phonglab/app/viewer/help_layout.h"
+#include "phonglab/core/scene/term_view.h"
+#include "phonglab/gl/grey_ramp.h"
 
 namespace phonglab::app {
 namespace {
@@ -77,7 +79,7 @@ const std::vector<gl::TextPlacement>& ViewerFrame::laid_out(const HelpText& text
 }
 
 // The help with the view's lines opening its status, or without it the no-lights hint or else the
-// view's lines, over the untouched image.
+// view's lines, and a factor view's scale bar where neither is, over the untouched image.
 void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size,
                             float pixels_per_point, const std::vector<std::string>& view_lines) {
     float scale = kHelpScale * pixels_per_point;
@@ -88,8 +90,18 @@ void ViewerFrame::draw_text(const ViewerState& state, const Scene& drawn, glm::i
         text = {{hint}, {}, {}};
     else if (!view_lines.empty())
         text = {view_lines, {}, {}};
-    if (text.status.empty()) return;
-    overlay_.draw(laid_out(text, drawn, size, scale), size.x, size.y);
+    std::vector<gl::TextPlacement> placed;
+    if (!text.status.empty()) placed = laid_out(text, drawn, size, scale);
+    scale_bar_.reset();
+    if (term_grey_scale(drawn))  // only then the mask: a frame without text need not work it out
+        scale_bar_ = term_scale_bar(drawn, size, pixels_per_point, gl::TextOverlay::measure, mask_of(drawn, size),
+                                    placed.empty() ? std::vector<TextBlock>{} : laid_out_->blocks);
+    if (scale_bar_) {
+        gl::draw_grey_ramp(scale_bar_->ramp_origin, kScaleBarLevels, scale_bar_->column_width, scale_bar_->height,
+                           size.y);
+        for (const TextBlock& label : scale_bar_->labels) placed.push_back({label.text, label.origin, label.scale});
+    }
+    if (!placed.empty()) overlay_.draw(placed, size.x, size.y);
 }
 
 }  // namespace phonglab::app

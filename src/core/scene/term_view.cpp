@@ -68,4 +68,13 @@ std::string term_description(const Scene& scene) {
     return text;
 }
 
+std::optional<TermGreyScale> term_grey_scale(const Scene& scene) {
+    const LightingModelSettings& settings = scene.lighting.model;
+    if ((settings.term != LightingTerm::attenuation && settings.term != LightingTerm::n_dot_l) ||
+        scene.lights.empty() || !(settings.term_scale > 0.0))
+        return std::nullopt;
+    const double per_grey = 1.0 / (settings.term_scale * static_cast<double>(scene.lights.size()));
+    return TermGreyScale{formula(settings.term, settings.model), 0.0, 0.5 * per_grey, per_grey};
+}
+
 }  // namespace phonglab

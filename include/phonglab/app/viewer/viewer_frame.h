@@ -13,6 +13,7 @@
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/help_layout.h"
 #include "phonglab/app/viewer/scene_mask.h"
+#include "phonglab/app/viewer/term_scale_bar.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 
@@ -33,6 +34,9 @@ public:
                 const std::function<void()>& after_scene = {},
                 const std::function<std::vector<std::string>()>& view_lines = {});
 
+    // The term view's scale bar the last frame drew (term_scale_bar.h), or none.
+    const std::optional<ScaleBar>& scale_bar() const { return scale_bar_; }
+
 private:
     void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point,
                    const std::vector<std::string>& view_lines);
@@ -52,6 +56,7 @@ private:
         std::vector<gl::TextPlacement> placed;
     };
     std::optional<Layout> laid_out_;
+    std::optional<ScaleBar> scale_bar_;
     std::size_t mask_count_ = 0;  // how many different masks were worked out
 
     gl::Renderer& renderer_;

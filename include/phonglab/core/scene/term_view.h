@@ -27,4 +27,13 @@ Scene with_term_view(Scene scene, LightingTerm term);
 // What a term view shows, e.g. "diffuse alone: the sum over the 2 lights of kd*Id*max(N.L, 0), x 1".
 std::string term_description(const Scene& scene);
 
+// What grey means in the views of a factor (the attenuation, N·L): a pixel's grey g in [0, 1] is the
+// factor summed over the lights, times term_scale, clamped at 1; said per light (the lights' mean),
+// the factor at g is g / (term_scale · lights). None for the other views and without lights.
+struct TermGreyScale {
+    std::string factor;         // "1/(a + b*d + c*d^2)", "max(N.L, 0)"
+    double low, middle, high;   // the lights' mean of the factor at grey 0, 1/2 and 1
+};
+std::optional<TermGreyScale> term_grey_scale(const Scene& scene);
+
 }  // namespace phonglab
