@@ -28,7 +28,7 @@ public:
     // `pixels_per_point`: framebuffer pixels per window pixel; `settled`: the mouse rests in a drag;
     // `after_scene`: called once the scene is drawn, before any text goes over it (the inspector reads
     // the frame there); `view_lines`: asked after it, so that they are this frame's (a term view, an
-    // inspected pixel), shown in the help's place or with the help, opening its status (help_layout.h).
+    // inspected pixel), shown in the help's place or with the help, opening its status block.
     // Returns how long that took, in milliseconds.
     double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false,
                 const std::function<void()>& after_scene = {},
