@@ -11,7 +11,9 @@
 #include <glm/vec2.hpp>
 
 #include "phonglab/app/viewer/controller.h"
+#include "phonglab/app/viewer/help_layout.h"
 #include "phonglab/app/viewer/scene_mask.h"
+#include "phonglab/app/viewer/term_scale_bar.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 
@@ -25,10 +27,15 @@ public:
     // Draws into the bound framebuffer of `size` pixels and waits for it to finish (glFinish);
     // `pixels_per_point`: framebuffer pixels per window pixel; `settled`: the mouse rests in a drag;
     // `after_scene`: called once the scene is drawn, before any text goes over it (the inspector reads
-    // the frame there); `view_lines`: shown, where the help is off, in its place (a term view, an
-    // inspected pixel). Returns how long that took, in milliseconds.
+    // the frame there); `view_lines`: asked after it, so that they are this frame's (a term view, an
+    // inspected pixel), shown in the help's place or with the help, opening its status block.
+    // Returns how long that took, in milliseconds.
     double draw(const ViewerState& state, glm::ivec2 size, float pixels_per_point, bool settled = false,
-                const std::function<void()>& after_scene = {}, const std::vector<std::string>& view_lines = {});
+                const std::function<void()>& after_scene = {},
+                const std::function<std::vector<std::string>()>& view_lines = {});
+
+    // The term view's scale bar the last frame drew (term_scale_bar.h), or none.
+    const std::optional<ScaleBar>& scale_bar() const { return scale_bar_; }
 
 private:
     void draw_text(const ViewerState& state, const Scene& drawn, glm::ivec2 size, float pixels_per_point,
@@ -39,15 +46,17 @@ private:
 
     // The text's placement, kept while the text, the window and where the scene lies stay the same:
     // laying it out measures and tries every corner at every size, each frame it would cost more
-    // than drawing the letters does.
+    // than drawing the letters does. Its blocks' corners are the next layout's first choice.
     struct Layout {
         HelpText text;
         glm::ivec2 size;
         float scale;
         std::size_t mask;  // mask_count_ when it was laid out
+        std::vector<TextBlock> blocks;
         std::vector<gl::TextPlacement> placed;
     };
     std::optional<Layout> laid_out_;
+    std::optional<ScaleBar> scale_bar_;
     std::size_t mask_count_ = 0;  // how many different masks were worked out
 
     gl::Renderer& renderer_;
