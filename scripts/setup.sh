@@ -17,7 +17,7 @@ build_packages=(
   nlohmann-json3-dev libcli11-dev
   gnuplot-nox
 )
-test_tools=(xvfb xauth xdotool procps x11-apps)  # x11-apps: xwd, the whole window for the panel tests
+test_tools=(xvfb xauth xdotool procps)
 # emscripten's JavaScript optimiser needs acorn; selenium is installed for Debian's python3.
 web_packages=(emscripten node-acorn chromium chromium-driver python3-selenium)
 

@@ -31,6 +31,8 @@ namespace phonglab::app {
 namespace {
 
 constexpr int kWindowSize = 800;
+// The narrowest scene beside the panel: a window narrower than the panel and this is all scene.
+constexpr int kMinSceneWidth = 320;
 const char* const kDefaultSceneFile = "phonglab-scene.json";
 const char* const kHeadlessImage = "phonglab.png";
 
@@ -110,6 +112,7 @@ public:
           saver_(options.scene_file.value_or(kDefaultSceneFile), original) {
         state_.offered_samples = renderer_.offered_sample_counts();
         state_.window_height = window.window_size().y;
+        window_width_ = window.window_size().x;
         if (options.scene_file) state_.file_pointers = scene_file_pointers(original);
     }
 
@@ -146,8 +149,11 @@ public:
     }
 
 private:
+    // Whether the panel is drawn: asked for (V), in a window with room for it beside a scene of
+    // kMinSceneWidth; a narrower window is all scene.
+    bool panel_shown() const { return state_.panel && window_width_ >= ImguiPanel::kWidth + kMinSceneWidth; }
     // The panel's width in the cursor's coordinates: its strip at the window's right, or none.
-    int panel_width() const { return state_.panel ? ImguiPanel::kWidth : 0; }
+    int panel_width() const { return panel_shown() ? ImguiPanel::kWidth : 0; }
 
     // Hands the events to the panel or the controller; true when the picture may have changed.
     bool apply(const std::vector<Event>& events, std::vector<Effect>& effects) {
@@ -156,12 +162,15 @@ private:
         const int light_before = state_.light;
         const bool panel_before = state_.panel;
         for (Event event : events) {
-            if (state_.panel && panel_.take(event, state_.window_width)) {
+            if (panel_shown() && panel_.take(event, state_.window_width)) {
                 changed = panel_took_input_ = true;
                 continue;
             }
-            if (auto* resize = std::get_if<ResizeEvent>(&event)) resize->width -= panel_width();  // the scene's part
-            if (state_.panel && std::holds_alternative<CursorEvent>(event) && panel_.wants_frames()) changed = true;
+            if (auto* resize = std::get_if<ResizeEvent>(&event)) {
+                window_width_ = resize->width;
+                resize->width -= panel_width();  // the scene's part
+            }
+            if (panel_shown() && std::holds_alternative<CursorEvent>(event) && panel_.wants_frames()) changed = true;
             Update update = handle_event(std::move(state_), event);
             state_ = std::move(update.state);
             for (const std::string& line : update.lines) print_line(line);
@@ -171,7 +180,10 @@ private:
         inspector_.follow(state_.scene != before || state_.light != light_before, state_.drag != Drag::none);
         if (state_.panel != panel_before) {  // the window grows or shrinks by the strip: the scene keeps its size
             glm::ivec2 size = window_.window_size();
-            window_.set_size({size.x + (state_.panel ? ImguiPanel::kWidth : -ImguiPanel::kWidth), size.y});
+            int scene_width = state_.window_width;
+            window_width_ = scene_width + (state_.panel ? ImguiPanel::kWidth : 0);
+            if (!panel_shown()) window_width_ = scene_width;  // too narrow for it: nothing to make room for
+            window_.set_size({window_width_, size.y});
         }
         return changed;
     }
@@ -185,7 +197,7 @@ private:
         // The scene's part of the framebuffer: left of the panel's strip, where there is one.
         glm::ivec2 size{framebuffer.x - static_cast<int>(std::lround(panel_width() * pixels_per_point)), framebuffer.y};
         if (size.x <= 0 || size.y <= 0) return false;
-        if (state_.panel) {  // the panel first: a value changed there shows in this frame
+        if (panel_shown()) {  // the panel first: a value changed there shows in this frame
             std::vector<Event> edits;
             for (const PanelValue& value : panel_.build(panel_values(state_),
                                                         window_size, pixels_per_point))
@@ -197,7 +209,7 @@ private:
             inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout);
         }, [&] { return view_lines(state_.scene, inspector_); });
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
-        if (state_.panel) panel_.render();
+        if (panel_shown()) panel_.render();
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
         return true;
@@ -254,6 +266,7 @@ private:
     bool settled_ = false;  // the mouse has rested in this drag since the last motion
     bool told_opaque_ = false;
     bool panel_took_input_ = false;  // since the last frame
+    int window_width_;               // in the cursor's coordinates, as the last resize said
     ViewerInspector inspector_;
 };
 

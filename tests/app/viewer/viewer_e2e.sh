@@ -15,7 +15,7 @@ pixels="$here/png_pixels.py"
 # (The preset sets the same suppressions; a run by hand gets them here.)
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/../../sanitizers/lsan-system.supp}"
 source "$here/../../xvfb_session.sh"
-require_tools Xvfb xdotool xwd python3
+require_tools Xvfb xdotool python3
 start_session
 
 # Two lights at known places, so that every angle a drag gives can be computed by hand.
@@ -220,7 +220,7 @@ shoot normals_fixed_again
 same normals_fixed normals_fixed_again
 
 # 6. Resizing: the frame follows the framebuffer and pix2angle the width (400 px: 0.9° per pixel);
-# a 1×1 window draws too.
+# a 1×1 window draws too. A window this narrow has no room for the panel: it is all scene.
 xdotool windowsize "$window" 400 300
 sleep 0.5
 shoot small
@@ -232,7 +232,7 @@ xdotool windowsize "$window" 1 1
 sleep 0.5
 shoot tiny
 [ "$(figure tiny size)" = 1x1 ] || fail "after resizing to 1x1 the screenshot is $(figure tiny size)"
-xdotool windowsize "$window" 800 800
+xdotool windowsize "$window" 1160 800  # the scene's 800 and the panel's strip again
 sleep 0.5
 
 # 7. Save the scene and read it back: beside the --scene file, which the viewer did not write and

@@ -105,9 +105,9 @@ grab() {  # the window as the last frame left it, into $1.png
 differing() {  # pixels where $1.png and $2.png differ (in the rectangle $3 … $6 where given)
     python3 "$here/png_diff.py" "$1.png" "$2.png" "${@:3}" | sed -n 's/^differing=//p'
 }
-same_window() {  # $1.png and $2.png must be the same, pixel for pixel
+same_window() {  # $1.png and $2.png must be the same, pixel for pixel (in the rectangle $4 … $7 where given)
     local n
-    n=$(differing "$1" "$2")
+    n=$(differing "$1" "$2" "${@:4}")
     [ "$n" = 0 ] || fail "$3: $1.png and $2.png differ in $n pixels"
 }
 inspect_at() {  # I at ($1, $2): the breakdown for that pixel, up to its last line
@@ -125,7 +125,7 @@ grab window-before
 inspect_at 318 440
 grab window-b
 shoot window-b-redrawn
-same_window window-b window-b-redrawn "the window right after I is not the frame drawn anew"
+same_window window-b window-b-redrawn "the window right after I is not the frame drawn anew" 0 0 800 800
 press i
 grab window-b-off
 same_window window-before window-b-off "I, I did not give back the window"
@@ -139,7 +139,8 @@ grab window-help
 inspect_at 318 440
 grab window-help-b
 shoot window-help-b-redrawn
-same_window window-help-b window-help-b-redrawn "with the help, the window right after I is not the frame drawn anew"
+same_window window-help-b window-help-b-redrawn "with the help, the window right after I is not the frame drawn anew" \
+    0 0 800 800
 top=$(differing window-help window-help-b 0 0 800 24)
 echo "with the help: I changed $top pixels of the status's first line"
 [ "$top" -gt 100 ] || fail "with the help on, the inspector's lines are not at the top of its status ($top pixels changed there)"

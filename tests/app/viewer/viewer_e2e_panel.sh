@@ -1,12 +1,12 @@
 # Sourced by viewer_e2e.sh after viewer_e2e_inspect.sh (its helpers and its X server).
-# 18. The panel: a strip of its own at the window's right, so that the scene's pixels are the same
+# 19. The panel: a strip of its own at the window's right, so that the scene's pixels are the same
 #     with it shown, hidden (V: the window shrinks by the strip) and shown again, and P saves the
 #     scene's part alone; a drag on a slider prints the key's line and is in the saved scene; a
 #     choice made in a list prints the line of the key for it. The rows' places are the panel's
 #     layout for the default scene's two lights (imgui_panel.cpp): a change there moves them.
 
 window_shot() {  # the whole window as the X server shows it, into $1.png
-    xwd -silent -id "$window" | python3 "$here/xwd_png.py" "$1.png" || fail "xwd could not take the window"
+    python3 "$here/window_grab.py" "$window" "$1.png" > grab.txt 2>&1 || fail "cannot read the window: $(cat grab.txt)"
 }
 window_width() {
     xdotool getwindowgeometry "$window" | sed -n 's/.*Geometry: \([0-9]*\)x[0-9]*/\1/p'
@@ -16,9 +16,10 @@ wait_width() {  # the window resized to $1 (the window system answers a moment l
     fail "the window is $(window_width) wide, not $1"
 }
 same_scene() {  # the top left 800×800 of $1.png and $2.png hold the same pixels
-    local report
-    report=$(python3 "$here/same_pixels.py" "$1.png" "$2.png" 800 800) || fail "$1 and $2: $report"
-    echo "$1 against $2: $report"
+    local n
+    n=$(python3 "$here/png_diff.py" "$1.png" "$2.png" 0 0 800 800 | sed -n 's/^differing=//p')
+    [ "$n" = 0 ] || fail "$1.png and $2.png differ in ${n:-?} of the scene's pixels"
+    echo "$1 against $2: the scene's 800x800 pixels the same"
 }
 
 cp "$here/../../../scenes/default-lab5.json" panel.json

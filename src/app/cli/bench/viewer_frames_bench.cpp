@@ -1,6 +1,7 @@
 #include "app/cli/bench/viewer_frames_bench.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -8,6 +9,8 @@
 #include <vector>
 
 #include "phonglab/app/viewer/controller.h"
+#include "phonglab/app/viewer/imgui_panel.h"
+#include "phonglab/app/viewer/panel_model.h"
 #include "phonglab/app/viewer/light_drag.h"
 #include "phonglab/app/cli/bench/timing.h"
 #include "phonglab/app/viewer/viewer_frame.h"
@@ -25,6 +28,7 @@ struct Action {
     ViewerState state;
     std::function<void(ViewerState&, int frame)> step;  // the events of one frame
     bool estimate_every_frame = false;                  // the earlier viewer: N estimated in drags too
+    bool panel = false;  // with the panel beside the scene (imgui_panel.h), laid out and drawn each frame
 };
 
 void apply(ViewerState& s, const Event& event) {
@@ -41,6 +45,11 @@ void colour_step(ViewerState& s, int frame) {
 glm::dvec2 on_circle(glm::dvec2 centre, double radius, int frame) {
     double t = 0.05 * frame;
     return centre + radius * glm::dvec2(std::cos(t), std::sin(t));
+}
+
+std::vector<Action> with_panel(std::vector<Action> shown) {
+    for (Action& action : shown) action.panel = true;
+    return shown;
 }
 
 ViewerState dragging(ViewerState s, MouseButton button, glm::dvec2 at) {
@@ -62,7 +71,7 @@ std::vector<Action> actions(const Scene& scene) {
     auto light_drag = [&](ViewerState s) {
         return dragging(s, MouseButton::left, on_circle(marker, 40.0, 0));
     };
-    return {
+    std::vector<Action> list{
         {"still, help off", still, nothing},
         {"colour step, help off", still, colour_step},
         {"camera drag, help off", camera_drag(still), camera},
@@ -74,27 +83,46 @@ std::vector<Action> actions(const Scene& scene) {
         {"earlier: camera drag, N estimated every frame", camera_drag(still), camera, true},
         {"earlier: light drag, N estimated every frame", light_drag(still), light, true},
     };
+    for (Action& action : with_panel({{"still, panel shown", still, nothing},
+                                      {"colour step, panel shown", still, colour_step},
+                                      {"light drag, panel shown", light_drag(still), light}}))
+        list.push_back(std::move(action));
+    return list;
+}
+
+// One frame as the window draws it with the panel: the panel laid out first (its changes, none
+// here, would apply before the scene), the scene and its text, then the panel over its strip.
+double panel_frame(ViewerFrame& frame, ImguiPanel& panel, gl::Renderer& renderer, const Action& action) {
+    auto start = std::chrono::steady_clock::now();
+    panel.build(panel_values(action.state), {kSize + ImguiPanel::kWidth, kSize}, 1.0f);
+    frame.draw(action.state, {kSize, kSize}, 1.0f, action.estimate_every_frame);
+    panel.render();
+    renderer.finish();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
 
 std::string report_viewer_frames(HeadlessRenderer& gpu, const Scene& scene, int frames) {
     if (scene.lights.empty()) return "\nviewer-like frames: the scene has no lights to drag; not measured\n";
-    gpu.make_current(kSize, kSize);
+    gpu.make_current(kSize + ImguiPanel::kWidth, kSize);  // room for the panel's strip
     gl::TextOverlay overlay;
     ViewerFrame frame(gpu.renderer(), overlay);
+    ImguiPanel panel;
     std::vector<Action> list = actions(scene);
     // Each turn's first frame is untimed: it may rebuild what another action left (medians_in_turns).
     const int turns = std::max(1, frames / (kTurnFrames - 1));
     std::vector<std::function<double()>> action_frames;
     for (Action& action : list)
-        action_frames.push_back([&action, &frame, step = 1]() mutable {
+        action_frames.push_back([&action, &frame, &panel, &gpu, step = 1]() mutable {
             action.step(action.state, step++);
+            if (action.panel) return panel_frame(frame, panel, gpu.renderer(), action);
             return frame.draw(action.state, {kSize, kSize}, 1.0f, action.estimate_every_frame);
         });
     std::vector<double> medians = medians_in_turns(turns, action_frames);
     std::string text =
-        "\nviewer-like frames at 800x800: the viewer's frame (scene, help, glFinish); medians of " +
+        "\nviewer-like frames at 800x800: the viewer's frame (scene, help, glFinish; with the panel, its " +
+        std::to_string(ImguiPanel::kWidth) + " px strip laid out and drawn too); medians of " +
         std::to_string(turns * (kTurnFrames - 1)) + " frames, ratio to a still frame\n";
     for (std::size_t a = 0; a < list.size(); ++a) {
         char line[200];
