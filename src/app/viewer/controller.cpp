@@ -211,7 +211,7 @@ const Binding kBindings[] = {
     {{Key::s, Key::s},                         "S",      "save the scene",                   "S save",      false, ask_save_scene},
     {{Key::r, Key::r},                         "R",      "reset scene and selection",        "R reset",     false, plain<reset>},
     {{Key::h, Key::h},                         "H",      "this help on/off",                 "H help",      false, plain<toggle_help>},
-    {{Key::v, Key::v},                         "V",      "the panel of values on/off",       "V panel",     false, plain<toggle_panel>},
+    {{Key::e, Key::e},                         "E",      "the panel of values on/off",       "E panel",     false, plain<toggle_panel>},
     {{Key::escape, Key::q},                    "Esc Q",  "quit",                             "Q quit",      false, ask_quit},
 };
 // clang-format on

@@ -96,7 +96,7 @@ std::optional<Key> key_of(int glfw_key) {
         {GLFW_KEY_I, Key::i},
         {GLFW_KEY_K, Key::k},
         {GLFW_KEY_X, Key::x},
-        {GLFW_KEY_V, Key::v},
+        {GLFW_KEY_E, Key::e},
     };
     for (auto [glfw, key] : kKeys)
         if (glfw == glfw_key) return key;

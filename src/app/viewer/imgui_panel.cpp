@@ -188,7 +188,7 @@ std::vector<PanelValue> ImguiPanel::build(const std::vector<PanelValue>& values,
     ImGui::Begin("values", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::Checkbox("colours on the 0.1 grid (V hides the panel)", &in.on_grid);
+    ImGui::Checkbox("colours on the 0.1 grid (E hides the panel)", &in.on_grid);
     ImGui::PushItemWidth(float(kWidth) * 0.5f);
     std::vector<PanelValue> changed;
     std::string group;

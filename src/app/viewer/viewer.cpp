@@ -149,7 +149,7 @@ public:
     }
 
 private:
-    // Whether the panel is drawn: asked for (V), in a window with room for it beside a scene of
+    // Whether the panel is drawn: asked for (E), in a window with room for it beside a scene of
     // kMinSceneWidth; a narrower window is all scene.
     bool panel_shown() const { return state_.panel && window_width_ >= ImguiPanel::kWidth + kMinSceneWidth; }
     // The panel's width in the cursor's coordinates: its strip at the window's right, or none.

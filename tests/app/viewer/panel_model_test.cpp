@@ -135,15 +135,15 @@ TEST_CASE("a value the scene file left out shows as the default, until it is cha
     CHECK_FALSE(value_of(panel_values(changed), "/lights/0/ambient").filled_in);
 }
 
-TEST_CASE("V hides and shows the panel, and the help names it", "[controller]") {
+TEST_CASE("E hides and shows the panel, and the help names it", "[controller]") {
     ViewerState s = started();
     REQUIRE(s.panel);
-    Update hidden = press(s, Key::v);
+    Update hidden = press(s, Key::e);
     CHECK_FALSE(hidden.state.panel);
     CHECK(only_line(hidden) == "panel: hidden");
-    CHECK(press(hidden.state, Key::v).state.panel);
+    CHECK(press(hidden.state, Key::e).state.panel);
     std::vector<std::string> keys = key_lines(false);
-    CHECK(std::ranges::find(keys, "V  the panel of values on/off") != keys.end());
+    CHECK(std::ranges::find(keys, "E  the panel of values on/off") != keys.end());
 }
 
 }  // namespace phonglab::app

@@ -1,6 +1,6 @@
 # Sourced by viewer_e2e.sh after viewer_e2e_inspect.sh (its helpers and its X server).
 # 19. The panel: a strip of its own at the window's right, so that the scene's pixels are the same
-#     with it shown, hidden (V: the window shrinks by the strip) and shown again, and P saves the
+#     with it shown, hidden (E: the window shrinks by the strip) and shown again, and P saves the
 #     scene's part alone; a drag on a slider prints the key's line and is in the saved scene; a
 #     choice made in a list prints the line of the key for it. The rows' places are the panel's
 #     layout for the default scene's two lights (imgui_panel.cpp): a change there moves them.
@@ -35,13 +35,13 @@ python3 "$pixels" panel-shown.png 0 0 0 800 0 1160 800 > panel-strip.txt
 strip_black=$(sed -n 's/.*matching=\([0-9]*\).*/\1/p' panel-strip.txt)
 [ "$strip_black" -lt 200000 ] || fail "the panel's strip is the scene's black background: $(cat panel-strip.txt)"
 
-press v
+press e
 expect "panel: hidden"
 wait_width 800
 sleep 0.3
 window_shot panel-hidden
 same_scene panel-hidden panel-shown
-press v
+press e
 expect "panel: shown"
 wait_width 1160
 sleep 0.3

@@ -19,7 +19,7 @@ namespace phonglab::app {
 // The keys the viewer binds, independent of any window library; `other` is any key it does not bind.
 // clang-format off
 enum class Key {
-    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i, k, x, v,
+    tab, c, up, down, equal, minus, n, f, g, m, o, left_bracket, right_bracket, l, a, p, s, r, h, escape, q, t, i, k, x, e,
     other
 };
 // clang-format on
@@ -103,7 +103,7 @@ struct ViewerState {
     // the range says the clamp once and then stays quiet; empty after any other key.
     std::vector<std::string> held_key_lines;
     bool help = false;
-    bool panel = true;  // V: the panel of values (panel_model.h) beside the scene
+    bool panel = true;  // E: the panel of values (panel_model.h) beside the scene
     // The JSON pointers of what the scene file wrote (every leaf, scene_file_pointers in
     // scene_json.h), for the panel to mark the values it left out; none for the default scene.
     std::optional<std::vector<std::string>> file_pointers;
