@@ -209,6 +209,7 @@ add_executable(phonglab_app_tests app/viewer/controller_test.cpp app/viewer/ligh
                                       app/viewer/coefficient_keys_test.cpp app/viewer/panel_model_test.cpp
                                       app/viewer/term_scale_bar_test.cpp)
 target_link_libraries(phonglab_app_tests PRIVATE phonglab_controller phonglab_catch)
+target_compile_definitions(phonglab_app_tests PRIVATE PHONGLAB_PANEL_VALUES="${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/panel_values.txt")
 phonglab_target_defaults(phonglab_app_tests)
 catch_discover_tests(phonglab_app_tests TEST_PREFIX "app: "
                      PROPERTIES LABELS app FAIL_REGULAR_EXPRESSION "${PHONGLAB_NO_TEST_RAN}")

@@ -12,7 +12,7 @@ namespace {
 
 std::unique_ptr<phonglab::web::WebViewer>
     g_viewer;  // lives as long as the page: the main loop outlives main()
-std::string g_heat_png, g_heat_legend, g_report, g_renderer;
+std::string g_heat_png, g_heat_legend, g_report, g_renderer, g_panel;
 
 void step(void*) {
     try {
@@ -64,6 +64,19 @@ EMSCRIPTEN_KEEPALIVE double phonglab_median_frame_ms(int frames) {
 // A wheel turn: notches, positive away from the user (page.js).
 EMSCRIPTEN_KEEPALIVE void phonglab_scroll(double dy, double dx) {
     if (g_viewer) g_viewer->scroll(dy, dx);
+}
+
+// The panel's values as JSON (web_viewer.h), its version (page.js redraws the controls when it
+// changes), and a control's change.
+EMSCRIPTEN_KEEPALIVE const char* phonglab_panel_json() {
+    g_panel = g_viewer ? g_viewer->panel_json() : "{}";
+    return g_panel.c_str();
+}
+EMSCRIPTEN_KEEPALIVE int phonglab_panel_version() {
+    return g_viewer ? g_viewer->panel_version() : -1;
+}
+EMSCRIPTEN_KEEPALIVE void phonglab_panel_set(const char* id, double x, double y, double z) {
+    if (g_viewer) g_viewer->set_panel_value(id, x, y, z);
 }
 
 EMSCRIPTEN_KEEPALIVE const char* phonglab_gl_renderer() {

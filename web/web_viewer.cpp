@@ -8,9 +8,11 @@
 
 #include <GLES3/gl3.h>
 #include <emscripten.h>
+#include <nlohmann/json.hpp>
 
 #include "phonglab/core/render/sample_counts.h"
 #include "phonglab/app/viewer/drag_frame.h"
+#include "phonglab/app/viewer/panel_model.h"
 #include "phonglab/core/scene/camera_clearance.h"
 #include "phonglab/core/scene/scene_edit.h"
 #include "phonglab/core/scene/scene_json.h"
@@ -80,6 +82,8 @@ bool WebViewer::open_scene(const std::string& text, const std::string& name) {
     state.offered_samples = offered;
     state.window_height = window_.window_size().y;
     state.help = state_.help;
+    state.panel = state_.panel;
+    state.file_pointers = scene_file_pointers(text);
     state_ = std::move(state);
     original_ = text;
     file_name_ = name;
@@ -145,6 +149,33 @@ void WebViewer::step() {
     }
     if (window_.needs_repaint()) dirty_ = true;
     if (dirty_ || screenshot) draw(screenshot);
+    if (std::vector<app::PanelValue> now = app::panel_values(state_); now != panel_ || state_.panel != panel_shown_) {
+        panel_ = std::move(now);
+        panel_shown_ = state_.panel;
+        ++panel_version_;
+    }
+}
+
+std::string WebViewer::panel_json() const {
+    static const char* const kControls[] = {"colour", "slider", "choice", "toggle", "tessellation"};
+    nlohmann::json values = nlohmann::json::array();
+    for (const app::PanelValue& v : panel_)
+        values.push_back({{"id", v.id},
+                          {"label", v.label},
+                          {"group", v.group},
+                          {"control", kControls[static_cast<int>(v.control)]},
+                          {"value", {v.value.x, v.value.y, v.value.z}},
+                          {"low", v.low},
+                          {"high", v.high},
+                          {"logarithmic", v.logarithmic},
+                          {"whole", v.whole},
+                          {"choices", v.choices},
+                          {"filled_in", v.filled_in}});
+    return nlohmann::json{{"shown", panel_shown_}, {"values", values}}.dump();
+}
+
+void WebViewer::set_panel_value(const std::string& id, double x, double y, double z) {
+    scrolls_.push_back(app::PanelEvent{{x, y, z}, id});
 }
 
 void WebViewer::draw(bool screenshot) {

@@ -10,6 +10,7 @@
 
 #include "phonglab/app/viewer/glfw_window.h"
 #include "phonglab/app/viewer/controller.h"
+#include "phonglab/app/viewer/panel_value.h"
 #include "phonglab/gl/renderer.h"
 #include "phonglab/gl/text_overlay.h"
 #include "reference_check.h"
@@ -44,6 +45,14 @@ public:
     // browser's; emscripten's GLFW hands its scroll callback the browser's raw deltaY instead).
     void scroll(double dy, double dx);
 
+    // The panel (panel_model.h) as the page's controls are made from it: {"shown", "values": [...]},
+    // each value with the fields of PanelValue. `panel_version` changes whenever that text would.
+    std::string panel_json() const;
+    int panel_version() const { return panel_version_; }
+    // A control changed: the value `id` to (x, y, z), applied in the next step as the desktop's
+    // panel's change is, with the key's console line.
+    void set_panel_value(const std::string& id, double x, double y, double z);
+
     std::string gl_renderer() const;  // what WebGL calls itself ("WebKit WebGL": the browser masks it)
 
 private:
@@ -62,7 +71,10 @@ private:
     bool settled_ = false;      // the mouse has rested in this drag since the last motion
     bool dirty_ = true;         // the picture may have changed since it was last drawn
     int screenshots_ = 0;
-    std::vector<app::Event> scrolls_;      // from page.js since the last step
+    std::vector<app::Event> scrolls_;      // from page.js since the last step, the panel's changes too
+    std::vector<app::PanelValue> panel_;   // what panel_json last listed
+    bool panel_shown_ = true;
+    int panel_version_ = 0;
     app::ViewerInspector inspector_;
 };
 

@@ -26,6 +26,7 @@ try:
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.support.ui import Select
     from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
     from selenium.webdriver.common.keys import Keys
 except ImportError as error:
@@ -36,7 +37,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 CANVAS = 800
 # Chromium in a container has no user namespaces for its sandbox; SwiftShader is the GPU it has.
 CHROMIUM_FLAGS = ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox',
-                  '--window-size=1300,1000', '--disable-dev-shm-usage']
+                  '--window-size=1800,1000', '--disable-dev-shm-usage']
 
 failures = []
 
@@ -283,6 +284,38 @@ def run(args):
                 driver.execute_script('return window.phonglab.check(false)')
                 time.sleep(0.5)
                 save_screenshot(driver, args.screenshot)
+
+            # The panel: the desktop's list of values (panel_values.txt holds both to it) as the page's
+            # controls; a choice and a slider's drag there print their keys' lines and change the picture.
+            driver.execute_script('return window.phonglab.openSceneText(arguments[0], "default.json")', '{}')
+            time.sleep(0.5)
+            listed = [line for line in (ROOT / 'tests/app/viewer/panel_values.txt').read_text().splitlines()
+                      if line and not line.startswith('#')]
+            page_list = [v['id'] + '\t' + v['label'] for v in driver.execute_script('return window.phonglab.panelValues()')]
+            check("the page's panel lists the desktop panel's values", page_list == listed,
+                  f'{len(page_list)} values; first difference: ' +
+                  next((f'{a!r} for {b!r}' for a, b in zip(page_list, listed) if a != b), 'in the length'))
+            rows = driver.find_elements('css selector', '#panel .value')
+            check('... each as a control of its own', len(rows) == len(listed), f'{len(rows)} rows')
+            panel_before = canvas_png(driver)
+            shading = Select(driver.find_element('css selector', '#panel .value[data-id="/lighting/shading"] select'))
+            shading.select_by_visible_text('vertex')
+            check("a choice in the panel prints its key's line", wait_for_console(driver, 'shading: vertex'),
+                  console(driver).splitlines()[-1])
+            time.sleep(0.3)
+            check('... and changes the picture', canvas_png(driver) != panel_before)
+            slider = driver.find_element('css selector',
+                                         '#panel .value[data-id="/lights/0/attenuation/linear"] input[type=range]')
+            ActionChains(driver).click_and_hold(slider).move_by_offset(-200, 0).release().perform()
+            check("a slider's drag to its end prints the key's line",
+                  wait_for_console(driver, 'light 0  a 1  b 0  c 0.001  radius 10.00  [b]'), console(driver).splitlines()[-1])
+            press(driver, 'e')
+            time.sleep(0.3)
+            check('E hides the panel', wait_for_console(driver, 'panel: hidden') and
+                  not driver.find_element('id', 'panel').is_displayed())
+            press(driver, 'e')
+            time.sleep(0.3)
+            check('E shows it again', driver.find_element('id', 'panel').is_displayed())
 
             # ?scene= opens an example at the start.
             state = open_page(driver, url + '?scene=scenes/four-lights.json')

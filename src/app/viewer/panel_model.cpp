@@ -130,7 +130,8 @@ std::vector<PanelValue> listed(const ViewerState& s) {
 
 // Whether the scene file wrote the value at `pointer` (itself or anything below it).
 bool written(const std::vector<std::string>& pointers, const std::string& pointer) {
-    return std::ranges::any_of(pointers, [&](const std::string& p) {
+    // std::any_of, not std::ranges: the web build's libc++ (emscripten 3.1.6) has no ranges algorithms.
+    return std::any_of(pointers.begin(), pointers.end(), [&](const std::string& p) {
         return p == pointer || (p.size() > pointer.size() && p.starts_with(pointer) && p[pointer.size()] == '/');
     });
 }
@@ -249,7 +250,7 @@ std::vector<PanelValue> panel_values(const ViewerState& s) {
     std::vector<PanelValue> at_start = listed(started);
     for (PanelValue& value : values) {
         if (!value.id.starts_with("/") || written(*s.file_pointers, value.id)) continue;
-        auto start = std::ranges::find(at_start, value.id, &PanelValue::id);
+        auto start = std::find_if(at_start.begin(), at_start.end(), [&](const PanelValue& v) { return v.id == value.id; });
         value.filled_in = start != at_start.end() && start->value == value.value;
     }
     return values;

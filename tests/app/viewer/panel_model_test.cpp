@@ -2,6 +2,8 @@
 // line that the key for it does, its values are the scene file's keys, it keeps the scene file's
 // limits, and it marks what a scene file left out as the default.
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 #include "catch_compat.h"
 
@@ -118,6 +120,16 @@ TEST_CASE("the panel's values are the scene file's keys, or the viewer's own nam
             CHECK_FALSE(v.filled_in);  // the default scene: nothing was left out of a file
         }
     }
+}
+
+TEST_CASE("the panel lists the values of tests/app/viewer/panel_values.txt, as the page's does", "[controller]") {
+    std::ifstream file(PHONGLAB_PANEL_VALUES);
+    REQUIRE(file);
+    std::vector<std::string> expected, listed;
+    for (std::string line; std::getline(file, line);)
+        if (!line.empty() && line[0] != '#') expected.push_back(line);
+    for (const PanelValue& v : panel_values(started())) listed.push_back(v.id + "\t" + v.label);
+    CHECK(listed == expected);
 }
 
 TEST_CASE("a value the scene file left out shows as the default, until it is changed", "[controller]") {
