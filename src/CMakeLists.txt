@@ -120,7 +120,7 @@ if(EMSCRIPTEN)  # emscripten's GLFW (-sUSE_GLFW=3, web/): its header is 3.2's, w
   target_compile_definitions(phonglab_viewer PRIVATE GLFW_NO_ERROR=0)
 else()
   target_sources(phonglab_viewer PRIVATE app/viewer/imgui_panel.cpp)  # the page has controls of its own
-  target_link_libraries(phonglab_viewer PRIVATE glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+  target_link_libraries(phonglab_viewer PRIVATE glfw glad PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 endif()
 phonglab_target_defaults(phonglab_viewer)
 

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <string>
 
+#include <glad/gl.h>
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
@@ -24,9 +26,38 @@ struct ImguiPanel::Input {
     float wheel = 0.0f;
     bool on_grid = true;  // the colours on the lab's 0.1 grid
     std::chrono::steady_clock::time_point last_frame = std::chrono::steady_clock::now();
+    // The panel's pixels, drawn again only when its draw lists change (drawn by llvmpipe, the
+    // strip's blended quads cost more than the scene): a framebuffer of the window's size.
+    GLuint framebuffer = 0, colour = 0;
+    glm::ivec2 size{0};
+    std::uint64_t drawn = 0;  // the hash of the draw lists it holds (0: none)
+    float background[3] = {0.0f, 0.0f, 0.0f};  // the style's window background, opaque
 };
 
 namespace {
+
+// FNV-1a over what the draw lists draw: their vertices, indices and commands.
+std::uint64_t hash_of(const ImDrawData& data) {
+    std::uint64_t hash = 14695981039346656037ull;
+    auto add = [&hash](const void* bytes, std::size_t count) {
+        for (std::size_t i = 0; i < count; ++i) hash = (hash ^ static_cast<const unsigned char*>(bytes)[i]) * 1099511628211ull;
+    };
+    add(&data.DisplaySize, sizeof data.DisplaySize);
+    add(&data.FramebufferScale, sizeof data.FramebufferScale);
+    for (int l = 0; l < data.CmdListsCount; ++l) {
+        const ImDrawList& list = *data.CmdLists[l];
+        add(list.VtxBuffer.Data, list.VtxBuffer.Size * sizeof(ImDrawVert));
+        add(list.IdxBuffer.Data, list.IdxBuffer.Size * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& cmd : list.CmdBuffer) {
+            add(&cmd.ClipRect, sizeof cmd.ClipRect);
+            add(&cmd.TextureId, sizeof cmd.TextureId);
+            add(&cmd.ElemCount, sizeof cmd.ElemCount);
+            add(&cmd.IdxOffset, sizeof cmd.IdxOffset);
+            add(&cmd.VtxOffset, sizeof cmd.VtxOffset);
+        }
+    }
+    return hash | 1;  // never 0, which says nothing is drawn yet
+}
 
 std::string widget_label(const PanelValue& v) {
     // "###id": the widget's identity is its id alone, so that a label that gains or loses "(default)"
@@ -109,13 +140,21 @@ ImguiPanel::ImguiPanel() : input_(std::make_unique<Input>()) {
     ImGui::StyleColorsDark();
     ImGuiStyle& style = ImGui::GetStyle();
     style.WindowRounding = 0.0f;
-    style.Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque over its strip
+    // The strip's background is a clear of its framebuffer (render), not a blended quad: drawn by
+    // llvmpipe, the quad cost more than the widgets.
+    const ImVec4& background = style.Colors[ImGuiCol_WindowBg];
+    input_->background[0] = background.x;
+    input_->background[1] = background.y;
+    input_->background[2] = background.z;
+    style.Colors[ImGuiCol_WindowBg].w = 0.0f;
     style.ItemSpacing.y = 2.0f;  // every value in 800 rows, with the camera's last
     style.FramePadding.y = 2.0f;
     ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 
 ImguiPanel::~ImguiPanel() {
+    glDeleteFramebuffers(1, &input_->framebuffer);
+    glDeleteTextures(1, &input_->colour);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext();
 }
@@ -207,7 +246,38 @@ std::vector<PanelValue> ImguiPanel::build(const std::vector<PanelValue>& values,
 }
 
 void ImguiPanel::render() {
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    Input& in = *input_;
+    ImDrawData& data = *ImGui::GetDrawData();
+    glm::ivec2 size(std::lround(data.DisplaySize.x * data.FramebufferScale.x),
+                    std::lround(data.DisplaySize.y * data.FramebufferScale.y));
+    GLint target = 0;  // the window's framebuffer, or the bench's
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    if (size != in.size) {
+        if (!in.framebuffer) glGenFramebuffers(1, &in.framebuffer);
+        if (!in.colour) glGenTextures(1, &in.colour);
+        glBindTexture(GL_TEXTURE_2D, in.colour);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size.x, size.y, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glBindFramebuffer(GL_FRAMEBUFFER, in.framebuffer);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.colour, 0);
+        in.size = size;
+        in.drawn = 0;
+    }
+    std::uint64_t hash = hash_of(data);
+    if (hash != in.drawn) {
+        glBindFramebuffer(GL_FRAMEBUFFER, in.framebuffer);
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(in.background[0], in.background[1], in.background[2], 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(&data);
+        in.drawn = hash;
+    }
+    // The strip alone: left of it is the scene's.
+    int left = size.x - static_cast<int>(std::lround(kWidth * data.FramebufferScale.x));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, in.framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+    glDisable(GL_SCISSOR_TEST);
+    glBlitFramebuffer(left, 0, size.x, size.y, left, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
 }
 
 }  // namespace phonglab::app

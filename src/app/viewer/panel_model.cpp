@@ -56,7 +56,7 @@ std::string light_prefix(int light) {
 }
 
 // The values, none marked filled in yet.
-std::vector<PanelValue> listed(const ViewerState& s) {
+std::vector<PanelValue> listed(const ViewerState& s, int drawn_n) {
     std::vector<PanelValue> v;
     const Scene& scene = s.scene;
     if (!scene.lights.empty() && s.light < static_cast<int>(scene.lights.size())) {
@@ -88,7 +88,7 @@ std::vector<PanelValue> listed(const ViewerState& s) {
     if (o.shape == Shape::egg) {  // the shape drawn's settings; the other's are kept as they are
         v.push_back(slider("/object/tessellation", "tessellation (N)", "object", o.tessellation, kMinKeyTessellation,
                            512, true, PanelControl::tessellation,
-                           resolved_object(scene, s.window_width, s.window_height).tessellation));
+                           drawn_n > 0 ? drawn_n : resolved_object(scene, s.window_width, s.window_height).tessellation));
         v.push_back(choice("/object/normals", "normals (F)", "object", o.normals == NormalMode::fixed ? 0 : 1,
                            {"fixed", "raw"}));
     } else {
@@ -241,13 +241,13 @@ void set_camera(Update& u, const std::string& id, double wanted) {
 
 }  // namespace
 
-std::vector<PanelValue> panel_values(const ViewerState& s) {
-    std::vector<PanelValue> values = listed(s);
+std::vector<PanelValue> panel_values(const ViewerState& s, int drawn_tessellation) {
+    std::vector<PanelValue> values = listed(s, drawn_tessellation);
     if (!s.file_pointers) return values;
     // Filled in: the file left it out, and it is still the value the viewer filled in.
     ViewerState started = s;
     started.scene = s.start_scene;
-    std::vector<PanelValue> at_start = listed(started);
+    std::vector<PanelValue> at_start = listed(started, drawn_tessellation);
     for (PanelValue& value : values) {
         if (!value.id.starts_with("/") || written(*s.file_pointers, value.id)) continue;
         auto start = std::find_if(at_start.begin(), at_start.end(), [&](const PanelValue& v) { return v.id == value.id; });

@@ -199,7 +199,7 @@ private:
         if (size.x <= 0 || size.y <= 0) return false;
         if (panel_shown()) {  // the panel first: a value changed there shows in this frame
             std::vector<Event> edits;
-            for (const PanelValue& value : panel_.build(panel_values(state_),
+            for (const PanelValue& value : panel_.build(panel_values(state_, renderer_.drawn_tessellation()),
                                                         window_size, pixels_per_point))
                 edits.push_back(PanelEvent{value.value, value.id});
             std::vector<Effect> none;

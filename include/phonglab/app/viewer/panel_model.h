@@ -13,7 +13,8 @@ namespace phonglab::app {
 
 // The values in the order the panel lists them, under their groups: the light selection, the
 // selected light, the material, the object, the lighting, the image, the overlays, the camera.
-// "auto" tessellation shows the N it resolves to for the window (auto_tessellation.h).
-std::vector<PanelValue> panel_values(const ViewerState& state);
+// "auto" tessellation shows `drawn_tessellation`, the N the renderer drew, or where it has drawn
+// none yet (0), the N it resolves to for the window (auto_tessellation.h).
+std::vector<PanelValue> panel_values(const ViewerState& state, int drawn_tessellation = 0);
 
 }  // namespace phonglab::app

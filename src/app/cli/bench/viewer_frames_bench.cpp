@@ -94,7 +94,7 @@ std::vector<Action> actions(const Scene& scene) {
 // here, would apply before the scene), the scene and its text, then the panel over its strip.
 double panel_frame(ViewerFrame& frame, ImguiPanel& panel, gl::Renderer& renderer, const Action& action) {
     auto start = std::chrono::steady_clock::now();
-    panel.build(panel_values(action.state), {kSize + ImguiPanel::kWidth, kSize}, 1.0f);
+    panel.build(panel_values(action.state, renderer.drawn_tessellation()), {kSize + ImguiPanel::kWidth, kSize}, 1.0f);
     frame.draw(action.state, {kSize, kSize}, 1.0f, action.estimate_every_frame);
     panel.render();
     renderer.finish();
