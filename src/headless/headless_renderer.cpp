@@ -124,6 +124,10 @@ gl::Renderer& HeadlessRenderer::renderer() {
     return *renderer_;
 }
 
+gl::GlLoader HeadlessRenderer::loader() const {
+    return context_->loader();
+}
+
 std::vector<int> HeadlessRenderer::offered_sample_counts() const {
     make_current();
     return renderer_->offered_sample_counts();

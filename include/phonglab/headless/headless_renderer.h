@@ -55,6 +55,7 @@ public:
 
     int max_size() const;
     gl::Renderer& renderer();
+    gl::GlLoader loader() const;  // the context's GetProcAddress, for what loads GL on its own (imgui_panel.h)
 
     // gl::Renderer's, in this context: the samples per pixel it offers, and where it puts them.
     std::vector<int> offered_sample_counts() const;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include <dlfcn.h>
+
 #include <glad/gl.h>
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -15,6 +17,11 @@
 #if IMGUI_VERSION_NUM >= 18700
 #define PHONGLAB_IMGUI_INPUT_EVENTS 1
 #endif
+
+// The OpenGL 3 back end's own loader (gl3w, inside libimgui.a) finds GL through libGL.so.1, whose
+// functions reach the context made current through GLX or EGL (libglvnd dispatches both), not an
+// OSMesa one. Its second entry point loads them again through the context's own GetProcAddress.
+extern "C" int imgl3wInit2(phonglab::gl::GlLoader get_proc);
 
 namespace phonglab::app {
 
@@ -35,6 +42,17 @@ struct ImguiPanel::Input {
 };
 
 namespace {
+
+// Whether libGL.so.1's functions reach the current context, as the back end's loader needs.
+bool libgl_reaches_the_context() {
+    void* libgl = dlopen("libGL.so.1", RTLD_LAZY | RTLD_LOCAL);
+    if (!libgl) return false;
+    using GetString = const GLubyte* (*)(GLenum);
+    auto get_string = reinterpret_cast<GetString>(dlsym(libgl, "glGetString"));
+    bool reaches = get_string && get_string(GL_VERSION) != nullptr;
+    dlclose(libgl);
+    return reaches;
+}
 
 // FNV-1a over what the draw lists draw: their vertices, indices and commands.
 std::uint64_t hash_of(const ImDrawData& data) {
@@ -131,7 +149,10 @@ bool edit(PanelValue& v, bool on_grid) {
 
 }  // namespace
 
-ImguiPanel::ImguiPanel() : input_(std::make_unique<Input>()) {
+ImguiPanel::ImguiPanel(gl::GlLoader loader) : input_(std::make_unique<Input>()) {
+    if (!libgl_reaches_the_context())
+        throw gl::GlError("Dear ImGui's OpenGL 3 back end reaches GL through libGL.so.1, which does not reach "
+                          "this context (an OSMesa one): no panel here");
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -149,7 +170,10 @@ ImguiPanel::ImguiPanel() : input_(std::make_unique<Input>()) {
     style.Colors[ImGuiCol_WindowBg].w = 0.0f;
     style.ItemSpacing.y = 2.0f;  // every value in 800 rows, with the camera's last
     style.FramePadding.y = 2.0f;
-    ImGui_ImplOpenGL3_Init("#version 330 core");
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core") || imgl3wInit2(loader) != 0) {
+        ImGui::DestroyContext();
+        throw gl::GlError("Dear ImGui's OpenGL 3 back end cannot load OpenGL 3.3 in this context: no panel here");
+    }
 }
 
 ImguiPanel::~ImguiPanel() {
@@ -228,7 +252,7 @@ std::vector<PanelValue> ImguiPanel::build(const std::vector<PanelValue>& values,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
     ImGui::Checkbox("colours on the 0.1 grid (E hides the panel)", &in.on_grid);
-    ImGui::PushItemWidth(float(kWidth) * 0.5f);
+    ImGui::PushItemWidth(float(kWidth) * 0.48f);
     std::vector<PanelValue> changed;
     std::string group;
     for (PanelValue v : values) {

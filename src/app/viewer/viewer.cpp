@@ -113,6 +113,14 @@ public:
         state_.offered_samples = renderer_.offered_sample_counts();
         state_.window_height = window.window_size().y;
         window_width_ = window.window_size().x;
+        try {
+            panel_ = std::make_unique<ImguiPanel>(GlfwWindow::loader());
+        } catch (const gl::GlError& error) {
+            panel_problem_ = error.what();
+            state_.panel = false;
+            state_.window_width = window_width_;
+            window_.set_size({window_width_ - ImguiPanel::kWidth, window.window_size().y});
+        }
         if (options.scene_file) state_.file_pointers = scene_file_pointers(original);
     }
 
@@ -123,6 +131,7 @@ public:
 
     void run() {
         print_line("phonglab viewer: H shows the keys, Esc or Q quits");
+        if (!panel_problem_.empty()) print_line("panel: none (" + panel_problem_ + "); every value keeps its key");
         std::string hint = no_lights_hint(state_);
         std::replace(hint.begin(), hint.end(), '\n', ' ');
         print_line(state_.scene.lights.empty() ? hint : colour_line(state_));
@@ -151,7 +160,9 @@ public:
 private:
     // Whether the panel is drawn: asked for (E), in a window with room for it beside a scene of
     // kMinSceneWidth; a narrower window is all scene.
-    bool panel_shown() const { return state_.panel && window_width_ >= ImguiPanel::kWidth + kMinSceneWidth; }
+    bool panel_shown() const {
+        return panel_ && state_.panel && window_width_ >= ImguiPanel::kWidth + kMinSceneWidth;
+    }
     // The panel's width in the cursor's coordinates: its strip at the window's right, or none.
     int panel_width() const { return panel_shown() ? ImguiPanel::kWidth : 0; }
 
@@ -162,7 +173,7 @@ private:
         const int light_before = state_.light;
         const bool panel_before = state_.panel;
         for (Event event : events) {
-            if (panel_shown() && panel_.take(event, state_.window_width)) {
+            if (panel_shown() && panel_->take(event, state_.window_width)) {
                 changed = panel_took_input_ = true;
                 continue;
             }
@@ -170,7 +181,7 @@ private:
                 window_width_ = resize->width;
                 resize->width -= panel_width();  // the scene's part
             }
-            if (panel_shown() && std::holds_alternative<CursorEvent>(event) && panel_.wants_frames()) changed = true;
+            if (panel_shown() && std::holds_alternative<CursorEvent>(event) && panel_->wants_frames()) changed = true;
             Update update = handle_event(std::move(state_), event);
             state_ = std::move(update.state);
             for (const std::string& line : update.lines) print_line(line);
@@ -178,6 +189,10 @@ private:
             changed = changed || !std::holds_alternative<CursorEvent>(event) || state_.drag != Drag::none;
         }
         inspector_.follow(state_.scene != before || state_.light != light_before, state_.drag != Drag::none);
+        if (!panel_ && state_.panel) {  // E with no panel to show
+            state_.panel = false;
+            print_line("panel: none (" + panel_problem_ + ")");
+        }
         if (state_.panel != panel_before) {  // the window grows or shrinks by the strip: the scene keeps its size
             glm::ivec2 size = window_.window_size();
             int scene_width = state_.window_width;
@@ -199,7 +214,7 @@ private:
         if (size.x <= 0 || size.y <= 0) return false;
         if (panel_shown()) {  // the panel first: a value changed there shows in this frame
             std::vector<Event> edits;
-            for (const PanelValue& value : panel_.build(panel_values(state_, renderer_.drawn_tessellation()),
+            for (const PanelValue& value : panel_->build(panel_values(state_, renderer_.drawn_tessellation()),
                                                         window_size, pixels_per_point))
                 edits.push_back(PanelEvent{value.value, value.id});
             std::vector<Effect> none;
@@ -209,7 +224,7 @@ private:
             inspector_.after_scene(renderer_, state_.scene, state_.light, size, std::cout);
         }, [&] { return view_lines(state_.scene, inspector_); });
         for (std::ptrdiff_t i = 0; i < screenshots; ++i) save_screenshot(size);
-        if (panel_shown()) panel_.render();
+        if (panel_shown()) panel_->render();
         window_.swap_buffers();
         window_.set_title(window_title(state_, frame_ms_));
         return true;
@@ -258,7 +273,7 @@ private:
     GlfwWindow& window_;
     gl::Renderer renderer_;
     gl::TextOverlay overlay_;
-    ImguiPanel panel_;
+    std::unique_ptr<ImguiPanel> panel_;  // none where Dear ImGui's GL back end cannot reach this GL
     ViewerState state_;
     SceneSaver saver_;
     ViewerFrame frame_{renderer_, overlay_};
@@ -266,6 +281,7 @@ private:
     bool settled_ = false;  // the mouse has rested in this drag since the last motion
     bool told_opaque_ = false;
     bool panel_took_input_ = false;  // since the last frame
+    std::string panel_problem_;      // why there is no panel, where there is none
     int window_width_;               // in the cursor's coordinates, as the last resize said
     ViewerInspector inspector_;
 };

@@ -12,6 +12,7 @@
 
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/panel_value.h"
+#include "phonglab/gl/renderer.h"
 
 namespace phonglab::app {
 
@@ -19,7 +20,8 @@ class ImguiPanel {
 public:
     static constexpr int kWidth = 360;  // the strip's width, in window coordinates
 
-    ImguiPanel();  // needs the current GL 3.3 context, and is its only Dear ImGui context
+    // Needs the current GL 3.3 context, whose functions `loader` gives, and is its only Dear ImGui context.
+    explicit ImguiPanel(gl::GlLoader loader);
     ~ImguiPanel();
     ImguiPanel(const ImguiPanel&) = delete;
     ImguiPanel& operator=(const ImguiPanel&) = delete;

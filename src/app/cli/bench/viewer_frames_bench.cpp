@@ -108,15 +108,22 @@ std::string report_viewer_frames(HeadlessRenderer& gpu, const Scene& scene, int 
     gpu.make_current(kSize + ImguiPanel::kWidth, kSize);  // room for the panel's strip
     gl::TextOverlay overlay;
     ViewerFrame frame(gpu.renderer(), overlay);
-    ImguiPanel panel;
+    std::unique_ptr<ImguiPanel> panel;
+    std::string no_panel;
+    try {
+        panel = std::make_unique<ImguiPanel>(gpu.loader());
+    } catch (const gl::GlError& error) {
+        no_panel = std::string("  (no panel rows: ") + error.what() + ")\n";
+    }
     std::vector<Action> list = actions(scene);
+    if (!panel) std::erase_if(list, [](const Action& action) { return action.panel; });
     // Each turn's first frame is untimed: it may rebuild what another action left (medians_in_turns).
     const int turns = std::max(1, frames / (kTurnFrames - 1));
     std::vector<std::function<double()>> action_frames;
     for (Action& action : list)
         action_frames.push_back([&action, &frame, &panel, &gpu, step = 1]() mutable {
             action.step(action.state, step++);
-            if (action.panel) return panel_frame(frame, panel, gpu.renderer(), action);
+            if (action.panel) return panel_frame(frame, *panel, gpu.renderer(), action);
             return frame.draw(action.state, {kSize, kSize}, 1.0f, action.estimate_every_frame);
         });
     std::vector<double> medians = medians_in_turns(turns, action_frames);
@@ -130,7 +137,7 @@ std::string report_viewer_frames(HeadlessRenderer& gpu, const Scene& scene, int 
                       medians[a] / medians[0]);
         text += line;
     }
-    return text;
+    return text + no_panel;
 }
 
 }  // namespace phonglab::bench
