@@ -308,7 +308,7 @@ def run(args):
                                          '#panel .value[data-id="/lights/0/attenuation/linear"] input[type=range]')
             ActionChains(driver).click_and_hold(slider).move_by_offset(-200, 0).release().perform()
             check("a slider's drag to its end prints the key's line",
-                  wait_for_console(driver, 'light 0  a 1  b 0  c 0.001  radius 10.00  [b]'), console(driver).splitlines()[-1])
+                  wait_for_console(driver, 'light 0  constant (a) 1  linear (b) 0  quadratic (c) 0.001  radius 10.00  [attenuation.linear]'), console(driver).splitlines()[-1])
             press(driver, 'e')
             time.sleep(0.3)
             check('E hides the panel', wait_for_console(driver, 'panel: hidden') and

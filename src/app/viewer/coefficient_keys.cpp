@@ -18,6 +18,7 @@ constexpr double kHighestShininess = 10000.0;
 constexpr double kLowestAttenuation = 1e-6;
 constexpr double kHighestAttenuation = 1e6;
 constexpr double kHighestRadius = 1e6;
+const char* const kAllZero = "clamped: constant, linear and quadratic cannot all be 0 (the light would be infinitely bright)";
 
 // "[n]": built by appending, since "[" + name trips GCC 12's -Wrestrict (PR 105329).
 std::string bracketed(const std::string& name) {
@@ -61,7 +62,7 @@ Step attenuation_step(const Attenuation& attenuation, int which, int steps) {
     double before = value;
     value = step_one_two_five(before, steps, kLowestAttenuation, kHighestAttenuation);
     if (changed.constant == 0.0 && changed.linear == 0.0 && changed.quadratic == 0.0)
-        return {before, "clamped: a, b and c cannot all be 0 (the light would be infinitely bright)"};
+        return {before, kAllZero};
     if (value != before) return {value, ""};
     return {before, steps > 0 ? "clamped: 1e+06 is the top" : "clamped: 0 is the bottom"};
 }
@@ -86,8 +87,12 @@ Step radius_step(const Scene& scene, const Orbit& orbit, int steps) {
 }  // namespace
 
 std::string coefficient_name(int coefficient) {
-    static const char* const kNames[] = {"k_a.R", "k_a.G", "k_a.B", "k_d.R", "k_d.G", "k_d.B", "k_s.R",
-                                         "k_s.G", "k_s.B", "n",     "a",     "b",     "c",     "radius"};
+    // The scene file's names: the material's under "material", the light's under its own keys.
+    static const char* const kNames[] = {"material.ambient.R",  "material.ambient.G",   "material.ambient.B",
+                                         "material.diffuse.R",  "material.diffuse.G",   "material.diffuse.B",
+                                         "material.specular.R", "material.specular.G",  "material.specular.B",
+                                         "material.shininess",  "attenuation.constant", "attenuation.linear",
+                                         "attenuation.quadratic", "orbit.radius"};
     return kNames[coefficient];
 }
 
@@ -153,7 +158,7 @@ Step settled_coefficient(const Scene& scene, int light, int coefficient, double 
     if (changed.constant == 0.0 && changed.linear == 0.0 && changed.quadratic == 0.0) {
         Attenuation before = selected.attenuation;
         return {attenuation_value(before, which),
-                "clamped: a, b and c cannot all be 0 (the light would be infinitely bright)"};
+                kAllZero};
     }
     return step;
 }
@@ -195,17 +200,17 @@ std::string material_line(const Scene& scene, int selected) {
                printed("%.2f", c.b) + "  ";
     };
     std::string tag = selected >= 0 && selected <= kShininessCoefficient ? bracketed(coefficient_name(selected)) : "";
-    std::string line = "material  " + group("k_a", m.ambient) + group("k_d", m.diffuse) + group("k_s", m.specular) +
-                       "n " + short_number(m.shininess);
+    std::string line = "material  " + group("ambient (k_a)", m.ambient) + group("diffuse (k_d)", m.diffuse) +
+                       group("specular (k_s)", m.specular) + "shininess (n) " + short_number(m.shininess);
     return tag.empty() ? line : line + "  " + tag;
 }
 
 std::string attenuation_line(const Scene& scene, int light, int selected) {
     const SceneLight& l = scene.lights.at(static_cast<std::size_t>(light));
     std::string tag = selected > kShininessCoefficient ? bracketed(coefficient_name(selected)) : "";
-    std::string line = "light " + std::to_string(light) + "  a " + short_number(l.attenuation.constant) + "  b " +
-                       short_number(l.attenuation.linear) + "  c " + short_number(l.attenuation.quadratic) +
-                       "  radius " + printed("%.2f", l.orbit.radius);
+    std::string line = "light " + std::to_string(light) + "  constant (a) " + short_number(l.attenuation.constant) +
+                       "  linear (b) " + short_number(l.attenuation.linear) + "  quadratic (c) " +
+                       short_number(l.attenuation.quadratic) + "  radius " + printed("%.2f", l.orbit.radius);
     return tag.empty() ? line : line + "  " + tag;
 }
 

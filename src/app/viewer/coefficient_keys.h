@@ -10,12 +10,13 @@
 
 namespace phonglab::app {
 
-// k_a.R, k_a.G, k_a.B, k_d.R … k_s.B, n, a, b, c, radius.
+// k_a.R, k_a.G, k_a.B, k_d.R … k_s.B, n, a, b, c, radius (named as the scene file names them).
 inline constexpr int kCoefficientCount = 14;
 inline constexpr int kShininessCoefficient = 9;
 inline constexpr int kRadiusCoefficient = 13;
 
-// "k_d.G", "n", "a", "radius"
+// The scene file's names: "material.diffuse.G", "material.shininess", "attenuation.constant",
+// "orbit.radius".
 std::string coefficient_name(int coefficient);
 
 // A value one step up (steps = +1) or down (−1) with why it stopped short, if it did.
@@ -46,9 +47,10 @@ double step_one_two_five(double value, int steps, double lowest, double highest)
 // marker clear of the object.
 double lowest_light_radius(const ObjectSettings& object, const Orbit& orbit);
 
-// material  k_a 1.00 1.00 1.00  k_d 0.80 0.80 0.80  k_s 1.00 1.00 1.00  n 20  [n]
+// material  ambient (k_a) 1.00 1.00 1.00  diffuse (k_d) 0.80 0.80 0.80  specular (k_s) 1.00 1.00 1.00
+//   shininess (n) 20  [material.shininess]   (one line)
 std::string material_line(const Scene& scene, int selected);
-// light 0  a 1  b 0.05  c 0.001  radius 10.00  [radius]
+// light 0  constant (a) 1  linear (b) 0.05  quadratic (c) 0.001  radius 10.00  [orbit.radius]
 std::string attenuation_line(const Scene& scene, int light, int selected);
 
 // A number as the console and the help show a, b, c and n: up to 4 significant digits, "0.001".

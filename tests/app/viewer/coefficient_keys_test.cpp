@@ -36,13 +36,17 @@ std::vector<double> walk(ViewerState s, Key key, int times) {
 }  // namespace
 
 TEST_CASE("K selects k_a.R first, then steps round the fourteen and wraps, Shift+K goes back", "[controller]") {
-    const char* expected[] = {"k_a.R", "k_a.G", "k_a.B", "k_d.R", "k_d.G", "k_d.B", "k_s.R",
-                              "k_s.G", "k_s.B", "n",     "a",     "b",     "c",     "radius"};
+    // The scene file's names for k_a.R … k_s.B, n, a, b, c and the radius.
+    const char* expected[] = {"material.ambient.R",  "material.ambient.G",   "material.ambient.B",
+                              "material.diffuse.R",  "material.diffuse.G",   "material.diffuse.B",
+                              "material.specular.R", "material.specular.G",  "material.specular.B",
+                              "material.shininess",  "attenuation.constant", "attenuation.linear",
+                              "attenuation.quadratic", "orbit.radius"};
     ViewerState s = initial_state(default_scene(), 800);
     Update first = press(s, Key::k);
     CHECK(first.state.tuning_coefficient);
-    CHECK(selection_name(first.state) == "k_a.R");
-    CHECK(only_line(first).ends_with("[k_a.R]"));
+    CHECK(selection_name(first.state) == "material.ambient.R");
+    CHECK(only_line(first).ends_with("[material.ambient.R]"));
     s = first.state;
     for (int i = 1; i <= kCoefficientCount + 1; ++i) {
         Update u = press(s, Key::k);
@@ -51,7 +55,7 @@ TEST_CASE("K selects k_a.R first, then steps round the fourteen and wraps, Shift
         CHECK(selection_name(s) == expected[i % kCoefficientCount]);
         CHECK(only_line(u).ends_with(std::string(expected[i % kCoefficientCount]) + "]"));
     }
-    CHECK(selection_name(shifted(s, Key::k).state) == "k_a.R");
+    CHECK(selection_name(shifted(s, Key::k).state) == "material.ambient.R");
     SECTION("C goes back to the colour component it had, and ± change it again") {
         ViewerState c = press(pressed(initial_state(default_scene(), 800), Key::c, 4), Key::k).state;
         Update back = press(c, Key::c);
@@ -70,8 +74,8 @@ TEST_CASE("the material's colours step by tenths in [0, 1], with the colour keys
     Update down = press(s, Key::down);
     CHECK(down.state.scene.material.diffuse == glm::dvec3(1.0, 0.9, 1.0));
     CHECK(only_line(down) ==
-          "material  k_a 1.00 1.00 1.00  k_d 1.00 0.90 1.00  k_s 1.00 1.00 1.00  n 20  [k_d.G]");
-    CHECK(only_line(press(s, Key::up)).ends_with("[k_d.G] (clamped: 1.00 is the top)"));
+          "material  ambient (k_a) 1.00 1.00 1.00  diffuse (k_d) 1.00 0.90 1.00  specular (k_s) 1.00 1.00 1.00  shininess (n) 20  [material.diffuse.G]");
+    CHECK(only_line(press(s, Key::up)).ends_with("[material.diffuse.G] (clamped: 1.00 is the top)"));
     std::vector<double> values = walk(s, Key::minus, 11);
     CHECK(values[9] == 0.0);
     CHECK(values[4] == 0.5);
@@ -86,15 +90,15 @@ TEST_CASE("n climbs the 1-2-5 ladder to 10000, down to 0, and stops at 128 for f
     CHECK(walk(s, Key::up, 3) == std::vector<double>{50.0, 100.0, 200.0});
     CHECK(walk(s, Key::down, 6) == std::vector<double>{10.0, 5.0, 2.0, 1.0, 0.0, 0.0});
     CHECK(only_line(press(s, Key::up)) ==
-          "material  k_a 1.00 1.00 1.00  k_d 1.00 1.00 1.00  k_s 1.00 1.00 1.00  n 50  [n]");
-    CHECK(only_line(press(pressed(s, Key::down, 5), Key::down)).ends_with("[n] (clamped: 0 is the bottom)"));
-    CHECK(only_line(press(pressed(s, Key::up, 20), Key::up)).ends_with("n 10000  [n] (clamped: 10000 is the top)"));
+          "material  ambient (k_a) 1.00 1.00 1.00  diffuse (k_d) 1.00 1.00 1.00  specular (k_s) 1.00 1.00 1.00  shininess (n) 50  [material.shininess]");
+    CHECK(only_line(press(pressed(s, Key::down, 5), Key::down)).ends_with("[material.shininess] (clamped: 0 is the bottom)"));
+    CHECK(only_line(press(pressed(s, Key::up, 20), Key::up)).ends_with("shininess (n) 10000  [material.shininess] (clamped: 10000 is the top)"));
     SECTION("fixed-function: 100 goes to 128, its top, and stays") {
         ViewerState fixed = pressed(s, Key::up, 2);
         fixed.scene.lighting.model.model = LightingModel::fixed_function;
         Update to_top = press(fixed, Key::up);
         CHECK(to_top.state.scene.material.shininess == 128.0);
-        CHECK(only_line(to_top).ends_with("n 128  [n] (clamped: 128 is the fixed-function model's top)"));
+        CHECK(only_line(to_top).ends_with("shininess (n) 128  [material.shininess] (clamped: 128 is the fixed-function model's top)"));
         CHECK(press(to_top.state, Key::up).state.scene.material.shininess == 128.0);
         CHECK(press(to_top.state, Key::down).state.scene.material.shininess == 100.0);
     }
@@ -110,7 +114,7 @@ TEST_CASE("a, b and c climb 0, 1e-6 … 1e6 in 1-2-5 steps and are never all 0",
     REQUIRE(b.scene.lights[0].attenuation.linear == 0.05);
     CHECK(walk(b, Key::up, 3) == std::vector<double>{0.1, 0.2, 0.5});
     CHECK(walk(b, Key::down, 2) == std::vector<double>{0.02, 0.01});
-    CHECK(only_line(press(b, Key::up)) == "light 0  a 1  b 0.1  c 0.001  radius 10.00  [b]");
+    CHECK(only_line(press(b, Key::up)) == "light 0  constant (a) 1  linear (b) 0.1  quadratic (c) 0.001  radius 10.00  [attenuation.linear]");
     ViewerState c = on(12);
     std::vector<double> down = walk(c, Key::down, 11);
     CHECK(down[0] == 0.0005);
@@ -118,13 +122,13 @@ TEST_CASE("a, b and c climb 0, 1e-6 … 1e6 in 1-2-5 steps and are never all 0",
     CHECK(down[9] == 0.0);
     CHECK(down[10] == 0.0);
     CHECK(only_line(press(pressed(c, Key::down, 10), Key::down)).ends_with("(clamped: 0 is the bottom)"));
-    CHECK(only_line(press(pressed(c, Key::up, 30), Key::up)).ends_with("c 1e+06  radius 10.00  [c] (clamped: 1e+06 is the top)"));
+    CHECK(only_line(press(pressed(c, Key::up, 30), Key::up)).ends_with("quadratic (c) 1e+06  radius 10.00  [attenuation.quadratic] (clamped: 1e+06 is the top)"));
     SECTION("a cannot go to 0 where b and c are 0") {
         ViewerState a = on(10);
         a.scene.lights[0].attenuation = {1e-6, 0.0, 0.0};
         Update u = press(a, Key::down);
         CHECK(u.state.scene.lights[0].attenuation.constant == 1e-6);
-        CHECK(only_line(u).ends_with("(clamped: a, b and c cannot all be 0 (the light would be infinitely bright))"));
+        CHECK(only_line(u).ends_with("(clamped: constant, linear and quadratic cannot all be 0 (the light would be infinitely bright))"));
     }
 }
 
@@ -132,7 +136,7 @@ TEST_CASE("the orbit radius steps by whole units, up to 1e6, down to where the m
           "[controller]") {
     ViewerState s = on(kRadiusCoefficient);
     CHECK(walk(s, Key::up, 2) == std::vector<double>{11.0, 12.0});
-    CHECK(only_line(press(s, Key::up)) == "light 0  a 1  b 0.05  c 0.001  radius 11.00  [radius]");
+    CHECK(only_line(press(s, Key::up)) == "light 0  constant (a) 1  linear (b) 0.05  quadratic (c) 0.001  radius 11.00  [orbit.radius]");
     s.scene.lights[0].orbit.radius = 10.5;
     CHECK(walk(s, Key::down, 1) == std::vector<double>{10.0});
     for (Shape shape : {Shape::egg, Shape::sphere})
@@ -167,15 +171,15 @@ TEST_CASE("a, b, c and the radius are the selected light's, and a scene without 
     Scene none = default_scene();
     none.lights.clear();
     ViewerState empty = pressed(pressed(initial_state(none, 800), Key::k), Key::k, 10);
-    CHECK(only_line(press(empty, Key::up)) == "no lights in the scene: a belongs to a light");
+    CHECK(only_line(press(empty, Key::up)) == "no lights in the scene: attenuation.constant belongs to a light");
     CHECK(press(empty, Key::up).state.scene == none);
-    CHECK(only_line(press(pressed(initial_state(none, 800), Key::k), Key::down)).ends_with("[k_a.R]"));
+    CHECK(only_line(press(pressed(initial_state(none, 800), Key::k), Key::down)).ends_with("[material.ambient.R]"));
 }
 
 TEST_CASE("Tab shows the light's a, b, c and radius, and R forgets the coefficient selection", "[controller]") {
     Update tab = press(on(11), Key::tab);
     REQUIRE(tab.lines.size() == 4);
-    CHECK(tab.lines[3] == "light 1  a 1  b 0.05  c 0.001  radius 10.00  [b]");
+    CHECK(tab.lines[3] == "light 1  constant (a) 1  linear (b) 0.05  quadratic (c) 0.001  radius 10.00  [attenuation.linear]");
     ViewerState reset = press(press(on(11), Key::up).state, Key::r).state;
     CHECK_FALSE(reset.tuning_coefficient);
     CHECK(reset.coefficient == 0);
@@ -193,7 +197,7 @@ TEST_CASE("after K the help shows a, b, c and the material in the colours' place
     CHECK(help_text(on(kRadiusCoefficient), {42}).status[1] == "theta 60.0  phi 20.0  radius [10.00]");
     CHECK(help_text(on(11), {42}).status[0] == "light 0 of 2  a 1  b [0.05]  c 0.001");
     CHECK(help_text(on(4), {42}).status[3] == "material k_d  1.00  [1.00]  1.00 ");
-    CHECK(window_title(on(kShininessCoefficient), 2.0) == "phonglab — light 0 n — 2.0 ms");
+    CHECK(window_title(on(kShininessCoefficient), 2.0) == "phonglab — light 0 material.shininess — 2.0 ms");
     CHECK(help_text(press(on(4), Key::c).state, {42}).status[2] == "ambient  [0.10]  0.10   0.00 ");
 }
 

@@ -205,7 +205,7 @@ TEST_CASE("Tab says where the selected light is and its colours", "[controller]"
                          "selected light 1", "light 1 at theta -90.0 phi 0.0 radius 10.00",
                          "light 1  ambient 0.00 0.00 0.10  diffuse 0.00 0.30 0.80  specular 1.00 1.00 1.00  "
                          "[ambient.R]",
-                         "light 1  a 1  b 0.05  c 0.001  radius 10.00"});
+                         "light 1  constant (a) 1  linear (b) 0.05  quadratic (c) 0.001  radius 10.00"});
 }
 
 TEST_CASE("a step at the end of the range says it is clamped", "[controller]") {

@@ -80,14 +80,14 @@ TEST_CASE("the panel keeps the scene file's limits and says so as the keys do", 
     ViewerState s = started();
     Update below = handle_event(s, PanelEvent{{-1, 0, 0}, "/lights/0/attenuation/linear"});
     CHECK(below.state.scene.lights[0].attenuation.linear == 0.0);
-    CHECK(only_line(below) == "light 0  a 1  b 0  c 0.001  radius 10.00  [b] (clamped: 0 is the bottom)");
+    CHECK(only_line(below) == "light 0  constant (a) 1  linear (b) 0  quadratic (c) 0.001  radius 10.00  [attenuation.linear] (clamped: 0 is the bottom)");
     Update tiny = handle_event(s, PanelEvent{{4e-7, 0, 0}, "/lights/0/attenuation/linear"});
     CHECK(tiny.state.scene.lights[0].attenuation.linear == 0.0);
 
     s.scene.lights[0].attenuation = {0.0, 0.0, 0.5};
     Update none = handle_event(s, PanelEvent{{0, 0, 0}, "/lights/0/attenuation/quadratic"});
     CHECK(none.state.scene.lights[0].attenuation.quadratic == 0.5);
-    CHECK(only_line(none).ends_with("(clamped: a, b and c cannot all be 0 (the light would be infinitely bright))"));
+    CHECK(only_line(none).ends_with("(clamped: constant, linear and quadratic cannot all be 0 (the light would be infinitely bright))"));
 
     Update bright = handle_event(started(), PanelEvent{{1.4, -0.2, 0.5}, "/lights/0/diffuse"});
     CHECK(bright.state.scene.lights[0].diffuse == glm::dvec3(1.0, 0.0, 0.5));

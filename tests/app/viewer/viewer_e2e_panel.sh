@@ -57,7 +57,7 @@ done
 xdotool mouseup 1
 next_line
 while [[ "$line" =~ ^light\ 0\ \ a\ 1\ \ b\ [0-9.e-]+\ \ c\ 0.001\ \ radius\ 10.00\ \ \[b\]$ && "$line" != *" b 0 "* ]]; do next_line; done
-[ "$line" = "light 0  a 1  b 0  c 0.001  radius 10.00  [b]" ] || fail "the slider's drag printed '$line'"
+[ "$line" = "light 0  constant (a) 1  linear (b) 0  quadratic (c) 0.001  radius 10.00  [attenuation.linear]" ] || fail "the slider's drag printed '$line'"
 press s
 next_line
 [[ "$line" =~ ^saved\ scene\ (panel-2\.json) ]] || fail "S printed '$line'"
