@@ -246,3 +246,17 @@ document.getElementById('panel-grid').addEventListener('change', (event) => {
   document.querySelectorAll('#panel .channel').forEach((input) => { input.step = phonglabPanel.onGrid ? '0.1' : 'any'; });
 });
 window.phonglab.panelValues = () => JSON.parse(Module.ccall('phonglab_panel_json', 'string', [], [])).values;
+// What the panel costs the page (tests/web/): made anew (every control), and refreshed as a change
+// refreshes it (the values shown again), in ms, the median of `times`.
+window.phonglab.panelMs = (anew, times) => {
+  const spans = [];
+  for (let i = 0; i < times; ++i) {
+    phonglabPanel.version = -1;
+    if (anew) phonglabPanel.shape = '';
+    const start = performance.now();
+    phonglabPanelRefresh();
+    spans.push(performance.now() - start);
+  }
+  spans.sort((a, b) => a - b);
+  return spans[Math.floor(spans.length / 2)];
+};

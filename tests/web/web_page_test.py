@@ -102,6 +102,15 @@ def wait_for_console(driver, text, seconds=10.0):
     return False
 
 
+def wait_until(condition, seconds=10.0):
+    end = time.time() + seconds
+    while time.time() < end:
+        if condition():
+            return True
+        time.sleep(0.1)
+    return False
+
+
 def press(driver, keys):
     ActionChains(driver).send_keys(keys).perform()
     time.sleep(0.3)  # a few animation frames: the page steps the viewer once per frame
@@ -151,6 +160,7 @@ def run(args):
         print(f'no page at {page}/index.html: build it with scripts/build_web.sh', file=sys.stderr)
         return 2
     times = []
+    panel_anew = panel_refresh = None
     with served(page) as url:
         driver = browser()
         try:
@@ -298,9 +308,11 @@ def run(args):
             rows = driver.find_elements('css selector', '#panel .value')
             check('... each as a control of its own', len(rows) == len(listed), f'{len(rows)} rows')
             panel_before = canvas_png(driver)
+            said = console(driver)
             shading = Select(driver.find_element('css selector', '#panel .value[data-id="/lighting/shading"] select'))
             shading.select_by_visible_text('vertex')
-            check("a choice in the panel prints its key's line", wait_for_console(driver, 'shading: vertex'),
+            check("a choice in the panel prints its key's line",
+                  wait_until(lambda: console(driver).count('shading: vertex') > said.count('shading: vertex')),
                   console(driver).splitlines()[-1])
             time.sleep(0.3)
             check('... and changes the picture', canvas_png(driver) != panel_before)
@@ -316,6 +328,14 @@ def run(args):
             press(driver, 'e')
             time.sleep(0.3)
             check('E shows it again', driver.find_element('id', 'panel').is_displayed())
+            # What the panel costs: the viewer's frame with it shown and hidden, and the page's own work
+            # for it (made anew; refreshed as after a change, once per 50 ms at most).
+            times.append(('default scene, panel shown', frame_times(driver, args.frames)))
+            panel_anew = driver.execute_script(f'return window.phonglab.panelMs(true, {args.frames})')
+            panel_refresh = driver.execute_script(f'return window.phonglab.panelMs(false, {args.frames})')
+            press(driver, 'e')
+            times.append(('default scene, panel hidden', frame_times(driver, args.frames)))
+            press(driver, 'e')
 
             # ?scene= opens an example at the start.
             state = open_page(driver, url + '?scene=scenes/four-lights.json')
@@ -329,6 +349,9 @@ def run(args):
     print(f'  {"scene":32} {"median ms":>10}')
     for name, ms in times:
         print(f'  {name:32} {ms:10.2f}')
+    if panel_anew is not None:
+        print(f'the page\'s panel, median of {args.frames}: made anew {panel_anew:.2f} ms, '
+              f'its values shown again {panel_refresh:.2f} ms')
     print(f'\n{len(failures)} of the checks failed' if failures else '\nevery check passed')
     return 1 if failures else 0
 
