@@ -25,6 +25,72 @@ extern "C" int imgl3wInit2(phonglab::gl::GlLoader get_proc);
 
 namespace phonglab::app {
 
+namespace {
+
+// The draw lists' vertices end to end, each with the rows its triangles span (display coordinates,
+// y down): what the panel drew last, to find what changed.
+struct DrawnVertices {
+    std::vector<ImDrawVert> vertices;
+    std::vector<float> top, bottom;  // per vertex: its triangles' highest and lowest row
+    std::size_t indices = 0;         // how many indices drew them
+    glm::vec2 display{0.0f};
+
+    explicit DrawnVertices(const ImDrawData& data) : display(data.DisplaySize.x, data.DisplaySize.y) {
+        for (int l = 0; l < data.CmdListsCount; ++l) {
+            const ImDrawList& list = *data.CmdLists[l];
+            std::size_t first = vertices.size();
+            vertices.insert(vertices.end(), list.VtxBuffer.Data, list.VtxBuffer.Data + list.VtxBuffer.Size);
+            top.resize(vertices.size(), 1e30f);
+            bottom.resize(vertices.size(), -1e30f);
+            for (const ImDrawCmd& cmd : list.CmdBuffer)
+                for (unsigned t = 0; t + 2 < cmd.ElemCount; t += 3) {
+                    std::size_t v[3];
+                    float low = 1e30f, high = -1e30f;
+                    for (int k = 0; k < 3; ++k) {
+                        v[k] = first + cmd.VtxOffset + list.IdxBuffer[static_cast<int>(cmd.IdxOffset + t) + k];
+                        low = std::min(low, vertices[v[k]].pos.y);
+                        high = std::max(high, vertices[v[k]].pos.y);
+                    }
+                    for (std::size_t k : v) {
+                        top[k] = std::min(top[k], low);
+                        bottom[k] = std::max(bottom[k], high);
+                    }
+                }
+            indices += static_cast<std::size_t>(list.IdxBuffer.Size);
+        }
+    }
+    DrawnVertices() = default;
+};
+
+bool same_vertex(const ImDrawVert& a, const ImDrawVert& b) {
+    return a.pos.x == b.pos.x && a.pos.y == b.pos.y && a.uv.x == b.uv.x && a.uv.y == b.uv.y && a.col == b.col;
+}
+
+// The rows [top, bottom) where what `now` draws can differ from what `before` drew: those of every
+// triangle of a vertex between the first that differs from the start and the last from the end
+// (a value's text grown by a glyph shifts every vertex after it, not what they draw). Empty where
+// nothing differs; everything where the window or the triangles' count changed.
+std::pair<float, float> changed_rows(const DrawnVertices& before, const DrawnVertices& now) {
+    if (before.display != now.display || before.vertices.empty()) return {0.0f, now.display.y};
+    std::size_t n0 = before.vertices.size(), n1 = now.vertices.size(), shorter = std::min(n0, n1);
+    std::size_t first = 0;
+    while (first < shorter && same_vertex(before.vertices[first], now.vertices[first])) ++first;
+    if (first == shorter && n0 == n1 && before.indices == now.indices) return {0.0f, 0.0f};
+    std::size_t from_end = 0;
+    while (from_end < shorter - first && same_vertex(before.vertices[n0 - 1 - from_end], now.vertices[n1 - 1 - from_end]))
+        ++from_end;
+    float top = 1e30f, bottom = -1e30f;
+    for (const auto* drawn : {&before, &now})
+        for (std::size_t v = first; v + from_end < drawn->vertices.size(); ++v) {
+            top = std::min(top, drawn->top[v]);
+            bottom = std::max(bottom, drawn->bottom[v]);
+        }
+    if (top > bottom) return {0.0f, now.display.y};  // the triangles' count changed, not their vertices
+    return {std::max(0.0f, std::floor(top) - 1.0f), std::min(now.display.y, std::ceil(bottom) + 1.0f)};
+}
+
+}  // namespace
+
 struct ImguiPanel::Input {
     glm::dvec2 cursor{-1.0};
     int scene_width = 0;
@@ -33,11 +99,11 @@ struct ImguiPanel::Input {
     float wheel = 0.0f;
     bool on_grid = true;  // the colours on the lab's 0.1 grid
     std::chrono::steady_clock::time_point last_frame = std::chrono::steady_clock::now();
-    // The panel's pixels, drawn again only when its draw lists change (drawn by llvmpipe, the
-    // strip's blended quads cost more than the scene): a framebuffer of the window's size.
+    // The panel's pixels, drawn again only where its draw lists change (drawn by llvmpipe, the whole
+    // strip's quads cost about as much as the scene): a framebuffer of the window's size.
     GLuint framebuffer = 0, colour = 0;
     glm::ivec2 size{0};
-    std::uint64_t drawn = 0;  // the hash of the draw lists it holds (0: none)
+    DrawnVertices drawn;  // what it holds
     float background[3] = {0.0f, 0.0f, 0.0f};  // the style's window background, opaque
 };
 
@@ -52,29 +118,6 @@ bool libgl_reaches_the_context() {
     bool reaches = get_string && get_string(GL_VERSION) != nullptr;
     dlclose(libgl);
     return reaches;
-}
-
-// FNV-1a over what the draw lists draw: their vertices, indices and commands.
-std::uint64_t hash_of(const ImDrawData& data) {
-    std::uint64_t hash = 14695981039346656037ull;
-    auto add = [&hash](const void* bytes, std::size_t count) {
-        for (std::size_t i = 0; i < count; ++i) hash = (hash ^ static_cast<const unsigned char*>(bytes)[i]) * 1099511628211ull;
-    };
-    add(&data.DisplaySize, sizeof data.DisplaySize);
-    add(&data.FramebufferScale, sizeof data.FramebufferScale);
-    for (int l = 0; l < data.CmdListsCount; ++l) {
-        const ImDrawList& list = *data.CmdLists[l];
-        add(list.VtxBuffer.Data, list.VtxBuffer.Size * sizeof(ImDrawVert));
-        add(list.IdxBuffer.Data, list.IdxBuffer.Size * sizeof(ImDrawIdx));
-        for (const ImDrawCmd& cmd : list.CmdBuffer) {
-            add(&cmd.ClipRect, sizeof cmd.ClipRect);
-            add(&cmd.TextureId, sizeof cmd.TextureId);
-            add(&cmd.ElemCount, sizeof cmd.ElemCount);
-            add(&cmd.IdxOffset, sizeof cmd.IdxOffset);
-            add(&cmd.VtxOffset, sizeof cmd.VtxOffset);
-        }
-    }
-    return hash | 1;  // never 0, which says nothing is drawn yet
 }
 
 std::string widget_label(const PanelValue& v) {
@@ -284,16 +327,26 @@ void ImguiPanel::render() {
         glBindFramebuffer(GL_FRAMEBUFFER, in.framebuffer);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.colour, 0);
         in.size = size;
-        in.drawn = 0;
+        in.drawn = {};
     }
-    std::uint64_t hash = hash_of(data);
-    if (hash != in.drawn) {
+    // Only the rows where the panel changed are drawn again: the values a drag or a key changes.
+    DrawnVertices now(data);
+    auto [top, bottom] = changed_rows(in.drawn, now);
+    if (top < bottom) {
+        float scale = data.FramebufferScale.y;
         glBindFramebuffer(GL_FRAMEBUFFER, in.framebuffer);
-        glDisable(GL_SCISSOR_TEST);
+        glEnable(GL_SCISSOR_TEST);
+        int low = static_cast<int>(std::lround(size.y - bottom * scale)), high = static_cast<int>(std::lround(size.y - top * scale));
+        glScissor(0, low, size.x, high - low);
         glClearColor(in.background[0], in.background[1], in.background[2], 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
+        for (int l = 0; l < data.CmdListsCount; ++l)  // each command clipped to the rows: the back end scissors to them
+            for (ImDrawCmd& cmd : data.CmdLists[l]->CmdBuffer) {
+                cmd.ClipRect.y = std::max(cmd.ClipRect.y, top + data.DisplayPos.y);
+                cmd.ClipRect.w = std::min(cmd.ClipRect.w, bottom + data.DisplayPos.y);
+            }
         ImGui_ImplOpenGL3_RenderDrawData(&data);
-        in.drawn = hash;
+        in.drawn = std::move(now);
     }
     // The strip alone: left of it is the scene's.
     int left = size.x - static_cast<int>(std::lround(kWidth * data.FramebufferScale.x));

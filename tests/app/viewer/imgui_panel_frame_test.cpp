@@ -83,9 +83,24 @@ TEST_CASE("the panel: the scene's pixels the same beside it, its strip its own, 
     CHECK(changed[0].value.x == 1.0);
 
     // Drawn again unchanged, the strip is the same: kept, not drawn anew differently.
+    panel->take(app::CursorEvent{{200, 574}}, kScene);  // the mouse back over the scene: nothing hovered
     Image again = window_frame(gpu, frame, panel.get(), state);
     Image twice = window_frame(gpu, frame, panel.get(), state);
     CHECK(differing(again, twice, 0, kWindow) == 0);
+
+    // Values changed (a colour, an angle, a value's text one glyph longer): the rows drawn again
+    // make the strip that a panel drawing everything anew makes.
+    app::ViewerState changed_state = state;
+    changed_state.scene.lights[0].diffuse.g = 0.3;
+    changed_state.scene.lights[0].orbit.theta_deg = 61.25;
+    changed_state.scene.material.shininess = 128;
+    Image in_part = window_frame(gpu, frame, panel.get(), changed_state);
+    CHECK(differing(again, in_part, kScene, kWindow) > 0);
+    panel.reset();
+    panel = std::make_unique<app::ImguiPanel>(gpu.loader());
+    window_frame(gpu, frame, panel.get(), changed_state);
+    Image anew = window_frame(gpu, frame, panel.get(), changed_state);
+    CHECK(differing(in_part, anew, kScene, kWindow) == 0);
 }
 
 }  // namespace phonglab
