@@ -152,7 +152,7 @@ selected() {  # Tab's four lines: the light selected, where it is, its colours, 
     next_line
     [[ "$line" =~ ^light\ $1\ \ ambient\  ]] || fail "Tab printed '$line'"
     next_line
-    [[ "$line" =~ ^light\ $1\ \ a\ [0-9.e+-]+\ \ b\  ]] || fail "Tab printed '$line'"
+    [[ "$line" == "light $1  constant (a) "*"  linear (b) "* ]] || fail "Tab printed '$line'"
 }
 differ() {  # phonglab compare exits 1 when two renders differ
     local status=0

@@ -4,6 +4,7 @@
 #     scene's part alone; a drag on a slider prints the key's line and is in the saved scene; a
 #     choice made in a list prints the line of the key for it. The rows' places are the panel's
 #     layout for the default scene's two lights (imgui_panel.cpp): a change there moves them.
+#     Then the inspector's short lines and a held key's clamp (20).
 
 window_shot() {  # the whole window as the X server shows it, into $1.png
     python3 "$here/window_grab.py" "$window" "$1.png" > grab.txt 2>&1 || fail "cannot read the window: $(cat grab.txt)"
@@ -56,8 +57,10 @@ for x in 900 870 840 815 805; do
 done
 xdotool mouseup 1
 next_line
-while [[ "$line" =~ ^light\ 0\ \ a\ 1\ \ b\ [0-9.e-]+\ \ c\ 0.001\ \ radius\ 10.00\ \ \[b\]$ && "$line" != *" b 0 "* ]]; do next_line; done
-[ "$line" = "light 0  constant (a) 1  linear (b) 0  quadratic (c) 0.001  radius 10.00  [attenuation.linear]" ] || fail "the slider's drag printed '$line'"
+b_line() { echo "light 0  constant (a) 1  linear (b) $1  quadratic (c) 0.001  radius 10.00  [attenuation.linear]"; }
+while [[ "$line" == "light 0  constant (a) 1  linear (b) "* && "$line" == *"  quadratic (c) 0.001  radius 10.00  [attenuation.linear]" &&
+        "$line" != "$(b_line 0)" ]]; do next_line; done
+[ "$line" = "$(b_line 0)" ] || fail "the slider's drag printed '$line'"
 press s
 next_line
 [[ "$line" =~ ^saved\ scene\ (panel-2\.json) ]] || fail "S printed '$line'"
@@ -76,4 +79,29 @@ xdotool mousemove --window "$window" 850 499
 sleep 0.3
 xdotool click 1
 expect "shading: vertex"
+
+# 20. With the inspector on, one Up prints at most three lines (what changed at the pixel, not the
+#     breakdown); Up held into the top of the range says the clamp, once.
+xdotool mousemove --window "$window" 400 420
+sleep 0.3
+press i
+next_line
+[[ "$line" =~ ^pixel\ 400,420\  ]] || fail "I printed '$line'"
+while [[ ! "$line" =~ ^exact\ surface: ]]; do next_line; done
+press c  # back from the panel's b to light 0's ambient R, 0.10
+expect "light 0  ambient 0.10 0.10 0.00  diffuse 0.80 0.80 0.00  specular 1.00 1.00 1.00  [ambient.R]"
+press Up
+sleep 0.5
+up_lines=$(( $(wc -l < console.txt) - seen ))
+echo "one Up with the inspector on: $up_lines console lines"
+[ "$up_lines" -ge 1 ] && [ "$up_lines" -le 3 ] || fail "one Up with the inspector on printed $up_lines lines: $(tail -n "$up_lines" console.txt)"
+seen=$(wc -l < console.txt)
+xdotool keydown Up
+sleep 3
+xdotool keyup Up
+sleep 0.5
+held=$(tail -n +"$((seen + 1))" console.txt)
+clamps=$(grep -c "(clamped: 1.00 is the top)" <<<"$held" || true)
+echo "Up held for 3 s: $(wc -l <<<"$held") lines, the clamp said $clamps times"
+[ "$clamps" = 1 ] || fail "Up held into the top said the clamp $clamps times: $held"
 quit_viewer
