@@ -112,9 +112,10 @@ add_library(phonglab_controller STATIC app/viewer/controller.cpp app/viewer/poin
 target_link_libraries(phonglab_controller PUBLIC phonglab_core)
 phonglab_target_defaults(phonglab_controller)
 
-# The viewer's frame, its inspector and its GLFW window: what the desktop viewer, the page and the
-# bench's viewer frames share (src/app/viewer).
-add_library(phonglab_viewer STATIC app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp)
+# The viewer's frame, its inspector, its session and its GLFW window: what the desktop viewer, the
+# page and the bench's viewer frames share (src/app/viewer).
+add_library(phonglab_viewer STATIC app/viewer/viewer_frame.cpp app/viewer/viewer_inspect.cpp app/viewer/glfw_window.cpp
+                            app/viewer/viewer_session.cpp)
 target_link_libraries(phonglab_viewer PUBLIC phonglab_controller phonglab_gl)
 if(EMSCRIPTEN)  # emscripten's GLFW (-sUSE_GLFW=3, web/): its header is 3.2's, which names no GLFW_NO_ERROR (3.3: 0)
   target_compile_definitions(phonglab_viewer PRIVATE GLFW_NO_ERROR=0)
