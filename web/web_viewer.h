@@ -1,7 +1,7 @@
-// The viewer in a web page: the desktop viewer's controller, frame and input (glfw_window.h on
-// emscripten's GLFW), stepped once per animation frame instead of waiting for events. P and S become
-// downloads (page.js); a scene comes from the page (a file, ?scene=) as text; V checks the frame
-// against the CPU reference in the page (reference_check.h).
+// The viewer in a web page: the desktop viewer's session (viewer_session.h) and input (glfw_window.h
+// on emscripten's GLFW), stepped once per animation frame instead of waiting for events. P and S
+// become downloads (page.js); a scene comes from the page (a file, ?scene=) as text; V checks the
+// frame against the CPU reference in the page (reference_check.h).
 #pragma once
 
 #include <optional>
@@ -11,15 +11,12 @@
 #include "phonglab/app/viewer/glfw_window.h"
 #include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/panel_value.h"
-#include "phonglab/gl/renderer.h"
-#include "phonglab/gl/text_overlay.h"
+#include "phonglab/app/viewer/viewer_session.h"
 #include "reference_check.h"
-#include "phonglab/app/viewer/viewer_frame.h"
-#include "phonglab/app/viewer/viewer_inspect.h"
 
 namespace phonglab::web {
 
-class WebViewer {
+class WebViewer : public app::ViewerHost {
 public:
     // Opens the canvas's WebGL 2 context and shows the default scene; throws app::WindowError or
     // gl::GlError.
@@ -55,16 +52,16 @@ public:
 
     std::string gl_renderer() const;  // what WebGL calls itself ("WebKit WebGL": the browser masks it)
 
+    // The host's part (viewer_session.h): S and P offer downloads; Esc and Q only say what they do.
+    std::string save_scene(const Scene& start, const Scene& now) override;
+    std::vector<std::string> save_screenshot(const Image& frame) override;
+    void quit() override;
+
 private:
-    bool apply(const std::vector<app::Event>& events);
-    void draw(bool screenshot);
-    void save_scene();
+    void draw();
 
     app::GlfwWindow window_;
-    gl::Renderer renderer_;
-    gl::TextOverlay overlay_;
-    app::ViewerState state_;
-    app::ViewerFrame frame_{renderer_, overlay_};
+    app::ViewerSession session_;
     std::string original_;  // the scene file's text ("" for the default scene), which S edits
     std::string file_name_ = "phonglab-scene.json";
     double last_motion_ = 0.0;  // when the last event came, in ms since the page opened
@@ -75,7 +72,6 @@ private:
     std::vector<app::PanelValue> panel_;   // what panel_json last listed
     bool panel_shown_ = true;
     int panel_version_ = 0;
-    app::ViewerInspector inspector_;
 };
 
 }  // namespace phonglab::web
