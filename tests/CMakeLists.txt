@@ -104,7 +104,8 @@ add_executable(phonglab_gpu_tests
   gl/renderer_test.cpp
   gl/multisample_test.cpp
   gl/text_overlay_test.cpp
-  app/viewer/scale_bar_frame_test.cpp app/viewer/imgui_panel_frame_test.cpp)
+  app/viewer/scale_bar_frame_test.cpp app/viewer/imgui_panel_frame_test.cpp
+  app/viewer/viewer_session_frame_test.cpp)
 target_include_directories(phonglab_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gpu)  # gpu_test_support.h
 target_link_libraries(phonglab_gpu_tests PRIVATE phonglab_headless phonglab_viewer glad phonglab_catch)
 target_compile_definitions(phonglab_gpu_tests PRIVATE
