@@ -69,7 +69,9 @@ void light_lines(const ViewerState& s, std::vector<std::string>& lines) {
     lines.push_back("theta " + printed("%.1f", light.orbit.theta_deg) + "  phi " +
                     printed("%.1f", light.orbit.phi_deg) + "  radius " +
                     tagged(printed("%.2f", light.orbit.radius), coefficient_selected(s, kRadiusCoefficient)) +
-                    (on_far_side(s.scene.camera, light.orbit) ? "  far side" : ""));
+                    (on_outline(s.scene.camera, light.orbit)    ? "  on the outline"
+                     : on_far_side(s.scene.camera, light.orbit) ? "  far side"
+                                                                : ""));
     if (s.tuning_coefficient) return;  // the material follows (material_lines)
     const char* names[] = {"ambient ", "diffuse ", "specular"};
     const glm::dvec3* colours[] = {&light.ambient, &light.diffuse, &light.specular};

@@ -64,6 +64,12 @@ bool on_far_side(const Camera& camera, const Orbit& light) {
     return glm::dot(orbit_offset(light), camera.eye) < light.radius * light.radius;
 }
 
+bool on_outline(const Camera& camera, const Orbit& light) {
+    double eye = glm::length(camera.eye);
+    return eye > light.radius &&
+           std::abs(glm::dot(orbit_offset(light), camera.eye) - light.radius * light.radius) <= 1e-9 * light.radius * eye;
+}
+
 LightGrab grab_light(const WindowView& view, const Orbit& light, glm::dvec2 cursor) {
     std::optional<glm::dvec2> marker = light_on_window(view, light);
     return {marker ? *marker - cursor : glm::dvec2(0.0), on_far_side(view.camera, light)};

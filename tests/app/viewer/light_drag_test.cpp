@@ -8,6 +8,7 @@
 #include <glm/vec4.hpp>
 #include "catch_compat.h"
 
+#include "phonglab/app/viewer/controller.h"
 #include "phonglab/app/viewer/light_drag.h"
 #include "phonglab/core/render/frame.h"
 
@@ -132,6 +133,24 @@ TEST_CASE("over a seeded sweep of cameras lights and cursors the marker lands un
     }
     CHECK(far_side > 200);  // both hemispheres were tried
     WARN("worst distance between the cursor and the marker: " << worst << " px over " << checked << " drags");
+}
+
+TEST_CASE("a drag past the outline leaves the light on the outline, which the help says, not the far side",
+          "[drag]") {
+    WindowView view{looking_from({0.0, 0.0, 20.0}, {0.0, 1.0, 0.0}), {800, 800}};
+    for (double theta : {60.0, 100.0, 150.0}) {
+        Orbit light{10.0, theta, 20.0};
+        CAPTURE(theta);
+        REQUIRE_FALSE(on_outline(view.camera, light));
+        Orbit moved = dragged_to(view, light, drawn_at(view, light) + glm::dvec2(900.0, 40.0));  // far past the rim
+        CHECK(on_outline(view.camera, moved));
+        ViewerState s = initial_state(default_scene(), 800);
+        s.scene.camera = view.camera;
+        s.scene.lights[0].orbit = moved;
+        std::string orbit_line = help_text(s, {42}).status[1];
+        CHECK(orbit_line.ends_with("  on the outline"));
+        CHECK(orbit_line.find("far side") == std::string::npos);
+    }
 }
 
 TEST_CASE("a drag keeps the radius and writes φ between −90° and 90°", "[drag]") {

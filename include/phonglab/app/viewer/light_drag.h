@@ -37,6 +37,11 @@ std::optional<glm::dvec2> light_on_window(const WindowView& view, const Orbit& l
 // the orbit's outline, or anywhere on an orbit around the camera.
 bool on_far_side(const Camera& camera, const Orbit& light);
 
+// True where the light is on its orbit's outline as the camera sees it (within a billionth of the
+// orbit's radius times the eye's distance, the rounding a drag to the outline leaves): where a drag
+// past the outline puts it, on neither side.
+bool on_outline(const Camera& camera, const Orbit& light);
+
 // The press: the offset from the cursor to the marker and the light's hemisphere.
 LightGrab grab_light(const WindowView& view, const Orbit& light, glm::dvec2 cursor);
 
