@@ -236,6 +236,9 @@ function phonglabPanelRefresh() {
       }
       list.appendChild(phonglabControl(v));
     }
+    // A control done with gives the keyboard back to the viewer: a focused slider would take the
+    // arrow keys that step the selected value.
+    list.querySelectorAll('input, select').forEach((control) => control.addEventListener('change', () => control.blur()));
   }
   const rows = list.querySelectorAll('.value');
   panel.values.forEach((v, i) => phonglabShowValue(rows[i], v));
