@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string_view>
 
 #include "app/viewer/coefficient_keys.h"
@@ -258,7 +259,14 @@ std::vector<PanelValue> panel_values(const ViewerState& s, int drawn_tessellatio
 
 void on_panel(Update& u, const PanelEvent& event) {
     ViewerState& s = u.state;
-    const PanelEvent& v = event;
+    // A slider hands over a float (ImGui's) or a slider position's double (the page's): six
+    // significant digits, all a float holds, so that a saved scene reads 60.123, not 60.1230010986328.
+    PanelEvent v = event;
+    for (int c = 0; c < 3; ++c) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", v.value[c]);
+        v.value[c] = std::strtod(text, nullptr);
+    }
     const std::string& id = v.id;
     int index = static_cast<int>(std::lround(v.value.x));
     int lights = static_cast<int>(s.scene.lights.size());

@@ -98,6 +98,11 @@ TEST_CASE("the panel keeps the scene file's limits and says so as the keys do", 
     CHECK(only_line(shiny).ends_with("(clamped: 128 is the fixed-function model's top)"));
     CHECK(scene_problem(shiny.state.scene).empty());
 
+    // A float slider's value keeps the six digits a float holds, not its binary tail.
+    Update angle = handle_event(started(), PanelEvent{{double(60.123f), 0, 0}, "/lights/0/orbit/theta_deg"});
+    CHECK(angle.state.scene.lights[0].orbit.theta_deg == 60.123);
+    CHECK(double(60.123f) != 60.123);
+
     Update unknown = handle_event(started(), PanelEvent{{1, 0, 0}, "/material/glow"});
     CHECK(unknown.state.scene == started().scene);
     CHECK(only_line(unknown) == "the panel's /material/glow is not a value of the scene");
