@@ -91,10 +91,15 @@ void WebViewer::step() {
         return true;
     });
     if (changed || window_.needs_repaint()) dirty_ = true;
-    if (dirty_ || session_.screenshots_due() > 0) draw();
+    bool drawn = dirty_ || session_.screenshots_due() > 0;
+    if (drawn) draw();
     session_.perform(window_.window_size(), window_.framebuffer_size(), [&] { draw(); });
+    // The panel's values can only have changed with a frame drawn: not listed again on the others
+    // (an idle page steps sixty times a second), and "auto" shows the N the frame drew.
+    if (!drawn && panel_version_ > 0) return;
     const app::ViewerState& state = session_.state();
-    if (std::vector<app::PanelValue> now = app::panel_values(state); now != panel_ || state.panel != panel_shown_) {
+    if (std::vector<app::PanelValue> now = app::panel_values(state, session_.renderer().drawn_tessellation());
+        now != panel_ || state.panel != panel_shown_) {
         panel_ = std::move(now);
         panel_shown_ = state.panel;
         ++panel_version_;
